@@ -1,0 +1,7 @@
+add_executable(lockstep
+  main.cpp
+  json.cpp
+  plan_output.cpp
+)
+target_include_directories(lockstep PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(lockstep PRIVATE lockstep::core lockstep::maps lockstep_warnings)

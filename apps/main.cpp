@@ -1,0 +1,150 @@
+// The `lockstep` command line. See `lockstep --help` and docs/cli.md.
+#include <charconv>
+#include <cstdio>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "apps/plan_output.hpp"
+#include "core/baseline/centralized.hpp"
+#include "maps/scenario_loader.hpp"
+
+namespace {
+
+using namespace lockstep;
+
+constexpr int kExitSatisfied = 0;
+constexpr int kExitUnsatisfied = 1;
+constexpr int kExitBadInput = 2;
+
+constexpr const char* kMainHelp = R"(lockstep — multi-robot pick-up and delivery under co-safe LTL specifications
+
+usage: lockstep <command> [options]
+
+commands:
+  plan SCENARIO     plan a synchronized run of the team (discrete layer only)
+  help [COMMAND]    show help for a command
+
+options:
+  -h, --help        show this help
+  --version         print the version
+
+Exit status: 0 every spec satisfied, 1 no satisfying run found, 2 bad input.
+See docs/ for the scenario format and the planners.
+)";
+
+constexpr const char* kPlanHelp = R"(usage: lockstep plan SCENARIO [options]
+
+Plans a synchronized run in which every robot's spec holds and prints it.
+
+options:
+  --planner NAME     centralized (exact optimum of the team; default in this version)
+                     selfish     (robots in file order, each alone, one after the other)
+                     decentralized is the thesis pipeline; it is not part of this version yet
+  --json             print the contract's JSON object instead of a table
+  --max-states N     bound on the joint states the search may store (default 10000000)
+  --no-heuristic     search with Dijkstra instead of A* (same optimum, for comparison)
+  --horizon N        ordering horizon of the decentralized planner (accepted, default 4)
+  --seed N           seed of the decentralized planner's choices (accepted, default 0)
+  -h, --help         show this help
+
+Exit status: 0 every spec satisfied, 1 no satisfying run found (the JSON says why in
+"reason"), 2 bad input (one line FILE:LINE:COLUMN: error: ... on stderr).
+)";
+
+int usageError(const std::string& msg, const char* help) {
+  std::cerr << "lockstep: error: " << msg << "\n\n" << help;
+  return kExitBadInput;
+}
+
+std::optional<long long> parseInt(std::string_view s) {
+  long long v = 0;
+  auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (r.ec != std::errc() || r.ptr != s.data() + s.size()) return std::nullopt;
+  return v;
+}
+
+int runPlan(const std::vector<std::string>& args) {
+  std::string scenario;
+  std::string planner = "centralized";
+  bool json = false;
+  core::search::SearchOptions opt = core::search::defaultSearchOptions();
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto valueOf = [&](const char* flag) -> std::optional<std::string> {
+      if (i + 1 >= args.size()) return std::nullopt;
+      (void)flag;
+      return args[++i];
+    };
+    if (a == "-h" || a == "--help") {
+      std::cout << kPlanHelp;
+      return 0;
+    } else if (a == "--json") {
+      json = true;
+    } else if (a == "--no-heuristic") {
+      opt.useHeuristic = false;
+    } else if (a == "--planner" || a.starts_with("--planner=")) {
+      auto v = a == "--planner" ? valueOf("--planner") : std::optional<std::string>(a.substr(10));
+      if (!v) return usageError("--planner needs a value", kPlanHelp);
+      planner = *v;
+    } else if (a == "--max-states" || a == "--horizon" || a == "--seed") {
+      auto v = valueOf(a.c_str());
+      if (!v) return usageError(a + " needs a value", kPlanHelp);
+      auto n = parseInt(*v);
+      if (!n || *n < (a == "--seed" ? 0 : 1)) return usageError(a + " needs a positive integer, not '" + *v + "'", kPlanHelp);
+      if (a == "--max-states") opt.maxStates = static_cast<std::size_t>(*n);
+    } else if (!a.empty() && a[0] == '-') {
+      return usageError("unknown option '" + a + "'", kPlanHelp);
+    } else if (scenario.empty()) {
+      scenario = a;
+    } else {
+      return usageError("more than one scenario given ('" + scenario + "' and '" + a + "')", kPlanHelp);
+    }
+  }
+  if (scenario.empty()) return usageError("plan needs a SCENARIO file", kPlanHelp);
+  if (planner != "centralized" && planner != "selfish") {
+    if (planner == "decentralized")
+      return usageError("the decentralized planner is not part of this version; use --planner centralized or selfish", kPlanHelp);
+    return usageError("unknown planner '" + planner + "' (expected centralized or selfish)", kPlanHelp);
+  }
+
+  try {
+    const core::Problem problem = maps::loadScenario(scenario);
+    const core::PlanResult result = planner == "centralized" ? core::baseline::planCentralized(problem, opt)
+                                                             : core::baseline::planSelfish(problem, opt);
+    std::cout << (json ? apps::planJson(problem, result) : apps::planText(problem, result));
+    return result.satisfied ? kExitSatisfied : kExitUnsatisfied;
+  } catch (const maps::LoadError& e) {
+    std::cerr << e.diagnostic().str() << "\n";
+    return kExitBadInput;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty()) {
+    std::cerr << kMainHelp;
+    return kExitBadInput;
+  }
+  const std::string cmd = args[0];
+  std::vector<std::string> rest(args.begin() + 1, args.end());
+  if (cmd == "-h" || cmd == "--help") {
+    std::cout << kMainHelp;
+    return 0;
+  }
+  if (cmd == "--version") {
+    std::cout << "lockstep 0.1.0\n";
+    return 0;
+  }
+  if (cmd == "help") {
+    if (!rest.empty() && rest[0] == "plan") std::cout << kPlanHelp;
+    else std::cout << kMainHelp;
+    return 0;
+  }
+  if (cmd == "plan") return runPlan(rest);
+  return usageError("unknown command '" + cmd + "'", kMainHelp);
+}

@@ -1,0 +1,101 @@
+#include "apps/plan_output.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+
+#include "apps/json.hpp"
+
+namespace lockstep::apps {
+
+namespace {
+const char* actionName(core::ActionKind k) {
+  switch (k) {
+    case core::ActionKind::Move: return "move";
+    case core::ActionKind::Pick: return "pick";
+    case core::ActionKind::Drop: return "drop";
+  }
+  return "?";
+}
+}  // namespace
+
+std::string planJson(const core::Problem& p, const core::PlanResult& r) {
+  JsonWriter w;
+  w.beginObject();
+  w.key("scenario").value(p.name);
+  w.key("planner").value(r.planner);
+  w.key("satisfied").value(r.satisfied);
+  w.key("cost").value(r.cost);
+  if (!r.satisfied) w.key("reason").value(r.reason);
+  w.key("robots").beginArray();
+  for (std::size_t i = 0; i < p.robots.size(); ++i) {
+    w.beginObject();
+    w.key("name").value(p.robots[i].name);
+    w.key("cost").value(i < r.robotCost.size() ? r.robotCost[i] : 0.0);
+    w.key("satisfied").value(i < r.robotSatisfied.size() && r.robotSatisfied[i]);
+    w.endObject();
+  }
+  w.endArray();
+  w.key("events").beginArray();
+  for (std::size_t k = 0; k < r.events.size(); ++k) {
+    const core::Event& e = r.events[k];
+    w.beginObject();
+    w.key("robot").value(p.robot(e.robot).name);
+    w.key("action").value(actionName(e.kind));
+    if (e.kind == core::ActionKind::Move) {
+      w.key("from").value(p.workspace.regionName(e.from));
+      w.key("to").value(p.workspace.regionName(e.to));
+    } else {
+      w.key("object").value(p.object(e.object).name);
+      w.key("region").value(p.workspace.regionName(e.from));
+    }
+    w.key("step").value(k + 1);
+    w.endObject();
+  }
+  w.endArray();
+  w.key("stats").beginObject();
+  w.key("states_expanded").value(r.statesExpanded);
+  w.key("states_stored").value(r.statesStored);
+  w.key("seconds").value(r.seconds);
+  w.endObject();
+  w.endObject();
+  return w.str() + "\n";
+}
+
+std::string planText(const core::Problem& p, const core::PlanResult& r) {
+  std::ostringstream o;
+  o << "scenario " << p.name << "  planner " << r.planner << "  "
+    << (r.satisfied ? "satisfied" : "NOT satisfied") << "  team cost " << JsonWriter::number(r.cost) << "\n";
+  if (!r.satisfied) o << "reason: " << r.reason << "\n";
+  o << "\n";
+  std::size_t nameW = 5, specW = 4;
+  for (const auto& rb : p.robots) {
+    nameW = std::max(nameW, rb.name.size());
+    specW = std::max(specW, rb.specText.size());
+  }
+  specW = std::min<std::size_t>(specW, 48);
+  auto pad = [](std::string s, std::size_t w) {
+    if (s.size() > w) s = s.substr(0, w - 3) + "...";
+    return s + std::string(w - s.size() + 2, ' ');
+  };
+  o << pad("robot", nameW) << pad("start", 8) << pad("spec", specW) << pad("cost", 6) << "satisfied\n";
+  for (std::size_t i = 0; i < p.robots.size(); ++i) {
+    const auto& rb = p.robots[i];
+    o << pad(rb.name, nameW) << pad(p.workspace.regionName(rb.start), 8) << pad(rb.specText, specW)
+      << pad(JsonWriter::number(i < r.robotCost.size() ? r.robotCost[i] : 0.0), 6)
+      << (i < r.robotSatisfied.size() && r.robotSatisfied[i] ? "yes" : "no") << "\n";
+  }
+  o << "\nevents (" << r.events.size() << "):\n";
+  for (std::size_t k = 0; k < r.events.size(); ++k) {
+    char num[32];
+    std::snprintf(num, sizeof num, "%4zu  ", k + 1);
+    o << num << core::describe(p, r.events[k]) << "\n";
+  }
+  char stats[160];
+  std::snprintf(stats, sizeof stats, "\nsearch: %zu states expanded, %zu stored, %.3f s\n", r.statesExpanded,
+                r.statesStored, r.seconds);
+  o << stats;
+  return o.str();
+}
+
+}  // namespace lockstep::apps

@@ -1,0 +1,17 @@
+#pragma once
+
+#include <string>
+
+#include "core/model/plan_result.hpp"
+#include "core/model/problem.hpp"
+
+namespace lockstep::apps {
+
+/// The contract's JSON object for a plan (scenario, planner, satisfied, cost, robots, events,
+/// and `reason` when unsatisfied), plus a `stats` object.
+std::string planJson(const core::Problem& p, const core::PlanResult& r);
+
+/// A readable summary: a robot table and the event list.
+std::string planText(const core::Problem& p, const core::PlanResult& r);
+
+}  // namespace lockstep::apps

@@ -1,0 +1,14 @@
+add_library(lockstep_core
+  ltl/syntax.cpp
+  ltl/formula.cpp
+  ltl/translate.cpp
+  ltl/dfa.cpp
+  model/workspace.cpp
+  model/problem.cpp
+  model/run.cpp
+  search/joint_search.cpp
+  baseline/centralized.cpp
+)
+add_library(lockstep::core ALIAS lockstep_core)
+target_include_directories(lockstep_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(lockstep_core PUBLIC Eigen3::Eigen PRIVATE lockstep_warnings)

@@ -1,0 +1,163 @@
+#include "core/baseline/centralized.hpp"
+
+#include <chrono>
+#include <cmath>
+
+namespace lockstep::core::baseline {
+namespace {
+
+using ltl::Dfa;
+
+struct Automata {
+  ltl::FormulaStore store;
+  std::vector<Dfa> dfas;
+  std::vector<Dfa::State> q;  // per robot, after the letter of the current state
+
+  explicit Automata(const Problem& p) : store(p.formulas) {
+    dfas.reserve(p.robots.size());
+    for (const auto& r : p.robots) dfas.emplace_back(store, r.spec);
+    q.assign(p.robots.size(), Dfa::kInitial);
+  }
+  void advance(const TeamState& s) {
+    for (std::size_t i = 0; i < dfas.size(); ++i)
+      q[i] = dfas[i].step(q[i], letterOf(store, dfas[i], RobotId::fromIndex(i), s));
+  }
+};
+
+std::vector<RobotId> allRobots(const Problem& p) {
+  std::vector<RobotId> v;
+  for (std::size_t i = 0; i < p.robots.size(); ++i) v.push_back(RobotId::fromIndex(i));
+  return v;
+}
+
+// Why a robot's spec cannot be met from `s` with `active` robots acting, if a cheap check can
+// tell: a contradictory spec, or a region or object nobody can reach.
+std::string quickInfeasibility(const Problem& p, Automata& a, RobotId r, const TeamState& s,
+                               const std::vector<RobotId>& active, DistanceCache& dist) {
+  const Dfa& d = a.dfas[r.index()];
+  const Dfa::State q = a.q[r.index()];
+  const std::string& name = p.robot(r).name;
+  if (d.dead(q)) {
+    if (q == Dfa::kInitial || d.formula(Dfa::kInitial) == d.formula(q))
+      return "the spec of " + name + " can never be satisfied (\"" + p.robot(r).specText +
+             "\" is contradictory)";
+    return "the spec of " + name + " can no longer be satisfied (\"" + p.robot(r).specText +
+           "\" was violated)";
+  }
+  std::string why;
+  const search::Bound b = search::lowerBound(p, a.store, d.formula(q), r, s, active, dist, &why);
+  if (std::isinf(b.team) || std::isinf(b.own))
+    return "the spec of " + name + " cannot be satisfied: " + (why.empty() ? "a target is unreachable" : why);
+  return {};
+}
+
+search::SearchTask task(const Problem& p, const TeamState& s, const Automata& a,
+                        std::vector<RobotId> active, std::vector<RobotId> tracked) {
+  search::SearchTask t;
+  t.start = s;
+  t.active = std::move(active);
+  t.tracked = std::move(tracked);
+  for (RobotId r : t.tracked) t.dfaStart.push_back(a.q[r.index()]);
+  (void)p;
+  return t;
+}
+
+double since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+PlanResult planCentralized(const Problem& p, const search::SearchOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  PlanResult res;
+  res.planner = "centralized";
+  Automata a(p);
+  const TeamState s = TeamState::initial(p);
+  a.advance(s);
+  DistanceCache dist(p.workspace);
+  const auto everyone = allRobots(p);
+
+  auto fail = [&](std::string reason) {
+    scoreRun(p, res);
+    res.satisfied = false;
+    res.reason = std::move(reason);
+    res.seconds = since(t0);
+    return res;
+  };
+  for (RobotId r : everyone) {
+    if (std::string why = quickInfeasibility(p, a, r, s, everyone, dist); !why.empty()) return fail(why);
+  }
+
+  search::SearchResult sr = search::searchJoint(p, a.store, a.dfas, task(p, s, a, everyone, everyone), options);
+  res.statesExpanded = sr.stats.expanded;
+  res.statesStored = sr.stats.stored;
+  if (sr.status == search::SearchStatus::Found) {
+    res.events = std::move(sr.events);
+    scoreRun(p, res);
+    res.seconds = since(t0);
+    return res;
+  }
+  if (sr.status != search::SearchStatus::Exhausted) return fail(sr.reason);
+
+  // Exhausted: name the robots. A robot whose spec fails even alone is the culprit.
+  std::string culprits;
+  for (RobotId r : everyone) {
+    search::SearchOptions small = options;
+    small.maxStates = std::min<std::size_t>(options.maxStates, 2'000'000);
+    search::SearchResult one = search::searchJoint(p, a.store, a.dfas, task(p, s, a, everyone, {r}), small);
+    if (one.status == search::SearchStatus::Exhausted) {
+      return fail("the spec of " + p.robot(r).name + " cannot be satisfied by any run of the team (" +
+                  one.reason.substr(one.reason.find('(') + 1));
+    }
+    culprits += (culprits.empty() ? "" : ", ") + p.robot(r).name;
+  }
+  return fail("the specs of " + culprits + " cannot all hold in one run: " + sr.reason);
+}
+
+PlanResult planSelfish(const Problem& p, const search::SearchOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  PlanResult res;
+  res.planner = "selfish";
+  Automata a(p);
+  TeamState s = TeamState::initial(p);
+  a.advance(s);
+  DistanceCache dist(p.workspace);
+
+  auto fail = [&](std::string reason) {
+    scoreRun(p, res);
+    res.satisfied = false;
+    res.reason = std::move(reason);
+    res.seconds = since(t0);
+    return res;
+  };
+
+  for (std::size_t i = 0; i < p.robots.size(); ++i) {
+    const RobotId r = RobotId::fromIndex(i);
+    if (a.dfas[i].accepting(a.q[i])) continue;
+    const std::vector<RobotId> alone{r};
+    if (std::string why = quickInfeasibility(p, a, r, s, alone, dist); !why.empty())
+      return fail("selfish run: " + why + (i > 0 ? " (after the earlier robots' runs, acting alone)" : " (acting alone)"));
+    search::SearchResult sr = search::searchJoint(p, a.store, a.dfas, task(p, s, a, alone, alone), options);
+    res.statesExpanded += sr.stats.expanded;
+    res.statesStored += sr.stats.stored;
+    if (sr.status != search::SearchStatus::Found)
+      return fail("selfish run: " + p.robot(r).name + " cannot satisfy its spec alone: " + sr.reason);
+    for (const Event& e : sr.events) {
+      [[maybe_unused]] auto err = applyEvent(p, s, e);
+      a.advance(s);
+      res.events.push_back(e);
+    }
+  }
+  scoreRun(p, res);
+  if (!res.satisfied) {
+    std::string names;
+    for (std::size_t i = 0; i < p.robots.size(); ++i)
+      if (!res.robotSatisfied[i]) names += (names.empty() ? "" : ", ") + p.robot(RobotId::fromIndex(i)).name;
+    res.reason = "selfish run: the later robots' runs violated the specs of " + names;
+  }
+  res.seconds = since(t0);
+  return res;
+}
+
+}  // namespace lockstep::core::baseline

@@ -1,0 +1,27 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/model/run.hpp"
+
+namespace lockstep::core {
+
+/// What every planner returns: the run, its cost per robot, and why it failed if it did.
+struct PlanResult {
+  std::string planner;               ///< "centralized", "selfish", ...
+  bool satisfied = false;            ///< every spec holds at the end of `events`
+  std::vector<Event> events;         ///< in effect order; replays legally from the start state
+  double cost = 0.0;                 ///< team cost of `events`
+  std::vector<double> robotCost;     ///< per robot
+  std::vector<bool> robotSatisfied;  ///< per robot
+  std::string reason;                ///< when !satisfied: names robots/objects and why
+  std::size_t statesExpanded = 0;    ///< search effort, summed over all searches
+  std::size_t statesStored = 0;
+  double seconds = 0.0;              ///< planning wall time
+};
+
+/// Fills cost, robotCost, robotSatisfied and satisfied from a replay of `result.events`.
+void scoreRun(const Problem& p, PlanResult& result);
+
+}  // namespace lockstep::core

@@ -1,0 +1,31 @@
+#include "core/model/problem.hpp"
+
+namespace lockstep::core {
+
+std::optional<RobotId> Problem::findRobot(std::string_view n) const {
+  for (std::size_t i = 0; i < robots.size(); ++i)
+    if (robots[i].name == n) return RobotId::fromIndex(i);
+  return std::nullopt;
+}
+
+std::optional<ObjectId> Problem::findObject(std::string_view n) const {
+  for (std::size_t i = 0; i < objects.size(); ++i)
+    if (objects[i].name == n) return ObjectId::fromIndex(i);
+  return std::nullopt;
+}
+
+std::string Problem::atomText(const ltl::Atom& a) const {
+  switch (a.kind) {
+    case ltl::AtomKind::At: return "at(" + workspace.regionName(a.region) + ")";
+    case ltl::AtomKind::In:
+      return "in(" + objects[a.object.index()].name + ", " + workspace.regionName(a.region) + ")";
+    case ltl::AtomKind::Carry: return "carry(" + objects[a.object.index()].name + ")";
+  }
+  return "?";
+}
+
+std::string Problem::formulaText(const ltl::FormulaStore& store, ltl::FormulaId f) const {
+  return store.toString(f, [this](const ltl::Atom& a) { return atomText(a); });
+}
+
+}  // namespace lockstep::core

@@ -1,0 +1,64 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/ltl/formula.hpp"
+#include "core/model/ids.hpp"
+#include "core/model/workspace.hpp"
+
+namespace lockstep::core {
+
+/// Positive weights of a robot's transitions (cost units per action).
+struct Costs {
+  double move = 1.0;
+  double pick = 1.0;
+  double drop = 1.0;
+};
+
+/// Physical parameters from the scenario (used by physics/ and render/).
+struct PhysicsParams {
+  double robotRadius = 0.2;   ///< metres
+  double objectRadius = 0.12; ///< metres
+  double maxSpeed = 1.0;      ///< m/s
+  double maxAccel = 2.0;      ///< m/s^2
+};
+
+/// A robot of the team: where it starts, what it must achieve, what its actions cost.
+struct RobotDef {
+  std::string name;
+  RegionId start;
+  ltl::FormulaId spec;   ///< in Problem::formulas
+  std::string specText;  ///< as written in the scenario
+  Costs costs;
+};
+
+/// A movable object and the region it starts in.
+struct ObjectDef {
+  std::string name;
+  RegionId start;
+};
+
+/// Problem 1 of the thesis: a workspace, a team with co-safe specs, objects. A plain value;
+/// planners copy `formulas` when they need to progress formulas.
+struct Problem {
+  std::string name;
+  Workspace workspace;
+  std::vector<RobotDef> robots;
+  std::vector<ObjectDef> objects;
+  ltl::FormulaStore formulas;
+  PhysicsParams physics;
+
+  [[nodiscard]] std::optional<RobotId> findRobot(std::string_view n) const;
+  [[nodiscard]] std::optional<ObjectId> findObject(std::string_view n) const;
+  [[nodiscard]] const RobotDef& robot(RobotId r) const { return robots[r.index()]; }
+  [[nodiscard]] const ObjectDef& object(ObjectId o) const { return objects[o.index()]; }
+  /// An atom in the contract's syntax, e.g. `in(o1, p3)`.
+  [[nodiscard]] std::string atomText(const ltl::Atom& a) const;
+  /// A formula of `store` (this problem's or a copy of it) in the contract's syntax.
+  [[nodiscard]] std::string formulaText(const ltl::FormulaStore& store, ltl::FormulaId f) const;
+};
+
+}  // namespace lockstep::core

@@ -1,0 +1,148 @@
+#include "core/model/run.hpp"
+
+#include <algorithm>
+#include <cassert>
+
+namespace lockstep::core {
+
+TeamState TeamState::initial(const Problem& p) {
+  TeamState s;
+  for (const auto& r : p.robots) {
+    s.robotAt.push_back(r.start);
+    s.carrying.emplace_back();
+  }
+  for (const auto& o : p.objects) s.objectAt.push_back(o.start);
+  return s;
+}
+
+RobotId TeamState::holder(ObjectId o) const {
+  for (std::size_t i = 0; i < carrying.size(); ++i)
+    if (carrying[i] == o) return RobotId::fromIndex(i);
+  return {};
+}
+
+std::optional<std::string> applyEvent(const Problem& p, TeamState& s, const Event& e) {
+  if (!e.robot.valid() || e.robot.index() >= s.robotAt.size()) return "unknown robot";
+  const std::string& rn = p.robot(e.robot).name;
+  const RegionId at = s.robotAt[e.robot.index()];
+  switch (e.kind) {
+    case ActionKind::Move: {
+      if (e.from != at) return rn + " is not in " + p.workspace.regionName(e.from);
+      auto nb = p.workspace.neighbours(at);
+      if (!e.to.valid() || std::find(nb.begin(), nb.end(), e.to) == nb.end())
+        return rn + " cannot move from " + p.workspace.regionName(at) + " to a region that is not adjacent";
+      s.robotAt[e.robot.index()] = e.to;
+      return std::nullopt;
+    }
+    case ActionKind::Pick: {
+      if (!e.object.valid() || e.object.index() >= s.objectAt.size()) return "unknown object";
+      const std::string& on = p.object(e.object).name;
+      if (s.carrying[e.robot.index()].valid()) return rn + " already carries an object";
+      if (s.objectAt[e.object.index()] != at) return on + " does not lie in " + rn + "'s region";
+      s.carrying[e.robot.index()] = e.object;
+      s.objectAt[e.object.index()] = RegionId();
+      return std::nullopt;
+    }
+    case ActionKind::Drop: {
+      if (!e.object.valid() || e.object.index() >= s.objectAt.size()) return "unknown object";
+      if (s.carrying[e.robot.index()] != e.object)
+        return rn + " does not carry " + p.object(e.object).name;
+      s.carrying[e.robot.index()] = ObjectId();
+      s.objectAt[e.object.index()] = at;
+      return std::nullopt;
+    }
+  }
+  return "unknown action";
+}
+
+bool holds(const ltl::Atom& atom, RobotId robot, const TeamState& s) {
+  switch (atom.kind) {
+    case ltl::AtomKind::At: return s.robotAt[robot.index()] == atom.region;
+    case ltl::AtomKind::In: return s.objectAt[atom.object.index()] == atom.region;
+    case ltl::AtomKind::Carry: return s.carrying[robot.index()] == atom.object;
+  }
+  return false;
+}
+
+std::uint64_t letterOf(const ltl::FormulaStore& store, const ltl::Dfa& dfa, RobotId robot,
+                       const TeamState& s) {
+  std::uint64_t letter = 0;
+  const auto atoms = dfa.atoms();
+  for (std::size_t i = 0; i < atoms.size(); ++i)
+    if (holds(store.atomInfo(atoms[i]), robot, s)) letter |= std::uint64_t{1} << i;
+  return letter;
+}
+
+double actionCost(const Costs& c, ActionKind k) {
+  switch (k) {
+    case ActionKind::Move: return c.move;
+    case ActionKind::Pick: return c.pick;
+    case ActionKind::Drop: return c.drop;
+  }
+  return 0.0;
+}
+
+bool RunReport::allSatisfied() const {
+  return legal && std::all_of(robotSatisfied.begin(), robotSatisfied.end(), [](bool b) { return b; });
+}
+
+RunReport replay(const Problem& p, const std::vector<Event>& events) {
+  ltl::FormulaStore store = p.formulas;
+  std::vector<ltl::Dfa> dfas;
+  dfas.reserve(p.robots.size());
+  for (const auto& r : p.robots) dfas.emplace_back(store, r.spec);
+  TeamState s = TeamState::initial(p);
+  std::vector<ltl::Dfa::State> q(p.robots.size());
+  auto advance = [&] {
+    for (std::size_t i = 0; i < dfas.size(); ++i)
+      q[i] = dfas[i].step(q[i], letterOf(store, dfas[i], RobotId::fromIndex(i), s));
+  };
+  for (auto& v : q) v = ltl::Dfa::kInitial;
+  advance();
+  RunReport rep;
+  rep.robotCost.assign(p.robots.size(), 0.0);
+  for (std::size_t k = 0; k < events.size(); ++k) {
+    if (auto err = applyEvent(p, s, events[k])) {
+      rep.legal = false;
+      rep.error = *err;
+      rep.errorIndex = k;
+      break;
+    }
+    rep.robotCost[events[k].robot.index()] += actionCost(p.robot(events[k].robot).costs, events[k].kind);
+    advance();
+  }
+  rep.robotSatisfied.resize(p.robots.size());
+  for (std::size_t i = 0; i < dfas.size(); ++i) rep.robotSatisfied[i] = dfas[i].accepting(q[i]);
+  for (double c : rep.robotCost) rep.cost += c;
+  return rep;
+}
+
+std::string describe(const Problem& p, const Event& e) {
+  const std::string& rn = p.robot(e.robot).name;
+  switch (e.kind) {
+    case ActionKind::Move:
+      return rn + " move " + p.workspace.regionName(e.from) + " -> " + p.workspace.regionName(e.to);
+    case ActionKind::Pick:
+      return rn + " pick " + p.object(e.object).name + " in " + p.workspace.regionName(e.from);
+    case ActionKind::Drop:
+      return rn + " drop " + p.object(e.object).name + " in " + p.workspace.regionName(e.from);
+  }
+  return "?";
+}
+
+}  // namespace lockstep::core
+
+#include "core/model/plan_result.hpp"
+
+namespace lockstep::core {
+
+void scoreRun(const Problem& p, PlanResult& result) {
+  const RunReport rep = replay(p, result.events);
+  assert(rep.legal && "planners produce legal runs");
+  result.cost = rep.cost;
+  result.robotCost = rep.robotCost;
+  result.robotSatisfied = rep.robotSatisfied;
+  result.satisfied = rep.allSatisfied();
+}
+
+}  // namespace lockstep::core

@@ -1,0 +1,70 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/ltl/dfa.hpp"
+#include "core/model/problem.hpp"
+
+namespace lockstep::core {
+
+/// What a robot does in one step of a synchronized run.
+enum class ActionKind : std::uint8_t { Move, Pick, Drop };
+
+/// One action, in the order in which actions take effect. For a move, `from`/`to` are the two
+/// adjacent regions; for a pick or drop, both are the robot's region and `object` is set.
+struct Event {
+  RobotId robot;
+  ActionKind kind = ActionKind::Move;
+  RegionId from;
+  RegionId to;
+  ObjectId object;
+  bool operator==(const Event&) const = default;
+};
+
+/// The discrete state of the whole team: where robots and objects are, who carries what.
+struct TeamState {
+  std::vector<RegionId> robotAt;   ///< per robot
+  std::vector<ObjectId> carrying;  ///< per robot; invalid when empty-handed
+  std::vector<RegionId> objectAt;  ///< per object; invalid while carried
+
+  /// The initial state of a problem.
+  static TeamState initial(const Problem& p);
+  /// Who carries `o`, or an invalid id when it lies in a region.
+  [[nodiscard]] RobotId holder(ObjectId o) const;
+  bool operator==(const TeamState&) const = default;
+};
+
+/// Applies `e` to `s` when it is legal; otherwise leaves `s` alone and says why.
+std::optional<std::string> applyEvent(const Problem& p, TeamState& s, const Event& e);
+
+/// Does `atom` hold for `robot` in `s`?
+bool holds(const ltl::Atom& atom, RobotId robot, const TeamState& s);
+
+/// The letter of `robot` in `s` over the atoms of `dfa` (bit i: dfa.atoms()[i] holds).
+std::uint64_t letterOf(const ltl::FormulaStore& store, const ltl::Dfa& dfa, RobotId robot,
+                       const TeamState& s);
+
+/// Cost of one action under a robot's weights.
+double actionCost(const Costs& c, ActionKind k);
+
+/// The outcome of replaying an event list.
+struct RunReport {
+  bool legal = true;
+  std::string error;                ///< first illegal event, when !legal
+  std::size_t errorIndex = 0;
+  std::vector<double> robotCost;    ///< per robot
+  std::vector<bool> robotSatisfied; ///< per robot, by progression of its spec
+  double cost = 0.0;
+  [[nodiscard]] bool allSatisfied() const;
+};
+
+/// Replays `events` from the initial state and evaluates every spec by progression.
+RunReport replay(const Problem& p, const std::vector<Event>& events);
+
+/// Short text of an event, e.g. "r1 move p5 -> p4".
+std::string describe(const Problem& p, const Event& e);
+
+}  // namespace lockstep::core

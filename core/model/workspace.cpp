@@ -1,0 +1,123 @@
+#include "core/model/workspace.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <deque>
+
+namespace lockstep::core {
+
+Workspace::Workspace(std::string name, std::vector<std::vector<bool>> rows, double cellSize,
+                     const std::vector<std::pair<std::string, Cell>>& aliases)
+    : name_(std::move(name)), rows_(static_cast<int>(rows.size())), cellSize_(cellSize) {
+  for (const auto& row : rows) cols_ = std::max(cols_, static_cast<int>(row.size()));
+  cellToRegion_.assign(static_cast<std::size_t>(rows_) * cols_, -1);
+  for (int r = 0; r < rows_; ++r) {
+    for (int c = 0; c < static_cast<int>(rows[r].size()); ++c) {
+      if (!rows[r][c]) continue;
+      cellToRegion_[static_cast<std::size_t>(r) * cols_ + c] = static_cast<int>(cells_.size());
+      cells_.push_back({r, c});
+      names_.push_back(defaultName({r, c}));
+    }
+  }
+  for (const auto& [alias, cell] : aliases) {
+    auto id = regionAt(cell);
+    assert(id && "alias targets are validated by the loader");
+    names_[id->index()] = alias;
+  }
+  byName_.reserve(names_.size() * 2);
+  for (std::size_t i = 0; i < cells_.size(); ++i) {
+    byName_[names_[i]] = RegionId::fromIndex(i);
+    if (names_[i] != defaultName(cells_[i])) replaced_[defaultName(cells_[i])] = RegionId::fromIndex(i);
+  }
+
+  offsets_.reserve(cells_.size() + 1);
+  offsets_.push_back(0);
+  constexpr int dr[4] = {-1, 0, 0, 1};
+  constexpr int dc[4] = {0, -1, 1, 0};
+  for (const Cell& cell : cells_) {
+    for (int k = 0; k < 4; ++k) {
+      if (auto n = regionAt({cell.row + dr[k], cell.col + dc[k]})) adjacency_.push_back(*n);
+    }
+    offsets_.push_back(static_cast<std::uint32_t>(adjacency_.size()));
+  }
+}
+
+bool Workspace::isFree(Cell c) const { return regionAt(c).has_value(); }
+
+std::optional<RegionId> Workspace::regionAt(Cell c) const {
+  if (c.row < 0 || c.col < 0 || c.row >= rows_ || c.col >= cols_) return std::nullopt;
+  const int v = cellToRegion_[static_cast<std::size_t>(c.row) * cols_ + c.col];
+  if (v < 0) return std::nullopt;
+  return RegionId::fromIndex(v);
+}
+
+std::optional<RegionId> Workspace::findRegion(std::string_view name) const {
+  auto it = byName_.find(std::string(name));
+  if (it == byName_.end()) return std::nullopt;
+  return it->second;
+}
+
+std::optional<RegionId> Workspace::findReplacedDefault(std::string_view name) const {
+  auto it = replaced_.find(std::string(name));
+  if (it == replaced_.end()) return std::nullopt;
+  return it->second;
+}
+
+std::string Workspace::defaultName(Cell c) const {
+  return "p" + std::to_string(static_cast<long long>(c.row) * cols_ + c.col + 1);
+}
+
+std::pair<double, double> Workspace::centre(RegionId r) const {
+  const Cell c = cellOf(r);
+  return {(c.col + 0.5) * cellSize_, (rows_ - 1 - c.row + 0.5) * cellSize_};
+}
+
+Box Workspace::bounds() const { return {0.0, 0.0, cols_ * cellSize_, rows_ * cellSize_}; }
+
+std::vector<std::uint32_t> Workspace::bfs(RegionId from) const {
+  std::vector<std::uint32_t> dist(cells_.size(), kUnreachable);
+  std::vector<RegionId> queue;
+  queue.reserve(cells_.size());
+  dist[from.index()] = 0;
+  queue.push_back(from);
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const RegionId u = queue[head];
+    for (RegionId v : neighbours(u)) {
+      if (dist[v.index()] != kUnreachable) continue;
+      dist[v.index()] = dist[u.index()] + 1;
+      queue.push_back(v);
+    }
+  }
+  return dist;
+}
+
+std::vector<std::uint32_t> Workspace::components() const {
+  std::vector<std::uint32_t> comp(cells_.size(), kUnreachable);
+  std::uint32_t next = 0;
+  std::vector<RegionId> stack;
+  for (std::size_t i = 0; i < cells_.size(); ++i) {
+    if (comp[i] != kUnreachable) continue;
+    comp[i] = next;
+    stack.push_back(RegionId::fromIndex(i));
+    while (!stack.empty()) {
+      RegionId u = stack.back();
+      stack.pop_back();
+      for (RegionId v : neighbours(u)) {
+        if (comp[v.index()] == kUnreachable) {
+          comp[v.index()] = next;
+          stack.push_back(v);
+        }
+      }
+    }
+    ++next;
+  }
+  return comp;
+}
+
+const std::vector<std::uint32_t>& DistanceCache::table(RegionId from) {
+  auto& t = tables_[from.index()];
+  if (t.empty()) t = ws_->bfs(from);
+  return t;
+}
+
+}  // namespace lockstep::core

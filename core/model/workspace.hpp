@@ -1,0 +1,104 @@
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "core/model/ids.hpp"
+
+namespace lockstep::core {
+
+/// A grid cell position, 0-based, row 0 at the top.
+struct Cell {
+  int row = 0;
+  int col = 0;
+  auto operator<=>(const Cell&) const = default;
+};
+
+/// Axis-aligned rectangle in world coordinates (metres, x right, y up).
+struct Box {
+  double minX = 0, minY = 0, maxX = 0, maxY = 0;
+};
+
+/// The workspace graph: free cells of a grid map are regions, 4-connected.
+/// Immutable once built; cheap to copy ids out of, expensive to copy whole.
+class Workspace {
+ public:
+  /// Builds the workspace from a grid of free (`true`) and blocked cells. `rows[r][c]` is the
+  /// cell at row r, column c; shorter rows are padded with blocked cells. `cellSize` is in metres.
+  /// Region names default to `p{r*W+c+1}`; `aliases` replaces some of them (validated by the
+  /// caller: each target must be a free cell, names unique).
+  Workspace(std::string name, std::vector<std::vector<bool>> rows, double cellSize,
+            const std::vector<std::pair<std::string, Cell>>& aliases = {});
+
+  [[nodiscard]] const std::string& name() const { return name_; }
+  [[nodiscard]] int rows() const { return rows_; }
+  [[nodiscard]] int cols() const { return cols_; }
+  /// Metres per cell side.
+  [[nodiscard]] double cellSize() const { return cellSize_; }
+  [[nodiscard]] std::size_t regionCount() const { return cells_.size(); }
+
+  [[nodiscard]] bool isFree(Cell c) const;
+  /// The region at a cell, or nullopt for a wall or a cell outside the grid.
+  [[nodiscard]] std::optional<RegionId> regionAt(Cell c) const;
+  [[nodiscard]] Cell cellOf(RegionId r) const { return cells_[r.index()]; }
+  [[nodiscard]] const std::string& regionName(RegionId r) const { return names_[r.index()]; }
+  /// The region with this name (default or alias), or nullopt.
+  [[nodiscard]] std::optional<RegionId> findRegion(std::string_view name) const;
+  /// The region whose default name `name` was replaced by an alias (for error hints).
+  [[nodiscard]] std::optional<RegionId> findReplacedDefault(std::string_view name) const;
+  /// The default `p{r*W+c+1}` name of a cell, whether or not an alias replaces it.
+  [[nodiscard]] std::string defaultName(Cell c) const;
+
+  /// Adjacent regions (4-connected), in the fixed order up, left, right, down.
+  [[nodiscard]] std::span<const RegionId> neighbours(RegionId r) const {
+    return {adjacency_.data() + offsets_[r.index()],
+            adjacency_.data() + offsets_[r.index() + 1]};
+  }
+
+  /// Centre of a region in world coordinates (metres).
+  [[nodiscard]] std::pair<double, double> centre(RegionId r) const;
+  /// World-coordinate extent of the whole grid (metres).
+  [[nodiscard]] Box bounds() const;
+
+  /// Number of moves from `from` to every region (`kUnreachable` where there is no path).
+  /// Computed by breadth-first search; not cached here (see DistanceCache).
+  [[nodiscard]] std::vector<std::uint32_t> bfs(RegionId from) const;
+  static constexpr std::uint32_t kUnreachable = 0xffffffffu;
+
+  /// Connected component index of each region (components numbered in region order).
+  [[nodiscard]] std::vector<std::uint32_t> components() const;
+
+ private:
+  std::string name_;
+  int rows_ = 0;
+  int cols_ = 0;
+  double cellSize_ = 1.0;
+  std::vector<std::int32_t> cellToRegion_;  // rows_*cols_, -1 for walls
+  std::vector<Cell> cells_;
+  std::vector<std::string> names_;
+  std::unordered_map<std::string, RegionId> byName_;
+  std::unordered_map<std::string, RegionId> replaced_;
+  std::vector<std::uint32_t> offsets_;
+  std::vector<RegionId> adjacency_;
+};
+
+/// Lazily computed, cached BFS distance tables (moves between regions), one per source.
+/// Not thread-safe. The workspace must outlive the cache.
+class DistanceCache {
+ public:
+  explicit DistanceCache(const Workspace& ws) : ws_(&ws), tables_(ws.regionCount()) {}
+  /// Moves from `from` to `to`, or Workspace::kUnreachable.
+  std::uint32_t distance(RegionId from, RegionId to) { return table(from)[to.index()]; }
+  /// All distances from `from` (the table stays valid as long as the cache lives).
+  const std::vector<std::uint32_t>& table(RegionId from);
+
+ private:
+  const Workspace* ws_;
+  std::vector<std::vector<std::uint32_t>> tables_;
+};
+
+}  // namespace lockstep::core

@@ -1,0 +1,511 @@
+#include "core/search/joint_search.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cassert>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "core/search/open_list.hpp"
+#include "core/search/state_table.hpp"
+
+namespace lockstep::core::search {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+unsigned bitsFor(std::size_t values) {
+  return values <= 1 ? 1u : static_cast<unsigned>(std::bit_width(values - 1));
+}
+
+// Action of a stored state, relative to its parent: active-robot slot, kind, argument (target
+// region of a move, object of a pick or drop).
+std::uint32_t encodeHow(std::size_t slot, ActionKind kind, std::size_t arg) {
+  return static_cast<std::uint32_t>((slot << 22) | (static_cast<std::size_t>(kind) << 20) | arg);
+}
+
+class JointSearch {
+ public:
+  JointSearch(const Problem& p, ltl::FormulaStore& store, std::vector<ltl::Dfa>& dfas,
+              const SearchTask& task, const SearchOptions& opt)
+      : p_(p), store_(store), dfas_(dfas), task_(task), opt_(opt), dist_(p.workspace) {}
+
+  SearchResult run() {
+    const auto t0 = std::chrono::steady_clock::now();
+    SearchResult res = search();
+    res.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return res;
+  }
+
+ private:
+  struct Field {
+    std::uint16_t word = 0;
+    std::uint8_t shift = 0;
+    std::uint64_t mask = 0;
+  };
+
+  struct TrackedInfo {
+    RobotId robot;
+    std::vector<std::uint8_t> atRegion;   // per region: the spec mentions at(region)
+    std::vector<std::uint8_t> objectUse;  // per object: the spec mentions it
+  };
+
+  // --- packing -------------------------------------------------------------------------------
+
+  bool layout() {
+    std::size_t word = 0;
+    unsigned used = 0;
+    auto field = [&](unsigned bits) {
+      if (used + bits > 64) {
+        ++word;
+        used = 0;
+      }
+      Field f;
+      f.word = static_cast<std::uint16_t>(word);
+      f.shift = static_cast<std::uint8_t>(used);
+      f.mask = bits >= 64 ? ~std::uint64_t{0} : ((std::uint64_t{1} << bits) - 1);
+      used += bits;
+      totalBits_ += bits;
+      return f;
+    };
+    const std::size_t R = p_.workspace.regionCount();
+    regionBits_ = bitsFor(R);
+    for (std::size_t i = 0; i < task_.active.size(); ++i) {
+      robotField_.push_back(field(regionBits_));
+      carryField_.push_back(field(bitsFor(p_.objects.size() + 1)));
+    }
+    for (std::size_t o = 0; o < p_.objects.size(); ++o) placeField_.push_back(field(bitsFor(R + 1)));
+    for (RobotId r : task_.tracked) {
+      const ltl::Dfa& d = dfas_[r.index()];
+      const unsigned bits = d.complete() ? bitsFor(d.size()) : 16u;
+      dfaLimit_.push_back(std::size_t{1} << bits);
+      dfaField_.push_back(field(bits));
+    }
+    words_ = word + 1;
+    return words_ <= kMaxWords;
+  }
+
+  static std::uint64_t get(const std::uint64_t* key, const Field& f) {
+    return (key[f.word] >> f.shift) & f.mask;
+  }
+  static void set(std::uint64_t* key, const Field& f, std::uint64_t v) {
+    key[f.word] = (key[f.word] & ~(f.mask << f.shift)) | (v << f.shift);
+  }
+
+  void pack(const TeamState& s, const std::vector<ltl::Dfa::State>& q, std::uint64_t* key) const {
+    std::fill(key, key + words_, 0);
+    const std::size_t R = p_.workspace.regionCount();
+    for (std::size_t i = 0; i < task_.active.size(); ++i) {
+      const RobotId r = task_.active[i];
+      set(key, robotField_[i], s.robotAt[r.index()].value);
+      const ObjectId c = s.carrying[r.index()];
+      set(key, carryField_[i], c.valid() ? c.value + 1 : 0);
+    }
+    for (std::size_t o = 0; o < p_.objects.size(); ++o) {
+      const RegionId at = s.objectAt[o];
+      set(key, placeField_[o], at.valid() ? at.value : R);
+    }
+    for (std::size_t t = 0; t < q.size(); ++t) set(key, dfaField_[t], q[t]);
+  }
+
+  void unpack(const std::uint64_t* key, TeamState& s, std::vector<ltl::Dfa::State>& q) const {
+    const std::size_t R = p_.workspace.regionCount();
+    for (std::size_t i = 0; i < task_.active.size(); ++i) {
+      const RobotId r = task_.active[i];
+      s.robotAt[r.index()] = RegionId(static_cast<RegionId::Rep>(get(key, robotField_[i])));
+      const auto c = get(key, carryField_[i]);
+      s.carrying[r.index()] = c == 0 ? ObjectId() : ObjectId(static_cast<ObjectId::Rep>(c - 1));
+    }
+    for (std::size_t o = 0; o < p_.objects.size(); ++o) {
+      const auto v = get(key, placeField_[o]);
+      s.objectAt[o] = v == R ? RegionId() : RegionId(static_cast<RegionId::Rep>(v));
+    }
+    for (std::size_t t = 0; t < q.size(); ++t) q[t] = static_cast<ltl::Dfa::State>(get(key, dfaField_[t]));
+  }
+
+  // --- heuristic -----------------------------------------------------------------------------
+
+  double heuristic(const TeamState& s, const std::vector<ltl::Dfa::State>& q) {
+    if (!opt_.useHeuristic) return 0.0;
+    double ownSum = 0.0, teamMax = 0.0;
+    for (std::size_t t = 0; t < q.size(); ++t) {
+      const ltl::Dfa& d = dfas_[tracked_[t].robot.index()];
+      if (d.accepting(q[t])) continue;
+      const Bound b = lowerBound(p_, store_, d.formula(q[t]), tracked_[t].robot, s, task_.active, dist_);
+      ownSum += b.own;
+      teamMax = std::max(teamMax, b.team);
+    }
+    return std::max(ownSum, teamMax);
+  }
+
+  // --- successors ----------------------------------------------------------------------------
+
+  // Advances tracked robot t on the current state; false when its automaton died.
+  bool advance(std::size_t t, const TeamState& s, std::vector<ltl::Dfa::State>& q) {
+    ltl::Dfa& d = dfas_[tracked_[t].robot.index()];
+    const ltl::Dfa::State next = d.step(q[t], letterOf(store_, d, tracked_[t].robot, s));
+    if (next >= dfaLimit_[t]) {
+      overflow_ = true;
+      return false;
+    }
+    q[t] = next;
+    return !d.dead(next);
+  }
+
+  void emit(std::uint32_t parent, double g, std::uint32_t how) {
+    ++stats_.generated;
+    pack(cur_, q_, scratch_.data());
+    auto [idx, inserted] = table_.insert(scratch_.data());
+    if (!inserted && g >= table_.g(idx)) return;
+    table_.setPath(idx, g, parent, how);
+    if (inserted) table_.setH(idx, heuristic(cur_, q_));
+    const double h = table_.h(idx);
+    if (std::isinf(h)) return;
+    open_.push(g + h, idx);
+  }
+
+  void expand(std::uint32_t idx, double g) {
+    const auto& regions = p_.workspace;
+    for (std::size_t a = 0; a < task_.active.size(); ++a) {
+      const RobotId r = task_.active[a];
+      const std::size_t ri = r.index();
+      const Costs& w = p_.robot(r).costs;
+      const RegionId here = cur_.robotAt[ri];
+      const int t = trackedSlot_[ri];
+      // Moves.
+      for (RegionId nb : regions.neighbours(here)) {
+        cur_.robotAt[ri] = nb;
+        // Only the mover's own `at` atoms change; the others' letters repeat (stuttering).
+        bool alive = true;
+        ltl::Dfa::State saved = 0;
+        const bool changes = t >= 0 && (tracked_[static_cast<std::size_t>(t)].atRegion[here.index()] ||
+                                        tracked_[static_cast<std::size_t>(t)].atRegion[nb.index()]);
+        if (changes) {
+          saved = q_[static_cast<std::size_t>(t)];
+          alive = advance(static_cast<std::size_t>(t), cur_, q_);
+        }
+        if (alive) emit(idx, g + w.move, encodeHow(a, ActionKind::Move, nb.index()));
+        if (changes) q_[static_cast<std::size_t>(t)] = saved;
+        cur_.robotAt[ri] = here;
+      }
+      const ObjectId carried = cur_.carrying[ri];
+      if (!carried.valid()) {
+        for (std::size_t o = 0; o < p_.objects.size(); ++o) {
+          if (cur_.objectAt[o] != here) continue;
+          cur_.carrying[ri] = ObjectId::fromIndex(o);
+          cur_.objectAt[o] = RegionId();
+          if (advanceObject(o)) emit(idx, g + w.pick, encodeHow(a, ActionKind::Pick, o));
+          restore();
+          cur_.carrying[ri] = ObjectId();
+          cur_.objectAt[o] = here;
+        }
+      } else {
+        const std::size_t o = carried.index();
+        cur_.carrying[ri] = ObjectId();
+        cur_.objectAt[o] = here;
+        if (advanceObject(o)) emit(idx, g + w.drop, encodeHow(a, ActionKind::Drop, o));
+        restore();
+        cur_.carrying[ri] = carried;
+        cur_.objectAt[o] = RegionId();
+      }
+    }
+  }
+
+  // Advances every tracked robot whose spec mentions object o; keeps a copy to restore.
+  bool advanceObject(std::size_t o) {
+    savedQ_ = q_;
+    for (std::size_t t = 0; t < tracked_.size(); ++t) {
+      if (!tracked_[t].objectUse[o]) continue;
+      if (!advance(t, cur_, q_)) return false;
+    }
+    return true;
+  }
+  void restore() { q_ = savedQ_; }
+
+  bool goal(const std::vector<ltl::Dfa::State>& q) const {
+    for (std::size_t t = 0; t < q.size(); ++t)
+      if (!dfas_[tracked_[t].robot.index()].accepting(q[t])) return false;
+    return true;
+  }
+
+  std::vector<Event> reconstruct(std::uint32_t idx) {
+    std::vector<std::uint32_t> hows;
+    while (table_.parent(idx) != StateTable::kNoParent) {
+      hows.push_back(table_.how(idx));
+      idx = table_.parent(idx);
+    }
+    std::reverse(hows.begin(), hows.end());
+    std::vector<Event> events;
+    TeamState s = task_.start;
+    for (std::uint32_t how : hows) {
+      const std::size_t slot = how >> 22;
+      const auto kind = static_cast<ActionKind>((how >> 20) & 3u);
+      const std::uint32_t arg = how & ((1u << 20) - 1);
+      Event e;
+      e.robot = task_.active[slot];
+      e.kind = kind;
+      e.from = s.robotAt[e.robot.index()];
+      e.to = kind == ActionKind::Move ? RegionId(arg) : e.from;
+      if (kind != ActionKind::Move) e.object = ObjectId(arg);
+      [[maybe_unused]] auto err = applyEvent(p_, s, e);
+      assert(!err && "reconstructed runs are legal");
+      events.push_back(e);
+    }
+    return events;
+  }
+
+  SearchResult search() {
+    SearchResult res;
+    if (!layout() || task_.active.size() >= 1024 || p_.workspace.regionCount() >= (1u << 20) ||
+        p_.objects.size() >= (1u << 20)) {
+      res.status = SearchStatus::Unsupported;
+      res.reason = "the joint state of " + std::to_string(task_.active.size()) + " robots and " +
+                   std::to_string(p_.objects.size()) + " objects on " +
+                   std::to_string(p_.workspace.regionCount()) + " regions needs " +
+                   std::to_string(totalBits_) + " bits, more than the exact planner supports (" +
+                   std::to_string(kMaxWords * 64) + ")";
+      return res;
+    }
+    res.stats.keyBits = totalBits_;
+    trackedSlot_.assign(p_.robots.size(), -1);
+    for (std::size_t t = 0; t < task_.tracked.size(); ++t) {
+      const RobotId r = task_.tracked[t];
+      trackedSlot_[r.index()] = static_cast<int>(t);
+      TrackedInfo info;
+      info.robot = r;
+      info.atRegion.assign(p_.workspace.regionCount(), 0);
+      info.objectUse.assign(p_.objects.size(), 0);
+      for (ltl::AtomId a : dfas_[r.index()].atoms()) {
+        const ltl::Atom& atom = store_.atomInfo(a);
+        if (atom.kind == ltl::AtomKind::At) info.atRegion[atom.region.index()] = 1;
+        else info.objectUse[atom.object.index()] = 1;
+      }
+      tracked_.push_back(std::move(info));
+    }
+    bool integral = true;
+    for (RobotId r : task_.active) {
+      const Costs& c = p_.robot(r).costs;
+      for (double w : {c.move, c.pick, c.drop})
+        if (w != std::floor(w) || w > 1e6) integral = false;
+    }
+    open_ = OpenList(integral);
+    table_ = StateTable(words_);
+    scratch_.assign(words_, 0);
+    cur_ = task_.start;
+    q_ = task_.dfaStart;
+
+    for (std::size_t t = 0; t < q_.size(); ++t) {
+      if (q_[t] >= dfaLimit_[t]) overflow_ = true;
+    }
+    pack(cur_, q_, scratch_.data());
+    auto [root, inserted] = table_.insert(scratch_.data());
+    (void)inserted;
+    table_.setPath(root, 0.0, StateTable::kNoParent, 0);
+    table_.setH(root, heuristic(cur_, q_));
+    const double h0 = table_.h(root);
+    if (!std::isinf(h0)) open_.push(h0, root);
+
+    while (!open_.empty()) {
+      const auto [f, idx] = open_.pop();
+      const double g = table_.g(idx);
+      if (f > g + table_.h(idx) + 1e-9) continue;  // stale entry
+      unpack(table_.key(idx), cur_, q_);
+      if (goal(q_)) {
+        res.status = SearchStatus::Found;
+        res.cost = g;
+        res.events = reconstruct(idx);
+        break;
+      }
+      ++stats_.expanded;
+      expand(idx, g);
+      if (table_.size() > opt_.maxStates || overflow_) {
+        res.status = SearchStatus::LimitReached;
+        res.reason = overflow_ ? "an automaton grew beyond the packed state (65,536 states)"
+                               : "the search stopped after storing " + std::to_string(table_.size()) +
+                                     " joint states (--max-states)";
+        break;
+      }
+    }
+    if (open_.empty() && res.status != SearchStatus::Found && res.status != SearchStatus::LimitReached) {
+      res.status = SearchStatus::Exhausted;
+      res.reason = "no synchronized run satisfies every spec (explored " +
+                   std::to_string(table_.size()) + " reachable joint states)";
+    }
+    stats_.stored = table_.size();
+    stats_.bytes = table_.bytes() + open_.bytes();
+    res.stats = SearchStats{stats_.expanded, stats_.generated, stats_.stored, stats_.bytes, totalBits_, 0.0};
+    return res;
+  }
+
+  static constexpr std::size_t kMaxWords = 8;
+
+  const Problem& p_;
+  ltl::FormulaStore& store_;
+  std::vector<ltl::Dfa>& dfas_;
+  const SearchTask& task_;
+  SearchOptions opt_;
+  DistanceCache dist_;
+
+  std::vector<Field> robotField_, carryField_, placeField_, dfaField_;
+  std::vector<std::size_t> dfaLimit_;
+  unsigned regionBits_ = 0;
+  std::size_t totalBits_ = 0;
+  std::size_t words_ = 1;
+  std::vector<TrackedInfo> tracked_;
+  std::vector<int> trackedSlot_;
+  bool overflow_ = false;
+
+  StateTable table_{1};
+  OpenList open_{true};
+  std::vector<std::uint64_t> scratch_;
+  TeamState cur_;
+  std::vector<ltl::Dfa::State> q_, savedQ_;
+  SearchStats stats_;
+};
+
+// --- lower bounds --------------------------------------------------------------------------
+
+struct BoundContext {
+  const Problem& p;
+  const ltl::FormulaStore& store;
+  RobotId robot;
+  const TeamState& s;
+  const std::vector<RobotId>& active;
+  DistanceCache& dist;
+  std::string* why;
+  bool robotActive = false;
+
+  double d(RegionId a, RegionId b) {
+    const std::uint32_t v = dist.distance(a, b);
+    return v == Workspace::kUnreachable ? kInf : static_cast<double>(v);
+  }
+  void explain(const std::string& text) {
+    if (why && why->empty()) *why = text;
+  }
+  const std::string& rname(RobotId r) const { return p.robot(r).name; }
+  const std::string& region(RegionId r) const { return p.workspace.regionName(r); }
+
+  Bound atom(const ltl::Atom& a, bool positive) {
+    const std::size_t ri = robot.index();
+    const Costs& w = p.robot(robot).costs;
+    const RegionId here = s.robotAt[ri];
+    switch (a.kind) {
+      case ltl::AtomKind::At: {
+        if (positive) {
+          if (here == a.region) return {0, 0};
+          const double c = robotActive ? d(here, a.region) * w.move : kInf;
+          if (std::isinf(c)) explain(rname(robot) + " cannot reach region " + region(a.region) + " from " + region(here));
+          return {c, c};
+        }
+        if (here != a.region) return {0, 0};
+        const double c = robotActive && !p.workspace.neighbours(here).empty() ? w.move : kInf;
+        if (std::isinf(c)) explain(rname(robot) + " cannot leave region " + region(here));
+        return {c, c};
+      }
+      case ltl::AtomKind::Carry: {
+        const ObjectId held = s.carrying[ri];
+        const std::string& on = p.object(a.object).name;
+        if (positive) {
+          if (held == a.object) return {0, 0};
+          if (!robotActive) {
+            explain(rname(robot) + " must carry " + on + " but may not act");
+            return {kInf, kInf};
+          }
+          const RegionId at = s.objectAt[a.object.index()];
+          double c = w.pick + (held.valid() ? w.drop : 0.0);
+          if (at.valid()) c += d(here, at) * w.move;
+          if (std::isinf(c)) explain(rname(robot) + " cannot reach object " + on + " from " + region(here));
+          return {c, c};
+        }
+        if (held != a.object) return {0, 0};
+        const double c = robotActive ? w.drop : kInf;
+        return {c, c};
+      }
+      case ltl::AtomKind::In: {
+        const RegionId at = s.objectAt[a.object.index()];
+        const std::string& on = p.object(a.object).name;
+        double best = kInf;
+        if (positive) {
+          if (at == a.region) return {0, 0};
+          for (RobotId j : active) {
+            const Costs& wj = p.robot(j).costs;
+            const RegionId rj = s.robotAt[j.index()];
+            double c;
+            if (at.valid()) {
+              c = (d(rj, at) + d(at, a.region)) * wj.move + wj.pick + wj.drop;
+            } else if (s.carrying[j.index()] == a.object) {
+              c = d(rj, a.region) * wj.move + wj.drop;
+            } else {
+              // Carried by someone else: that robot drops it first, then someone brings it.
+              c = wj.pick + wj.drop;
+            }
+            best = std::min(best, c);
+          }
+          if (std::isinf(best)) explain("no robot can bring " + on + " to region " + region(a.region));
+          return {best, 0};
+        }
+        if (at != a.region) return {0, 0};
+        for (RobotId j : active) {
+          const Costs& wj = p.robot(j).costs;
+          best = std::min(best, d(s.robotAt[j.index()], at) * wj.move + wj.pick);
+        }
+        if (std::isinf(best)) explain("no robot can take " + on + " out of region " + region(a.region));
+        return {best, 0};
+      }
+    }
+    return {0, 0};
+  }
+
+  Bound eval(ltl::FormulaId f) {
+    using ltl::Op;
+    switch (store.op(f)) {
+      case Op::True: return {0, 0};
+      case Op::False: return {kInf, kInf};
+      case Op::Atom: return atom(store.atomInfo(store.atomOf(f)), true);
+      case Op::NotAtom: return atom(store.atomInfo(store.atomOf(f)), false);
+      case Op::And: {
+        Bound b{0, 0};
+        for (ltl::FormulaId k : store.kids(f)) {
+          const Bound c = eval(k);
+          b.team = std::max(b.team, c.team);
+          b.own = std::max(b.own, c.own);
+        }
+        return b;
+      }
+      case Op::Or: {
+        Bound b{kInf, kInf};
+        // Explanations from one branch are only meaningful when every branch fails.
+        for (ltl::FormulaId k : store.kids(f)) {
+          const Bound c = eval(k);
+          b.team = std::min(b.team, c.team);
+          b.own = std::min(b.own, c.own);
+        }
+        return b;
+      }
+      case Op::Finally: return eval(store.kids(f)[0]);
+      case Op::Until: return eval(store.kids(f)[1]);
+    }
+    return {0, 0};
+  }
+};
+
+}  // namespace
+
+Bound lowerBound(const Problem& problem, const ltl::FormulaStore& store, ltl::FormulaId f,
+                 RobotId robot, const TeamState& state, const std::vector<RobotId>& active,
+                 DistanceCache& distances, std::string* why) {
+  BoundContext ctx{problem, store, robot, state, active, distances, why};
+  ctx.robotActive = std::find(active.begin(), active.end(), robot) != active.end();
+  Bound b = ctx.eval(f);
+  if (why && !std::isinf(b.team) && !std::isinf(b.own)) why->clear();
+  return b;
+}
+
+SearchResult searchJoint(const Problem& problem, ltl::FormulaStore& store,
+                         std::vector<ltl::Dfa>& dfas, const SearchTask& task,
+                         const SearchOptions& options) {
+  return JointSearch(problem, store, dfas, task, options).run();
+}
+
+}  // namespace lockstep::core::search

@@ -1,0 +1,78 @@
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "core/ltl/dfa.hpp"
+#include "core/model/problem.hpp"
+#include "core/model/run.hpp"
+
+namespace lockstep::core::search {
+
+/// Tuning of the joint-state search.
+struct SearchOptions {
+  /// Stop (status LimitReached) once this many joint states are stored.
+  std::size_t maxStates = 10'000'000;
+  /// A* with the admissible heuristic (true) or plain Dijkstra (false); both are exact.
+  bool useHeuristic = true;
+};
+
+/// Default options: 10 million states, heuristic on.
+inline SearchOptions defaultSearchOptions() { return {}; }
+
+enum class SearchStatus {
+  Found,         ///< an optimal run was found
+  Exhausted,     ///< every reachable joint state was explored: no run exists
+  LimitReached,  ///< stopped at SearchOptions::maxStates
+  Unsupported,   ///< the joint state does not fit the packed representation
+};
+
+/// Counters of one search.
+struct SearchStats {
+  std::size_t expanded = 0;   ///< states taken off the open list and expanded
+  std::size_t generated = 0;  ///< successors generated (including duplicates)
+  std::size_t stored = 0;     ///< distinct joint states stored
+  std::size_t bytes = 0;      ///< bytes held by the state table, hash index and open list
+  std::size_t keyBits = 0;    ///< bits of one packed joint state
+  double seconds = 0.0;       ///< wall time of the search
+};
+
+/// What to search: who may act, whose specs must hold, from where.
+struct SearchTask {
+  TeamState start;
+  std::vector<RobotId> active;            ///< robots that may act; the others stay idle
+  std::vector<RobotId> tracked;           ///< robots whose specs must all be accepted
+  std::vector<ltl::Dfa::State> dfaStart;  ///< per tracked robot: its state after `start`'s letter
+};
+
+struct SearchResult {
+  SearchStatus status = SearchStatus::Exhausted;
+  std::vector<Event> events;  ///< the optimal run, in effect order (when Found)
+  double cost = 0.0;
+  SearchStats stats;
+  std::string reason;  ///< why no run was found (when not Found)
+};
+
+/// Exact minimum-cost run by A* over packed joint states (robot regions, carried objects,
+/// object places, one automaton state per tracked robot), one robot acting per step. States are
+/// generated on the fly; nothing is enumerated up front. `dfas[i]` is robot i's automaton over
+/// `store`; both are extended lazily during the search.
+SearchResult searchJoint(const Problem& problem, ltl::FormulaStore& store,
+                         std::vector<ltl::Dfa>& dfas, const SearchTask& task,
+                         const SearchOptions& options = defaultSearchOptions());
+
+/// Lower bounds on the cost still needed to satisfy a robot's progressed formula.
+struct Bound {
+  double team = 0.0;  ///< by anyone in the team
+  double own = 0.0;   ///< by the robot itself (moves to `at` targets, its own picks and drops)
+};
+
+/// Admissible lower bound of formula `f` for robot `robot` in `state`, where only `active`
+/// robots may act. Infinite when no run can satisfy it (e.g. an unreachable region).
+/// `why`, when given, receives a sentence naming the first atom that cannot be reached.
+Bound lowerBound(const Problem& problem, const ltl::FormulaStore& store, ltl::FormulaId f,
+                 RobotId robot, const TeamState& state, const std::vector<RobotId>& active,
+                 DistanceCache& distances, std::string* why = nullptr);
+
+}  // namespace lockstep::core::search

@@ -1,0 +1,10 @@
+add_library(lockstep_maps
+  diagnostic.cpp
+  yaml_source.cpp
+  map_loader.cpp
+  map_yaml.cpp
+  scenario_loader.cpp
+)
+add_library(lockstep::maps ALIAS lockstep_maps)
+target_include_directories(lockstep_maps PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(lockstep_maps PUBLIC lockstep::core PRIVATE yaml-cpp lockstep_warnings)

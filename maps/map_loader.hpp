@@ -1,0 +1,25 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "core/model/workspace.hpp"
+#include "maps/diagnostic.hpp"
+
+namespace lockstep::maps {
+
+/// Map formats that `loadMap` recognises by content.
+enum class MapFormat { LockstepYaml, MovingAi };
+
+/// Loads a map file: a lockstep grid YAML (`grid`, `names`, `cell_size`) or a MovingAI
+/// benchmark map (`type octile` header). Throws LoadError with the file, line and column.
+core::Workspace loadMap(const std::filesystem::path& file);
+
+/// Parses map text already in memory; `displayName` is used in errors and as default name.
+core::Workspace loadMapFromString(const std::string& text, const std::string& displayName);
+
+/// Parses a MovingAI `.map` (`type octile`, `height H`, `width W`, `map`, then H rows of W
+/// characters; `.` and `G` free, everything else blocked) with unit cells.
+core::Workspace loadMovingAi(const std::string& text, const std::string& displayName);
+
+}  // namespace lockstep::maps

@@ -1,0 +1,153 @@
+#include "maps/scenario_loader.hpp"
+
+#include <fstream>
+#include <optional>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "core/ltl/dfa.hpp"
+#include "core/ltl/translate.hpp"
+#include "maps/map_loader.hpp"
+#include "maps/map_yaml.hpp"
+#include "maps/yaml_source.hpp"
+
+namespace lockstep::maps {
+namespace {
+
+using detail::YamlSource;
+
+core::Workspace loadScenarioMap(const YamlSource& src, const YAML::Node& mapNode,
+                                const std::filesystem::path& baseDir, const std::string& scenarioName) {
+  if (mapNode.IsMap()) return detail::workspaceFromYaml(src, mapNode, scenarioName + "-map");
+  const std::string path = src.scalar(mapNode, "a map file path or an inline map");
+  if (path.empty()) src.fail(mapNode, "empty map path");
+  const std::filesystem::path file = std::filesystem::path(path).is_absolute() ? std::filesystem::path(path) : baseDir / path;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec))
+    src.fail(mapNode, "map file '" + path + "' not found (looked for " + file.lexically_normal().string() + ")");
+  return loadMap(file);
+}
+
+core::RegionId region(const YamlSource& src, const core::Workspace& ws, const YAML::Node& node,
+                      const std::string& who) {
+  const std::string name = src.scalar(node, "a region name");
+  if (auto r = ws.findRegion(name)) return *r;
+  if (auto r = ws.findReplacedDefault(name))
+    src.fail(node, "unknown region '" + name + "' for " + who + " (that cell is named '" + ws.regionName(*r) + "')");
+  static const std::regex defaultName("p([0-9]+)");
+  std::smatch m;
+  if (std::regex_match(name, m, defaultName) && m[1].str().size() < 9) {
+    const long long k = std::stoll(m[1].str()) - 1;
+    if (k >= 0 && k < static_cast<long long>(ws.rows()) * ws.cols()) {
+      const int r = static_cast<int>(k / ws.cols()), c = static_cast<int>(k % ws.cols());
+      src.fail(node, who + " starts in '" + name + "', a wall cell (row " + std::to_string(r) + ", column " +
+                         std::to_string(c) + ")");
+    }
+  }
+  src.fail(node, "unknown region '" + name + "' for " + who);
+}
+
+std::string identifier(const YamlSource& src, const YAML::Node& node, std::string_view what) {
+  const std::string s = src.scalar(node, std::string(what) + " name");
+  if (!core::ltl::isIdentifier(s))
+    src.fail(node, "'" + s + "' is not a valid " + std::string(what) +
+                       " name (letters, digits, '_', '.', '-', not starting with a digit)");
+  return s;
+}
+
+}  // namespace
+
+core::Problem loadScenarioFromString(const std::string& text, const std::string& displayName,
+                                     const std::filesystem::path& baseDir) {
+  YamlSource src(displayName, text, "scenario");
+  const YAML::Node& root = src.root();
+  src.checkMapping(root, "the scenario", {"name", "map", "robots", "objects", "physics"});
+
+  std::string name = std::filesystem::path(displayName).stem().string();
+  if (auto n = YamlSource::get(root, "name"); n.IsDefined()) name = src.scalar(n, "a scenario name");
+
+  const YAML::Node mapNode = YamlSource::get(root, "map");
+  if (!mapNode.IsDefined()) src.fail(root, "the scenario has no 'map'");
+  core::Workspace ws = loadScenarioMap(src, mapNode, baseDir, name);
+
+  core::Problem p{name, std::move(ws), {}, {}, {}, {}};
+
+  // Objects first: specs refer to them.
+  std::vector<YAML::Node> objectNodes;
+  if (auto objs = YamlSource::get(root, "objects"); objs.IsDefined() && !objs.IsNull()) {
+    if (!objs.IsSequence()) src.fail(objs, "'objects' must be a list");
+    std::set<std::string> seen;
+    for (const YAML::Node& o : objs) {
+      src.checkMapping(o, "an object", {"name", "start"});
+      const YAML::Node n = YamlSource::get(o, "name");
+      if (!n.IsDefined()) src.fail(o, "an object needs a 'name'");
+      const std::string on = identifier(src, n, "an object");
+      if (!seen.insert(on).second) src.fail(n, "duplicate object name '" + on + "'");
+      const YAML::Node s = YamlSource::get(o, "start");
+      if (!s.IsDefined()) src.fail(o, "object '" + on + "' needs a 'start' region");
+      p.objects.push_back({on, region(src, p.workspace, s, "object '" + on + "'")});
+    }
+  }
+
+  const YAML::Node robots = YamlSource::get(root, "robots");
+  if (!robots.IsDefined()) src.fail(root, "the scenario has no 'robots'");
+  if (!robots.IsSequence()) src.fail(robots, "'robots' must be a list");
+  if (robots.size() == 0) src.fail(robots, "the scenario needs at least one robot");
+  std::set<std::string> seen;
+  const core::ltl::NameResolver names{
+      [&](std::string_view r) { return p.workspace.findRegion(r); },
+      [&](std::string_view o) { return p.findObject(o); }};
+  for (const YAML::Node& r : robots) {
+    src.checkMapping(r, "a robot", {"name", "start", "spec", "costs"});
+    const YAML::Node n = YamlSource::get(r, "name");
+    if (!n.IsDefined()) src.fail(r, "a robot needs a 'name'");
+    core::RobotDef def;
+    def.name = identifier(src, n, "a robot");
+    if (!seen.insert(def.name).second) src.fail(n, "duplicate robot name '" + def.name + "'");
+    const YAML::Node s = YamlSource::get(r, "start");
+    if (!s.IsDefined()) src.fail(r, "robot '" + def.name + "' needs a 'start' region");
+    def.start = region(src, p.workspace, s, "robot '" + def.name + "'");
+
+    def.specText = "true";
+    const YAML::Node spec = YamlSource::get(r, "spec");
+    if (spec.IsDefined()) def.specText = src.scalar(spec, "a specification string");
+    auto compiled = core::ltl::compileSpec(def.specText, p.formulas, names);
+    if (!compiled.ok()) {
+      const auto& e = compiled.errors.front();
+      const auto [line, col] = src.positionInScalar(spec, e.offset);
+      src.failAt(line, col, "in the spec of " + def.name + ", column " + std::to_string(e.offset + 1) + ": " + e.message);
+    }
+    def.spec = compiled.formula;
+    if (p.formulas.atomsOf(def.spec).size() > core::ltl::Dfa::kMaxAtoms)
+      src.fail(spec, "the spec of " + def.name + " mentions more than " +
+                         std::to_string(core::ltl::Dfa::kMaxAtoms) + " distinct atoms");
+
+    if (auto c = YamlSource::get(r, "costs"); c.IsDefined()) {
+      src.checkMapping(c, "costs", {"move", "pick", "drop"});
+      if (auto v = YamlSource::get(c, "move"); v.IsDefined()) def.costs.move = src.positive(v, "the move cost");
+      if (auto v = YamlSource::get(c, "pick"); v.IsDefined()) def.costs.pick = src.positive(v, "the pick cost");
+      if (auto v = YamlSource::get(c, "drop"); v.IsDefined()) def.costs.drop = src.positive(v, "the drop cost");
+    }
+    p.robots.push_back(std::move(def));
+  }
+
+  if (auto ph = YamlSource::get(root, "physics"); ph.IsDefined()) {
+    src.checkMapping(ph, "physics", {"robot_radius", "object_radius", "max_speed", "max_accel"});
+    if (auto v = YamlSource::get(ph, "robot_radius"); v.IsDefined()) p.physics.robotRadius = src.positive(v, "robot_radius");
+    if (auto v = YamlSource::get(ph, "object_radius"); v.IsDefined()) p.physics.objectRadius = src.positive(v, "object_radius");
+    if (auto v = YamlSource::get(ph, "max_speed"); v.IsDefined()) p.physics.maxSpeed = src.positive(v, "max_speed");
+    if (auto v = YamlSource::get(ph, "max_accel"); v.IsDefined()) p.physics.maxAccel = src.positive(v, "max_accel");
+  }
+  return p;
+}
+
+core::Problem loadScenario(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw LoadError({file.string(), 1, 1, "cannot read scenario file"});
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return loadScenarioFromString(ss.str(), file.string(), file.parent_path());
+}
+
+}  // namespace lockstep::maps
