@@ -48,8 +48,9 @@ core::RegionId region(const YamlSource& src, const core::Workspace& ws, const YA
   src.fail(node, "unknown region '" + name + "' for " + who);
 }
 
+// `what` is "robot" or "object".
 std::string identifier(const YamlSource& src, const YAML::Node& node, std::string_view what) {
-  const std::string s = src.scalar(node, std::string(what) + " name");
+  const std::string s = src.scalar(node, "a " + std::string(what) + " name");
   if (!core::ltl::isIdentifier(s))
     src.fail(node, "'" + s + "' is not a valid " + std::string(what) +
                        " name (letters, digits, '_', '.', '-', not starting with a digit)");
@@ -82,7 +83,7 @@ core::Problem loadScenarioFromString(const std::string& text, const std::string&
       src.checkMapping(o, "an object", {"name", "start"});
       const YAML::Node n = YamlSource::get(o, "name");
       if (!n.IsDefined()) src.fail(o, "an object needs a 'name'");
-      const std::string on = identifier(src, n, "an object");
+      const std::string on = identifier(src, n, "object");
       if (!seen.insert(on).second) src.fail(n, "duplicate object name '" + on + "'");
       const YAML::Node s = YamlSource::get(o, "start");
       if (!s.IsDefined()) src.fail(o, "object '" + on + "' needs a 'start' region");
@@ -103,7 +104,7 @@ core::Problem loadScenarioFromString(const std::string& text, const std::string&
     const YAML::Node n = YamlSource::get(r, "name");
     if (!n.IsDefined()) src.fail(r, "a robot needs a 'name'");
     core::RobotDef def;
-    def.name = identifier(src, n, "a robot");
+    def.name = identifier(src, n, "robot");
     if (!seen.insert(def.name).second) src.fail(n, "duplicate robot name '" + def.name + "'");
     const YAML::Node s = YamlSource::get(r, "start");
     if (!s.IsDefined()) src.fail(r, "robot '" + def.name + "' needs a 'start' region");

@@ -146,8 +146,29 @@ std::pair<int, int> YamlSource::positionInScalar(const YAML::Node& node, std::si
     }
     return {line + 2, 1};
   }
-  if (c == '\'' || c == '"') ++col;
-  return {line + 1, col + static_cast<int>(offset) + 1};
+  if (c != '\'' && c != '"') return {line + 1, col + static_cast<int>(offset) + 1};
+  // Quoted: walk the source, counting escapes ("\n", "''") and folded line breaks as one
+  // character of the value each.
+  std::size_t l = static_cast<std::size_t>(line), i = static_cast<std::size_t>(col) + 1;
+  for (std::size_t produced = 0; produced < offset; ++produced) {
+    if (l >= lines.size()) break;
+    const std::string_view s = lines[l];
+    if (i >= s.size()) {  // a line break inside the scalar folds into one character
+      ++l;
+      i = l < lines.size() ? lines[l].find_first_not_of(" \t") : 0;
+      if (i == std::string_view::npos) i = 0;
+      continue;
+    }
+    if (c == '"' && s[i] == '\\' && i + 1 < s.size()) {
+      const char e = s[i + 1];
+      i += 2 + (e == 'x' ? 2 : e == 'u' ? 4 : e == 'U' ? 8 : 0);
+    } else if (c == '\'' && s[i] == '\'' && i + 1 < s.size() && s[i + 1] == '\'') {
+      i += 2;
+    } else {
+      ++i;
+    }
+  }
+  return {static_cast<int>(l) + 1, static_cast<int>(i) + 1};
 }
 
 }  // namespace lockstep::maps::detail

@@ -1,1 +1,41 @@
+include(GoogleTest)
 
+add_library(lockstep_test_support STATIC
+  support/trace_semantics.cpp
+  support/replay_checker.cpp
+  support/paths.cpp
+)
+target_include_directories(lockstep_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(lockstep_test_support PUBLIC lockstep::core lockstep::maps GTest::gtest
+                      PRIVATE lockstep_warnings)
+target_compile_definitions(lockstep_test_support PRIVATE
+  LOCKSTEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  LOCKSTEP_SHARED_DIR="${LOCKSTEP_SHARED_DIR}")
+
+add_executable(core_tests
+  core/syntax_test.cpp
+  core/formula_test.cpp
+  core/progression_test.cpp
+  core/dfa_test.cpp
+  core/workspace_test.cpp
+  core/centralized_test.cpp
+  core/selfish_test.cpp
+)
+target_link_libraries(core_tests PRIVATE lockstep_test_support GTest::gtest_main lockstep_warnings)
+gtest_discover_tests(core_tests PROPERTIES LABELS "core;sanitized" DISCOVERY_TIMEOUT 60)
+
+add_executable(maps_tests
+  maps/map_loader_test.cpp
+  maps/scenario_loader_test.cpp
+  maps/library_test.cpp
+)
+target_link_libraries(maps_tests PRIVATE lockstep_test_support GTest::gtest_main lockstep_warnings)
+gtest_discover_tests(maps_tests PROPERTIES LABELS "maps;sanitized" DISCOVERY_TIMEOUT 60)
+
+add_executable(apps_tests
+  apps/cli_test.cpp
+)
+target_link_libraries(apps_tests PRIVATE lockstep_test_support GTest::gtest_main lockstep_warnings)
+target_compile_definitions(apps_tests PRIVATE LOCKSTEP_CLI="$<TARGET_FILE:lockstep>")
+add_dependencies(apps_tests lockstep)
+gtest_discover_tests(apps_tests PROPERTIES LABELS "apps" DISCOVERY_TIMEOUT 60)

@@ -37,12 +37,13 @@ std::string quickInfeasibility(const Problem& p, Automata& a, RobotId r, const T
   const Dfa& d = a.dfas[r.index()];
   const Dfa::State q = a.q[r.index()];
   const std::string& name = p.robot(r).name;
+  const std::string quoted = "\"" + p.robot(r).specText + "\"";
+  if (d.dead(Dfa::kInitial))
+    return "the spec of " + name + " can never be satisfied (" + quoted + " is contradictory)";
   if (d.dead(q)) {
-    if (q == Dfa::kInitial || d.formula(Dfa::kInitial) == d.formula(q))
-      return "the spec of " + name + " can never be satisfied (\"" + p.robot(r).specText +
-             "\" is contradictory)";
-    return "the spec of " + name + " can no longer be satisfied (\"" + p.robot(r).specText +
-           "\" was violated)";
+    if (s == TeamState::initial(p))
+      return "the spec of " + name + " is already violated in the initial state (" + quoted + ")";
+    return "the spec of " + name + " can no longer be satisfied (" + quoted + " was violated)";
   }
   std::string why;
   const search::Bound b = search::lowerBound(p, a.store, d.formula(q), r, s, active, dist, &why);
@@ -108,11 +109,11 @@ PlanResult planCentralized(const Problem& p, const search::SearchOptions& option
     search::SearchResult one = search::searchJoint(p, a.store, a.dfas, task(p, s, a, everyone, {r}), small);
     if (one.status == search::SearchStatus::Exhausted) {
       return fail("the spec of " + p.robot(r).name + " cannot be satisfied by any run of the team (" +
-                  one.reason.substr(one.reason.find('(') + 1));
+                  one.reason + ")");
     }
     culprits += (culprits.empty() ? "" : ", ") + p.robot(r).name;
   }
-  return fail("the specs of " + culprits + " cannot all hold in one run: " + sr.reason);
+  return fail("the specs of " + culprits + " cannot all hold in one run (" + sr.reason + ")");
 }
 
 PlanResult planSelfish(const Problem& p, const search::SearchOptions& options) {
@@ -142,7 +143,8 @@ PlanResult planSelfish(const Problem& p, const search::SearchOptions& options) {
     res.statesExpanded += sr.stats.expanded;
     res.statesStored += sr.stats.stored;
     if (sr.status != search::SearchStatus::Found)
-      return fail("selfish run: " + p.robot(r).name + " cannot satisfy its spec alone: " + sr.reason);
+      return fail("selfish run: " + p.robot(r).name + " cannot satisfy its spec alone" +
+                  (sr.status == search::SearchStatus::Exhausted ? " (" + sr.reason + ")" : ": " + sr.reason));
     for (const Event& e : sr.events) {
       [[maybe_unused]] auto err = applyEvent(p, s, e);
       a.advance(s);

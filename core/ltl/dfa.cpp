@@ -97,7 +97,8 @@ void Dfa::enumerateLetters(std::size_t cap) {
 void Dfa::explore(const Limits& limits) {
   std::vector<std::vector<State>> preds;
   for (State s = 0; s < formulas_.size(); ++s) {
-    if (formulas_.size() > limits.maxStates) return;  // too big: stay lazy, dead_ = false only
+    // Too big: stay lazy; then only `false` is known to be dead.
+    if (formulas_.size() > limits.maxStates || formulas_.size() * letters_.size() > limits.maxTransitions) return;
     for (std::uint64_t letter : letters_) {
       const State t = step(s, letter);
       if (preds.size() < formulas_.size()) preds.resize(formulas_.size());

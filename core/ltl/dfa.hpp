@@ -29,6 +29,7 @@ class Dfa {
   struct Limits {
     std::size_t maxLetters = 1u << 12;
     std::size_t maxStates = 1u << 12;
+    std::size_t maxTransitions = 1u << 17;
   };
 
   /// `spec` must mention at most kMaxAtoms atoms.

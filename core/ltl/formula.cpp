@@ -95,9 +95,89 @@ FormulaId FormulaStore::junction(Op op, std::span<const FormulaId> kids) {
         return absorbing;
     }
   }
+  // Context: in a conjunction every operand may assume its siblings true (false in a
+  // disjunction), at the same instant, i.e. through nested &/| but not under F or U.
+  if (flat.size() > 1) {
+    bool changed = false;
+    for (std::size_t i = 0; i < flat.size(); ++i) {
+      const Op oi = this->op(flat[i]);
+      if (oi != Op::And && oi != Op::Or) continue;
+      const FormulaId before = flat[i];
+      const FormulaId after = assume(before, flat, i, isAnd, 2);
+      if (after != before) {
+        flat[i] = after;
+        changed = true;
+      }
+    }
+    if (changed) return junction(op, flat);
+  }
+  absorb(op, flat);
   if (flat.empty()) return neutral;
   if (flat.size() == 1) return flat[0];
   return intern(op, AtomId(), flat);
+}
+
+// Rebuilds the &/| structure of f (f itself is not replaced) with every occurrence of one of
+// `context` (but context[self]) replaced by `value`, `depth` levels deep.
+FormulaId FormulaStore::assume(FormulaId f, const std::vector<FormulaId>& context, std::size_t self,
+                               bool value, int depth) {
+  const Op o = op(f);
+  if (depth <= 0 || (o != Op::And && o != Op::Or)) return f;
+  std::vector<FormulaId> ks(kids(f).begin(), kids(f).end());
+  bool changed = false;
+  for (auto& k : ks) {
+    for (std::size_t j = 0; j < context.size(); ++j) {
+      if (j != self && context[j] == k) {
+        k = value ? true_ : false_;
+        changed = true;
+        break;
+      }
+    }
+    if (k == true_ || k == false_) continue;
+    const FormulaId inner = assume(k, context, self, value, depth - 1);
+    if (inner != k) {
+      k = inner;
+      changed = true;
+    }
+  }
+  if (!changed) return f;
+  return o == Op::And ? andOf(ks) : orOf(ks);
+}
+
+// Cheap implications between operands, applied to a sorted, deduplicated operand list:
+//   x | (x & y) = x          x & (x | y) = x
+//   x | F x = F x            x & F x = x
+//   x | (y U x) = y U x      x & (y U x) = x
+// They keep progressed formulas small; each keeps the set of models unchanged.
+void FormulaStore::absorb(Op op, std::vector<FormulaId>& kids) const {
+  const bool isAnd = op == Op::And;
+  const Op dual = isAnd ? Op::Or : Op::And;
+  auto has = [&](FormulaId f) { return std::binary_search(kids.begin(), kids.end(), f); };
+  std::vector<FormulaId> keep;
+  keep.reserve(kids.size());
+  for (FormulaId k : kids) {
+    bool drop = false;
+    const Op o = this->op(k);
+    if (o == dual) {
+      for (FormulaId sub : this->kids(k)) drop = drop || has(sub);
+    } else if (o == Op::Finally || o == Op::Until) {
+      // k is implied by its (last) operand: in a conjunction the operand is enough.
+      const FormulaId target = this->kids(k).back();
+      if (isAnd && has(target)) drop = true;
+    }
+    if (!drop && !isAnd) {
+      // x is implied by F x or y U x, which is also present.
+      for (FormulaId other : kids) {
+        const Op oo = this->op(other);
+        if ((oo == Op::Finally || oo == Op::Until) && this->kids(other).back() == k) {
+          drop = true;
+          break;
+        }
+      }
+    }
+    if (!drop) keep.push_back(k);
+  }
+  kids.swap(keep);
 }
 
 FormulaId FormulaStore::until(FormulaId a, FormulaId b) {

@@ -40,7 +40,8 @@ enum class Op : std::uint8_t { False, True, Atom, NotAtom, And, Or, Until, Final
 ///
 /// Every constructor returns the canonical id of its result: `&`/`|` are flattened, sorted by
 /// id, deduplicated and constant-folded, `p & !p` is false, two mutually exclusive atoms in a
-/// conjunction are false (and dually for `|`). Formulas live as long as the store.
+/// conjunction are false (and dually for `|`), and simple absorptions apply
+/// (`x | (x & y) = x`, `x | F x = F x`, `x & (y U x) = x`, ...). Formulas live as long as the store.
 /// Not thread-safe.
 class FormulaStore {
  public:
@@ -110,6 +111,9 @@ class FormulaStore {
 
   FormulaId intern(Op op, AtomId atom, std::span<const FormulaId> kids);
   FormulaId junction(Op op, std::span<const FormulaId> kids);
+  void absorb(Op op, std::vector<FormulaId>& kids) const;
+  FormulaId assume(FormulaId f, const std::vector<FormulaId>& context, std::size_t self, bool value,
+                   int depth);
 
   std::vector<Node> nodes_;
   std::vector<FormulaId> kids_;

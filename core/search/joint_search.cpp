@@ -128,15 +128,44 @@ class JointSearch {
 
   double heuristic(const TeamState& s, const std::vector<ltl::Dfa::State>& q) {
     if (!opt_.useHeuristic) return 0.0;
+    // Three admissible bounds: robots' own costs add up over robots, object-attributable costs
+    // add up over objects, and any single spec needs its team bound.
     double ownSum = 0.0, teamMax = 0.0;
+    std::fill(objectNeed_.begin(), objectNeed_.end(), 0.0);
     for (std::size_t t = 0; t < q.size(); ++t) {
       const ltl::Dfa& d = dfas_[tracked_[t].robot.index()];
       if (d.accepting(q[t])) continue;
-      const Bound b = lowerBound(p_, store_, d.formula(q[t]), tracked_[t].robot, s, task_.active, dist_);
+      const ltl::FormulaId f = d.formula(q[t]);
+      const Bound b = lowerBound(p_, store_, f, tracked_[t].robot, s, task_.active, dist_);
       ownSum += b.own;
       teamMax = std::max(teamMax, b.team);
+      if (std::isinf(teamMax) || std::isinf(ownSum)) return kInf;
+      for (ObjectId o : objectsOf(t, q[t])) {
+        const double need = objectLowerBound(p_, store_, f, tracked_[t].robot, s, task_.active, dist_, o);
+        objectNeed_[o.index()] = std::max(objectNeed_[o.index()], need);
+      }
     }
-    return std::max(ownSum, teamMax);
+    double objectSum = 0.0;
+    for (double v : objectNeed_) objectSum += v;
+    return std::max({ownSum, teamMax, objectSum});
+  }
+
+  // Objects mentioned by a tracked robot's automaton state, cached per state.
+  const std::vector<ObjectId>& objectsOf(std::size_t t, ltl::Dfa::State q) {
+    auto& cache = objectsOf_[t];
+    if (cache.size() <= q) cache.resize(q + 1);
+    auto& entry = cache[q];
+    if (!entry.first) {
+      entry.first = true;
+      const ltl::Dfa& d = dfas_[tracked_[t].robot.index()];
+      for (ltl::AtomId a : store_.atomsOf(d.formula(q))) {
+        const ltl::Atom& atom = store_.atomInfo(a);
+        if (atom.kind != ltl::AtomKind::At &&
+            std::find(entry.second.begin(), entry.second.end(), atom.object) == entry.second.end())
+          entry.second.push_back(atom.object);
+      }
+    }
+    return entry.second;
   }
 
   // --- successors ----------------------------------------------------------------------------
@@ -290,6 +319,8 @@ class JointSearch {
         if (w != std::floor(w) || w > 1e6) integral = false;
     }
     open_ = OpenList(integral);
+    objectNeed_.assign(p_.objects.size(), 0.0);
+    objectsOf_.assign(task_.tracked.size(), {});
     table_ = StateTable(words_);
     scratch_.assign(words_, 0);
     cur_ = task_.start;
@@ -329,8 +360,7 @@ class JointSearch {
     }
     if (open_.empty() && res.status != SearchStatus::Found && res.status != SearchStatus::LimitReached) {
       res.status = SearchStatus::Exhausted;
-      res.reason = "no synchronized run satisfies every spec (explored " +
-                   std::to_string(table_.size()) + " reachable joint states)";
+      res.reason = "all " + std::to_string(table_.size()) + " reachable joint states were explored";
     }
     stats_.stored = table_.size();
     stats_.bytes = table_.bytes() + open_.bytes();
@@ -361,6 +391,8 @@ class JointSearch {
   std::vector<std::uint64_t> scratch_;
   TeamState cur_;
   std::vector<ltl::Dfa::State> q_, savedQ_;
+  std::vector<double> objectNeed_;
+  std::vector<std::vector<std::pair<bool, std::vector<ObjectId>>>> objectsOf_;
   SearchStats stats_;
 };
 
@@ -457,6 +489,53 @@ struct BoundContext {
     return {0, 0};
   }
 
+  // Cost attributable to object `o` that making atom `a` (or its negation) true requires.
+  double objectAtom(const ltl::Atom& a, bool positive, ObjectId o) {
+    if (a.kind == ltl::AtomKind::At || a.object != o) return 0.0;
+    const RegionId at = s.objectAt[o.index()];
+    const ObjectId held = s.carrying[robot.index()];
+    double pick = kInf, drop = kInf, move = kInf;
+    for (RobotId j : active) {
+      const Costs& w = p.robot(j).costs;
+      pick = std::min(pick, w.pick);
+      drop = std::min(drop, w.drop);
+      move = std::min(move, w.move);
+    }
+    if (a.kind == ltl::AtomKind::Carry) {
+      if (positive) return held == o ? 0.0 : (robotActive ? p.robot(robot).costs.pick : kInf);
+      return held == o ? p.robot(robot).costs.drop : 0.0;
+    }
+    if (!positive) return at == a.region ? pick : 0.0;
+    if (at == a.region) return 0.0;
+    if (at.valid()) return pick + drop + d(at, a.region) * move;
+    const RobotId h = s.holder(o);
+    if (std::find(active.begin(), active.end(), h) == active.end()) return kInf;
+    return p.robot(h).costs.drop + d(s.robotAt[h.index()], a.region) * p.robot(h).costs.move;
+  }
+
+  double objectEval(ltl::FormulaId f, ObjectId o) {
+    using ltl::Op;
+    switch (store.op(f)) {
+      case Op::True: return 0.0;
+      case Op::False: return kInf;
+      case Op::Atom: return objectAtom(store.atomInfo(store.atomOf(f)), true, o);
+      case Op::NotAtom: return objectAtom(store.atomInfo(store.atomOf(f)), false, o);
+      case Op::And: {
+        double b = 0.0;
+        for (ltl::FormulaId k : store.kids(f)) b = std::max(b, objectEval(k, o));
+        return b;
+      }
+      case Op::Or: {
+        double b = kInf;
+        for (ltl::FormulaId k : store.kids(f)) b = std::min(b, objectEval(k, o));
+        return b;
+      }
+      case Op::Finally: return objectEval(store.kids(f)[0], o);
+      case Op::Until: return objectEval(store.kids(f)[1], o);
+    }
+    return 0.0;
+  }
+
   Bound eval(ltl::FormulaId f) {
     using ltl::Op;
     switch (store.op(f)) {
@@ -500,6 +579,14 @@ Bound lowerBound(const Problem& problem, const ltl::FormulaStore& store, ltl::Fo
   Bound b = ctx.eval(f);
   if (why && !std::isinf(b.team) && !std::isinf(b.own)) why->clear();
   return b;
+}
+
+double objectLowerBound(const Problem& problem, const ltl::FormulaStore& store, ltl::FormulaId f,
+                        RobotId robot, const TeamState& state, const std::vector<RobotId>& active,
+                        DistanceCache& distances, ObjectId object) {
+  BoundContext ctx{problem, store, robot, state, active, distances, nullptr};
+  ctx.robotActive = std::find(active.begin(), active.end(), robot) != active.end();
+  return ctx.objectEval(f, object);
 }
 
 SearchResult searchJoint(const Problem& problem, ltl::FormulaStore& store,

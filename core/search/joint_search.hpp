@@ -75,4 +75,11 @@ Bound lowerBound(const Problem& problem, const ltl::FormulaStore& store, ltl::Fo
                  RobotId robot, const TeamState& state, const std::vector<RobotId>& active,
                  DistanceCache& distances, std::string* why = nullptr);
 
+/// Admissible lower bound of the cost attributable to `object` (its picks, drops and the
+/// moves of whoever carries it) that satisfying `f` requires. Costs attributable to distinct
+/// objects are disjoint, so these bounds add up over objects.
+double objectLowerBound(const Problem& problem, const ltl::FormulaStore& store, ltl::FormulaId f,
+                        RobotId robot, const TeamState& state, const std::vector<RobotId>& active,
+                        DistanceCache& distances, ObjectId object);
+
 }  // namespace lockstep::core::search

@@ -1,0 +1,83 @@
+// The command line as users and scripts see it: output, exit status, error lines.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "tests/support/paths.hpp"
+
+namespace {
+
+struct CliRun {
+  int status = -1;
+  std::string out;
+};
+
+CliRun run(const std::string& args) {
+  const std::string cmd = std::string(LOCKSTEP_CLI) + " " + args + " 2>&1";
+  CliRun r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
+  const int st = pclose(pipe);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+std::string lib(const char* f) { return lockstep::testing::libraryFile(f).string(); }
+
+TEST(Cli, PlanPrintsTheContractJsonAndExitsZero) {
+  const CliRun r = run("plan " + lib("example-1.yaml") + " --planner centralized --json");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("\"scenario\": \"example-1\""), std::string::npos);
+  EXPECT_NE(r.out.find("\"planner\": \"centralized\""), std::string::npos);
+  EXPECT_NE(r.out.find("\"satisfied\": true"), std::string::npos);
+  EXPECT_NE(r.out.find("\"cost\": 6,"), std::string::npos);
+  EXPECT_NE(r.out.find("{\"robot\": \"r1\", \"action\": \"pick\", \"object\": \"o1\", \"region\": \"p5\""), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("{\"robot\": \"r1\", \"action\": \"move\", \"from\": \"p5\", \"to\": \"p4\""), std::string::npos);
+}
+
+TEST(Cli, PlanWithoutJsonPrintsATable) {
+  const CliRun r = run("plan " + lib("example-2.yaml") + " --planner selfish");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.out.find("team cost 13"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("events (13):"), std::string::npos) << r.out;
+}
+
+TEST(Cli, InfeasibleScenarioExitsOneWithAReason) {
+  const auto f = std::filesystem::temp_directory_path() / "lockstep-cli-infeasible.yaml";
+  std::ofstream(f) << "map: {grid: '..#..'}\nrobots: [{name: r1, start: p1, spec: 'F at(p5)'}]\n";
+  const CliRun r = run("plan " + f.string() + " --json");
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("\"satisfied\": false"), std::string::npos);
+  EXPECT_NE(r.out.find("\"reason\": \"the spec of r1 cannot be satisfied: r1 cannot reach region p5 from p1\""), std::string::npos) << r.out;
+}
+
+TEST(Cli, BadInputExitsTwoWithOneLine) {
+  const auto f = std::filesystem::temp_directory_path() / "lockstep-cli-bad.yaml";
+  std::ofstream(f) << "map: {grid: '...'}\nrobots: [{name: r1, start: p1, spec: 'G at(p2)'}]\n";
+  const CliRun r = run("plan " + f.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.out, f.string() + ":2:39: error: in the spec of r1, column 1: 'G' (always) is not allowed: specifications must be co-safe\n");
+}
+
+TEST(Cli, UsageErrorsExitTwo) {
+  EXPECT_EQ(run("plan").status, 2);
+  EXPECT_EQ(run("plan x.yaml --planner fastest").status, 2);
+  EXPECT_EQ(run("plan x.yaml --max-states -3").status, 2);
+  EXPECT_EQ(run("frobnicate").status, 2);
+  EXPECT_EQ(run("plan /nonexistent.yaml").status, 2);
+}
+
+TEST(Cli, EveryCommandHasHelp) {
+  EXPECT_EQ(run("--help").status, 0);
+  const CliRun r = run("plan --help");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.out.find("--planner"), std::string::npos);
+}
+
+}  // namespace

@@ -1,0 +1,198 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "core/baseline/centralized.hpp"
+#include "maps/scenario_loader.hpp"
+#include "tests/support/paths.hpp"
+#include "tests/support/replay_checker.hpp"
+
+namespace lockstep {
+namespace {
+
+using core::baseline::planCentralized;
+
+core::Problem scenario(const std::string& yaml) {
+  return maps::loadScenarioFromString(yaml, "test.yaml", testing::sourceDir());
+}
+
+void expectValid(const core::Problem& p, const core::PlanResult& r) {
+  const auto v = testing::checkReplay(p, testing::toNamed(p, r.events));
+  ASSERT_TRUE(v.legal) << v.error;
+  EXPECT_TRUE(v.allSatisfied());
+  EXPECT_DOUBLE_EQ(v.cost, r.cost);
+  for (std::size_t i = 0; i < p.robots.size(); ++i) EXPECT_DOUBLE_EQ(v.robotCost[i], r.robotCost[i]);
+}
+
+TEST(Centralized, ThesisExample1CostsSix) {
+  const auto p = maps::loadScenario(testing::libraryFile("example-1.yaml"));
+  const auto r = planCentralized(p);
+  ASSERT_TRUE(r.satisfied) << r.reason;
+  EXPECT_EQ(r.cost, 6.0);
+  EXPECT_EQ(r.robotCost[0], 6.0) << "r1 brings the vacuum cleaner on its way";
+  expectValid(p, r);
+}
+
+TEST(Centralized, ThesisExample2CostsEight) {
+  const auto p = maps::loadScenario(testing::libraryFile("example-2.yaml"));
+  const auto r = planCentralized(p);
+  ASSERT_TRUE(r.satisfied) << r.reason;
+  EXPECT_EQ(r.cost, 8.0);
+  expectValid(p, r);
+}
+
+TEST(Centralized, HeuristicAndDijkstraAgreeAndTheHeuristicExpandsLess) {
+  const auto p = maps::loadScenario(testing::libraryFile("example-3.yaml"));
+  core::search::SearchOptions dijkstra;
+  dijkstra.useHeuristic = false;
+  const auto a = planCentralized(p);
+  const auto d = planCentralized(p, dijkstra);
+  ASSERT_TRUE(a.satisfied && d.satisfied);
+  EXPECT_EQ(a.cost, d.cost);
+  EXPECT_LT(a.statesExpanded, d.statesExpanded);
+  expectValid(p, a);
+  expectValid(p, d);
+}
+
+TEST(Centralized, SameInputGivesTheSameRun) {
+  const auto p = maps::loadScenario(testing::libraryFile("warehouse-small.yaml"));
+  const auto a = planCentralized(p);
+  const auto b = planCentralized(p);
+  ASSERT_TRUE(a.satisfied) << a.reason;
+  EXPECT_EQ(a.events, b.events);
+  expectValid(p, a);
+}
+
+TEST(Centralized, HonoursCostWeights) {
+  // r2 is expensive to move, so r1 fetches the object although r2 is closer.
+  const auto p = scenario(R"yaml(
+map: {grid: "......."}
+robots:
+  - {name: r1, start: p1, spec: "true"}
+  - {name: r2, start: p6, spec: "F in(o1, p7)", costs: {move: 10}}
+objects:
+  - {name: o1, start: p4}
+)yaml");
+  const auto r = planCentralized(p);
+  ASSERT_TRUE(r.satisfied);
+  EXPECT_EQ(r.cost, 3.0 + 1 + 3 + 1);
+  EXPECT_EQ(r.robotCost[1], 0.0);
+  expectValid(p, r);
+}
+
+TEST(Centralized, FractionalWeightsUseTheExactHeap) {
+  const auto p = scenario(R"yaml(
+map: {grid: "....."}
+robots:
+  - {name: r1, start: p1, spec: "F at(p5)", costs: {move: 0.5}}
+)yaml");
+  const auto r = planCentralized(p);
+  ASSERT_TRUE(r.satisfied);
+  EXPECT_DOUBLE_EQ(r.cost, 2.0);
+}
+
+TEST(Centralized, UnreachableRegionIsInfeasibleWithAReasonNamingTheRobot) {
+  const auto p = scenario(R"yaml(
+map: {grid: "..#.."}
+robots:
+  - {name: r1, start: p1, spec: "F at(p5)"}
+)yaml");
+  const auto r = planCentralized(p);
+  EXPECT_FALSE(r.satisfied);
+  EXPECT_NE(r.reason.find("r1"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("p5"), std::string::npos) << r.reason;
+}
+
+TEST(Centralized, ContradictorySpecIsInfeasibleWithoutSearching) {
+  const auto p = scenario(R"yaml(
+map: {grid: "....."}
+robots:
+  - {name: r1, start: p1, spec: "(at(p1) U at(p3)) & (at(p2) U at(p3)) & !at(p3)"}
+)yaml");
+  const auto r = planCentralized(p);
+  EXPECT_FALSE(r.satisfied);
+  EXPECT_NE(r.reason.find("r1"), std::string::npos);
+  EXPECT_NE(r.reason.find("contradictory"), std::string::npos) << r.reason;
+  EXPECT_EQ(r.statesStored, 0u);
+}
+
+TEST(Centralized, SpecViolatedByTheInitialStateIsInfeasible) {
+  const auto p = scenario(R"yaml(
+map: {grid: "....."}
+robots:
+  - {name: r1, start: p1, spec: "at(p2) U at(p3)"}
+)yaml");
+  const auto r = planCentralized(p);
+  EXPECT_FALSE(r.satisfied);
+  EXPECT_NE(r.reason.find("the spec of r1 is already violated in the initial state"), std::string::npos) << r.reason;
+}
+
+TEST(Centralized, SpecsThatCannotHoldTogetherNameTheRobots) {
+  // Each spec can be met by the team; together o1 would have to lie in p3 before p2 and in p2
+  // before p3.
+  const auto p = scenario(R"yaml(
+map: {grid: "..."}
+robots:
+  - {name: r1, start: p1, spec: "!in(o1, p2) U in(o1, p3)"}
+  - {name: r2, start: p3, spec: "!in(o1, p3) U in(o1, p2)"}
+objects:
+  - {name: o1, start: p1}
+)yaml");
+  const auto r = planCentralized(p);
+  EXPECT_FALSE(r.satisfied);
+  EXPECT_NE(r.reason.find("r1, r2"), std::string::npos) << r.reason;
+}
+
+TEST(Centralized, StopsAtTheStateLimit) {
+  const auto p = maps::loadScenario(testing::libraryFile("example-3.yaml"));
+  core::search::SearchOptions tiny;
+  tiny.maxStates = 10;
+  const auto r = planCentralized(p, tiny);
+  EXPECT_FALSE(r.satisfied);
+  EXPECT_NE(r.reason.find("max-states"), std::string::npos) << r.reason;
+}
+
+TEST(Centralized, HelpIsNeededWhenAnObjectMustBeHandedOver) {
+  // r1 may never enter p3, r2 may never enter p1: o1 must change hands in p2.
+  const auto p = scenario(R"yaml(
+map: {grid: "..."}
+robots:
+  - {name: r1, start: p1, spec: "!at(p3) U in(o1, p3)"}
+  - {name: r2, start: p3, spec: "!at(p1) U in(o1, p3)"}
+objects:
+  - {name: o1, start: p1}
+)yaml");
+  const auto r = planCentralized(p);
+  ASSERT_TRUE(r.satisfied) << r.reason;
+  EXPECT_EQ(r.cost, 1 + 1 + 1 + 1 + 1 + 1 + 1);  // r1: pick, move, drop; r2: move, pick, move, drop
+  expectValid(p, r);
+}
+
+// The shared test vectors: scenarios with exact optima computed independently.
+TEST(Centralized, ReachesEveryTestVectorOptimum) {
+  const auto dir = testing::sharedDir() / "testvectors";
+  std::ifstream in(dir / "optimal.json");
+  if (!in) GTEST_SKIP() << "no shared test vectors at " << dir;
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string json = ss.str();
+  const std::regex entry("\"(vector-[0-9]+\\.yaml)\"\\s*:\\s*([0-9.]+)");
+  int count = 0;
+  for (auto it = std::sregex_iterator(json.begin(), json.end(), entry); it != std::sregex_iterator(); ++it) {
+    const std::string file = (*it)[1];
+    const double optimum = std::stod((*it)[2]);
+    SCOPED_TRACE(file);
+    const auto p = maps::loadScenario(dir / file);
+    const auto r = planCentralized(p);
+    ASSERT_TRUE(r.satisfied) << r.reason;
+    EXPECT_DOUBLE_EQ(r.cost, optimum);
+    expectValid(p, r);
+    ++count;
+  }
+  EXPECT_EQ(count, 14);
+}
+
+}  // namespace
+}  // namespace lockstep

@@ -1,0 +1,61 @@
+#include <gtest/gtest.h>
+
+#include "core/model/workspace.hpp"
+
+namespace lockstep::core {
+namespace {
+
+Workspace sample() {
+  // ..#
+  // .
+  // ...
+  return Workspace("w", {{true, true, false}, {true}, {true, true, true}}, 0.5, {{"dock", {2, 2}}});
+}
+
+TEST(Workspace, NamesCellsRowMajorOverTheLongestRow) {
+  const Workspace w = sample();
+  EXPECT_EQ(w.rows(), 3);
+  EXPECT_EQ(w.cols(), 3);
+  EXPECT_EQ(w.regionCount(), 6u);
+  EXPECT_EQ(w.regionName(*w.regionAt({0, 0})), "p1");
+  EXPECT_EQ(w.regionName(*w.regionAt({1, 0})), "p4");
+  EXPECT_EQ(w.regionName(*w.regionAt({2, 1})), "p8");
+  EXPECT_FALSE(w.regionAt({1, 1}).has_value()) << "missing cells of short rows are walls";
+  EXPECT_FALSE(w.regionAt({0, 2}).has_value());
+}
+
+TEST(Workspace, AliasReplacesTheDefaultName) {
+  const Workspace w = sample();
+  EXPECT_EQ(w.regionName(*w.regionAt({2, 2})), "dock");
+  EXPECT_EQ(w.findRegion("dock"), w.regionAt({2, 2}));
+  EXPECT_FALSE(w.findRegion("p9").has_value());
+  EXPECT_EQ(w.findReplacedDefault("p9"), w.regionAt({2, 2}));
+}
+
+TEST(Workspace, IsFourConnected) {
+  const Workspace w = sample();
+  const RegionId p1 = *w.findRegion("p1");
+  std::vector<std::string> n;
+  for (RegionId r : w.neighbours(p1)) n.push_back(w.regionName(r));
+  EXPECT_EQ(n, (std::vector<std::string>{"p2", "p4"}));
+  const auto d = w.bfs(p1);
+  EXPECT_EQ(d[w.findRegion("dock")->index()], 4u);
+}
+
+TEST(Workspace, MapsCellsToWorldCoordinatesWithYUp) {
+  const Workspace w = sample();
+  const auto [x, y] = w.centre(*w.findRegion("p1"));
+  EXPECT_DOUBLE_EQ(x, 0.25);
+  EXPECT_DOUBLE_EQ(y, 1.25);
+  EXPECT_DOUBLE_EQ(w.bounds().maxX, 1.5);
+}
+
+TEST(Workspace, CountsComponents) {
+  const Workspace w("w", {{true, false, true}}, 1.0);
+  const auto c = w.components();
+  EXPECT_NE(c[0], c[1]);
+  EXPECT_EQ(w.bfs(RegionId(0))[1], Workspace::kUnreachable);
+}
+
+}  // namespace
+}  // namespace lockstep::core
