@@ -25,14 +25,14 @@ demo: build
 	@bash scripts/demo $(BUILD)/apps/lockstep
 
 test: build
-	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+	@cd $(BUILD) && ctest --output-on-failure --no-tests=error -j $(JOBS)
 	@$(MAKE) --no-print-directory test-asan
 
 test-asan: deps
 	@cmake -S . -B $(ASAN_BUILD) $(CMAKE_GEN) -DCMAKE_BUILD_TYPE=Debug -DLOCKSTEP_WERROR=ON \
 	  -DLOCKSTEP_SANITIZE=ON -DLOCKSTEP_BUILD_BENCH=OFF >/dev/null
 	@cmake --build $(ASAN_BUILD) -j $(JOBS) --target core_tests maps_tests
-	@cd $(ASAN_BUILD) && ctest --output-on-failure -j $(JOBS) -L sanitized
+	@cd $(ASAN_BUILD) && ctest --output-on-failure --no-tests=error -j $(JOBS) -L 'core|maps'
 
 bench: build
 	@$(BUILD)/bench/lockstep_bench --benchmark_counters_tabular=true

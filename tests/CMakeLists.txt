@@ -22,7 +22,7 @@ add_executable(core_tests
   core/selfish_test.cpp
 )
 target_link_libraries(core_tests PRIVATE lockstep_test_support GTest::gtest_main lockstep_warnings)
-gtest_discover_tests(core_tests PROPERTIES LABELS "core;sanitized" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
 
 add_executable(maps_tests
   maps/map_loader_test.cpp
@@ -30,7 +30,7 @@ add_executable(maps_tests
   maps/library_test.cpp
 )
 target_link_libraries(maps_tests PRIVATE lockstep_test_support GTest::gtest_main lockstep_warnings)
-gtest_discover_tests(maps_tests PROPERTIES LABELS "maps;sanitized" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(maps_tests PROPERTIES LABELS maps DISCOVERY_TIMEOUT 60)
 
 add_executable(apps_tests
   apps/cli_test.cpp
@@ -38,4 +38,4 @@ add_executable(apps_tests
 target_link_libraries(apps_tests PRIVATE lockstep_test_support GTest::gtest_main lockstep_warnings)
 target_compile_definitions(apps_tests PRIVATE LOCKSTEP_CLI="$<TARGET_FILE:lockstep>")
 add_dependencies(apps_tests lockstep)
-gtest_discover_tests(apps_tests PROPERTIES LABELS "apps" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(apps_tests PROPERTIES LABELS apps DISCOVERY_TIMEOUT 60)

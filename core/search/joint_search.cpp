@@ -182,41 +182,83 @@ class JointSearch {
     return !d.dead(next);
   }
 
-  void emit(std::uint32_t parent, double g, std::uint32_t how) {
+  // Successors are buffered per expansion and their hash slots prefetched before insertion:
+  // the table lookups are memory-bound, and issuing them together overlaps the misses.
+  // A successor starts as a copy of the expanded state's key; the caller changes its fields.
+  std::uint64_t* beginSuccessor() {
+    const std::size_t n = pending_.size();
+    if (pendingKeys_.size() < (n + 1) * words_) pendingKeys_.resize(2 * (n + 1) * words_);
+    std::uint64_t* key = pendingKeys_.data() + n * words_;
+    if (words_ == 1) key[0] = base_[0];
+    else std::copy(base_, base_ + words_, key);
+    return key;
+  }
+
+  void commitSuccessor(std::uint32_t parent, double g, std::uint32_t how) {
     ++stats_.generated;
-    pack(cur_, q_, scratch_.data());
-    auto [idx, inserted] = table_.insert(scratch_.data());
-    if (!inserted && g >= table_.g(idx)) return;
-    table_.setPath(idx, g, parent, how);
-    if (inserted) table_.setH(idx, heuristic(cur_, q_));
-    const double h = table_.h(idx);
-    if (std::isinf(h)) return;
-    open_.push(g + h, idx);
+    const std::uint64_t* key = pendingKeys_.data() + pending_.size() * words_;
+    // Going straight back to the parent never improves it (costs are positive).
+    if (parentKey_ && (words_ == 1 ? key[0] == parentKey_[0] : std::equal(key, key + words_, parentKey_))) return;
+    const std::uint64_t h = table_.hashOf(key);
+    table_.prefetch(h);
+    pending_.push_back({g, h, parent, how});
+  }
+
+  void setDfaFields(std::uint64_t* key, std::size_t o) const {
+    for (std::size_t t = 0; t < tracked_.size(); ++t)
+      if (tracked_[t].objectUse[o]) set(key, dfaField_[t], q_[t]);
+  }
+
+  void flush() {
+    for (const Pending& e : pending_) table_.prefetchEntry(e.hash);
+    for (std::size_t k = 0; k < pending_.size(); ++k) {
+      const Pending& e = pending_[k];
+      const std::uint64_t* key = pendingKeys_.data() + k * words_;
+      auto [idx, inserted] = table_.insert(key, e.hash);
+      if (!inserted && e.g >= table_.g(idx)) continue;
+      table_.setPath(idx, e.g, e.parent, e.how);
+      if (inserted) {
+        if (opt_.useHeuristic) {
+          unpack(key, next_, nextQ_);
+          table_.setH(idx, heuristic(next_, nextQ_));
+        } else {
+          table_.setH(idx, 0.0);
+        }
+      }
+      const double h = table_.h(idx);
+      if (std::isinf(h)) continue;
+      open_.push(e.g + h, idx);
+    }
+    pending_.clear();
   }
 
   void expand(std::uint32_t idx, double g) {
     const auto& regions = p_.workspace;
+    base_ = table_.key(idx);
+    parentKey_ = table_.parent(idx) == StateTable::kNoParent ? nullptr : table_.key(table_.parent(idx));
+    const std::size_t R = regions.regionCount();
     for (std::size_t a = 0; a < task_.active.size(); ++a) {
       const RobotId r = task_.active[a];
       const std::size_t ri = r.index();
       const Costs& w = p_.robot(r).costs;
       const RegionId here = cur_.robotAt[ri];
       const int t = trackedSlot_[ri];
-      // Moves.
+      const std::size_t ts = static_cast<std::size_t>(t);
+      // Moves. Only the mover's own `at` atoms change; the others' letters repeat (stuttering).
       for (RegionId nb : regions.neighbours(here)) {
-        cur_.robotAt[ri] = nb;
-        // Only the mover's own `at` atoms change; the others' letters repeat (stuttering).
-        bool alive = true;
-        ltl::Dfa::State saved = 0;
-        const bool changes = t >= 0 && (tracked_[static_cast<std::size_t>(t)].atRegion[here.index()] ||
-                                        tracked_[static_cast<std::size_t>(t)].atRegion[nb.index()]);
+        const bool changes = t >= 0 && (tracked_[ts].atRegion[here.index()] || tracked_[ts].atRegion[nb.index()]);
+        std::uint64_t* key = beginSuccessor();
+        set(key, robotField_[a], nb.value);
         if (changes) {
-          saved = q_[static_cast<std::size_t>(t)];
-          alive = advance(static_cast<std::size_t>(t), cur_, q_);
+          cur_.robotAt[ri] = nb;
+          const ltl::Dfa::State saved = q_[ts];
+          const bool alive = advance(ts, cur_, q_);
+          set(key, dfaField_[ts], q_[ts]);
+          q_[ts] = saved;
+          cur_.robotAt[ri] = here;
+          if (!alive) continue;
         }
-        if (alive) emit(idx, g + w.move, encodeHow(a, ActionKind::Move, nb.index()));
-        if (changes) q_[static_cast<std::size_t>(t)] = saved;
-        cur_.robotAt[ri] = here;
+        commitSuccessor(idx, g + w.move, encodeHow(a, ActionKind::Move, nb.index()));
       }
       const ObjectId carried = cur_.carrying[ri];
       if (!carried.valid()) {
@@ -224,7 +266,13 @@ class JointSearch {
           if (cur_.objectAt[o] != here) continue;
           cur_.carrying[ri] = ObjectId::fromIndex(o);
           cur_.objectAt[o] = RegionId();
-          if (advanceObject(o)) emit(idx, g + w.pick, encodeHow(a, ActionKind::Pick, o));
+          if (advanceObject(o)) {
+            std::uint64_t* key = beginSuccessor();
+            set(key, carryField_[a], o + 1);
+            set(key, placeField_[o], R);
+            setDfaFields(key, o);
+            commitSuccessor(idx, g + w.pick, encodeHow(a, ActionKind::Pick, o));
+          }
           restore();
           cur_.carrying[ri] = ObjectId();
           cur_.objectAt[o] = here;
@@ -233,7 +281,13 @@ class JointSearch {
         const std::size_t o = carried.index();
         cur_.carrying[ri] = ObjectId();
         cur_.objectAt[o] = here;
-        if (advanceObject(o)) emit(idx, g + w.drop, encodeHow(a, ActionKind::Drop, o));
+        if (advanceObject(o)) {
+          std::uint64_t* key = beginSuccessor();
+          set(key, carryField_[a], 0);
+          set(key, placeField_[o], here.value);
+          setDfaFields(key, o);
+          commitSuccessor(idx, g + w.drop, encodeHow(a, ActionKind::Drop, o));
+        }
         restore();
         cur_.carrying[ri] = carried;
         cur_.objectAt[o] = RegionId();
@@ -325,6 +379,8 @@ class JointSearch {
     scratch_.assign(words_, 0);
     cur_ = task_.start;
     q_ = task_.dfaStart;
+    next_ = cur_;
+    nextQ_ = q_;
 
     for (std::size_t t = 0; t < q_.size(); ++t) {
       if (q_[t] >= dfaLimit_[t]) overflow_ = true;
@@ -350,6 +406,7 @@ class JointSearch {
       }
       ++stats_.expanded;
       expand(idx, g);
+      flush();
       if (table_.size() > opt_.maxStates || overflow_) {
         res.status = SearchStatus::LimitReached;
         res.reason = overflow_ ? "an automaton grew beyond the packed state (65,536 states)"
@@ -391,6 +448,18 @@ class JointSearch {
   std::vector<std::uint64_t> scratch_;
   TeamState cur_;
   std::vector<ltl::Dfa::State> q_, savedQ_;
+  const std::uint64_t* base_ = nullptr;       // key of the state being expanded
+  const std::uint64_t* parentKey_ = nullptr;  // key of its parent, if any
+  struct Pending {
+    double g;
+    std::uint64_t hash;
+    std::uint32_t parent;
+    std::uint32_t how;
+  };
+  std::vector<Pending> pending_;
+  std::vector<std::uint64_t> pendingKeys_;
+  TeamState next_;
+  std::vector<ltl::Dfa::State> nextQ_;
   std::vector<double> objectNeed_;
   std::vector<std::vector<std::pair<bool, std::vector<ObjectId>>>> objectsOf_;
   SearchStats stats_;

@@ -4,11 +4,13 @@
 #include <utility>
 #include <vector>
 
+#include "core/search/huge_page_allocator.hpp"
+
 namespace lockstep::core::search {
 
 /// Stored joint states of one search: packed keys of a fixed number of 64-bit words, with
 /// their best cost, heuristic and parent link, indexed by an open-addressing hash table
-/// (linear probing, power-of-two capacity, load at most 3/4). Indices are dense and stable.
+/// (linear probing, power-of-two capacity, load at most 1/2). Indices are dense and stable.
 class StateTable {
  public:
   static constexpr std::uint32_t kNoParent = 0xffffffffu;
@@ -16,9 +18,11 @@ class StateTable {
   explicit StateTable(std::size_t words) : words_(words) { slots_.assign(1024, 0); }
 
   /// Finds `key` (words() words) or adds it; returns its index and whether it was added.
-  std::pair<std::uint32_t, bool> insert(const std::uint64_t* key) {
-    if ((size() + 1) * 4 > slots_.size() * 3) grow();
-    const std::uint64_t h = hash(key);
+  std::pair<std::uint32_t, bool> insert(const std::uint64_t* key) { return insert(key, hashOf(key)); }
+
+  /// The same with `h == hashOf(key)` computed beforehand.
+  std::pair<std::uint32_t, bool> insert(const std::uint64_t* key, std::uint64_t h) {
+    if ((size() + 1) * 2 > slots_.size()) grow();
     const std::uint32_t tag = static_cast<std::uint32_t>(h >> 32) | 1u;
     std::size_t i = static_cast<std::size_t>(h) & (slots_.size() - 1);
     while (true) {
@@ -32,12 +36,29 @@ class StateTable {
     }
     const auto idx = static_cast<std::uint32_t>(size());
     slots_[i] = (static_cast<std::uint64_t>(tag) << 32) | idx;
-    keys_.insert(keys_.end(), key, key + words_);
+    if (words_ == 1) keys_.push_back(key[0]);
+    else keys_.insert(keys_.end(), key, key + words_);
     g_.push_back(0.0);
     h_.push_back(0.0f);
     parent_.push_back(kNoParent);
     how_.push_back(0);
     return {idx, true};
+  }
+
+  /// Hash of a key; stable for the table's lifetime (independent of its capacity).
+  [[nodiscard]] std::uint64_t hashOf(const std::uint64_t* key) const { return hash(key); }
+  /// Hints the memory system that the slot of hash `h` is about to be read.
+  void prefetch(std::uint64_t h) const {
+    __builtin_prefetch(slots_.data() + (static_cast<std::size_t>(h) & (slots_.size() - 1)));
+  }
+
+  /// Second stage: once the slot of `h` is cached, prefetches the key and cost it points to.
+  void prefetchEntry(std::uint64_t h) const {
+    const std::uint64_t slot = slots_[static_cast<std::size_t>(h) & (slots_.size() - 1)];
+    if (slot == 0) return;
+    const auto idx = static_cast<std::uint32_t>(slot);
+    __builtin_prefetch(keys_.data() + idx * words_);
+    __builtin_prefetch(g_.data() + idx);
   }
 
   [[nodiscard]] std::size_t size() const { return parent_.size(); }
@@ -80,12 +101,13 @@ class StateTable {
     return h;
   }
   [[nodiscard]] bool equal(const std::uint64_t* a, const std::uint64_t* b) const {
+    if (words_ == 1) return a[0] == b[0];
     for (std::size_t w = 0; w < words_; ++w)
       if (a[w] != b[w]) return false;
     return true;
   }
   void grow() {
-    std::vector<std::uint64_t> old(slots_.size() * 2, 0);
+    Array<std::uint64_t> old(slots_.size() * 2, 0);
     old.swap(slots_);
     const std::size_t mask = slots_.size() - 1;
     for (std::uint64_t slot : old) {
@@ -97,13 +119,16 @@ class StateTable {
     }
   }
 
+  template <class T>
+  using Array = std::vector<T, HugePageAllocator<T>>;
+
   std::size_t words_;
-  std::vector<std::uint64_t> keys_;
-  std::vector<double> g_;
-  std::vector<float> h_;
-  std::vector<std::uint32_t> parent_;
-  std::vector<std::uint32_t> how_;
-  std::vector<std::uint64_t> slots_;  // (tag << 32 | index), 0 = empty
+  Array<std::uint64_t> keys_;
+  Array<double> g_;
+  Array<float> h_;
+  Array<std::uint32_t> parent_;
+  Array<std::uint32_t> how_;
+  Array<std::uint64_t> slots_;  // (tag << 32 | index), 0 = empty
 };
 
 }  // namespace lockstep::core::search

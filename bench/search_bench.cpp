@@ -1,0 +1,84 @@
+// Exact joint search throughput: states expanded per second and bytes per stored state.
+//   build/bench/lockstep_bench --benchmark_counters_tabular=true
+#include <benchmark/benchmark.h>
+
+#include "core/baseline/centralized.hpp"
+#include "maps/scenario_loader.hpp"
+
+namespace {
+
+using namespace lockstep;
+namespace ltl = lockstep::core::ltl;
+
+// 5x5 free grid, 3 robots, 1 object. r1 wants o1 to lie in p13 before anything else and, at
+// that moment, to be in p25 itself, then to come back to p1: since o1 can only lie in p13 after
+// a drop there, while r1 is in p25 nobody can satisfy it, but neither the automaton nor the map
+// tells, so the search explores every reachable joint state.
+const char* kExhaustive = R"yaml(
+name: bench-5x5-exhaustive
+map: {grid: ".....\n.....\n.....\n.....\n....."}
+robots:
+  - {name: r1, start: p1, spec: "!in(o1, p13) U (in(o1, p13) & at(p25) & F at(p1))"}
+  - {name: r2, start: p13, spec: "true"}
+  - {name: r3, start: p25, spec: "true"}
+objects:
+  - {name: o1, start: p7}
+)yaml";
+
+// The same team with a satisfiable mix of delivery and sequencing specs.
+const char* kFeasible = R"yaml(
+name: bench-5x5
+map: {grid: ".....\n.....\n.....\n.....\n....."}
+robots:
+  - {name: r1, start: p1, spec: "F (in(o1, p25) & at(p1))"}
+  - {name: r2, start: p13, spec: "F at(p21) & F at(p5)"}
+  - {name: r3, start: p25, spec: "!at(p13) U at(p3)"}
+objects:
+  - {name: o1, start: p7}
+)yaml";
+
+core::Problem load(const char* yaml) { return maps::loadScenarioFromString(yaml, "bench.yaml", "."); }
+
+void run(benchmark::State& state, const char* yaml, bool heuristic) {
+  const core::Problem p = load(yaml);
+  core::search::SearchOptions opt;
+  opt.useHeuristic = heuristic;
+  std::size_t expanded = 0, stored = 0, bytes = 0, generated = 0;
+  for (auto _ : state) {
+    ltl::FormulaStore s = p.formulas;
+    std::vector<ltl::Dfa> dfas;
+    for (const auto& r : p.robots) dfas.emplace_back(s, r.spec);
+    core::search::SearchTask task;
+    task.start = core::TeamState::initial(p);
+    for (std::size_t i = 0; i < p.robots.size(); ++i) {
+      const core::RobotId r = core::RobotId::fromIndex(i);
+      task.active.push_back(r);
+      task.tracked.push_back(r);
+      task.dfaStart.push_back(dfas[i].step(ltl::Dfa::kInitial, core::letterOf(s, dfas[i], r, task.start)));
+    }
+    const auto res = core::search::searchJoint(p, s, dfas, task, opt);
+    benchmark::DoNotOptimize(res.cost);
+    expanded += res.stats.expanded;
+    generated += res.stats.generated;
+    stored = res.stats.stored;
+    bytes = res.stats.bytes;
+  }
+  state.counters["expanded/s"] = benchmark::Counter(static_cast<double>(expanded), benchmark::Counter::kIsRate);
+  state.counters["generated/s"] = benchmark::Counter(static_cast<double>(generated), benchmark::Counter::kIsRate);
+  state.counters["states"] = static_cast<double>(stored);
+  state.counters["bytes/state"] = static_cast<double>(bytes) / static_cast<double>(stored);
+}
+
+void BM_ExhaustiveDijkstra(benchmark::State& s) { run(s, kExhaustive, false); }
+void BM_ExhaustiveAStar(benchmark::State& s) { run(s, kExhaustive, true); }
+void BM_FeasibleDijkstra(benchmark::State& s) { run(s, kFeasible, false); }
+void BM_FeasibleAStar(benchmark::State& s) { run(s, kFeasible, true); }
+
+BENCHMARK(BM_ExhaustiveDijkstra)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ExhaustiveAStar)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FeasibleDijkstra)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FeasibleAStar)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
