@@ -393,19 +393,39 @@ class JointSearch {
     const double h0 = table_.h(root);
     if (!std::isinf(h0)) open_.push(h0, root);
 
+    // States are expanded in small batches so that the table lookups of a whole batch overlap
+    // in memory. Expanding a state slightly out of order is safe (a state whose cost improves
+    // later is reopened); a goal is accepted only when it is the first of its batch, i.e. the
+    // minimum of the open list, which keeps the result optimal.
+    std::uint32_t batch[kBatch];
     while (!open_.empty()) {
-      const auto [f, idx] = open_.pop();
-      const double g = table_.g(idx);
-      if (f > g + table_.h(idx) + 1e-9) continue;  // stale entry
-      unpack(table_.key(idx), cur_, q_);
-      if (goal(q_)) {
-        res.status = SearchStatus::Found;
-        res.cost = g;
-        res.events = reconstruct(idx);
-        break;
+      std::size_t n = 0;
+      bool found = false;
+      while (n < kBatch && !open_.empty()) {
+        const auto [f, idx] = open_.pop();
+        const double g = table_.g(idx);
+        if (f > g + table_.h(idx) + 1e-9) continue;  // stale entry
+        unpack(table_.key(idx), cur_, q_);
+        if (goal(q_)) {
+          if (n == 0) {
+            res.status = SearchStatus::Found;
+            res.cost = g;
+            res.events = reconstruct(idx);
+            found = true;
+          } else {
+            open_.push(f, idx);  // decided after this batch
+          }
+          break;
+        }
+        batch[n++] = idx;
       }
-      ++stats_.expanded;
-      expand(idx, g);
+      if (found) break;
+      for (std::size_t k = 0; k < n; ++k) {
+        const std::uint32_t idx = batch[k];
+        unpack(table_.key(idx), cur_, q_);
+        ++stats_.expanded;
+        expand(idx, table_.g(idx));
+      }
       flush();
       if (table_.size() > opt_.maxStates || overflow_) {
         res.status = SearchStatus::LimitReached;
@@ -426,6 +446,7 @@ class JointSearch {
   }
 
   static constexpr std::size_t kMaxWords = 8;
+  static constexpr std::size_t kBatch = 8;
 
   const Problem& p_;
   ltl::FormulaStore& store_;

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <bit>
+#include <cmath>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -9,20 +11,21 @@
 namespace lockstep::core::search {
 
 /// Stored joint states of one search: packed keys of a fixed number of 64-bit words, with
-/// their best cost, heuristic and parent link, indexed by an open-addressing hash table
-/// (linear probing, power-of-two capacity, load at most 1/2). Indices are dense and stable.
+/// their best cost (stored next to the key: a duplicate check touches one cache line),
+/// heuristic and parent link, indexed by an open-addressing hash table
+/// (linear probing, power-of-two capacity, load at most 0.7). Indices are dense and stable.
 class StateTable {
  public:
   static constexpr std::uint32_t kNoParent = 0xffffffffu;
 
-  explicit StateTable(std::size_t words) : words_(words) { slots_.assign(1024, 0); }
+  explicit StateTable(std::size_t words) : words_(words), stride_(words + 1) { slots_.assign(1024, 0); }
 
   /// Finds `key` (words() words) or adds it; returns its index and whether it was added.
   std::pair<std::uint32_t, bool> insert(const std::uint64_t* key) { return insert(key, hashOf(key)); }
 
   /// The same with `h == hashOf(key)` computed beforehand.
   std::pair<std::uint32_t, bool> insert(const std::uint64_t* key, std::uint64_t h) {
-    if ((size() + 1) * 2 > slots_.size()) grow();
+    if ((size() + 1) * 10 > slots_.size() * 7) grow();
     const std::uint32_t tag = static_cast<std::uint32_t>(h >> 32) | 1u;
     std::size_t i = static_cast<std::size_t>(h) & (slots_.size() - 1);
     while (true) {
@@ -36,9 +39,10 @@ class StateTable {
     }
     const auto idx = static_cast<std::uint32_t>(size());
     slots_[i] = (static_cast<std::uint64_t>(tag) << 32) | idx;
+    if (parent_.size() == parent_.capacity()) reserve(parent_.size() + parent_.size() / 2 + 1024);
     if (words_ == 1) keys_.push_back(key[0]);
     else keys_.insert(keys_.end(), key, key + words_);
-    g_.push_back(0.0);
+    keys_.push_back(0);  // g = +0.0
     h_.push_back(0.0f);
     parent_.push_back(kNoParent);
     how_.push_back(0);
@@ -57,20 +61,25 @@ class StateTable {
     const std::uint64_t slot = slots_[static_cast<std::size_t>(h) & (slots_.size() - 1)];
     if (slot == 0) return;
     const auto idx = static_cast<std::uint32_t>(slot);
-    __builtin_prefetch(keys_.data() + idx * words_);
-    __builtin_prefetch(g_.data() + idx);
+    __builtin_prefetch(keys_.data() + idx * stride_);
+  }
+
+  /// Prefetches what popping state `i` reads: its key, cost and heuristic.
+  void prefetchState(std::uint32_t i) const {
+    __builtin_prefetch(keys_.data() + i * stride_);
+    __builtin_prefetch(h_.data() + i);
   }
 
   [[nodiscard]] std::size_t size() const { return parent_.size(); }
   [[nodiscard]] std::size_t words() const { return words_; }
-  [[nodiscard]] const std::uint64_t* key(std::uint32_t i) const { return keys_.data() + i * words_; }
-  [[nodiscard]] double g(std::uint32_t i) const { return g_[i]; }
+  [[nodiscard]] const std::uint64_t* key(std::uint32_t i) const { return keys_.data() + i * stride_; }
+  [[nodiscard]] double g(std::uint32_t i) const { return std::bit_cast<double>(keys_[i * stride_ + words_]); }
   [[nodiscard]] double h(std::uint32_t i) const { return static_cast<double>(h_[i]); }
   [[nodiscard]] std::uint32_t parent(std::uint32_t i) const { return parent_[i]; }
   [[nodiscard]] std::uint32_t how(std::uint32_t i) const { return how_[i]; }
 
   void setPath(std::uint32_t i, double g, std::uint32_t parent, std::uint32_t how) {
-    g_[i] = g;
+    keys_[i * stride_ + words_] = std::bit_cast<std::uint64_t>(g);
     parent_[i] = parent;
     how_[i] = how;
   }
@@ -83,12 +92,19 @@ class StateTable {
 
   /// Bytes held (capacity, not just size).
   [[nodiscard]] std::size_t bytes() const {
-    return keys_.capacity() * sizeof(std::uint64_t) + g_.capacity() * sizeof(double) +
-           h_.capacity() * sizeof(float) + parent_.capacity() * sizeof(std::uint32_t) +
+    return keys_.capacity() * sizeof(std::uint64_t) + h_.capacity() * sizeof(float) + parent_.capacity() * sizeof(std::uint32_t) +
            how_.capacity() * sizeof(std::uint32_t) + slots_.capacity() * sizeof(std::uint64_t);
   }
 
  private:
+  // Grows by half instead of doubling: less slack in the biggest arrays.
+  void reserve(std::size_t states) {
+    keys_.reserve(states * stride_);
+    h_.reserve(states);
+    parent_.reserve(states);
+    how_.reserve(states);
+  }
+
   [[nodiscard]] std::uint64_t hash(const std::uint64_t* key) const {
     std::uint64_t h = 0x243f6a8885a308d3ull;
     for (std::size_t w = 0; w < words_; ++w) {
@@ -123,8 +139,8 @@ class StateTable {
   using Array = std::vector<T, HugePageAllocator<T>>;
 
   std::size_t words_;
+  std::size_t stride_;          // words_ key words, then the cost g as bits
   Array<std::uint64_t> keys_;
-  Array<double> g_;
   Array<float> h_;
   Array<std::uint32_t> parent_;
   Array<std::uint32_t> how_;
