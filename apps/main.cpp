@@ -19,7 +19,8 @@ constexpr int kExitSatisfied = 0;
 constexpr int kExitUnsatisfied = 1;
 constexpr int kExitBadInput = 2;
 
-constexpr const char* kMainHelp = R"(lockstep — multi-robot pick-up and delivery under co-safe LTL specifications
+constexpr const char* kMainHelp =
+    R"(lockstep — multi-robot pick-up and delivery under co-safe LTL specifications
 
 usage: lockstep <command> [options]
 
@@ -93,27 +94,34 @@ int runPlan(const std::vector<std::string>& args) {
       auto v = valueOf(a.c_str());
       if (!v) return usageError(a + " needs a value", kPlanHelp);
       auto n = parseInt(*v);
-      if (!n || *n < (a == "--seed" ? 0 : 1)) return usageError(a + " needs a positive integer, not '" + *v + "'", kPlanHelp);
+      if (!n || *n < (a == "--seed" ? 0 : 1))
+        return usageError(a + " needs a positive integer, not '" + *v + "'", kPlanHelp);
       if (a == "--max-states") opt.maxStates = static_cast<std::size_t>(*n);
     } else if (!a.empty() && a[0] == '-') {
       return usageError("unknown option '" + a + "'", kPlanHelp);
     } else if (scenario.empty()) {
       scenario = a;
     } else {
-      return usageError("more than one scenario given ('" + scenario + "' and '" + a + "')", kPlanHelp);
+      return usageError("more than one scenario given ('" + scenario + "' and '" + a + "')",
+                        kPlanHelp);
     }
   }
   if (scenario.empty()) return usageError("plan needs a SCENARIO file", kPlanHelp);
   if (planner != "centralized" && planner != "selfish") {
     if (planner == "decentralized")
-      return usageError("the decentralized planner is not part of this version; use --planner centralized or selfish", kPlanHelp);
-    return usageError("unknown planner '" + planner + "' (expected centralized or selfish)", kPlanHelp);
+      return usageError(
+          "the decentralized planner is not part of this version; use --planner centralized or "
+          "selfish",
+          kPlanHelp);
+    return usageError("unknown planner '" + planner + "' (expected centralized or selfish)",
+                      kPlanHelp);
   }
 
   try {
     const core::Problem problem = maps::loadScenario(scenario);
-    const core::PlanResult result = planner == "centralized" ? core::baseline::planCentralized(problem, opt)
-                                                             : core::baseline::planSelfish(problem, opt);
+    const core::PlanResult result = planner == "centralized"
+                                        ? core::baseline::planCentralized(problem, opt)
+                                        : core::baseline::planSelfish(problem, opt);
     std::cout << (json ? apps::planJson(problem, result) : apps::planText(problem, result));
     return result.satisfied ? kExitSatisfied : kExitUnsatisfied;
   } catch (const maps::LoadError& e) {
@@ -141,8 +149,10 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (cmd == "help") {
-    if (!rest.empty() && rest[0] == "plan") std::cout << kPlanHelp;
-    else std::cout << kMainHelp;
+    if (!rest.empty() && rest[0] == "plan")
+      std::cout << kPlanHelp;
+    else
+      std::cout << kMainHelp;
     return 0;
   }
   if (cmd == "plan") return runPlan(rest);

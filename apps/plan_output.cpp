@@ -11,9 +11,12 @@ namespace lockstep::apps {
 namespace {
 const char* actionName(core::ActionKind k) {
   switch (k) {
-    case core::ActionKind::Move: return "move";
-    case core::ActionKind::Pick: return "pick";
-    case core::ActionKind::Drop: return "drop";
+    case core::ActionKind::Move:
+      return "move";
+    case core::ActionKind::Pick:
+      return "pick";
+    case core::ActionKind::Drop:
+      return "drop";
   }
   return "?";
 }
@@ -65,7 +68,8 @@ std::string planJson(const core::Problem& p, const core::PlanResult& r) {
 std::string planText(const core::Problem& p, const core::PlanResult& r) {
   std::ostringstream o;
   o << "scenario " << p.name << "  planner " << r.planner << "  "
-    << (r.satisfied ? "satisfied" : "NOT satisfied") << "  team cost " << JsonWriter::number(r.cost) << "\n";
+    << (r.satisfied ? "satisfied" : "NOT satisfied") << "  team cost " << JsonWriter::number(r.cost)
+    << "\n";
   if (!r.satisfied) o << "reason: " << r.reason << "\n";
   o << "\n";
   std::size_t nameW = 5, specW = 4;
@@ -78,7 +82,8 @@ std::string planText(const core::Problem& p, const core::PlanResult& r) {
     if (s.size() > w) s = s.substr(0, w - 3) + "...";
     return s + std::string(w - s.size() + 2, ' ');
   };
-  o << pad("robot", nameW) << pad("start", 8) << pad("spec", specW) << pad("cost", 6) << "satisfied\n";
+  o << pad("robot", nameW) << pad("start", 8) << pad("spec", specW) << pad("cost", 6)
+    << "satisfied\n";
   for (std::size_t i = 0; i < p.robots.size(); ++i) {
     const auto& rb = p.robots[i];
     o << pad(rb.name, nameW) << pad(p.workspace.regionName(rb.start), 8) << pad(rb.specText, specW)
@@ -92,8 +97,8 @@ std::string planText(const core::Problem& p, const core::PlanResult& r) {
     o << num << core::describe(p, r.events[k]) << "\n";
   }
   char stats[160];
-  std::snprintf(stats, sizeof stats, "\nsearch: %zu states expanded, %zu stored, %.3f s\n", r.statesExpanded,
-                r.statesStored, r.seconds);
+  std::snprintf(stats, sizeof stats, "\nsearch: %zu states expanded, %zu stored, %.3f s\n",
+                r.statesExpanded, r.statesStored, r.seconds);
   o << stats;
   return o.str();
 }

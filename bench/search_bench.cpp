@@ -37,7 +37,9 @@ objects:
   - {name: o1, start: p7}
 )yaml";
 
-core::Problem load(const char* yaml) { return maps::loadScenarioFromString(yaml, "bench.yaml", "."); }
+core::Problem load(const char* yaml) {
+  return maps::loadScenarioFromString(yaml, "bench.yaml", ".");
+}
 
 void run(benchmark::State& state, const char* yaml, bool heuristic) {
   const core::Problem p = load(yaml);
@@ -54,7 +56,8 @@ void run(benchmark::State& state, const char* yaml, bool heuristic) {
       const core::RobotId r = core::RobotId::fromIndex(i);
       task.active.push_back(r);
       task.tracked.push_back(r);
-      task.dfaStart.push_back(dfas[i].step(ltl::Dfa::kInitial, core::letterOf(s, dfas[i], r, task.start)));
+      task.dfaStart.push_back(
+          dfas[i].step(ltl::Dfa::kInitial, core::letterOf(s, dfas[i], r, task.start)));
     }
     const auto res = core::search::searchJoint(p, s, dfas, task, opt);
     benchmark::DoNotOptimize(res.cost);
@@ -63,16 +66,26 @@ void run(benchmark::State& state, const char* yaml, bool heuristic) {
     stored = res.stats.stored;
     bytes = res.stats.bytes;
   }
-  state.counters["expanded/s"] = benchmark::Counter(static_cast<double>(expanded), benchmark::Counter::kIsRate);
-  state.counters["generated/s"] = benchmark::Counter(static_cast<double>(generated), benchmark::Counter::kIsRate);
+  state.counters["expanded/s"] =
+      benchmark::Counter(static_cast<double>(expanded), benchmark::Counter::kIsRate);
+  state.counters["generated/s"] =
+      benchmark::Counter(static_cast<double>(generated), benchmark::Counter::kIsRate);
   state.counters["states"] = static_cast<double>(stored);
   state.counters["bytes/state"] = static_cast<double>(bytes) / static_cast<double>(stored);
 }
 
-void BM_ExhaustiveDijkstra(benchmark::State& s) { run(s, kExhaustive, false); }
-void BM_ExhaustiveAStar(benchmark::State& s) { run(s, kExhaustive, true); }
-void BM_FeasibleDijkstra(benchmark::State& s) { run(s, kFeasible, false); }
-void BM_FeasibleAStar(benchmark::State& s) { run(s, kFeasible, true); }
+void BM_ExhaustiveDijkstra(benchmark::State& s) {
+  run(s, kExhaustive, false);
+}
+void BM_ExhaustiveAStar(benchmark::State& s) {
+  run(s, kExhaustive, true);
+}
+void BM_FeasibleDijkstra(benchmark::State& s) {
+  run(s, kFeasible, false);
+}
+void BM_FeasibleAStar(benchmark::State& s) {
+  run(s, kFeasible, true);
+}
 
 BENCHMARK(BM_ExhaustiveDijkstra)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ExhaustiveAStar)->Unit(benchmark::kMillisecond);

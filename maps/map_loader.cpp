@@ -16,7 +16,9 @@ std::string stem(const std::string& displayName) {
 
 bool looksLikeMovingAi(const std::string& text) {
   std::size_t i = 0;
-  while (i < text.size() && (text[i] == ' ' || text[i] == '\t' || text[i] == '\r' || text[i] == '\n')) ++i;
+  while (i < text.size() &&
+         (text[i] == ' ' || text[i] == '\t' || text[i] == '\r' || text[i] == '\n'))
+    ++i;
   return text.compare(i, 5, "type ") == 0;
 }
 
@@ -55,23 +57,30 @@ core::Workspace loadMovingAi(const std::string& text, const std::string& display
   long long height = -1, width = -1;
   std::size_t li = 0;
   auto header = [&](const char* key, long long* out) {
-    if (li >= lines.size()) fail(static_cast<int>(li) + 1, 1, std::string("missing '") + key + "' line in MovingAI header");
+    if (li >= lines.size())
+      fail(static_cast<int>(li) + 1, 1,
+           std::string("missing '") + key + "' line in MovingAI header");
     std::istringstream ls(lines[li]);
     std::string k, extra;
     ls >> k;
-    if (k != key) fail(static_cast<int>(li) + 1, 1, std::string("expected '") + key + "' in MovingAI header, found '" + k + "'");
+    if (k != key)
+      fail(static_cast<int>(li) + 1, 1,
+           std::string("expected '") + key + "' in MovingAI header, found '" + k + "'");
     if (out) {
       long long v = -1;
       if (!(ls >> v) || v <= 0 || v > 100000)
-        fail(static_cast<int>(li) + 1, static_cast<int>(k.size()) + 2, std::string("'") + key + "' must be a positive integer");
+        fail(static_cast<int>(li) + 1, static_cast<int>(k.size()) + 2,
+             std::string("'") + key + "' must be a positive integer");
       *out = v;
     } else {
       std::string t;
       ls >> t;
       if (std::string(key) == "type" && t != "octile")
-        fail(static_cast<int>(li) + 1, 6, "unsupported MovingAI map type '" + t + "' (expected octile)");
+        fail(static_cast<int>(li) + 1, 6,
+             "unsupported MovingAI map type '" + t + "' (expected octile)");
     }
-    if (ls >> extra) fail(static_cast<int>(li) + 1, 1, "unexpected text after '" + std::string(key) + "'");
+    if (ls >> extra)
+      fail(static_cast<int>(li) + 1, 1, "unexpected text after '" + std::string(key) + "'");
     ++li;
   };
   while (li < lines.size() && lines[li].find_first_not_of(" \t") == std::string::npos) ++li;
@@ -84,11 +93,14 @@ core::Workspace loadMovingAi(const std::string& text, const std::string& display
   bool anyFree = false;
   for (long long r = 0; r < height; ++r, ++li) {
     if (li >= lines.size())
-      fail(static_cast<int>(li) + 1, 1, "map has " + std::to_string(r) + " rows, header says height " + std::to_string(height));
+      fail(static_cast<int>(li) + 1, 1,
+           "map has " + std::to_string(r) + " rows, header says height " + std::to_string(height));
     const std::string& l = lines[li];
     if (static_cast<long long>(l.size()) != width)
-      fail(static_cast<int>(li) + 1, static_cast<int>(std::min<std::size_t>(l.size(), static_cast<std::size_t>(width))) + 1,
-           "row has " + std::to_string(l.size()) + " cells, header says width " + std::to_string(width));
+      fail(static_cast<int>(li) + 1,
+           static_cast<int>(std::min<std::size_t>(l.size(), static_cast<std::size_t>(width))) + 1,
+           "row has " + std::to_string(l.size()) + " cells, header says width " +
+               std::to_string(width));
     std::vector<bool> row(static_cast<std::size_t>(width));
     for (long long c = 0; c < width; ++c) {
       const char ch = l[static_cast<std::size_t>(c)];
@@ -96,7 +108,8 @@ core::Workspace loadMovingAi(const std::string& text, const std::string& display
         row[static_cast<std::size_t>(c)] = true;
         anyFree = true;
       } else if (ch != '@' && ch != 'O' && ch != 'T' && ch != 'S' && ch != 'W') {
-        fail(static_cast<int>(li) + 1, static_cast<int>(c) + 1, std::string("invalid MovingAI map character '") + ch + "'");
+        fail(static_cast<int>(li) + 1, static_cast<int>(c) + 1,
+             std::string("invalid MovingAI map character '") + ch + "'");
       }
     }
     rows.push_back(std::move(row));

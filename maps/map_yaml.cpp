@@ -8,7 +8,8 @@ namespace lockstep::maps::detail {
 
 core::Workspace workspaceFromYaml(const YamlSource& src, const YAML::Node& map,
                                   const std::string& defaultName) {
-  if (map.IsMap() && YamlSource::get(map, "image").IsDefined() && !YamlSource::get(map, "grid").IsDefined())
+  if (map.IsMap() && YamlSource::get(map, "image").IsDefined() &&
+      !YamlSource::get(map, "grid").IsDefined())
     src.fail(YamlSource::keyNode(map, "image"),
              "ROS map_server maps (key 'image') are not supported by this version of lockstep");
   src.checkMapping(map, "the map", {"name", "cell_size", "grid", "names"});
@@ -16,7 +17,8 @@ core::Workspace workspaceFromYaml(const YamlSource& src, const YAML::Node& map,
   std::string name = defaultName;
   if (auto n = YamlSource::get(map, "name"); n.IsDefined()) name = src.scalar(n, "a map name");
   double cellSize = 1.0;
-  if (auto c = YamlSource::get(map, "cell_size"); c.IsDefined()) cellSize = src.positive(c, "cell_size");
+  if (auto c = YamlSource::get(map, "cell_size"); c.IsDefined())
+    cellSize = src.positive(c, "cell_size");
 
   const YAML::Node grid = YamlSource::get(map, "grid");
   if (!grid.IsDefined()) src.fail(map, "the map has no 'grid'");
@@ -37,8 +39,11 @@ core::Workspace workspaceFromYaml(const YamlSource& src, const YAML::Node& map,
       continue;
     } else {
       const auto [line, col] = src.positionInScalar(grid, i);
-      const std::string shown = ch == ' ' ? "a space" : ch == '\t' ? "a tab" : std::string("'") + ch + "'";
-      src.failAt(line, col, "invalid grid character " + shown + " (use '.' for a free cell, '#' for a wall)");
+      const std::string shown = ch == ' '    ? "a space"
+                                : ch == '\t' ? "a tab"
+                                             : std::string("'") + ch + "'";
+      src.failAt(line, col,
+                 "invalid grid character " + shown + " (use '.' for a free cell, '#' for a wall)");
     }
   }
   while (!rows.empty() && rows.back().empty()) rows.pop_back();
@@ -54,19 +59,26 @@ core::Workspace workspaceFromYaml(const YamlSource& src, const YAML::Node& map,
     for (auto it = names.begin(); it != names.end(); ++it) {
       const std::string alias = src.scalar(it->first, "a region name");
       if (!core::ltl::isIdentifier(alias))
-        src.fail(it->first, "'" + alias + "' is not a valid region name (letters, digits, '_', '.', '-', not starting with a digit)");
+        src.fail(it->first, "'" + alias +
+                                "' is not a valid region name (letters, digits, '_', '.', '-', not "
+                                "starting with a digit)");
       if (!used.insert(alias).second) src.fail(it->first, "duplicate region name '" + alias + "'");
       const YAML::Node v = it->second;
-      if (!v.IsSequence() || v.size() != 2) src.fail(v, "region '" + alias + "' needs a cell [row, col]");
+      if (!v.IsSequence() || v.size() != 2)
+        src.fail(v, "region '" + alias + "' needs a cell [row, col]");
       const long long r = src.integer(v[0], "a row");
       const long long c = src.integer(v[1], "a column");
       if (r < 0 || c < 0 || r >= plain.rows() || c >= plain.cols())
-        src.fail(v, "cell [" + std::to_string(r) + ", " + std::to_string(c) + "] of region '" + alias +
-                        "' is outside the " + std::to_string(plain.rows()) + "x" + std::to_string(plain.cols()) + " grid");
+        src.fail(v, "cell [" + std::to_string(r) + ", " + std::to_string(c) + "] of region '" +
+                        alias + "' is outside the " + std::to_string(plain.rows()) + "x" +
+                        std::to_string(plain.cols()) + " grid");
       const core::Cell cell{static_cast<int>(r), static_cast<int>(c)};
       if (!plain.isFree(cell))
-        src.fail(v, "cell [" + std::to_string(r) + ", " + std::to_string(c) + "] of region '" + alias + "' is a wall");
-      if (!cells.insert(cell).second) src.fail(v, "cell [" + std::to_string(r) + ", " + std::to_string(c) + "] already has a name");
+        src.fail(v, "cell [" + std::to_string(r) + ", " + std::to_string(c) + "] of region '" +
+                        alias + "' is a wall");
+      if (!cells.insert(cell).second)
+        src.fail(v,
+                 "cell [" + std::to_string(r) + ", " + std::to_string(c) + "] already has a name");
       if (auto other = plain.findRegion(alias); other && plain.cellOf(*other) != cell)
         src.fail(it->first, "region name '" + alias + "' is the default name of another cell");
       aliases.push_back({alias, cell});

@@ -18,14 +18,17 @@ namespace {
 using detail::YamlSource;
 
 core::Workspace loadScenarioMap(const YamlSource& src, const YAML::Node& mapNode,
-                                const std::filesystem::path& baseDir, const std::string& scenarioName) {
+                                const std::filesystem::path& baseDir,
+                                const std::string& scenarioName) {
   if (mapNode.IsMap()) return detail::workspaceFromYaml(src, mapNode, scenarioName + "-map");
   const std::string path = src.scalar(mapNode, "a map file path or an inline map");
   if (path.empty()) src.fail(mapNode, "empty map path");
-  const std::filesystem::path file = std::filesystem::path(path).is_absolute() ? std::filesystem::path(path) : baseDir / path;
+  const std::filesystem::path file =
+      std::filesystem::path(path).is_absolute() ? std::filesystem::path(path) : baseDir / path;
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec))
-    src.fail(mapNode, "map file '" + path + "' not found (looked for " + file.lexically_normal().string() + ")");
+    src.fail(mapNode, "map file '" + path + "' not found (looked for " +
+                          file.lexically_normal().string() + ")");
   return loadMap(file);
 }
 
@@ -34,15 +37,16 @@ core::RegionId region(const YamlSource& src, const core::Workspace& ws, const YA
   const std::string name = src.scalar(node, "a region name");
   if (auto r = ws.findRegion(name)) return *r;
   if (auto r = ws.findReplacedDefault(name))
-    src.fail(node, "unknown region '" + name + "' for " + who + " (that cell is named '" + ws.regionName(*r) + "')");
+    src.fail(node, "unknown region '" + name + "' for " + who + " (that cell is named '" +
+                       ws.regionName(*r) + "')");
   static const std::regex defaultName("p([0-9]+)");
   std::smatch m;
   if (std::regex_match(name, m, defaultName) && m[1].str().size() < 9) {
     const long long k = std::stoll(m[1].str()) - 1;
     if (k >= 0 && k < static_cast<long long>(ws.rows()) * ws.cols()) {
       const int r = static_cast<int>(k / ws.cols()), c = static_cast<int>(k % ws.cols());
-      src.fail(node, who + " starts in '" + name + "', a wall cell (row " + std::to_string(r) + ", column " +
-                         std::to_string(c) + ")");
+      src.fail(node, who + " starts in '" + name + "', a wall cell (row " + std::to_string(r) +
+                         ", column " + std::to_string(c) + ")");
     }
   }
   src.fail(node, "unknown region '" + name + "' for " + who);
@@ -66,7 +70,8 @@ core::Problem loadScenarioFromString(const std::string& text, const std::string&
   src.checkMapping(root, "the scenario", {"name", "map", "robots", "objects", "physics"});
 
   std::string name = std::filesystem::path(displayName).stem().string();
-  if (auto n = YamlSource::get(root, "name"); n.IsDefined()) name = src.scalar(n, "a scenario name");
+  if (auto n = YamlSource::get(root, "name"); n.IsDefined())
+    name = src.scalar(n, "a scenario name");
 
   const YAML::Node mapNode = YamlSource::get(root, "map");
   if (!mapNode.IsDefined()) src.fail(root, "the scenario has no 'map'");
@@ -96,9 +101,8 @@ core::Problem loadScenarioFromString(const std::string& text, const std::string&
   if (!robots.IsSequence()) src.fail(robots, "'robots' must be a list");
   if (robots.size() == 0) src.fail(robots, "the scenario needs at least one robot");
   std::set<std::string> seen;
-  const core::ltl::NameResolver names{
-      [&](std::string_view r) { return p.workspace.findRegion(r); },
-      [&](std::string_view o) { return p.findObject(o); }};
+  const core::ltl::NameResolver names{[&](std::string_view r) { return p.workspace.findRegion(r); },
+                                      [&](std::string_view o) { return p.findObject(o); }};
   for (const YAML::Node& r : robots) {
     src.checkMapping(r, "a robot", {"name", "start", "spec", "costs"});
     const YAML::Node n = YamlSource::get(r, "name");
@@ -117,7 +121,9 @@ core::Problem loadScenarioFromString(const std::string& text, const std::string&
     if (!compiled.ok()) {
       const auto& e = compiled.errors.front();
       const auto [line, col] = src.positionInScalar(spec, e.offset);
-      src.failAt(line, col, "in the spec of " + def.name + ", column " + std::to_string(e.offset + 1) + ": " + e.message);
+      src.failAt(line, col,
+                 "in the spec of " + def.name + ", column " + std::to_string(e.offset + 1) + ": " +
+                     e.message);
     }
     def.spec = compiled.formula;
     if (p.formulas.atomsOf(def.spec).size() > core::ltl::Dfa::kMaxAtoms)
@@ -126,19 +132,26 @@ core::Problem loadScenarioFromString(const std::string& text, const std::string&
 
     if (auto c = YamlSource::get(r, "costs"); c.IsDefined()) {
       src.checkMapping(c, "costs", {"move", "pick", "drop"});
-      if (auto v = YamlSource::get(c, "move"); v.IsDefined()) def.costs.move = src.positive(v, "the move cost");
-      if (auto v = YamlSource::get(c, "pick"); v.IsDefined()) def.costs.pick = src.positive(v, "the pick cost");
-      if (auto v = YamlSource::get(c, "drop"); v.IsDefined()) def.costs.drop = src.positive(v, "the drop cost");
+      if (auto v = YamlSource::get(c, "move"); v.IsDefined())
+        def.costs.move = src.positive(v, "the move cost");
+      if (auto v = YamlSource::get(c, "pick"); v.IsDefined())
+        def.costs.pick = src.positive(v, "the pick cost");
+      if (auto v = YamlSource::get(c, "drop"); v.IsDefined())
+        def.costs.drop = src.positive(v, "the drop cost");
     }
     p.robots.push_back(std::move(def));
   }
 
   if (auto ph = YamlSource::get(root, "physics"); ph.IsDefined()) {
     src.checkMapping(ph, "physics", {"robot_radius", "object_radius", "max_speed", "max_accel"});
-    if (auto v = YamlSource::get(ph, "robot_radius"); v.IsDefined()) p.physics.robotRadius = src.positive(v, "robot_radius");
-    if (auto v = YamlSource::get(ph, "object_radius"); v.IsDefined()) p.physics.objectRadius = src.positive(v, "object_radius");
-    if (auto v = YamlSource::get(ph, "max_speed"); v.IsDefined()) p.physics.maxSpeed = src.positive(v, "max_speed");
-    if (auto v = YamlSource::get(ph, "max_accel"); v.IsDefined()) p.physics.maxAccel = src.positive(v, "max_accel");
+    if (auto v = YamlSource::get(ph, "robot_radius"); v.IsDefined())
+      p.physics.robotRadius = src.positive(v, "robot_radius");
+    if (auto v = YamlSource::get(ph, "object_radius"); v.IsDefined())
+      p.physics.objectRadius = src.positive(v, "object_radius");
+    if (auto v = YamlSource::get(ph, "max_speed"); v.IsDefined())
+      p.physics.maxSpeed = src.positive(v, "max_speed");
+    if (auto v = YamlSource::get(ph, "max_accel"); v.IsDefined())
+      p.physics.maxAccel = src.positive(v, "max_accel");
   }
   return p;
 }

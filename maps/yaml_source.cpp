@@ -123,7 +123,8 @@ std::pair<int, int> YamlSource::positionInScalar(const YAML::Node& node, std::si
   const auto lines = splitLines(text_);
   if (static_cast<std::size_t>(line) >= lines.size()) return {line + 1, col + 1};
   const std::string_view here = lines[static_cast<std::size_t>(line)];
-  const char c = static_cast<std::size_t>(col) < here.size() ? here[static_cast<std::size_t>(col)] : ' ';
+  const char c =
+      static_cast<std::size_t>(col) < here.size() ? here[static_cast<std::size_t>(col)] : ' ';
   if (c == '|' || c == '>') {
     // Block scalar: content starts on the next line at its indentation.
     std::size_t l = static_cast<std::size_t>(line) + 1;
@@ -140,7 +141,8 @@ std::pair<int, int> YamlSource::positionInScalar(const YAML::Node& node, std::si
       }
       if (indent == std::string_view::npos) indent = first;
       const std::size_t len = s.size() >= indent ? s.size() - indent : 0;
-      if (remaining <= len) return {static_cast<int>(l) + 1, static_cast<int>(indent + remaining) + 1};
+      if (remaining <= len)
+        return {static_cast<int>(l) + 1, static_cast<int>(indent + remaining) + 1};
       remaining -= len + 1;
       ++l;
     }

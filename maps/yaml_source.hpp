@@ -50,7 +50,8 @@ class YamlSource {
 
   /// Position (1-based line, column) of character `offset` of the string value of a scalar
   /// node, following plain, quoted and block styles.
-  [[nodiscard]] std::pair<int, int> positionInScalar(const YAML::Node& node, std::size_t offset) const;
+  [[nodiscard]] std::pair<int, int> positionInScalar(const YAML::Node& node,
+                                                     std::size_t offset) const;
 
  private:
   std::string name_;

@@ -48,7 +48,8 @@ std::string quickInfeasibility(const Problem& p, Automata& a, RobotId r, const T
   std::string why;
   const search::Bound b = search::lowerBound(p, a.store, d.formula(q), r, s, active, dist, &why);
   if (std::isinf(b.team) || std::isinf(b.own))
-    return "the spec of " + name + " cannot be satisfied: " + (why.empty() ? "a target is unreachable" : why);
+    return "the spec of " + name +
+           " cannot be satisfied: " + (why.empty() ? "a target is unreachable" : why);
   return {};
 }
 
@@ -87,10 +88,12 @@ PlanResult planCentralized(const Problem& p, const search::SearchOptions& option
     return res;
   };
   for (RobotId r : everyone) {
-    if (std::string why = quickInfeasibility(p, a, r, s, everyone, dist); !why.empty()) return fail(why);
+    if (std::string why = quickInfeasibility(p, a, r, s, everyone, dist); !why.empty())
+      return fail(why);
   }
 
-  search::SearchResult sr = search::searchJoint(p, a.store, a.dfas, task(p, s, a, everyone, everyone), options);
+  search::SearchResult sr =
+      search::searchJoint(p, a.store, a.dfas, task(p, s, a, everyone, everyone), options);
   res.statesExpanded = sr.stats.expanded;
   res.statesStored = sr.stats.stored;
   if (sr.status == search::SearchStatus::Found) {
@@ -106,10 +109,11 @@ PlanResult planCentralized(const Problem& p, const search::SearchOptions& option
   for (RobotId r : everyone) {
     search::SearchOptions small = options;
     small.maxStates = std::min<std::size_t>(options.maxStates, 2'000'000);
-    search::SearchResult one = search::searchJoint(p, a.store, a.dfas, task(p, s, a, everyone, {r}), small);
+    search::SearchResult one =
+        search::searchJoint(p, a.store, a.dfas, task(p, s, a, everyone, {r}), small);
     if (one.status == search::SearchStatus::Exhausted) {
-      return fail("the spec of " + p.robot(r).name + " cannot be satisfied by any run of the team (" +
-                  one.reason + ")");
+      return fail("the spec of " + p.robot(r).name +
+                  " cannot be satisfied by any run of the team (" + one.reason + ")");
     }
     culprits += (culprits.empty() ? "" : ", ") + p.robot(r).name;
   }
@@ -138,13 +142,16 @@ PlanResult planSelfish(const Problem& p, const search::SearchOptions& options) {
     if (a.dfas[i].accepting(a.q[i])) continue;
     const std::vector<RobotId> alone{r};
     if (std::string why = quickInfeasibility(p, a, r, s, alone, dist); !why.empty())
-      return fail("selfish run: " + why + (i > 0 ? " (after the earlier robots' runs, acting alone)" : " (acting alone)"));
-    search::SearchResult sr = search::searchJoint(p, a.store, a.dfas, task(p, s, a, alone, alone), options);
+      return fail("selfish run: " + why +
+                  (i > 0 ? " (after the earlier robots' runs, acting alone)" : " (acting alone)"));
+    search::SearchResult sr =
+        search::searchJoint(p, a.store, a.dfas, task(p, s, a, alone, alone), options);
     res.statesExpanded += sr.stats.expanded;
     res.statesStored += sr.stats.stored;
     if (sr.status != search::SearchStatus::Found)
       return fail("selfish run: " + p.robot(r).name + " cannot satisfy its spec alone" +
-                  (sr.status == search::SearchStatus::Exhausted ? " (" + sr.reason + ")" : ": " + sr.reason));
+                  (sr.status == search::SearchStatus::Exhausted ? " (" + sr.reason + ")"
+                                                                : ": " + sr.reason));
     for (const Event& e : sr.events) {
       [[maybe_unused]] auto err = applyEvent(p, s, e);
       a.advance(s);
@@ -155,7 +162,8 @@ PlanResult planSelfish(const Problem& p, const search::SearchOptions& options) {
   if (!res.satisfied) {
     std::string names;
     for (std::size_t i = 0; i < p.robots.size(); ++i)
-      if (!res.robotSatisfied[i]) names += (names.empty() ? "" : ", ") + p.robot(RobotId::fromIndex(i)).name;
+      if (!res.robotSatisfied[i])
+        names += (names.empty() ? "" : ", ") + p.robot(RobotId::fromIndex(i)).name;
     res.reason = "selfish run: the later robots' runs violated the specs of " + names;
   }
   res.seconds = since(t0);

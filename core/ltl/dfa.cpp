@@ -57,9 +57,12 @@ void Dfa::enumerateLetters(std::size_t cap) {
     } else if (a.kind == AtomKind::Carry) {
       carryBits.push_back(bit);
     } else {
-      auto it = std::find_if(inBits.begin(), inBits.end(), [&](auto& p) { return p.first == a.object; });
-      if (it == inBits.end()) inBits.push_back({a.object, {bit}});
-      else it->second.push_back(bit);
+      auto it =
+          std::find_if(inBits.begin(), inBits.end(), [&](auto& p) { return p.first == a.object; });
+      if (it == inBits.end())
+        inBits.push_back({a.object, {bit}});
+      else
+        it->second.push_back(bit);
     }
   }
   double count = static_cast<double>(atBits.size() + 1) * static_cast<double>(carryBits.size() + 1);
@@ -84,7 +87,8 @@ void Dfa::enumerateLetters(std::size_t cap) {
         const std::size_t n = partial.size();
         if (carried && *carried == object) continue;  // a carried object lies nowhere
         for (int b : bits)
-          for (std::size_t k = 0; k < n; ++k) partial.push_back(partial[k] | (std::uint64_t{1} << b));
+          for (std::size_t k = 0; k < n; ++k)
+            partial.push_back(partial[k] | (std::uint64_t{1} << b));
       }
       out.insert(out.end(), partial.begin(), partial.end());
     }
@@ -98,7 +102,9 @@ void Dfa::explore(const Limits& limits) {
   std::vector<std::vector<State>> preds;
   for (State s = 0; s < formulas_.size(); ++s) {
     // Too big: stay lazy; then only `false` is known to be dead.
-    if (formulas_.size() > limits.maxStates || formulas_.size() * letters_.size() > limits.maxTransitions) return;
+    if (formulas_.size() > limits.maxStates ||
+        formulas_.size() * letters_.size() > limits.maxTransitions)
+      return;
     for (std::uint64_t letter : letters_) {
       const State t = step(s, letter);
       if (preds.size() < formulas_.size()) preds.resize(formulas_.size());

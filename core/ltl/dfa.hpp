@@ -59,7 +59,8 @@ class Dfa {
   };
   struct KeyHash {
     std::size_t operator()(const Key& k) const noexcept {
-      return static_cast<std::size_t>((k.letter * 0x9e3779b97f4a7c15ull) ^ (k.state * 0xc2b2ae35ull));
+      return static_cast<std::size_t>((k.letter * 0x9e3779b97f4a7c15ull) ^
+                                      (k.state * 0xc2b2ae35ull));
     }
   };
 

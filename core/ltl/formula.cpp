@@ -37,7 +37,8 @@ FormulaId FormulaStore::intern(Op op, AtomId atom, std::span<const FormulaId> ki
   for (FormulaId k : kids) key.kids.push_back(k.value);
   auto it = table_.find(key);
   if (it != table_.end()) return it->second;
-  Node n{op, atom, static_cast<std::uint32_t>(kids_.size()), static_cast<std::uint32_t>(kids.size())};
+  Node n{op, atom, static_cast<std::uint32_t>(kids_.size()),
+         static_cast<std::uint32_t>(kids.size())};
   kids_.insert(kids_.end(), kids.begin(), kids.end());
   FormulaId id = FormulaId::fromIndex(nodes_.size());
   nodes_.push_back(n);
@@ -54,11 +55,19 @@ AtomId FormulaStore::internAtom(const Atom& a) {
   return id;
 }
 
-FormulaId FormulaStore::atom(const Atom& a) { return intern(Op::Atom, internAtom(a), {}); }
-FormulaId FormulaStore::notAtom(const Atom& a) { return intern(Op::NotAtom, internAtom(a), {}); }
+FormulaId FormulaStore::atom(const Atom& a) {
+  return intern(Op::Atom, internAtom(a), {});
+}
+FormulaId FormulaStore::notAtom(const Atom& a) {
+  return intern(Op::NotAtom, internAtom(a), {});
+}
 
-FormulaId FormulaStore::andOf(std::span<const FormulaId> kids) { return junction(Op::And, kids); }
-FormulaId FormulaStore::orOf(std::span<const FormulaId> kids) { return junction(Op::Or, kids); }
+FormulaId FormulaStore::andOf(std::span<const FormulaId> kids) {
+  return junction(Op::And, kids);
+}
+FormulaId FormulaStore::orOf(std::span<const FormulaId> kids) {
+  return junction(Op::Or, kids);
+}
 
 // And/Or in normal form. For Or, "absorbing" is true and "neutral" false; positive atoms that
 // exclude each other make a conjunction false, and negated atoms that exclude each other make a
@@ -260,10 +269,14 @@ std::string FormulaStore::toString(FormulaId f,
     return s;
   };
   switch (op(f)) {
-    case Op::True: return "true";
-    case Op::False: return "false";
-    case Op::Atom: return name(atoms_[atomOf(f).index()]);
-    case Op::NotAtom: return "!" + name(atoms_[atomOf(f).index()]);
+    case Op::True:
+      return "true";
+    case Op::False:
+      return "false";
+    case Op::Atom:
+      return name(atoms_[atomOf(f).index()]);
+    case Op::NotAtom:
+      return "!" + name(atoms_[atomOf(f).index()]);
     case Op::And:
     case Op::Or: {
       std::string s;
@@ -273,8 +286,10 @@ std::string FormulaStore::toString(FormulaId f,
       }
       return s;
     }
-    case Op::Until: return paren(kids(f)[0]) + " U " + paren(kids(f)[1]);
-    case Op::Finally: return "F " + paren(kids(f)[0]);
+    case Op::Until:
+      return paren(kids(f)[0]) + " U " + paren(kids(f)[1]);
+    case Op::Finally:
+      return "F " + paren(kids(f)[0]);
   }
   return "?";
 }

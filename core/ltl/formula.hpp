@@ -41,8 +41,8 @@ enum class Op : std::uint8_t { False, True, Atom, NotAtom, And, Or, Until, Final
 /// Every constructor returns the canonical id of its result: `&`/`|` are flattened, sorted by
 /// id, deduplicated and constant-folded, `p & !p` is false, two mutually exclusive atoms in a
 /// conjunction are false (and dually for `|`), and simple absorptions apply
-/// (`x | (x & y) = x`, `x | F x = F x`, `x & (y U x) = x`, ...). Formulas live as long as the store.
-/// Not thread-safe.
+/// (`x | (x & y) = x`, `x | F x = F x`, `x & (y U x) = x`, ...). Formulas live as long as the
+/// store. Not thread-safe.
 class FormulaStore {
  public:
   FormulaStore();

@@ -5,11 +5,30 @@
 namespace lockstep::core::ltl {
 namespace {
 
-bool isWordStart(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
-bool isWordChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
-bool isNameChar(char c) { return isWordChar(c) || c == '.' || c == '-'; }
+bool isWordStart(char c) {
+  return std::isalpha(static_cast<unsigned char>(c)) || c == '_';
+}
+bool isWordChar(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+}
+bool isNameChar(char c) {
+  return isWordChar(c) || c == '.' || c == '-';
+}
 
-enum class Tok : std::uint8_t { End, LParen, RParen, Comma, Not, And, Or, Implies, Diamond, Box, Word, Bad };
+enum class Tok : std::uint8_t {
+  End,
+  LParen,
+  RParen,
+  Comma,
+  Not,
+  And,
+  Or,
+  Implies,
+  Diamond,
+  Box,
+  Word,
+  Bad
+};
 
 struct Token {
   Tok kind = Tok::End;
@@ -23,7 +42,8 @@ class Parser {
 
   SyntaxTree run() {
     int root = parseImplies();
-    if (!failed() && tok_.kind != Tok::End) fail(tok_.pos, "unexpected " + describe(tok_) + " after the end of the formula");
+    if (!failed() && tok_.kind != Tok::End)
+      fail(tok_.pos, "unexpected " + describe(tok_) + " after the end of the formula");
     if (!failed()) tree_.root = root;
     return std::move(tree_);
   }
@@ -37,9 +57,12 @@ class Parser {
 
   static std::string describe(const Token& t) {
     switch (t.kind) {
-      case Tok::End: return "end of formula";
-      case Tok::Bad: return "character '" + std::string(t.text) + "'";
-      default: return "'" + std::string(t.text) + "'";
+      case Tok::End:
+        return "end of formula";
+      case Tok::Bad:
+        return "character '" + std::string(t.text) + "'";
+      default:
+        return "'" + std::string(t.text) + "'";
     }
   }
 
@@ -74,7 +97,9 @@ class Parser {
     // One UTF-8 sequence at most, so the message shows a whole character.
     std::size_t n = 1;
     if ((static_cast<unsigned char>(c) & 0xC0) == 0xC0) {
-      while (i_ + n < text_.size() && (static_cast<unsigned char>(text_[i_ + n]) & 0xC0) == 0x80 && n < 4) ++n;
+      while (i_ + n < text_.size() && (static_cast<unsigned char>(text_[i_ + n]) & 0xC0) == 0x80 &&
+             n < 4)
+        ++n;
     }
     single(Tok::Bad, n);
   }
@@ -150,10 +175,14 @@ class Parser {
     int l = parseUnary();
     if (failed()) return -1;
     SyntaxOp op;
-    if (isWord("U")) op = SyntaxOp::Until;
-    else if (isWord("R")) op = SyntaxOp::Release;
-    else if (isWord("W")) op = SyntaxOp::WeakUntil;
-    else return l;
+    if (isWord("U"))
+      op = SyntaxOp::Until;
+    else if (isWord("R"))
+      op = SyntaxOp::Release;
+    else if (isWord("W"))
+      op = SyntaxOp::WeakUntil;
+    else
+      return l;
     std::size_t pos = tok_.pos;
     advance();
     int r = parseUntil();
@@ -166,11 +195,16 @@ class Parser {
     if (failed()) return -1;
     SyntaxOp op;
     bool prefix = true;
-    if (tok_.kind == Tok::Not) op = SyntaxOp::Not;
-    else if (tok_.kind == Tok::Diamond || isWord("F")) op = SyntaxOp::Finally;
-    else if (tok_.kind == Tok::Box || isWord("G")) op = SyntaxOp::Globally;
-    else if (isWord("X")) op = SyntaxOp::Next;
-    else prefix = false;
+    if (tok_.kind == Tok::Not)
+      op = SyntaxOp::Not;
+    else if (tok_.kind == Tok::Diamond || isWord("F"))
+      op = SyntaxOp::Finally;
+    else if (tok_.kind == Tok::Box || isWord("G"))
+      op = SyntaxOp::Globally;
+    else if (isWord("X"))
+      op = SyntaxOp::Next;
+    else
+      prefix = false;
     if (!prefix) return parsePrimary();
     std::size_t pos = tok_.pos;
     advance();
@@ -255,7 +289,8 @@ class Parser {
       return -1;
     }
     if (tok_.kind == Tok::End) {
-      fail(tok_.pos, tree_.nodes.empty() && tok_.pos == 0 ? "empty formula" : "unexpected end of formula");
+      fail(tok_.pos,
+           tree_.nodes.empty() && tok_.pos == 0 ? "empty formula" : "unexpected end of formula");
       return -1;
     }
     fail(tok_.pos, "unexpected " + describe(tok_));
@@ -271,25 +306,42 @@ class Parser {
 
 }  // namespace
 
-SyntaxTree parseLtl(std::string_view text) { return Parser(text).run(); }
+SyntaxTree parseLtl(std::string_view text) {
+  return Parser(text).run();
+}
 
 std::string_view opName(SyntaxOp op) {
   switch (op) {
-    case SyntaxOp::True: return "true";
-    case SyntaxOp::False: return "false";
-    case SyntaxOp::At: return "at";
-    case SyntaxOp::In: return "in";
-    case SyntaxOp::Carry: return "carry";
-    case SyntaxOp::Not: return "!";
-    case SyntaxOp::And: return "&";
-    case SyntaxOp::Or: return "|";
-    case SyntaxOp::Implies: return "->";
-    case SyntaxOp::Until: return "U";
-    case SyntaxOp::Finally: return "F";
-    case SyntaxOp::Globally: return "G";
-    case SyntaxOp::Next: return "X";
-    case SyntaxOp::Release: return "R";
-    case SyntaxOp::WeakUntil: return "W";
+    case SyntaxOp::True:
+      return "true";
+    case SyntaxOp::False:
+      return "false";
+    case SyntaxOp::At:
+      return "at";
+    case SyntaxOp::In:
+      return "in";
+    case SyntaxOp::Carry:
+      return "carry";
+    case SyntaxOp::Not:
+      return "!";
+    case SyntaxOp::And:
+      return "&";
+    case SyntaxOp::Or:
+      return "|";
+    case SyntaxOp::Implies:
+      return "->";
+    case SyntaxOp::Until:
+      return "U";
+    case SyntaxOp::Finally:
+      return "F";
+    case SyntaxOp::Globally:
+      return "G";
+    case SyntaxOp::Next:
+      return "X";
+    case SyntaxOp::Release:
+      return "R";
+    case SyntaxOp::WeakUntil:
+      return "W";
   }
   return "?";
 }

@@ -11,19 +11,31 @@ namespace lockstep::core::ltl {
 /// Operators of the surface syntax, including the ones that are parsed only to be rejected
 /// (G, X, R, W are not co-safe).
 enum class SyntaxOp : std::uint8_t {
-  True, False, At, In, Carry,
-  Not, And, Or, Implies, Until, Finally,
-  Globally, Next, Release, WeakUntil,
+  True,
+  False,
+  At,
+  In,
+  Carry,
+  Not,
+  And,
+  Or,
+  Implies,
+  Until,
+  Finally,
+  Globally,
+  Next,
+  Release,
+  WeakUntil,
 };
 
 /// One node of a parsed formula. Children are indices into SyntaxTree::nodes.
 struct SyntaxNode {
   SyntaxOp op = SyntaxOp::True;
-  std::size_t pos = 0;     ///< 0-based offset of the operator (or atom keyword) in the text
-  int left = -1;           ///< first operand (unary operand for prefix operators)
-  int right = -1;          ///< second operand of binary operators
-  std::string name1;       ///< at(R): R; in(O,R): O; carry(O): O
-  std::string name2;       ///< in(O,R): R
+  std::size_t pos = 0;  ///< 0-based offset of the operator (or atom keyword) in the text
+  int left = -1;        ///< first operand (unary operand for prefix operators)
+  int right = -1;       ///< second operand of binary operators
+  std::string name1;    ///< at(R): R; in(O,R): O; carry(O): O
+  std::string name2;    ///< in(O,R): R
   std::size_t name1Pos = 0;
   std::size_t name2Pos = 0;
 };

@@ -95,16 +95,18 @@ class Translator {
       }
       case SyntaxOp::Until: {
         if (!positive)
-          return fail(n.pos, "negated 'U' is not co-safe (it becomes a release); "
-                             "specifications must be co-safe");
+          return fail(n.pos,
+                      "negated 'U' is not co-safe (it becomes a release); "
+                      "specifications must be co-safe");
         FormulaId l = nnf(n.left, true);
         FormulaId r = nnf(n.right, true);
         return store_.until(l, r);
       }
       case SyntaxOp::Finally: {
         if (!positive)
-          return fail(n.pos, "negated 'F' is not co-safe (it means 'always not'); "
-                             "specifications must be co-safe");
+          return fail(n.pos,
+                      "negated 'F' is not co-safe (it means 'always not'); "
+                      "specifications must be co-safe");
         return store_.finally(nnf(n.left, true));
       }
       case SyntaxOp::Globally:
@@ -141,14 +143,16 @@ CompileResult compileSpec(std::string_view text, FormulaStore& store, const Name
   if (text.size() > kMaxSpecLength) {
     CompileResult r;
     r.formula = store.falseF();
-    r.errors.push_back({0, "specification is longer than " + std::to_string(kMaxSpecLength) + " characters"});
+    r.errors.push_back(
+        {0, "specification is longer than " + std::to_string(kMaxSpecLength) + " characters"});
     return r;
   }
   SyntaxTree tree = parseLtl(text);
   if (tree.nodes.size() > kMaxSpecNodes) {
     CompileResult r;
     r.formula = store.falseF();
-    r.errors.push_back({0, "specification has more than " + std::to_string(kMaxSpecNodes) + " operators and atoms"});
+    r.errors.push_back({0, "specification has more than " + std::to_string(kMaxSpecNodes) +
+                               " operators and atoms"});
     return r;
   }
   return translate(tree, store, names);

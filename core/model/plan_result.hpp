@@ -18,7 +18,7 @@ struct PlanResult {
   std::string reason;                ///< when !satisfied: names robots/objects and why
   std::size_t statesExpanded = 0;    ///< search effort, summed over all searches
   std::size_t statesStored = 0;
-  double seconds = 0.0;              ///< planning wall time
+  double seconds = 0.0;  ///< planning wall time
 };
 
 /// Fills cost, robotCost, robotSatisfied and satisfied from a replay of `result.events`.

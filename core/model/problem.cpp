@@ -16,10 +16,12 @@ std::optional<ObjectId> Problem::findObject(std::string_view n) const {
 
 std::string Problem::atomText(const ltl::Atom& a) const {
   switch (a.kind) {
-    case ltl::AtomKind::At: return "at(" + workspace.regionName(a.region) + ")";
+    case ltl::AtomKind::At:
+      return "at(" + workspace.regionName(a.region) + ")";
     case ltl::AtomKind::In:
       return "in(" + objects[a.object.index()].name + ", " + workspace.regionName(a.region) + ")";
-    case ltl::AtomKind::Carry: return "carry(" + objects[a.object.index()].name + ")";
+    case ltl::AtomKind::Carry:
+      return "carry(" + objects[a.object.index()].name + ")";
   }
   return "?";
 }

@@ -20,10 +20,10 @@ struct Costs {
 
 /// Physical parameters from the scenario (used by physics/ and render/).
 struct PhysicsParams {
-  double robotRadius = 0.2;   ///< metres
-  double objectRadius = 0.12; ///< metres
-  double maxSpeed = 1.0;      ///< m/s
-  double maxAccel = 2.0;      ///< m/s^2
+  double robotRadius = 0.2;    ///< metres
+  double objectRadius = 0.12;  ///< metres
+  double maxSpeed = 1.0;       ///< m/s
+  double maxAccel = 2.0;       ///< m/s^2
 };
 
 /// A robot of the team: where it starts, what it must achieve, what its actions cost.

@@ -30,7 +30,8 @@ std::optional<std::string> applyEvent(const Problem& p, TeamState& s, const Even
       if (e.from != at) return rn + " is not in " + p.workspace.regionName(e.from);
       auto nb = p.workspace.neighbours(at);
       if (!e.to.valid() || std::find(nb.begin(), nb.end(), e.to) == nb.end())
-        return rn + " cannot move from " + p.workspace.regionName(at) + " to a region that is not adjacent";
+        return rn + " cannot move from " + p.workspace.regionName(at) +
+               " to a region that is not adjacent";
       s.robotAt[e.robot.index()] = e.to;
       return std::nullopt;
     }
@@ -57,9 +58,12 @@ std::optional<std::string> applyEvent(const Problem& p, TeamState& s, const Even
 
 bool holds(const ltl::Atom& atom, RobotId robot, const TeamState& s) {
   switch (atom.kind) {
-    case ltl::AtomKind::At: return s.robotAt[robot.index()] == atom.region;
-    case ltl::AtomKind::In: return s.objectAt[atom.object.index()] == atom.region;
-    case ltl::AtomKind::Carry: return s.carrying[robot.index()] == atom.object;
+    case ltl::AtomKind::At:
+      return s.robotAt[robot.index()] == atom.region;
+    case ltl::AtomKind::In:
+      return s.objectAt[atom.object.index()] == atom.region;
+    case ltl::AtomKind::Carry:
+      return s.carrying[robot.index()] == atom.object;
   }
   return false;
 }
@@ -75,15 +79,19 @@ std::uint64_t letterOf(const ltl::FormulaStore& store, const ltl::Dfa& dfa, Robo
 
 double actionCost(const Costs& c, ActionKind k) {
   switch (k) {
-    case ActionKind::Move: return c.move;
-    case ActionKind::Pick: return c.pick;
-    case ActionKind::Drop: return c.drop;
+    case ActionKind::Move:
+      return c.move;
+    case ActionKind::Pick:
+      return c.pick;
+    case ActionKind::Drop:
+      return c.drop;
   }
   return 0.0;
 }
 
 bool RunReport::allSatisfied() const {
-  return legal && std::all_of(robotSatisfied.begin(), robotSatisfied.end(), [](bool b) { return b; });
+  return legal &&
+         std::all_of(robotSatisfied.begin(), robotSatisfied.end(), [](bool b) { return b; });
 }
 
 RunReport replay(const Problem& p, const std::vector<Event>& events) {
@@ -108,7 +116,8 @@ RunReport replay(const Problem& p, const std::vector<Event>& events) {
       rep.errorIndex = k;
       break;
     }
-    rep.robotCost[events[k].robot.index()] += actionCost(p.robot(events[k].robot).costs, events[k].kind);
+    rep.robotCost[events[k].robot.index()] +=
+        actionCost(p.robot(events[k].robot).costs, events[k].kind);
     advance();
   }
   rep.robotSatisfied.resize(p.robots.size());

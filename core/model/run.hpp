@@ -53,10 +53,10 @@ double actionCost(const Costs& c, ActionKind k);
 /// The outcome of replaying an event list.
 struct RunReport {
   bool legal = true;
-  std::string error;                ///< first illegal event, when !legal
+  std::string error;  ///< first illegal event, when !legal
   std::size_t errorIndex = 0;
-  std::vector<double> robotCost;    ///< per robot
-  std::vector<bool> robotSatisfied; ///< per robot, by progression of its spec
+  std::vector<double> robotCost;     ///< per robot
+  std::vector<bool> robotSatisfied;  ///< per robot, by progression of its spec
   double cost = 0.0;
   [[nodiscard]] bool allSatisfied() const;
 };

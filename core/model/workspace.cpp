@@ -27,7 +27,8 @@ Workspace::Workspace(std::string name, std::vector<std::vector<bool>> rows, doub
   byName_.reserve(names_.size() * 2);
   for (std::size_t i = 0; i < cells_.size(); ++i) {
     byName_[names_[i]] = RegionId::fromIndex(i);
-    if (names_[i] != defaultName(cells_[i])) replaced_[defaultName(cells_[i])] = RegionId::fromIndex(i);
+    if (names_[i] != defaultName(cells_[i]))
+      replaced_[defaultName(cells_[i])] = RegionId::fromIndex(i);
   }
 
   offsets_.reserve(cells_.size() + 1);
@@ -42,7 +43,9 @@ Workspace::Workspace(std::string name, std::vector<std::vector<bool>> rows, doub
   }
 }
 
-bool Workspace::isFree(Cell c) const { return regionAt(c).has_value(); }
+bool Workspace::isFree(Cell c) const {
+  return regionAt(c).has_value();
+}
 
 std::optional<RegionId> Workspace::regionAt(Cell c) const {
   if (c.row < 0 || c.col < 0 || c.row >= rows_ || c.col >= cols_) return std::nullopt;
@@ -72,7 +75,9 @@ std::pair<double, double> Workspace::centre(RegionId r) const {
   return {(c.col + 0.5) * cellSize_, (rows_ - 1 - c.row + 0.5) * cellSize_};
 }
 
-Box Workspace::bounds() const { return {0.0, 0.0, cols_ * cellSize_, rows_ * cellSize_}; }
+Box Workspace::bounds() const {
+  return {0.0, 0.0, cols_ * cellSize_, rows_ * cellSize_};
+}
 
 std::vector<std::uint32_t> Workspace::bfs(RegionId from) const {
   std::vector<std::uint32_t> dist(cells_.size(), kUnreachable);

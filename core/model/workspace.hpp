@@ -55,8 +55,7 @@ class Workspace {
 
   /// Adjacent regions (4-connected), in the fixed order up, left, right, down.
   [[nodiscard]] std::span<const RegionId> neighbours(RegionId r) const {
-    return {adjacency_.data() + offsets_[r.index()],
-            adjacency_.data() + offsets_[r.index() + 1]};
+    return {adjacency_.data() + offsets_[r.index()], adjacency_.data() + offsets_[r.index() + 1]};
   }
 
   /// Centre of a region in world coordinates (metres).

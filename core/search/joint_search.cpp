@@ -34,7 +34,8 @@ class JointSearch {
   SearchResult run() {
     const auto t0 = std::chrono::steady_clock::now();
     SearchResult res = search();
-    res.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    res.stats.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return res;
   }
 
@@ -75,7 +76,8 @@ class JointSearch {
       robotField_.push_back(field(regionBits_));
       carryField_.push_back(field(bitsFor(p_.objects.size() + 1)));
     }
-    for (std::size_t o = 0; o < p_.objects.size(); ++o) placeField_.push_back(field(bitsFor(R + 1)));
+    for (std::size_t o = 0; o < p_.objects.size(); ++o)
+      placeField_.push_back(field(bitsFor(R + 1)));
     for (RobotId r : task_.tracked) {
       const ltl::Dfa& d = dfas_[r.index()];
       const unsigned bits = d.complete() ? bitsFor(d.size()) : 16u;
@@ -121,7 +123,8 @@ class JointSearch {
       const auto v = get(key, placeField_[o]);
       s.objectAt[o] = v == R ? RegionId() : RegionId(static_cast<RegionId::Rep>(v));
     }
-    for (std::size_t t = 0; t < q.size(); ++t) q[t] = static_cast<ltl::Dfa::State>(get(key, dfaField_[t]));
+    for (std::size_t t = 0; t < q.size(); ++t)
+      q[t] = static_cast<ltl::Dfa::State>(get(key, dfaField_[t]));
   }
 
   // --- heuristic -----------------------------------------------------------------------------
@@ -141,7 +144,8 @@ class JointSearch {
       teamMax = std::max(teamMax, b.team);
       if (std::isinf(teamMax) || std::isinf(ownSum)) return kInf;
       for (ObjectId o : objectsOf(t, q[t])) {
-        const double need = objectLowerBound(p_, store_, f, tracked_[t].robot, s, task_.active, dist_, o);
+        const double need =
+            objectLowerBound(p_, store_, f, tracked_[t].robot, s, task_.active, dist_, o);
         objectNeed_[o.index()] = std::max(objectNeed_[o.index()], need);
       }
     }
@@ -189,8 +193,10 @@ class JointSearch {
     const std::size_t n = pending_.size();
     if (pendingKeys_.size() < (n + 1) * words_) pendingKeys_.resize(2 * (n + 1) * words_);
     std::uint64_t* key = pendingKeys_.data() + n * words_;
-    if (words_ == 1) key[0] = base_[0];
-    else std::copy(base_, base_ + words_, key);
+    if (words_ == 1)
+      key[0] = base_[0];
+    else
+      std::copy(base_, base_ + words_, key);
     return key;
   }
 
@@ -198,7 +204,9 @@ class JointSearch {
     ++stats_.generated;
     const std::uint64_t* key = pendingKeys_.data() + pending_.size() * words_;
     // Going straight back to the parent never improves it (costs are positive).
-    if (parentKey_ && (words_ == 1 ? key[0] == parentKey_[0] : std::equal(key, key + words_, parentKey_))) return;
+    if (parentKey_ &&
+        (words_ == 1 ? key[0] == parentKey_[0] : std::equal(key, key + words_, parentKey_)))
+      return;
     const std::uint64_t h = table_.hashOf(key);
     table_.prefetch(h);
     pending_.push_back({g, h, parent, how});
@@ -235,7 +243,8 @@ class JointSearch {
   void expand(std::uint32_t idx, double g) {
     const auto& regions = p_.workspace;
     base_ = table_.key(idx);
-    parentKey_ = table_.parent(idx) == StateTable::kNoParent ? nullptr : table_.key(table_.parent(idx));
+    parentKey_ =
+        table_.parent(idx) == StateTable::kNoParent ? nullptr : table_.key(table_.parent(idx));
     const std::size_t R = regions.regionCount();
     for (std::size_t a = 0; a < task_.active.size(); ++a) {
       const RobotId r = task_.active[a];
@@ -246,7 +255,8 @@ class JointSearch {
       const std::size_t ts = static_cast<std::size_t>(t);
       // Moves. Only the mover's own `at` atoms change; the others' letters repeat (stuttering).
       for (RegionId nb : regions.neighbours(here)) {
-        const bool changes = t >= 0 && (tracked_[ts].atRegion[here.index()] || tracked_[ts].atRegion[nb.index()]);
+        const bool changes =
+            t >= 0 && (tracked_[ts].atRegion[here.index()] || tracked_[ts].atRegion[nb.index()]);
         std::uint64_t* key = beginSuccessor();
         set(key, robotField_[a], nb.value);
         if (changes) {
@@ -361,8 +371,10 @@ class JointSearch {
       info.objectUse.assign(p_.objects.size(), 0);
       for (ltl::AtomId a : dfas_[r.index()].atoms()) {
         const ltl::Atom& atom = store_.atomInfo(a);
-        if (atom.kind == ltl::AtomKind::At) info.atRegion[atom.region.index()] = 1;
-        else info.objectUse[atom.object.index()] = 1;
+        if (atom.kind == ltl::AtomKind::At)
+          info.atRegion[atom.region.index()] = 1;
+        else
+          info.objectUse[atom.object.index()] = 1;
       }
       tracked_.push_back(std::move(info));
     }
@@ -430,18 +442,20 @@ class JointSearch {
       if (table_.size() > opt_.maxStates || overflow_) {
         res.status = SearchStatus::LimitReached;
         res.reason = overflow_ ? "an automaton grew beyond the packed state (65,536 states)"
-                               : "the search stopped after storing " + std::to_string(table_.size()) +
-                                     " joint states (--max-states)";
+                               : "the search stopped after storing " +
+                                     std::to_string(table_.size()) + " joint states (--max-states)";
         break;
       }
     }
-    if (open_.empty() && res.status != SearchStatus::Found && res.status != SearchStatus::LimitReached) {
+    if (open_.empty() && res.status != SearchStatus::Found &&
+        res.status != SearchStatus::LimitReached) {
       res.status = SearchStatus::Exhausted;
       res.reason = "all " + std::to_string(table_.size()) + " reachable joint states were explored";
     }
     stats_.stored = table_.size();
     stats_.bytes = table_.bytes() + open_.bytes();
-    res.stats = SearchStats{stats_.expanded, stats_.generated, stats_.stored, stats_.bytes, totalBits_, 0.0};
+    res.stats = SearchStats{stats_.expanded, stats_.generated, stats_.stored,
+                            stats_.bytes,    totalBits_,       0.0};
     return res;
   }
 
@@ -517,7 +531,9 @@ struct BoundContext {
         if (positive) {
           if (here == a.region) return {0, 0};
           const double c = robotActive ? d(here, a.region) * w.move : kInf;
-          if (std::isinf(c)) explain(rname(robot) + " cannot reach region " + region(a.region) + " from " + region(here));
+          if (std::isinf(c))
+            explain(rname(robot) + " cannot reach region " + region(a.region) + " from " +
+                    region(here));
           return {c, c};
         }
         if (here != a.region) return {0, 0};
@@ -537,7 +553,8 @@ struct BoundContext {
           const RegionId at = s.objectAt[a.object.index()];
           double c = w.pick + (held.valid() ? w.drop : 0.0);
           if (at.valid()) c += d(here, at) * w.move;
-          if (std::isinf(c)) explain(rname(robot) + " cannot reach object " + on + " from " + region(here));
+          if (std::isinf(c))
+            explain(rname(robot) + " cannot reach object " + on + " from " + region(here));
           return {c, c};
         }
         if (held != a.object) return {0, 0};
@@ -564,7 +581,8 @@ struct BoundContext {
             }
             best = std::min(best, c);
           }
-          if (std::isinf(best)) explain("no robot can bring " + on + " to region " + region(a.region));
+          if (std::isinf(best))
+            explain("no robot can bring " + on + " to region " + region(a.region));
           return {best, 0};
         }
         if (at != a.region) return {0, 0};
@@ -572,7 +590,8 @@ struct BoundContext {
           const Costs& wj = p.robot(j).costs;
           best = std::min(best, d(s.robotAt[j.index()], at) * wj.move + wj.pick);
         }
-        if (std::isinf(best)) explain("no robot can take " + on + " out of region " + region(a.region));
+        if (std::isinf(best))
+          explain("no robot can take " + on + " out of region " + region(a.region));
         return {best, 0};
       }
     }
@@ -606,10 +625,14 @@ struct BoundContext {
   double objectEval(ltl::FormulaId f, ObjectId o) {
     using ltl::Op;
     switch (store.op(f)) {
-      case Op::True: return 0.0;
-      case Op::False: return kInf;
-      case Op::Atom: return objectAtom(store.atomInfo(store.atomOf(f)), true, o);
-      case Op::NotAtom: return objectAtom(store.atomInfo(store.atomOf(f)), false, o);
+      case Op::True:
+        return 0.0;
+      case Op::False:
+        return kInf;
+      case Op::Atom:
+        return objectAtom(store.atomInfo(store.atomOf(f)), true, o);
+      case Op::NotAtom:
+        return objectAtom(store.atomInfo(store.atomOf(f)), false, o);
       case Op::And: {
         double b = 0.0;
         for (ltl::FormulaId k : store.kids(f)) b = std::max(b, objectEval(k, o));
@@ -620,8 +643,10 @@ struct BoundContext {
         for (ltl::FormulaId k : store.kids(f)) b = std::min(b, objectEval(k, o));
         return b;
       }
-      case Op::Finally: return objectEval(store.kids(f)[0], o);
-      case Op::Until: return objectEval(store.kids(f)[1], o);
+      case Op::Finally:
+        return objectEval(store.kids(f)[0], o);
+      case Op::Until:
+        return objectEval(store.kids(f)[1], o);
     }
     return 0.0;
   }
@@ -629,10 +654,14 @@ struct BoundContext {
   Bound eval(ltl::FormulaId f) {
     using ltl::Op;
     switch (store.op(f)) {
-      case Op::True: return {0, 0};
-      case Op::False: return {kInf, kInf};
-      case Op::Atom: return atom(store.atomInfo(store.atomOf(f)), true);
-      case Op::NotAtom: return atom(store.atomInfo(store.atomOf(f)), false);
+      case Op::True:
+        return {0, 0};
+      case Op::False:
+        return {kInf, kInf};
+      case Op::Atom:
+        return atom(store.atomInfo(store.atomOf(f)), true);
+      case Op::NotAtom:
+        return atom(store.atomInfo(store.atomOf(f)), false);
       case Op::And: {
         Bound b{0, 0};
         for (ltl::FormulaId k : store.kids(f)) {
@@ -652,8 +681,10 @@ struct BoundContext {
         }
         return b;
       }
-      case Op::Finally: return eval(store.kids(f)[0]);
-      case Op::Until: return eval(store.kids(f)[1]);
+      case Op::Finally:
+        return eval(store.kids(f)[0]);
+      case Op::Until:
+        return eval(store.kids(f)[1]);
     }
     return {0, 0};
   }

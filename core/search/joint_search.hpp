@@ -19,7 +19,9 @@ struct SearchOptions {
 };
 
 /// Default options: 10 million states, heuristic on.
-inline SearchOptions defaultSearchOptions() { return {}; }
+inline SearchOptions defaultSearchOptions() {
+  return {};
+}
 
 enum class SearchStatus {
   Found,         ///< an optimal run was found

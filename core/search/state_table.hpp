@@ -18,10 +18,14 @@ class StateTable {
  public:
   static constexpr std::uint32_t kNoParent = 0xffffffffu;
 
-  explicit StateTable(std::size_t words) : words_(words), stride_(words + 1) { slots_.assign(1024, 0); }
+  explicit StateTable(std::size_t words) : words_(words), stride_(words + 1) {
+    slots_.assign(1024, 0);
+  }
 
   /// Finds `key` (words() words) or adds it; returns its index and whether it was added.
-  std::pair<std::uint32_t, bool> insert(const std::uint64_t* key) { return insert(key, hashOf(key)); }
+  std::pair<std::uint32_t, bool> insert(const std::uint64_t* key) {
+    return insert(key, hashOf(key));
+  }
 
   /// The same with `h == hashOf(key)` computed beforehand.
   std::pair<std::uint32_t, bool> insert(const std::uint64_t* key, std::uint64_t h) {
@@ -40,8 +44,10 @@ class StateTable {
     const auto idx = static_cast<std::uint32_t>(size());
     slots_[i] = (static_cast<std::uint64_t>(tag) << 32) | idx;
     if (parent_.size() == parent_.capacity()) reserve(parent_.size() + parent_.size() / 2 + 1024);
-    if (words_ == 1) keys_.push_back(key[0]);
-    else keys_.insert(keys_.end(), key, key + words_);
+    if (words_ == 1)
+      keys_.push_back(key[0]);
+    else
+      keys_.insert(keys_.end(), key, key + words_);
     keys_.push_back(0);  // g = +0.0
     h_.push_back(0.0f);
     parent_.push_back(kNoParent);
@@ -72,8 +78,12 @@ class StateTable {
 
   [[nodiscard]] std::size_t size() const { return parent_.size(); }
   [[nodiscard]] std::size_t words() const { return words_; }
-  [[nodiscard]] const std::uint64_t* key(std::uint32_t i) const { return keys_.data() + i * stride_; }
-  [[nodiscard]] double g(std::uint32_t i) const { return std::bit_cast<double>(keys_[i * stride_ + words_]); }
+  [[nodiscard]] const std::uint64_t* key(std::uint32_t i) const {
+    return keys_.data() + i * stride_;
+  }
+  [[nodiscard]] double g(std::uint32_t i) const {
+    return std::bit_cast<double>(keys_[i * stride_ + words_]);
+  }
   [[nodiscard]] double h(std::uint32_t i) const { return static_cast<double>(h_[i]); }
   [[nodiscard]] std::uint32_t parent(std::uint32_t i) const { return parent_[i]; }
   [[nodiscard]] std::uint32_t how(std::uint32_t i) const { return how_[i]; }
@@ -92,8 +102,9 @@ class StateTable {
 
   /// Bytes held (capacity, not just size).
   [[nodiscard]] std::size_t bytes() const {
-    return keys_.capacity() * sizeof(std::uint64_t) + h_.capacity() * sizeof(float) + parent_.capacity() * sizeof(std::uint32_t) +
-           how_.capacity() * sizeof(std::uint32_t) + slots_.capacity() * sizeof(std::uint64_t);
+    return keys_.capacity() * sizeof(std::uint64_t) + h_.capacity() * sizeof(float) +
+           parent_.capacity() * sizeof(std::uint32_t) + how_.capacity() * sizeof(std::uint32_t) +
+           slots_.capacity() * sizeof(std::uint64_t);
   }
 
  private:
@@ -139,7 +150,7 @@ class StateTable {
   using Array = std::vector<T, HugePageAllocator<T>>;
 
   std::size_t words_;
-  std::size_t stride_;          // words_ key words, then the cost g as bits
+  std::size_t stride_;  // words_ key words, then the cost g as bits
   Array<std::uint64_t> keys_;
   Array<float> h_;
   Array<std::uint32_t> parent_;

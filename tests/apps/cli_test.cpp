@@ -28,7 +28,9 @@ CliRun run(const std::string& args) {
   return r;
 }
 
-std::string lib(const char* f) { return lockstep::testing::libraryFile(f).string(); }
+std::string lib(const char* f) {
+  return lockstep::testing::libraryFile(f).string();
+}
 
 TEST(Cli, PlanPrintsTheContractJsonAndExitsZero) {
   const CliRun r = run("plan " + lib("example-1.yaml") + " --planner centralized --json");
@@ -37,8 +39,13 @@ TEST(Cli, PlanPrintsTheContractJsonAndExitsZero) {
   EXPECT_NE(r.out.find("\"planner\": \"centralized\""), std::string::npos);
   EXPECT_NE(r.out.find("\"satisfied\": true"), std::string::npos);
   EXPECT_NE(r.out.find("\"cost\": 6,"), std::string::npos);
-  EXPECT_NE(r.out.find("{\"robot\": \"r1\", \"action\": \"pick\", \"object\": \"o1\", \"region\": \"p5\""), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("{\"robot\": \"r1\", \"action\": \"move\", \"from\": \"p5\", \"to\": \"p4\""), std::string::npos);
+  EXPECT_NE(r.out.find(
+                "{\"robot\": \"r1\", \"action\": \"pick\", \"object\": \"o1\", \"region\": \"p5\""),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(
+      r.out.find("{\"robot\": \"r1\", \"action\": \"move\", \"from\": \"p5\", \"to\": \"p4\""),
+      std::string::npos);
 }
 
 TEST(Cli, PlanWithoutJsonPrintsATable) {
@@ -54,7 +61,11 @@ TEST(Cli, InfeasibleScenarioExitsOneWithAReason) {
   const CliRun r = run("plan " + f.string() + " --json");
   EXPECT_EQ(r.status, 1) << r.out;
   EXPECT_NE(r.out.find("\"satisfied\": false"), std::string::npos);
-  EXPECT_NE(r.out.find("\"reason\": \"the spec of r1 cannot be satisfied: r1 cannot reach region p5 from p1\""), std::string::npos) << r.out;
+  EXPECT_NE(
+      r.out.find(
+          "\"reason\": \"the spec of r1 cannot be satisfied: r1 cannot reach region p5 from p1\""),
+      std::string::npos)
+      << r.out;
 }
 
 TEST(Cli, BadInputExitsTwoWithOneLine) {
@@ -62,7 +73,9 @@ TEST(Cli, BadInputExitsTwoWithOneLine) {
   std::ofstream(f) << "map: {grid: '...'}\nrobots: [{name: r1, start: p1, spec: 'G at(p2)'}]\n";
   const CliRun r = run("plan " + f.string());
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.out, f.string() + ":2:39: error: in the spec of r1, column 1: 'G' (always) is not allowed: specifications must be co-safe\n");
+  EXPECT_EQ(r.out, f.string() +
+                       ":2:39: error: in the spec of r1, column 1: 'G' (always) is not allowed: "
+                       "specifications must be co-safe\n");
 }
 
 TEST(Cli, UsageErrorsExitTwo) {

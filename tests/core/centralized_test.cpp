@@ -23,7 +23,8 @@ void expectValid(const core::Problem& p, const core::PlanResult& r) {
   ASSERT_TRUE(v.legal) << v.error;
   EXPECT_TRUE(v.allSatisfied());
   EXPECT_DOUBLE_EQ(v.cost, r.cost);
-  for (std::size_t i = 0; i < p.robots.size(); ++i) EXPECT_DOUBLE_EQ(v.robotCost[i], r.robotCost[i]);
+  for (std::size_t i = 0; i < p.robots.size(); ++i)
+    EXPECT_DOUBLE_EQ(v.robotCost[i], r.robotCost[i]);
 }
 
 TEST(Centralized, ThesisExample1CostsSix) {
@@ -126,7 +127,9 @@ robots:
 )yaml");
   const auto r = planCentralized(p);
   EXPECT_FALSE(r.satisfied);
-  EXPECT_NE(r.reason.find("the spec of r1 is already violated in the initial state"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("the spec of r1 is already violated in the initial state"),
+            std::string::npos)
+      << r.reason;
 }
 
 TEST(Centralized, SpecsThatCannotHoldTogetherNameTheRobots) {
@@ -180,7 +183,8 @@ TEST(Centralized, ReachesEveryTestVectorOptimum) {
   const std::string json = ss.str();
   const std::regex entry("\"(vector-[0-9]+\\.yaml)\"\\s*:\\s*([0-9.]+)");
   int count = 0;
-  for (auto it = std::sregex_iterator(json.begin(), json.end(), entry); it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(json.begin(), json.end(), entry);
+       it != std::sregex_iterator(); ++it) {
     const std::string file = (*it)[1];
     const double optimum = std::stod((*it)[2]);
     SCOPED_TRACE(file);

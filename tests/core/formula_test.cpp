@@ -5,9 +5,15 @@
 namespace lockstep::core::ltl {
 namespace {
 
-Atom at(unsigned r) { return {AtomKind::At, ObjectId(), RegionId(r)}; }
-Atom in(unsigned o, unsigned r) { return {AtomKind::In, ObjectId(o), RegionId(r)}; }
-Atom carry(unsigned o) { return {AtomKind::Carry, ObjectId(o), RegionId()}; }
+Atom at(unsigned r) {
+  return {AtomKind::At, ObjectId(), RegionId(r)};
+}
+Atom in(unsigned o, unsigned r) {
+  return {AtomKind::In, ObjectId(o), RegionId(r)};
+}
+Atom carry(unsigned o) {
+  return {AtomKind::Carry, ObjectId(o), RegionId()};
+}
 
 TEST(Formula, EqualFormulasShareOneId) {
   FormulaStore s;
@@ -20,7 +26,8 @@ TEST(Formula, EqualFormulasShareOneId) {
 
 TEST(Formula, FlattensSortsAndDeduplicatesJunctions) {
   FormulaStore s;
-  const FormulaId x = s.finally(s.atom(at(0))), y = s.finally(s.atom(at(1))), z = s.finally(s.atom(at(2)));
+  const FormulaId x = s.finally(s.atom(at(0))), y = s.finally(s.atom(at(1))),
+                  z = s.finally(s.atom(at(2)));
   const FormulaId nested = s.andOf(s.andOf(z, x), s.andOf(y, x));
   ASSERT_EQ(s.op(nested), Op::And);
   auto kids = s.kids(nested);
@@ -80,8 +87,11 @@ TEST(Formula, ProgressionUnfoldsFinallyAndUntil) {
 
 TEST(Formula, PrintsInTheContractSyntax) {
   FormulaStore s;
-  auto name = [](const Atom& a) { return a.kind == AtomKind::At ? "at(p" + std::to_string(a.region.value + 1) + ")" : "x"; };
-  EXPECT_EQ(s.toString(s.until(s.notAtom(at(1)), s.finally(s.atom(at(2)))), name), "!at(p2) U F at(p3)");
+  auto name = [](const Atom& a) {
+    return a.kind == AtomKind::At ? "at(p" + std::to_string(a.region.value + 1) + ")" : "x";
+  };
+  EXPECT_EQ(s.toString(s.until(s.notAtom(at(1)), s.finally(s.atom(at(2)))), name),
+            "!at(p2) U F at(p3)");
 }
 
 }  // namespace

@@ -28,17 +28,27 @@ class RandomSpecs {
     const int pick = depth <= 0 ? uniform(0, 2) : uniform(0, 11);
     switch (pick) {
       case 0:
-      case 1: return atom();
-      case 2: return "!" + atom();
-      case 3: return "(" + formula(depth - 1) + " & " + formula(depth - 1) + ")";
-      case 4: return "(" + formula(depth - 1) + " | " + formula(depth - 1) + ")";
-      case 5: return "F " + formula(depth - 1);
+      case 1:
+        return atom();
+      case 2:
+        return "!" + atom();
+      case 3:
+        return "(" + formula(depth - 1) + " & " + formula(depth - 1) + ")";
+      case 4:
+        return "(" + formula(depth - 1) + " | " + formula(depth - 1) + ")";
+      case 5:
+        return "F " + formula(depth - 1);
       case 6:
-      case 7: return "(" + formula(depth - 1) + " U " + formula(depth - 1) + ")";
-      case 8: return "(" + propositional(2) + " -> " + formula(depth - 1) + ")";
-      case 9: return "!" + propositional(2);
-      case 10: return "<> (" + formula(depth - 1) + ")";
-      default: return uniform(0, 5) == 0 ? (uniform(0, 1) ? "true" : "false") : atom();
+      case 7:
+        return "(" + formula(depth - 1) + " U " + formula(depth - 1) + ")";
+      case 8:
+        return "(" + propositional(2) + " -> " + formula(depth - 1) + ")";
+      case 9:
+        return "!" + propositional(2);
+      case 10:
+        return "<> (" + formula(depth - 1) + ")";
+      default:
+        return uniform(0, 5) == 0 ? (uniform(0, 1) ? "true" : "false") : atom();
     }
   }
 
@@ -47,8 +57,10 @@ class RandomSpecs {
     Letter l = randomLetter();
     for (std::size_t i = 0; i < length; ++i) {
       // Mostly small changes, so that stuttering and repeated letters occur.
-      if (uniform(0, 2) == 0) l = randomLetter();
-      else if (uniform(0, 1) == 0) l.at = uniform(0, kRegions - 1);
+      if (uniform(0, 2) == 0)
+        l = randomLetter();
+      else if (uniform(0, 1) == 0)
+        l.at = uniform(0, kRegions - 1);
       w.push_back(l);
     }
     return w;
@@ -62,14 +74,18 @@ class RandomSpecs {
   std::string atom() {
     switch (uniform(0, 3)) {
       case 0:
-      case 1: return "at(" + region() + ")";
-      case 2: return "in(" + object() + ", " + region() + ")";
-      default: return "carry(" + object() + ")";
+      case 1:
+        return "at(" + region() + ")";
+      case 2:
+        return "in(" + object() + ", " + region() + ")";
+      default:
+        return "carry(" + object() + ")";
     }
   }
   std::string propositional(int depth) {
     if (depth <= 0 || uniform(0, 2) == 0) return atom();
-    return "(" + propositional(depth - 1) + (uniform(0, 1) ? " & " : " | ") + propositional(depth - 1) + ")";
+    return "(" + propositional(depth - 1) + (uniform(0, 1) ? " & " : " | ") +
+           propositional(depth - 1) + ")";
   }
   Letter randomLetter() {
     Letter l;
@@ -96,9 +112,12 @@ NameResolver names() {
 
 bool holdsAtom(const Atom& a, const Letter& l) {
   switch (a.kind) {
-    case AtomKind::At: return l.at == static_cast<int>(a.region.value);
-    case AtomKind::In: return l.object[a.object.index()] == static_cast<int>(a.region.value);
-    case AtomKind::Carry: return l.object[a.object.index()] == -1;
+    case AtomKind::At:
+      return l.at == static_cast<int>(a.region.value);
+    case AtomKind::In:
+      return l.object[a.object.index()] == static_cast<int>(a.region.value);
+    case AtomKind::Carry:
+      return l.object[a.object.index()] == -1;
   }
   return false;
 }
@@ -106,11 +125,15 @@ bool holdsAtom(const Atom& a, const Letter& l) {
 bool oracle(const SyntaxTree& tree, const std::vector<Letter>& w) {
   return lockstep::testing::holdsOnWord(tree, w.size(), [&](const SyntaxNode& n, std::size_t i) {
     const Letter& l = w[i];
-    const int r = n.op == SyntaxOp::In ? std::stoi(n.name2.substr(1)) - 1 : std::stoi(n.name1.substr(1)) - 1;
+    const int r =
+        n.op == SyntaxOp::In ? std::stoi(n.name2.substr(1)) - 1 : std::stoi(n.name1.substr(1)) - 1;
     switch (n.op) {
-      case SyntaxOp::At: return l.at == r;
-      case SyntaxOp::In: return l.object[std::stoi(n.name1.substr(1)) - 1] == r;
-      default: return l.object[r] == -1;  // carry(oK): name1 is the object
+      case SyntaxOp::At:
+        return l.at == r;
+      case SyntaxOp::In:
+        return l.object[std::stoi(n.name1.substr(1)) - 1] == r;
+      default:
+        return l.object[r] == -1;  // carry(oK): name1 is the object
     }
   });
 }
@@ -162,7 +185,8 @@ TEST(Progression, RepeatingALetterKeepsTheLanguage) {
     ASSERT_TRUE(c.ok());
     Dfa dfa(store, c.formula);
     Dfa::State q = Dfa::kInitial;
-    for (const Letter& l : gen.word(static_cast<std::size_t>(gen.uniform(1, 4)))) q = dfa.step(q, letterMask(store, dfa, l));
+    for (const Letter& l : gen.word(static_cast<std::size_t>(gen.uniform(1, 4))))
+      q = dfa.step(q, letterMask(store, dfa, l));
     const Letter last = gen.word(1)[0];
     const std::uint64_t m = letterMask(store, dfa, last);
     const Dfa::State once = dfa.step(q, m);

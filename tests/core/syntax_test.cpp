@@ -9,16 +9,24 @@ namespace {
 std::string shape(const SyntaxTree& t, int i) {
   const SyntaxNode& n = t.node(i);
   switch (n.op) {
-    case SyntaxOp::True: return "true";
-    case SyntaxOp::False: return "false";
-    case SyntaxOp::At: return "at(" + n.name1 + ")";
-    case SyntaxOp::In: return "in(" + n.name1 + "," + n.name2 + ")";
-    case SyntaxOp::Carry: return "carry(" + n.name1 + ")";
+    case SyntaxOp::True:
+      return "true";
+    case SyntaxOp::False:
+      return "false";
+    case SyntaxOp::At:
+      return "at(" + n.name1 + ")";
+    case SyntaxOp::In:
+      return "in(" + n.name1 + "," + n.name2 + ")";
+    case SyntaxOp::Carry:
+      return "carry(" + n.name1 + ")";
     case SyntaxOp::Not:
     case SyntaxOp::Finally:
     case SyntaxOp::Globally:
-    case SyntaxOp::Next: return std::string(opName(n.op)) + "(" + shape(t, n.left) + ")";
-    default: return "(" + shape(t, n.left) + " " + std::string(opName(n.op)) + " " + shape(t, n.right) + ")";
+    case SyntaxOp::Next:
+      return std::string(opName(n.op)) + "(" + shape(t, n.left) + ")";
+    default:
+      return "(" + shape(t, n.left) + " " + std::string(opName(n.op)) + " " + shape(t, n.right) +
+             ")";
   }
 }
 
@@ -35,7 +43,8 @@ TEST(Syntax, ParsesAtomsWithNamesContainingDotsAndDashes) {
 }
 
 TEST(Syntax, BindsLoosestFirstImpliesOrAndUntilPrefix) {
-  EXPECT_EQ(parsed("at(a) -> at(b) | at(c) & at(d) U at(e)"), "(at(a) -> (at(b) | (at(c) & (at(d) U at(e)))))");
+  EXPECT_EQ(parsed("at(a) -> at(b) | at(c) & at(d) U at(e)"),
+            "(at(a) -> (at(b) | (at(c) & (at(d) U at(e)))))");
   EXPECT_EQ(parsed("F at(a) U at(b)"), "(F(at(a)) U at(b))");
   EXPECT_EQ(parsed("!at(a) U at(b)"), "(!(at(a)) U at(b))");
 }
@@ -66,12 +75,16 @@ TEST(Syntax, ParsesRejectedOperatorsSoTheyCanBeLocated) {
 TEST(Syntax, ReportsErrorsWithOffsets) {
   EXPECT_EQ(parsed(""), "error@0: empty formula");
   EXPECT_EQ(parsed("F at(p1"), "error@7: expected ')' to close 'at(', found end of formula");
-  EXPECT_EQ(parsed("F goto(p1)"), "error@2: unknown word 'goto' (expected at(R), in(O, R), carry(O), true, false, !, F or '(')");
+  EXPECT_EQ(parsed("F goto(p1)"),
+            "error@2: unknown word 'goto' (expected at(R), in(O, R), carry(O), true, false, !, F "
+            "or '(')");
   EXPECT_EQ(parsed("at(p1) &"), "error@8: unexpected end of formula");
   EXPECT_EQ(parsed("at(p1) at(p2)"), "error@7: unexpected 'at' after the end of the formula");
-  EXPECT_EQ(parsed("in(o1 p2)"), "error@6: expected ',' between the object and the region of 'in', found 'p2'");
+  EXPECT_EQ(parsed("in(o1 p2)"),
+            "error@6: expected ',' between the object and the region of 'in', found 'p2'");
   EXPECT_EQ(parsed("at(1p)"), "error@3: '1p' is not a valid region name");
-  EXPECT_EQ(parsed("at(p1) $ at(p2)"), "error@7: unexpected character '$' after the end of the formula");
+  EXPECT_EQ(parsed("at(p1) $ at(p2)"),
+            "error@7: unexpected character '$' after the end of the formula");
 }
 
 TEST(Syntax, RejectsDeepNestingWithoutCrashing) {
@@ -83,7 +96,8 @@ TEST(Syntax, RejectsDeepNestingWithoutCrashing) {
 
 NameResolver corridor() {
   return {[](std::string_view r) -> std::optional<RegionId> {
-            if (r.size() == 2 && r[0] == 'p' && r[1] >= '1' && r[1] <= '5') return RegionId(static_cast<unsigned>(r[1] - '1'));
+            if (r.size() == 2 && r[0] == 'p' && r[1] >= '1' && r[1] <= '5')
+              return RegionId(static_cast<unsigned>(r[1] - '1'));
             return std::nullopt;
           },
           [](std::string_view o) -> std::optional<ObjectId> {

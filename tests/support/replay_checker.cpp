@@ -43,27 +43,55 @@ ReplayVerdict checkReplay(const core::Problem& p, const std::vector<NamedEvent>&
       v.legal = false;
       v.error = "event " + std::to_string(k + 1) + ": " + why;
     };
-    auto rit = std::find_if(p.robots.begin(), p.robots.end(), [&](auto& r) { return r.name == e.robot; });
-    if (rit == p.robots.end()) { bad("unknown robot " + e.robot); break; }
+    auto rit =
+        std::find_if(p.robots.begin(), p.robots.end(), [&](auto& r) { return r.name == e.robot; });
+    if (rit == p.robots.end()) {
+      bad("unknown robot " + e.robot);
+      break;
+    }
     const std::size_t ri = static_cast<std::size_t>(rit - p.robots.begin());
     std::string& at = s.robotAt[e.robot];
     std::string& held = s.carrying[e.robot];
     if (e.action == "move") {
-      if (e.from != at) { bad(e.robot + " is in " + at + ", not " + e.from); break; }
-      if (!adjacent(p.workspace, e.from, e.to)) { bad(e.from + " and " + e.to + " are not adjacent"); break; }
+      if (e.from != at) {
+        bad(e.robot + " is in " + at + ", not " + e.from);
+        break;
+      }
+      if (!adjacent(p.workspace, e.from, e.to)) {
+        bad(e.from + " and " + e.to + " are not adjacent");
+        break;
+      }
       at = e.to;
       v.robotCost[ri] += rit->costs.move;
     } else if (e.action == "pick") {
-      if (!s.objectAt.count(e.object)) { bad("unknown object " + e.object); break; }
-      if (!held.empty()) { bad(e.robot + " already carries " + held); break; }
-      if (e.region != at) { bad(e.robot + " is not in " + e.region); break; }
-      if (s.objectAt[e.object] != at) { bad(e.object + " is not in " + at); break; }
+      if (!s.objectAt.count(e.object)) {
+        bad("unknown object " + e.object);
+        break;
+      }
+      if (!held.empty()) {
+        bad(e.robot + " already carries " + held);
+        break;
+      }
+      if (e.region != at) {
+        bad(e.robot + " is not in " + e.region);
+        break;
+      }
+      if (s.objectAt[e.object] != at) {
+        bad(e.object + " is not in " + at);
+        break;
+      }
       held = e.object;
       s.objectAt[e.object] = "";
       v.robotCost[ri] += rit->costs.pick;
     } else if (e.action == "drop") {
-      if (held != e.object || held.empty()) { bad(e.robot + " does not carry " + e.object); break; }
-      if (e.region != at) { bad(e.robot + " is not in " + e.region); break; }
+      if (held != e.object || held.empty()) {
+        bad(e.robot + " does not carry " + e.object);
+        break;
+      }
+      if (e.region != at) {
+        bad(e.robot + " is not in " + e.region);
+        break;
+      }
       held = "";
       s.objectAt[e.object] = at;
       v.robotCost[ri] += rit->costs.drop;
@@ -76,14 +104,19 @@ ReplayVerdict checkReplay(const core::Problem& p, const std::vector<NamedEvent>&
   for (double c : v.robotCost) v.cost += c;
   for (const auto& r : p.robots) {
     const auto tree = core::ltl::parseLtl(r.specText);
-    const bool ok = tree.ok() && holdsOnWord(tree, word.size(), [&](const core::ltl::SyntaxNode& a, std::size_t i) {
-      const NamedState& w = word[i];
-      switch (a.op) {
-        case core::ltl::SyntaxOp::At: return w.robotAt.at(r.name) == a.name1;
-        case core::ltl::SyntaxOp::In: return w.objectAt.count(a.name1) && w.objectAt.at(a.name1) == a.name2;
-        default: return w.carrying.at(r.name) == a.name1;
-      }
-    });
+    const bool ok =
+        tree.ok() &&
+        holdsOnWord(tree, word.size(), [&](const core::ltl::SyntaxNode& a, std::size_t i) {
+          const NamedState& w = word[i];
+          switch (a.op) {
+            case core::ltl::SyntaxOp::At:
+              return w.robotAt.at(r.name) == a.name1;
+            case core::ltl::SyntaxOp::In:
+              return w.objectAt.count(a.name1) && w.objectAt.at(a.name1) == a.name2;
+            default:
+              return w.carrying.at(r.name) == a.name1;
+          }
+        });
     v.satisfied.push_back(ok && v.legal);
   }
   return v;

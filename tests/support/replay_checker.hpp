@@ -32,6 +32,7 @@ struct ReplayVerdict {
 ReplayVerdict checkReplay(const core::Problem& problem, const std::vector<NamedEvent>& events);
 
 /// The events of a plan, by name.
-std::vector<NamedEvent> toNamed(const core::Problem& problem, const std::vector<core::Event>& events);
+std::vector<NamedEvent> toNamed(const core::Problem& problem,
+                                const std::vector<core::Event>& events);
 
 }  // namespace lockstep::testing

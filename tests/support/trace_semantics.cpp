@@ -24,16 +24,24 @@ class Evaluator {
     const auto& x = t_.node(node);
     const std::size_t last = n_ - 1;
     switch (x.op) {
-      case SyntaxOp::True: return true;
-      case SyntaxOp::False: return false;
+      case SyntaxOp::True:
+        return true;
+      case SyntaxOp::False:
+        return false;
       case SyntaxOp::At:
       case SyntaxOp::In:
-      case SyntaxOp::Carry: return atom_(x, i);
-      case SyntaxOp::Not: return !eval(x.left, i);
-      case SyntaxOp::And: return eval(x.left, i) && eval(x.right, i);
-      case SyntaxOp::Or: return eval(x.left, i) || eval(x.right, i);
-      case SyntaxOp::Implies: return !eval(x.left, i) || eval(x.right, i);
-      case SyntaxOp::Next: return eval(x.left, i + 1);
+      case SyntaxOp::Carry:
+        return atom_(x, i);
+      case SyntaxOp::Not:
+        return !eval(x.left, i);
+      case SyntaxOp::And:
+        return eval(x.left, i) && eval(x.right, i);
+      case SyntaxOp::Or:
+        return eval(x.left, i) || eval(x.right, i);
+      case SyntaxOp::Implies:
+        return !eval(x.left, i) || eval(x.right, i);
+      case SyntaxOp::Next:
+        return eval(x.left, i + 1);
       case SyntaxOp::Finally:
         for (std::size_t j = i; j <= last; ++j)
           if (eval(x.left, j)) return true;
