@@ -42,6 +42,7 @@ find_package(yaml-cpp REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(maps)
+add_subdirectory(render)
 add_subdirectory(apps)
 
 if(LOCKSTEP_BUILD_TESTS)

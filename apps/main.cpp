@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "apps/commands.hpp"
 #include "apps/plan_output.hpp"
 #include "core/baseline/centralized.hpp"
 #include "maps/scenario_loader.hpp"
@@ -25,8 +26,11 @@ constexpr const char* kMainHelp =
 usage: lockstep <command> [options]
 
 commands:
-  plan SCENARIO     plan a synchronized run of the team (discrete layer only)
-  help [COMMAND]    show help for a command
+  plan SCENARIO         plan a synchronized run of the team (discrete layer only)
+  map info|show FILE    describe a map, or draw it to a PNG
+  generate --map FILE   write a random scenario (--robots N --objects K [--mix] --seed S)
+  import-kiva MAP TASKS turn MAPD benchmark tasks into a scenario
+  help [COMMAND]        show help for a command
 
 options:
   -h, --help        show this help
@@ -55,10 +59,7 @@ Exit status: 0 every spec satisfied, 1 no satisfying run found (the JSON says wh
 "reason"), 2 bad input (one line FILE:LINE:COLUMN: error: ... on stderr).
 )";
 
-int usageError(const std::string& msg, const char* help) {
-  std::cerr << "lockstep: error: " << msg << "\n\n" << help;
-  return kExitBadInput;
-}
+using apps::usageError;
 
 std::optional<long long> parseInt(std::string_view s) {
   long long v = 0;
@@ -156,5 +157,8 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (cmd == "plan") return runPlan(rest);
+  if (cmd == "map") return apps::runMap(rest);
+  if (cmd == "generate") return apps::runGenerate(rest);
+  if (cmd == "import-kiva") return apps::runImportKiva(rest);
   return usageError("unknown command '" + cmd + "'", kMainHelp);
 }

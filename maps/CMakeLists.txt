@@ -3,8 +3,13 @@ add_library(lockstep_maps
   yaml_source.cpp
   map_loader.cpp
   map_yaml.cpp
+  map_server.cpp
+  kiva.cpp
+  generator.cpp
   scenario_loader.cpp
 )
 add_library(lockstep::maps ALIAS lockstep_maps)
 target_include_directories(lockstep_maps PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(lockstep_maps PUBLIC lockstep::core PRIVATE yaml-cpp lockstep_warnings)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+target_link_libraries(lockstep_maps PUBLIC lockstep::core PRIVATE yaml-cpp PkgConfig::STB lockstep_warnings)

@@ -4,6 +4,7 @@
 #include <set>
 #include <sstream>
 
+#include "maps/kiva.hpp"
 #include "maps/map_yaml.hpp"
 #include "maps/yaml_source.hpp"
 
@@ -34,8 +35,10 @@ core::Workspace loadMap(const std::filesystem::path& file) {
 
 core::Workspace loadMapFromString(const std::string& text, const std::string& displayName) {
   if (looksLikeMovingAi(text)) return loadMovingAi(text, displayName);
+  if (looksLikeKiva(text)) return loadKivaMap(text, displayName);
   detail::YamlSource src(displayName, text, "map");
-  return detail::workspaceFromYaml(src, src.root(), stem(displayName));
+  return detail::workspaceFromYaml(src, src.root(), std::filesystem::path(displayName).parent_path(),
+                                   stem(displayName));
 }
 
 core::Workspace loadMovingAi(const std::string& text, const std::string& displayName) {

@@ -8,11 +8,10 @@
 
 namespace lockstep::maps {
 
-/// Map formats that `loadMap` recognises by content.
-enum class MapFormat { LockstepYaml, MovingAi };
-
-/// Loads a map file: a lockstep grid YAML (`grid`, `names`, `cell_size`) or a MovingAI
-/// benchmark map (`type octile` header). Throws LoadError with the file, line and column.
+/// Loads a map file, recognising the format by content: a lockstep grid YAML (`grid`, `names`,
+/// `cell_size`), a ROS map_server YAML (`image`, `resolution`, ...), a MovingAI benchmark map
+/// (`type octile` header) or a MAPD warehouse map (`rows cols` first line).
+/// Throws LoadError with the file, line and column.
 core::Workspace loadMap(const std::filesystem::path& file);
 
 /// Parses map text already in memory; `displayName` is used in errors and as default name.

@@ -3,15 +3,16 @@
 #include <set>
 
 #include "core/ltl/syntax.hpp"
+#include "maps/map_server.hpp"
 
 namespace lockstep::maps::detail {
 
 core::Workspace workspaceFromYaml(const YamlSource& src, const YAML::Node& map,
+                                  const std::filesystem::path& baseDir,
                                   const std::string& defaultName) {
   if (map.IsMap() && YamlSource::get(map, "image").IsDefined() &&
       !YamlSource::get(map, "grid").IsDefined())
-    src.fail(YamlSource::keyNode(map, "image"),
-             "ROS map_server maps (key 'image') are not supported by this version of lockstep");
+    return workspaceFromMapServer(src, map, baseDir, defaultName);
   src.checkMapping(map, "the map", {"name", "cell_size", "grid", "names"});
 
   std::string name = defaultName;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <filesystem>
 #include <string>
 
 #include "core/model/workspace.hpp"
@@ -7,8 +8,10 @@
 
 namespace lockstep::maps::detail {
 
-/// Builds a workspace from a map mapping (`name`, `cell_size`, `grid`, `names`) of `src`.
+/// Builds a workspace from a map mapping of `src`: a grid map (`name`, `cell_size`, `grid`,
+/// `names`) or a ROS map_server map (`image`, ...; files relative to `baseDir`).
 core::Workspace workspaceFromYaml(const YamlSource& src, const YAML::Node& map,
+                                  const std::filesystem::path& baseDir,
                                   const std::string& defaultName);
 
 }  // namespace lockstep::maps::detail

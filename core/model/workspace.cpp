@@ -7,8 +7,12 @@
 namespace lockstep::core {
 
 Workspace::Workspace(std::string name, std::vector<std::vector<bool>> rows, double cellSize,
-                     const std::vector<std::pair<std::string, Cell>>& aliases)
-    : name_(std::move(name)), rows_(static_cast<int>(rows.size())), cellSize_(cellSize) {
+                     const std::vector<std::pair<std::string, Cell>>& aliases,
+                     std::pair<double, double> origin)
+    : name_(std::move(name)),
+      rows_(static_cast<int>(rows.size())),
+      cellSize_(cellSize),
+      origin_(origin) {
   for (const auto& row : rows) cols_ = std::max(cols_, static_cast<int>(row.size()));
   cellToRegion_.assign(static_cast<std::size_t>(rows_) * cols_, -1);
   for (int r = 0; r < rows_; ++r) {
@@ -72,11 +76,13 @@ std::string Workspace::defaultName(Cell c) const {
 
 std::pair<double, double> Workspace::centre(RegionId r) const {
   const Cell c = cellOf(r);
-  return {(c.col + 0.5) * cellSize_, (rows_ - 1 - c.row + 0.5) * cellSize_};
+  return {origin_.first + (c.col + 0.5) * cellSize_,
+          origin_.second + (rows_ - 1 - c.row + 0.5) * cellSize_};
 }
 
 Box Workspace::bounds() const {
-  return {0.0, 0.0, cols_ * cellSize_, rows_ * cellSize_};
+  return {origin_.first, origin_.second, origin_.first + cols_ * cellSize_,
+          origin_.second + rows_ * cellSize_};
 }
 
 std::vector<std::uint32_t> Workspace::bfs(RegionId from) const {

@@ -31,8 +31,10 @@ class Workspace {
   /// cell at row r, column c; shorter rows are padded with blocked cells. `cellSize` is in metres.
   /// Region names default to `p{r*W+c+1}`; `aliases` replaces some of them (validated by the
   /// caller: each target must be a free cell, names unique).
+  /// `origin` is the world position (metres) of the grid's lower-left corner.
   Workspace(std::string name, std::vector<std::vector<bool>> rows, double cellSize,
-            const std::vector<std::pair<std::string, Cell>>& aliases = {});
+            const std::vector<std::pair<std::string, Cell>>& aliases = {},
+            std::pair<double, double> origin = {0.0, 0.0});
 
   [[nodiscard]] const std::string& name() const { return name_; }
   [[nodiscard]] int rows() const { return rows_; }
@@ -58,6 +60,8 @@ class Workspace {
     return {adjacency_.data() + offsets_[r.index()], adjacency_.data() + offsets_[r.index() + 1]};
   }
 
+  /// World position (metres) of the grid's lower-left corner; (0, 0) unless a map sets it.
+  [[nodiscard]] std::pair<double, double> origin() const { return origin_; }
   /// Centre of a region in world coordinates (metres).
   [[nodiscard]] std::pair<double, double> centre(RegionId r) const;
   /// World-coordinate extent of the whole grid (metres).
@@ -76,6 +80,7 @@ class Workspace {
   int rows_ = 0;
   int cols_ = 0;
   double cellSize_ = 1.0;
+  std::pair<double, double> origin_{0.0, 0.0};
   std::vector<std::int32_t> cellToRegion_;  // rows_*cols_, -1 for walls
   std::vector<Cell> cells_;
   std::vector<std::string> names_;

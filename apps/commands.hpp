@@ -1,0 +1,22 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace lockstep::apps {
+
+/// `lockstep map info FILE` and `lockstep map show FILE --out PNG`.
+int runMap(const std::vector<std::string>& args);
+/// `lockstep generate --map FILE --robots N --objects K [--mix] --seed S [--out FILE]`.
+int runGenerate(const std::vector<std::string>& args);
+/// `lockstep import-kiva MAP TASKS [--tasks K] [--out FILE]`.
+int runImportKiva(const std::vector<std::string>& args);
+
+extern const char* const kMapHelp;
+extern const char* const kGenerateHelp;
+extern const char* const kImportKivaHelp;
+
+/// Prints "lockstep: error: MSG" and the help text; returns exit status 2.
+int usageError(const std::string& msg, const char* help);
+
+}  // namespace lockstep::apps
