@@ -24,7 +24,8 @@ FILE is any map lockstep reads: a grid YAML, a ROS map_server YAML, a MovingAI .
 warehouse map. Exit status 0, or 2 for a bad map (FILE:LINE:COLUMN: error: ...).
 )";
 
-const char* const kGenerateHelp = R"(usage: lockstep generate --map FILE --robots N --objects K [--mix] [--seed S] [--out FILE]
+const char* const kGenerateHelp =
+    R"(usage: lockstep generate --map FILE --robots N --objects K [--mix] [--seed S] [--out FILE]
 
 Writes a random scenario in the contract format: robots and objects start in the largest
 connected component; object j is the task of robot j mod N (F in(o, R)); with --mix, tasks are
@@ -33,7 +34,8 @@ an object visit a region. Same map, options and seed: the same scenario. Without
 scenario goes to standard output and refers to the map by the path given.
 )";
 
-const char* const kImportKivaHelp = R"(usage: lockstep import-kiva MAP TASKS [--tasks K] [--out FILE]
+const char* const kImportKivaHelp =
+    R"(usage: lockstep import-kiva MAP TASKS [--tasks K] [--out FILE]
 
 Turns the first K tasks (default 10) of a MAPD benchmark task file into a scenario on its
 warehouse map: one object per task at its pickup endpoint, every agent at its parking cell,
@@ -56,7 +58,8 @@ std::optional<long long> parseInt(const std::string& s) {
 }
 
 // How a scenario written to `out` refers to `map`: relative to the scenario's folder.
-std::string mapReference(const std::filesystem::path& map, const std::optional<std::filesystem::path>& out) {
+std::string mapReference(const std::filesystem::path& map,
+                         const std::optional<std::filesystem::path>& out) {
   if (!out) return map.string();
   const auto base = std::filesystem::absolute(*out).parent_path();
   return std::filesystem::relative(std::filesystem::absolute(map), base).string();
@@ -92,8 +95,9 @@ int mapInfo(const std::string& file) {
   const core::Box b = ws.bounds();
   std::printf("map %s\n", ws.name().c_str());
   std::printf("grid        %d rows x %d columns, cell %g m\n", ws.rows(), ws.cols(), ws.cellSize());
-  std::printf("regions     %zu free cells (%zu named by alias), %zu blocked\n", ws.regionCount(), aliases,
-              static_cast<std::size_t>(ws.rows()) * static_cast<std::size_t>(ws.cols()) - ws.regionCount());
+  std::printf(
+      "regions     %zu free cells (%zu named by alias), %zu blocked\n", ws.regionCount(), aliases,
+      static_cast<std::size_t>(ws.rows()) * static_cast<std::size_t>(ws.cols()) - ws.regionCount());
   std::printf("components  %zu (largest %zu regions)\n", sizes.size(),
               sizes.empty() ? std::size_t{0} : *std::max_element(sizes.begin(), sizes.end()));
   std::printf("bounds      x [%g, %g] m, y [%g, %g] m\n", b.minX, b.maxX, b.minY, b.maxY);
@@ -121,7 +125,8 @@ int runMap(const std::vector<std::string>& args) {
       out = args[++i];
     } else if (a == "--cell" && i + 1 < args.size()) {
       auto n = parseInt(args[++i]);
-      if (!n || *n < 2 || *n > 512) return usageError("--cell needs a pixel count from 2 to 512", kMapHelp);
+      if (!n || *n < 2 || *n > 512)
+        return usageError("--cell needs a pixel count from 2 to 512", kMapHelp);
       def.cellPixels = static_cast<int>(*n);
     } else if (a == "--no-labels") {
       def.labels = false;
@@ -225,7 +230,8 @@ int runImportKiva(const std::vector<std::string>& args) {
       files.push_back(a);
     }
   }
-  if (files.size() != 2) return usageError("import-kiva needs a MAP and a TASKS file", kImportKivaHelp);
+  if (files.size() != 2)
+    return usageError("import-kiva needs a MAP and a TASKS file", kImportKivaHelp);
   try {
     return writeOutput(maps::kivaScenario(files[0], files[1], k, mapReference(files[0], out)), out);
   } catch (const maps::LoadError& e) {

@@ -1,5 +1,5 @@
 # libFuzzer targets (clang): make fuzz
-foreach(target ltl_parser_fuzz scenario_loader_fuzz)
+foreach(target ltl_parser_fuzz scenario_loader_fuzz map_server_fuzz)
   add_executable(${target} ${target}.cpp)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(${target} PRIVATE lockstep::core lockstep::maps lockstep_warnings)

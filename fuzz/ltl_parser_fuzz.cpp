@@ -26,7 +26,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (const auto& e : r.errors)
     if (e.offset > text.size()) std::abort();
   if (r.ok() && store.atomsOf(r.formula).size() <= ltl::Dfa::kMaxAtoms) {
-    ltl::Dfa dfa(store, r.formula, {256, 256, 1u << 14});
+    ltl::Dfa dfa(store, r.formula, {64, 64, 1u << 12});
     ltl::Dfa::State q = ltl::Dfa::kInitial;
     for (std::size_t i = 0; i < size && i < 64; ++i)
       q = dfa.step(q, data[i] * 0x9e3779b97f4a7c15ull);

@@ -11,12 +11,14 @@ namespace lockstep::maps {
 struct GenerateOptions {
   std::size_t robots = 2;
   std::size_t objects = 2;
-  bool mix = false;         ///< mix delivery, sequencing and until specs (else deliveries only)
-  std::uint64_t seed = 0;   ///< same seed, same map, same options: same scenario
+  bool mix = false;        ///< mix delivery, sequencing and until specs (else deliveries only)
+  std::uint64_t seed = 0;  ///< same seed, same map, same options: same scenario
 };
 
 /// Default options: 2 robots, 2 objects, deliveries, seed 0.
-inline GenerateOptions defaultGenerateOptions() { return {}; }
+inline GenerateOptions defaultGenerateOptions() {
+  return {};
+}
 
 /// A random scenario in the contract format on `ws`, which the scenario refers to as `mapRef`.
 /// Robots and objects start in the largest connected component (distinct cells while there are

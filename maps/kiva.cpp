@@ -43,14 +43,16 @@ core::Workspace loadKivaMap(const std::string& text, const std::string& displayN
     std::istringstream in(ls[line]);
     long long v = -1;
     std::string extra;
-    if (!(in >> v) || v < 0 || (in >> extra)) fail(line, 1, std::string("expected ") + what + ", a non-negative integer");
+    if (!(in >> v) || v < 0 || (in >> extra))
+      fail(line, 1, std::string("expected ") + what + ", a non-negative integer");
     return v;
   };
   long long rows = 0, cols = 0;
   {
     std::istringstream in(ls.empty() ? "" : ls[0]);
     std::string extra;
-    if (!(in >> rows >> cols) || rows <= 0 || cols <= 0 || rows > 100000 || cols > 100000 || (in >> extra))
+    if (!(in >> rows >> cols) || rows <= 0 || cols <= 0 || rows > 100000 || cols > 100000 ||
+        (in >> extra))
       fail(0, 1, "expected 'rows cols' on the first line of a MAPD map");
   }
   const long long endpoints = number(1, "the number of endpoints");
@@ -61,7 +63,8 @@ core::Workspace loadKivaMap(const std::string& text, const std::string& displayN
   long long e = 0, r = 0;
   for (long long row = 0; row < rows; ++row) {
     const std::size_t li = static_cast<std::size_t>(4 + row);
-    if (li >= ls.size()) fail(li, 1, "map has " + std::to_string(row) + " rows, header says " + std::to_string(rows));
+    if (li >= ls.size())
+      fail(li, 1, "map has " + std::to_string(row) + " rows, header says " + std::to_string(rows));
     const std::string& l = ls[li];
     if (static_cast<long long>(l.size()) != cols)
       fail(li, static_cast<int>(std::min<long long>(static_cast<long long>(l.size()), cols)) + 1,
@@ -70,16 +73,25 @@ core::Workspace loadKivaMap(const std::string& text, const std::string& displayN
     for (long long c = 0; c < cols; ++c) {
       const char ch = l[static_cast<std::size_t>(c)];
       const core::Cell cell{static_cast<int>(row), static_cast<int>(c)};
-      if (ch == 'e') aliases.push_back({"e" + std::to_string(e++), cell});
-      else if (ch == 'r') aliases.push_back({"park" + std::to_string(r++), cell});
-      else if (ch != '.' && ch != '@') fail(li, static_cast<int>(c) + 1, std::string("invalid MAPD map character '") + ch + "'");
+      if (ch == 'e')
+        aliases.push_back({"e" + std::to_string(e++), cell});
+      else if (ch == 'r')
+        aliases.push_back({"park" + std::to_string(r++), cell});
+      else if (ch != '.' && ch != '@')
+        fail(li, static_cast<int>(c) + 1, std::string("invalid MAPD map character '") + ch + "'");
       cells[static_cast<std::size_t>(c)] = ch != '@';
     }
     grid.push_back(std::move(cells));
   }
-  if (e != endpoints) fail(1, 1, "header says " + std::to_string(endpoints) + " endpoints, the grid has " + std::to_string(e));
-  if (r != agents) fail(2, 1, "header says " + std::to_string(agents) + " agents, the grid has " + std::to_string(r));
-  return core::Workspace(std::filesystem::path(displayName).stem().string(), std::move(grid), 1.0, aliases);
+  if (e != endpoints)
+    fail(1, 1,
+         "header says " + std::to_string(endpoints) + " endpoints, the grid has " +
+             std::to_string(e));
+  if (r != agents)
+    fail(2, 1,
+         "header says " + std::to_string(agents) + " agents, the grid has " + std::to_string(r));
+  return core::Workspace(std::filesystem::path(displayName).stem().string(), std::move(grid), 1.0,
+                         aliases);
 }
 
 std::vector<KivaTask> loadKivaTasks(const std::filesystem::path& file, int endpoints) {
@@ -98,10 +110,12 @@ std::vector<KivaTask> loadKivaTasks(const std::filesystem::path& file, int endpo
   std::vector<KivaTask> tasks;
   for (long long i = 0; i < count; ++i) {
     const std::size_t li = first + static_cast<std::size_t>(i);
-    if (li >= ls.size()) fail(li, "file has " + std::to_string(i) + " tasks, header says " + std::to_string(count));
+    if (li >= ls.size())
+      fail(li, "file has " + std::to_string(i) + " tasks, header says " + std::to_string(count));
     std::istringstream in(ls[li]);
     KivaTask t;
-    if (!(in >> t.release >> t.pickup >> t.delivery)) fail(li, "expected 'release pickup delivery ...'");
+    if (!(in >> t.release >> t.pickup >> t.delivery))
+      fail(li, "expected 'release pickup delivery ...'");
     if (t.pickup < 0 || t.pickup >= endpoints || t.delivery < 0 || t.delivery >= endpoints)
       fail(li, "endpoint out of range (the map has " + std::to_string(endpoints) + ")");
     tasks.push_back(t);
@@ -109,8 +123,9 @@ std::vector<KivaTask> loadKivaTasks(const std::filesystem::path& file, int endpo
   return tasks;
 }
 
-std::string kivaScenario(const std::filesystem::path& mapFile, const std::filesystem::path& tasksFile,
-                         std::size_t k, const std::string& mapRef) {
+std::string kivaScenario(const std::filesystem::path& mapFile,
+                         const std::filesystem::path& tasksFile, std::size_t k,
+                         const std::string& mapRef) {
   const core::Workspace ws = loadKivaMap(readFile(mapFile, "map"), mapFile.string());
   int endpoints = 0, parks = 0;
   while (ws.findRegion("e" + std::to_string(endpoints))) ++endpoints;
@@ -120,21 +135,25 @@ std::string kivaScenario(const std::filesystem::path& mapFile, const std::filesy
   if (parks == 0) throw LoadError({mapFile.string(), 3, 1, "the map has no agents"});
   std::vector<std::string> specs(static_cast<std::size_t>(parks));
   std::ostringstream out;
-  out << "# " << k << " tasks of " << tasksFile.filename().string() << " on " << mapFile.filename().string()
-      << " (MAPD benchmark); release times are ignored.\n";
+  out << "# " << k << " tasks of " << tasksFile.filename().string() << " on "
+      << mapFile.filename().string() << " (MAPD benchmark); release times are ignored.\n";
   out << "name: " << ws.name() << "-" << k << "\n";
   out << "map: " << mapRef << "\n";
   for (std::size_t i = 0; i < k; ++i) {
     std::string& s = specs[i % specs.size()];
-    s += (s.empty() ? "" : " & ") + std::string("F in(t") + std::to_string(i) + ", e" + std::to_string(tasks[i].delivery) + ")";
+    s += (s.empty() ? "" : " & ") + std::string("F in(t") + std::to_string(i) + ", e" +
+         std::to_string(tasks[i].delivery) + ")";
   }
   out << "robots:\n";
   for (int r = 0; r < parks; ++r) {
     out << "  - {name: r" << r << ", start: park" << r << ", spec: \""
-        << (specs[static_cast<std::size_t>(r)].empty() ? "true" : specs[static_cast<std::size_t>(r)]) << "\"}\n";
+        << (specs[static_cast<std::size_t>(r)].empty() ? "true"
+                                                       : specs[static_cast<std::size_t>(r)])
+        << "\"}\n";
   }
   if (k > 0) out << "objects:\n";
-  for (std::size_t i = 0; i < k; ++i) out << "  - {name: t" << i << ", start: e" << tasks[i].pickup << "}\n";
+  for (std::size_t i = 0; i < k; ++i)
+    out << "  - {name: t" << i << ", start: e" << tasks[i].pickup << "}\n";
   return out.str();
 }
 

@@ -30,8 +30,9 @@ std::vector<KivaTask> loadKivaTasks(const std::filesystem::path& file, int endpo
 /// per task at its pickup endpoint, every agent at its parking cell, task i given to robot
 /// i mod agents as a conjunct `F in(t_i, e_delivery)`. `mapRef` is how the scenario refers to
 /// the map file (a path relative to where the scenario will be written).
-std::string kivaScenario(const std::filesystem::path& mapFile, const std::filesystem::path& tasksFile,
-                         std::size_t k, const std::string& mapRef);
+std::string kivaScenario(const std::filesystem::path& mapFile,
+                         const std::filesystem::path& tasksFile, std::size_t k,
+                         const std::string& mapRef);
 
 /// True when `text` starts like a MAPD map (`rows cols` on the first line).
 bool looksLikeKiva(const std::string& text);

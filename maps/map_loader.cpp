@@ -37,8 +37,8 @@ core::Workspace loadMapFromString(const std::string& text, const std::string& di
   if (looksLikeMovingAi(text)) return loadMovingAi(text, displayName);
   if (looksLikeKiva(text)) return loadKivaMap(text, displayName);
   detail::YamlSource src(displayName, text, "map");
-  return detail::workspaceFromYaml(src, src.root(), std::filesystem::path(displayName).parent_path(),
-                                   stem(displayName));
+  return detail::workspaceFromYaml(
+      src, src.root(), std::filesystem::path(displayName).parent_path(), stem(displayName));
 }
 
 core::Workspace loadMovingAi(const std::string& text, const std::string& displayName) {

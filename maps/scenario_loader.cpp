@@ -20,7 +20,8 @@ using detail::YamlSource;
 core::Workspace loadScenarioMap(const YamlSource& src, const YAML::Node& mapNode,
                                 const std::filesystem::path& baseDir,
                                 const std::string& scenarioName) {
-  if (mapNode.IsMap()) return detail::workspaceFromYaml(src, mapNode, baseDir, scenarioName + "-map");
+  if (mapNode.IsMap())
+    return detail::workspaceFromYaml(src, mapNode, baseDir, scenarioName + "-map");
   const std::string path = src.scalar(mapNode, "a map file path or an inline map");
   if (path.empty()) src.fail(mapNode, "empty map path");
   const std::filesystem::path file =

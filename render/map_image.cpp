@@ -34,7 +34,8 @@ void fill(Image& img, int x0, int y0, int x1, int y1, std::uint8_t v) {
 void text(Image& img, int x, int y, int s, const std::string& t, std::uint8_t v) {
   std::vector<char> buf(t.size() * 64 * 16 + 64);  // at most 16 quads of 64 bytes per glyph
   std::string copy = t;
-  const int quads = stb_easy_font_print(0, 0, copy.data(), nullptr, buf.data(), static_cast<int>(buf.size()));
+  const int quads =
+      stb_easy_font_print(0, 0, copy.data(), nullptr, buf.data(), static_cast<int>(buf.size()));
   struct Vertex {
     float x, y, z;
     unsigned char c[4];
@@ -74,7 +75,9 @@ Image drawMap(const core::Workspace& ws, const MapImageDef& def) {
     // One text size for the whole map, chosen so that the longest default name takes at most
     // 70% of a cell, and at most twice the font's size; longer aliases fall back to size 1.
     std::string widest = "p" + std::to_string(static_cast<long long>(ws.rows()) * ws.cols());
-    const int scale = std::clamp(std::min(px * 7 / 10 / std::max(stb_easy_font_width(widest.data()), 1), (px - 4) / 8), 1, 2);
+    const int scale = std::clamp(
+        std::min(px * 7 / 10 / std::max(stb_easy_font_width(widest.data()), 1), (px - 4) / 8), 1,
+        2);
     for (std::size_t i = 0; i < ws.regionCount(); ++i) {
       const core::RegionId r = core::RegionId::fromIndex(i);
       std::string name = ws.regionName(r);
@@ -91,7 +94,8 @@ Image drawMap(const core::Workspace& ws, const MapImageDef& def) {
 
 bool writePng(const std::filesystem::path& file, const Image& image) {
   stbi_write_png_compression_level = 6;
-  return stbi_write_png(file.string().c_str(), image.width, image.height, 3, image.rgb.data(), image.width * 3) != 0;
+  return stbi_write_png(file.string().c_str(), image.width, image.height, 3, image.rgb.data(),
+                        image.width * 3) != 0;
 }
 
 }  // namespace lockstep::render

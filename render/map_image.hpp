@@ -23,7 +23,9 @@ struct MapImageDef {
 };
 
 /// Default drawing: automatic cell size, labels on.
-inline MapImageDef defaultMapImageDef() { return {}; }
+inline MapImageDef defaultMapImageDef() {
+  return {};
+}
 
 /// Draws a workspace like the thesis' figures, in software (no GL context needed): free
 /// regions light with thin grid lines, walls and shelves dark, each region's name in its cell.

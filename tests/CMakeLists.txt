@@ -28,9 +28,21 @@ add_executable(maps_tests
   maps/map_loader_test.cpp
   maps/scenario_loader_test.cpp
   maps/library_test.cpp
+  maps/map_server_test.cpp
+  maps/kiva_test.cpp
+  maps/generator_test.cpp
 )
-target_link_libraries(maps_tests PRIVATE lockstep_test_support GTest::gtest_main lockstep_warnings)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+target_link_libraries(maps_tests PRIVATE lockstep_test_support GTest::gtest_main PkgConfig::STB lockstep_warnings)
 gtest_discover_tests(maps_tests PROPERTIES LABELS maps DISCOVERY_TIMEOUT 60)
+
+add_executable(render_tests
+  render/map_image_test.cpp
+)
+target_link_libraries(render_tests PRIVATE lockstep::render GTest::gtest_main lockstep_warnings)
+target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR})
+gtest_discover_tests(render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)
 
 add_executable(apps_tests
   apps/cli_test.cpp

@@ -90,6 +90,21 @@ FormulaId FormulaStore::junction(Op op, std::span<const FormulaId> kids) {
   }
   std::sort(flat.begin(), flat.end());
   flat.erase(std::unique(flat.begin(), flat.end()), flat.end());
+  // Progression builds the same junctions over and over: remember what each operand list gave.
+  Key memoKey{op, 0, {}};
+  memoKey.kids.reserve(flat.size());
+  for (FormulaId k : flat) memoKey.kids.push_back(k.value);
+  if (auto it = junctions_.find(memoKey); it != junctions_.end()) return it->second;
+  const FormulaId result = normalJunction(op, std::move(flat));
+  junctions_.emplace(std::move(memoKey), result);
+  return result;
+}
+
+// The rest of junction(): `flat` is flattened, sorted and deduplicated.
+FormulaId FormulaStore::normalJunction(Op op, std::vector<FormulaId> flat) {
+  const bool isAnd = op == Op::And;
+  const FormulaId absorbing = isAnd ? false_ : true_;
+  const FormulaId neutral = isAnd ? true_ : false_;
   // Complementary literals, and exclusive literals of the polarity that clashes.
   const Op clash = isAnd ? Op::Atom : Op::NotAtom;
   for (std::size_t i = 0; i < flat.size(); ++i) {

@@ -111,6 +111,7 @@ class FormulaStore {
 
   FormulaId intern(Op op, AtomId atom, std::span<const FormulaId> kids);
   FormulaId junction(Op op, std::span<const FormulaId> kids);
+  FormulaId normalJunction(Op op, std::vector<FormulaId> flat);
   void absorb(Op op, std::vector<FormulaId>& kids) const;
   FormulaId assume(FormulaId f, const std::vector<FormulaId>& context, std::size_t self, bool value,
                    int depth);
@@ -118,6 +119,7 @@ class FormulaStore {
   std::vector<Node> nodes_;
   std::vector<FormulaId> kids_;
   std::unordered_map<Key, FormulaId, KeyHash> table_;
+  std::unordered_map<Key, FormulaId, KeyHash> junctions_;  // sorted operand list -> result
   std::vector<Atom> atoms_;
   std::unordered_map<Atom, AtomId, AtomHash> atomTable_;
   std::unordered_map<std::uint32_t, std::vector<AtomId>> atomsOf_;

@@ -94,3 +94,43 @@ TEST(Cli, EveryCommandHasHelp) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, MapInfoDescribesAMap) {
+  const CliRun r = run("map info " + lib("warehouse-small.map.yaml"));
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("7 rows x 11 columns"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("components  1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("bounds      x [0, 11] m, y [0, 7] m"), std::string::npos) << r.out;
+}
+
+TEST(Cli, MapShowWritesAPng) {
+  const auto f = std::filesystem::temp_directory_path() / "lockstep-cli-map.png";
+  std::filesystem::remove(f);
+  const CliRun r = run("map show " + lib("corridor.yaml") + " --out " + f.string());
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(f));
+  EXPECT_EQ(run("map show " + lib("corridor.yaml")).status, 2) << "needs --out";
+}
+
+TEST(Cli, BadMapExitsTwo) {
+  const auto f = std::filesystem::temp_directory_path() / "lockstep-cli-bad.map";
+  std::ofstream(f) << "type octile\nheight 1\nwidth 2\nmap\n.\n";
+  const CliRun r = run("map info " + f.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.out, f.string() + ":5:2: error: row has 1 cells, header says width 2\n");
+}
+
+TEST(Cli, GenerateWritesAScenarioThatPlans) {
+  const auto f = std::filesystem::temp_directory_path() / "lockstep-cli-generated.yaml";
+  const CliRun g = run("generate --map " + lib("warehouse-small.map.yaml") +
+                       " --robots 2 --objects 1 --seed 3 --out " + f.string());
+  EXPECT_EQ(g.status, 0) << g.out;
+  const CliRun p = run("plan " + f.string() + " --json");
+  EXPECT_EQ(p.status, 0) << p.out;
+  EXPECT_EQ(run("generate --map " + lib("corridor.yaml") + " --robots 2").status, 2)
+      << "--objects missing";
+}
+
+}  // namespace

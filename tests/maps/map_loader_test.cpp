@@ -46,12 +46,6 @@ TEST(MapLoader, RejectsNonPositiveCellSize) {
             "m.map:1:12: error: cell_size must be positive, not 0");
 }
 
-TEST(MapLoader, SaysThatRosMapServerMapsAreNotSupportedYet) {
-  EXPECT_EQ(errorOf("image: map.pgm\nresolution: 0.05\n"),
-            "m.map:1:1: error: ROS map_server maps (key 'image') are not supported by this version "
-            "of lockstep");
-}
-
 TEST(MovingAi, LoadsTheOctileFormat) {
   const core::Workspace w =
       loadMapFromString("type octile\nheight 2\nwidth 3\nmap\n.G@\nT..\n", "tiny.map");
