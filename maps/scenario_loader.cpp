@@ -133,26 +133,19 @@ core::Problem loadScenarioFromString(const std::string& text, const std::string&
 
     if (auto c = YamlSource::get(r, "costs"); c.IsDefined()) {
       src.checkMapping(c, "costs", {"move", "pick", "drop"});
-      if (auto v = YamlSource::get(c, "move"); v.IsDefined())
-        def.costs.move = src.positive(v, "the move cost");
-      if (auto v = YamlSource::get(c, "pick"); v.IsDefined())
-        def.costs.pick = src.positive(v, "the pick cost");
-      if (auto v = YamlSource::get(c, "drop"); v.IsDefined())
-        def.costs.drop = src.positive(v, "the drop cost");
+      src.optionalPositive(c, "move", "the move cost", def.costs.move);
+      src.optionalPositive(c, "pick", "the pick cost", def.costs.pick);
+      src.optionalPositive(c, "drop", "the drop cost", def.costs.drop);
     }
     p.robots.push_back(std::move(def));
   }
 
   if (auto ph = YamlSource::get(root, "physics"); ph.IsDefined()) {
     src.checkMapping(ph, "physics", {"robot_radius", "object_radius", "max_speed", "max_accel"});
-    if (auto v = YamlSource::get(ph, "robot_radius"); v.IsDefined())
-      p.physics.robotRadius = src.positive(v, "robot_radius");
-    if (auto v = YamlSource::get(ph, "object_radius"); v.IsDefined())
-      p.physics.objectRadius = src.positive(v, "object_radius");
-    if (auto v = YamlSource::get(ph, "max_speed"); v.IsDefined())
-      p.physics.maxSpeed = src.positive(v, "max_speed");
-    if (auto v = YamlSource::get(ph, "max_accel"); v.IsDefined())
-      p.physics.maxAccel = src.positive(v, "max_accel");
+    src.optionalPositive(ph, "robot_radius", "robot_radius", p.physics.robotRadius);
+    src.optionalPositive(ph, "object_radius", "object_radius", p.physics.objectRadius);
+    src.optionalPositive(ph, "max_speed", "max_speed", p.physics.maxSpeed);
+    src.optionalPositive(ph, "max_accel", "max_accel", p.physics.maxAccel);
   }
   return p;
 }

@@ -45,6 +45,9 @@ class YamlSource {
   double number(const YAML::Node& node, std::string_view what) const;
   /// A finite number > 0.
   double positive(const YAML::Node& node, std::string_view what) const;
+  /// Sets `out` to the positive number at `key` of `map`, when the key is present.
+  void optionalPositive(const YAML::Node& map, std::string_view key, std::string_view what,
+                        double& out) const;
   /// An integer.
   long long integer(const YAML::Node& node, std::string_view what) const;
 

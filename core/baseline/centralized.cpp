@@ -68,6 +68,16 @@ double since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// Ends a plan that did not satisfy every spec: scores what was done and says why.
+PlanResult failed(const Problem& p, PlanResult res, std::string reason,
+                  std::chrono::steady_clock::time_point t0) {
+  scoreRun(p, res);
+  res.satisfied = false;
+  res.reason = std::move(reason);
+  res.seconds = since(t0);
+  return res;
+}
+
 }  // namespace
 
 PlanResult planCentralized(const Problem& p, const search::SearchOptions& options) {
@@ -80,13 +90,7 @@ PlanResult planCentralized(const Problem& p, const search::SearchOptions& option
   DistanceCache dist(p.workspace);
   const auto everyone = allRobots(p);
 
-  auto fail = [&](std::string reason) {
-    scoreRun(p, res);
-    res.satisfied = false;
-    res.reason = std::move(reason);
-    res.seconds = since(t0);
-    return res;
-  };
+  auto fail = [&](std::string reason) { return failed(p, std::move(res), std::move(reason), t0); };
   for (RobotId r : everyone) {
     if (std::string why = quickInfeasibility(p, a, r, s, everyone, dist); !why.empty())
       return fail(why);
@@ -129,13 +133,7 @@ PlanResult planSelfish(const Problem& p, const search::SearchOptions& options) {
   a.advance(s);
   DistanceCache dist(p.workspace);
 
-  auto fail = [&](std::string reason) {
-    scoreRun(p, res);
-    res.satisfied = false;
-    res.reason = std::move(reason);
-    res.seconds = since(t0);
-    return res;
-  };
+  auto fail = [&](std::string reason) { return failed(p, std::move(res), std::move(reason), t0); };
 
   for (std::size_t i = 0; i < p.robots.size(); ++i) {
     const RobotId r = RobotId::fromIndex(i);
