@@ -27,9 +27,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const int k = 1 + data[0] % 4;
   const std::string yaml = "image: img\nresolution: 0.25\ncell_size: " + std::to_string(0.25 * k) +
                            "\nnegate: " + std::to_string(data[1] & 1) + "\n";
-  {
-    std::ofstream(dir / "map.yaml") << yaml;
-  }
+  { std::ofstream(dir / "map.yaml") << yaml; }
   try {
     const core::Workspace ws = maps::loadMap(dir / "map.yaml");
     if (ws.regionCount() == 0) std::abort();

@@ -107,8 +107,8 @@ double YamlSource::positive(const YAML::Node& node, std::string_view what) const
   return v;
 }
 
-void YamlSource::optionalPositive(const YAML::Node& map, std::string_view key, std::string_view what,
-                                  double& out) const {
+void YamlSource::optionalPositive(const YAML::Node& map, std::string_view key,
+                                  std::string_view what, double& out) const {
   if (auto v = get(map, key); v.IsDefined()) out = positive(v, what);
 }
 

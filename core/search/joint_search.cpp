@@ -19,12 +19,6 @@ unsigned bitsFor(std::size_t values) {
   return values <= 1 ? 1u : static_cast<unsigned>(std::bit_width(values - 1));
 }
 
-// Action of a stored state, relative to its parent: active-robot slot, kind, argument (target
-// region of a move, object of a pick or drop).
-std::uint32_t encodeHow(std::size_t slot, ActionKind kind, std::size_t arg) {
-  return static_cast<std::uint32_t>((slot << 22) | (static_cast<std::size_t>(kind) << 20) | arg);
-}
-
 class JointSearch {
  public:
   JointSearch(const Problem& p, ltl::FormulaStore& store, std::vector<ltl::Dfa>& dfas,
@@ -200,7 +194,7 @@ class JointSearch {
     return key;
   }
 
-  void commitSuccessor(std::uint32_t parent, double g, std::uint32_t how) {
+  void commitSuccessor(std::uint32_t parent, double g) {
     ++stats_.generated;
     const std::uint64_t* key = pendingKeys_.data() + pending_.size() * words_;
     // Going straight back to the parent never improves it (costs are positive).
@@ -209,7 +203,7 @@ class JointSearch {
       return;
     const std::uint64_t h = table_.hashOf(key);
     table_.prefetch(h);
-    pending_.push_back({g, h, parent, how});
+    pending_.push_back({g, h, parent});
   }
 
   void setDfaFields(std::uint64_t* key, std::size_t o) const {
@@ -224,7 +218,7 @@ class JointSearch {
       const std::uint64_t* key = pendingKeys_.data() + k * words_;
       auto [idx, inserted] = table_.insert(key, e.hash);
       if (!inserted && e.g >= table_.g(idx)) continue;
-      table_.setPath(idx, e.g, e.parent, e.how);
+      table_.setPath(idx, e.g, e.parent);
       if (inserted) {
         if (opt_.useHeuristic) {
           unpack(key, next_, nextQ_);
@@ -268,7 +262,7 @@ class JointSearch {
           cur_.robotAt[ri] = here;
           if (!alive) continue;
         }
-        commitSuccessor(idx, g + w.move, encodeHow(a, ActionKind::Move, nb.index()));
+        commitSuccessor(idx, g + w.move);
       }
       const ObjectId carried = cur_.carrying[ri];
       if (!carried.valid()) {
@@ -281,7 +275,7 @@ class JointSearch {
             set(key, carryField_[a], o + 1);
             set(key, placeField_[o], R);
             setDfaFields(key, o);
-            commitSuccessor(idx, g + w.pick, encodeHow(a, ActionKind::Pick, o));
+            commitSuccessor(idx, g + w.pick);
           }
           restore();
           cur_.carrying[ri] = ObjectId();
@@ -296,7 +290,7 @@ class JointSearch {
           set(key, carryField_[a], 0);
           set(key, placeField_[o], here.value);
           setDfaFields(key, o);
-          commitSuccessor(idx, g + w.drop, encodeHow(a, ActionKind::Drop, o));
+          commitSuccessor(idx, g + w.drop);
         }
         restore();
         cur_.carrying[ri] = carried;
@@ -322,25 +316,35 @@ class JointSearch {
     return true;
   }
 
+  // The run to `idx`: each step is the one robot whose fields differ between a state's key and
+  // its parent's (a changed region is a move; a changed carried object, a pick or a drop).
   std::vector<Event> reconstruct(std::uint32_t idx) {
-    std::vector<std::uint32_t> hows;
-    while (table_.parent(idx) != StateTable::kNoParent) {
-      hows.push_back(table_.how(idx));
-      idx = table_.parent(idx);
-    }
-    std::reverse(hows.begin(), hows.end());
+    std::vector<std::uint32_t> path{idx};
+    while (table_.parent(path.back()) != StateTable::kNoParent)
+      path.push_back(table_.parent(path.back()));
+    std::reverse(path.begin(), path.end());
     std::vector<Event> events;
     TeamState s = task_.start;
-    for (std::uint32_t how : hows) {
-      const std::size_t slot = how >> 22;
-      const auto kind = static_cast<ActionKind>((how >> 20) & 3u);
-      const std::uint32_t arg = how & ((1u << 20) - 1);
+    for (std::size_t k = 1; k < path.size(); ++k) {
+      const std::uint64_t* before = table_.key(path[k - 1]);
+      const std::uint64_t* after = table_.key(path[k]);
       Event e;
-      e.robot = task_.active[slot];
-      e.kind = kind;
-      e.from = s.robotAt[e.robot.index()];
-      e.to = kind == ActionKind::Move ? RegionId(arg) : e.from;
-      if (kind != ActionKind::Move) e.object = ObjectId(arg);
+      for (std::size_t a = 0; a < task_.active.size() && !e.robot.valid(); ++a) {
+        const auto r0 = get(before, robotField_[a]), r1 = get(after, robotField_[a]);
+        const auto c0 = get(before, carryField_[a]), c1 = get(after, carryField_[a]);
+        if (r0 == r1 && c0 == c1) continue;
+        e.robot = task_.active[a];
+        e.from = s.robotAt[e.robot.index()];
+        if (r0 != r1) {
+          e.kind = ActionKind::Move;
+          e.to = RegionId(static_cast<RegionId::Rep>(r1));
+        } else {
+          e.kind = c1 != 0 ? ActionKind::Pick : ActionKind::Drop;
+          e.to = e.from;
+          e.object = ObjectId(static_cast<ObjectId::Rep>((c1 != 0 ? c1 : c0) - 1));
+        }
+      }
+      assert(e.robot.valid() && "every step changes one robot");
       [[maybe_unused]] auto err = applyEvent(p_, s, e);
       assert(!err && "reconstructed runs are legal");
       events.push_back(e);
@@ -400,7 +404,7 @@ class JointSearch {
     pack(cur_, q_, scratch_.data());
     auto [root, inserted] = table_.insert(scratch_.data());
     (void)inserted;
-    table_.setPath(root, 0.0, StateTable::kNoParent, 0);
+    table_.setPath(root, 0.0, StateTable::kNoParent);
     table_.setH(root, heuristic(cur_, q_));
     const double h0 = table_.h(root);
     if (!std::isinf(h0)) open_.push(h0, root);
@@ -489,7 +493,6 @@ class JointSearch {
     double g;
     std::uint64_t hash;
     std::uint32_t parent;
-    std::uint32_t how;
   };
   std::vector<Pending> pending_;
   std::vector<std::uint64_t> pendingKeys_;

@@ -14,6 +14,8 @@ namespace lockstep::core::search {
 /// their best cost (stored next to the key: a duplicate check touches one cache line),
 /// heuristic and parent link, indexed by an open-addressing hash table
 /// (linear probing, power-of-two capacity, load at most 0.7). Indices are dense and stable.
+/// The action leading to a state is not stored: it is the difference between the state's key
+/// and its parent's.
 class StateTable {
  public:
   static constexpr std::uint32_t kNoParent = 0xffffffffu;
@@ -51,7 +53,6 @@ class StateTable {
     keys_.push_back(0);  // g = +0.0
     h_.push_back(0.0f);
     parent_.push_back(kNoParent);
-    how_.push_back(0);
     return {idx, true};
   }
 
@@ -86,12 +87,10 @@ class StateTable {
   }
   [[nodiscard]] double h(std::uint32_t i) const { return static_cast<double>(h_[i]); }
   [[nodiscard]] std::uint32_t parent(std::uint32_t i) const { return parent_[i]; }
-  [[nodiscard]] std::uint32_t how(std::uint32_t i) const { return how_[i]; }
 
-  void setPath(std::uint32_t i, double g, std::uint32_t parent, std::uint32_t how) {
+  void setPath(std::uint32_t i, double g, std::uint32_t parent) {
     keys_[i * stride_ + words_] = std::bit_cast<std::uint64_t>(g);
     parent_[i] = parent;
-    how_[i] = how;
   }
   /// Heuristics are stored as float, rounded down so that they stay admissible.
   void setH(std::uint32_t i, double h) {
@@ -103,8 +102,7 @@ class StateTable {
   /// Bytes held (capacity, not just size).
   [[nodiscard]] std::size_t bytes() const {
     return keys_.capacity() * sizeof(std::uint64_t) + h_.capacity() * sizeof(float) +
-           parent_.capacity() * sizeof(std::uint32_t) + how_.capacity() * sizeof(std::uint32_t) +
-           slots_.capacity() * sizeof(std::uint64_t);
+           parent_.capacity() * sizeof(std::uint32_t) + slots_.capacity() * sizeof(std::uint64_t);
   }
 
  private:
@@ -113,7 +111,6 @@ class StateTable {
     keys_.reserve(states * stride_);
     h_.reserve(states);
     parent_.reserve(states);
-    how_.reserve(states);
   }
 
   [[nodiscard]] std::uint64_t hash(const std::uint64_t* key) const {
@@ -154,7 +151,6 @@ class StateTable {
   Array<std::uint64_t> keys_;
   Array<float> h_;
   Array<std::uint32_t> parent_;
-  Array<std::uint32_t> how_;
   Array<std::uint64_t> slots_;  // (tag << 32 | index), 0 = empty
 };
 

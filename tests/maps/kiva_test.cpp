@@ -33,10 +33,13 @@ TEST(Kiva, NamesEndpointsAndParkingCellsInRowMajorOrder) {
 }
 
 TEST(Kiva, ReportsBadMaps) {
-  EXPECT_EQ(errorOf("2 4\n3\n1\n100\n.e@e\nre.\n"), "k.map:6:4: error: row has 3 cells, header says 4");
+  EXPECT_EQ(errorOf("2 4\n3\n1\n100\n.e@e\nre.\n"),
+            "k.map:6:4: error: row has 3 cells, header says 4");
   EXPECT_EQ(errorOf("2 4\n3\n1\n100\n.e@e\n"), "k.map:6:1: error: map has 1 rows, header says 2");
-  EXPECT_EQ(errorOf("2 4\n3\n1\n100\n.e@e\nre.x\n"), "k.map:6:4: error: invalid MAPD map character 'x'");
-  EXPECT_EQ(errorOf("2 4\n4\n1\n100\n.e@e\nre..\n"), "k.map:2:1: error: header says 4 endpoints, the grid has 3");
+  EXPECT_EQ(errorOf("2 4\n3\n1\n100\n.e@e\nre.x\n"),
+            "k.map:6:4: error: invalid MAPD map character 'x'");
+  EXPECT_EQ(errorOf("2 4\n4\n1\n100\n.e@e\nre..\n"),
+            "k.map:2:1: error: header says 4 endpoints, the grid has 3");
   EXPECT_EQ(errorOf("2 4\nmany\n1\n100\n.e@e\nre..\n"),
             "k.map:2:1: error: expected the number of endpoints, a non-negative integer");
 }

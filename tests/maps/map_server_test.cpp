@@ -16,7 +16,9 @@ namespace fs = std::filesystem;
 class MapServer : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("lockstep-map-server-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    dir_ = fs::temp_directory_path() /
+           ("lockstep-map-server-" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -47,11 +49,13 @@ constexpr unsigned char W = 254, B = 0, G = 180;  // free, occupied, unknown (wi
 TEST_F(MapServer, CellIsFreeOnlyWhenAllItsPixelsAreFree) {
   // 4x4 pixels of 0.5 m, cells of 1 m: 2x2 cells. One dark pixel blocks the top-left cell,
   // one unknown pixel the bottom-right one.
-  pgm("m.pgm", 4, 4, {W, W, W, W,  //
-                      W, B, W, W,  //
-                      W, W, W, W,  //
-                      W, W, W, G});
-  const core::Workspace ws = loadMap(yaml("image: m.pgm\nresolution: 0.5\norigin: [0, 0, 0]\ncell_size: 1.0\n"));
+  pgm("m.pgm", 4, 4,
+      {W, W, W, W,  //
+       W, B, W, W,  //
+       W, W, W, W,  //
+       W, W, W, G});
+  const core::Workspace ws =
+      loadMap(yaml("image: m.pgm\nresolution: 0.5\norigin: [0, 0, 0]\ncell_size: 1.0\n"));
   EXPECT_EQ(ws.rows(), 2);
   EXPECT_EQ(ws.cols(), 2);
   EXPECT_FALSE(ws.isFree({0, 0}));
@@ -70,7 +74,8 @@ TEST_F(MapServer, NegateInvertsTheImage) {
 
 TEST_F(MapServer, OriginPlacesTheLowerLeftCornerInTheWorld) {
   pgm("m.pgm", 4, 2, {W, W, W, W, W, W, W, W});
-  const core::Workspace ws = loadMap(yaml("image: m.pgm\nresolution: 0.25\norigin: [-2.0, 3.5, 0.0]\ncell_size: 0.5\n"));
+  const core::Workspace ws =
+      loadMap(yaml("image: m.pgm\nresolution: 0.25\norigin: [-2.0, 3.5, 0.0]\ncell_size: 0.5\n"));
   EXPECT_EQ(ws.cols(), 2);
   EXPECT_EQ(ws.rows(), 1);
   EXPECT_DOUBLE_EQ(ws.bounds().minX, -2.0);
@@ -83,9 +88,10 @@ TEST_F(MapServer, OriginPlacesTheLowerLeftCornerInTheWorld) {
 TEST_F(MapServer, CutsCellsFromTheLowerLeftCorner) {
   // 3x3 pixels, cells of 2 pixels: one cell from the bottom-left 2x2 block; the top row and the
   // right column are left out. The dark pixel in the top row therefore does not matter.
-  pgm("m.pgm", 3, 3, {B, B, B,  //
-                      W, W, B,  //
-                      W, W, B});
+  pgm("m.pgm", 3, 3,
+      {B, B, B,  //
+       W, W, B,  //
+       W, W, B});
   const core::Workspace ws = loadMap(yaml("image: m.pgm\nresolution: 0.5\n"));
   EXPECT_EQ(ws.rows(), 1);
   EXPECT_EQ(ws.cols(), 1);
@@ -103,7 +109,8 @@ TEST_F(MapServer, ReadsPngImages) {
 TEST_F(MapServer, LoadsThroughAScenarioMapPath) {
   pgm("m.pgm", 3, 1, {W, W, W});
   yaml("image: m.pgm\nresolution: 1\n");
-  std::ofstream(dir_ / "s.yaml") << "map: map.yaml\nrobots: [{name: r1, start: p1, spec: 'F at(p3)'}]\n";
+  std::ofstream(dir_ / "s.yaml")
+      << "map: map.yaml\nrobots: [{name: r1, start: p1, spec: 'F at(p3)'}]\n";
   const core::Problem p = loadScenario(dir_ / "s.yaml");
   EXPECT_EQ(p.workspace.regionCount(), 3u);
 }
@@ -112,23 +119,32 @@ TEST_F(MapServer, ReportsBadInput) {
   pgm("m.pgm", 2, 2, {W, W, W, W});
   pgm("dark.pgm", 2, 2, {B, B, B, B});
   std::ofstream(dir_ / "junk.pgm") << "not an image";
-  EXPECT_EQ(errorOf("image: none.pgm\nresolution: 1\n").rfind(":1:8: error: image 'none.pgm' not found", 0), 0u);
-  EXPECT_EQ(errorOf("image: junk.pgm\nresolution: 1\n").rfind(":1:8: error: cannot read image 'junk.pgm'", 0), 0u);
+  EXPECT_EQ(errorOf("image: none.pgm\nresolution: 1\n")
+                .rfind(":1:8: error: image 'none.pgm' not found", 0),
+            0u);
+  EXPECT_EQ(errorOf("image: junk.pgm\nresolution: 1\n")
+                .rfind(":1:8: error: cannot read image 'junk.pgm'", 0),
+            0u);
   EXPECT_EQ(errorOf("image: m.pgm\n"), ":1:1: error: the map_server map has no 'resolution'");
-  EXPECT_EQ(errorOf("image: m.pgm\nresolution: 0\n"), ":2:13: error: resolution must be positive, not 0");
+  EXPECT_EQ(errorOf("image: m.pgm\nresolution: 0\n"),
+            ":2:13: error: resolution must be positive, not 0");
   EXPECT_EQ(errorOf("image: m.pgm\nresolution: 1\noccupied_thresh: 1.5\n"),
             ":3:18: error: occupied_thresh must lie in [0, 1], not 1.5");
   EXPECT_EQ(errorOf("image: m.pgm\nresolution: 1\nfree_thresh: 0.7\noccupied_thresh: 0.6\n"),
             ":3:14: error: free_thresh must be below occupied_thresh");
   EXPECT_EQ(errorOf("image: m.pgm\nresolution: 0.3\ncell_size: 1.0\n"),
             ":3:12: error: cell_size (1.000000 m) must be a whole number of pixels of 0.300000 m");
-  EXPECT_EQ(errorOf("image: dark.pgm\nresolution: 1\n"), ":1:8: error: image 'dark.pgm' has no free cell of 1.000000 m");
+  EXPECT_EQ(errorOf("image: dark.pgm\nresolution: 1\n"),
+            ":1:8: error: image 'dark.pgm' has no free cell of 1.000000 m");
   EXPECT_EQ(errorOf("image: m.pgm\nresolution: 1\norigin: [0, 0, 0.5]\n"),
             ":3:16: error: rotated map origins (yaw != 0) are not supported");
-  EXPECT_EQ(errorOf("image: m.pgm\nresolution: 1\nmode: raw\n"), ":3:7: error: mode 'raw' is not supported (trinary or scale)");
-  EXPECT_EQ(errorOf("image: m.pgm\nresolution: 1\nnegate: 2\n"), ":3:9: error: negate must be 0 or 1");
+  EXPECT_EQ(errorOf("image: m.pgm\nresolution: 1\nmode: raw\n"),
+            ":3:7: error: mode 'raw' is not supported (trinary or scale)");
+  EXPECT_EQ(errorOf("image: m.pgm\nresolution: 1\nnegate: 2\n"),
+            ":3:9: error: negate must be 0 or 1");
   EXPECT_EQ(errorOf("image: m.pgm\nresolution: 1\ncolor: red\n"),
-            ":3:1: error: unknown key 'color' in the map_server map (expected image, resolution, origin, negate, "
+            ":3:1: error: unknown key 'color' in the map_server map (expected image, resolution, "
+            "origin, negate, "
             "occupied_thresh, free_thresh, mode, cell_size, name)");
 }
 

@@ -7,7 +7,9 @@
 namespace lockstep::render {
 namespace {
 
-std::uint8_t at(const Image& img, int x, int y) { return img.rgb[(static_cast<std::size_t>(y) * img.width + x) * 3]; }
+std::uint8_t at(const Image& img, int x, int y) {
+  return img.rgb[(static_cast<std::size_t>(y) * img.width + x) * 3];
+}
 
 const core::Workspace kMap("m", {{true, false, true}, {true, true, true}}, 1.0, {{"dock", {1, 2}}});
 
