@@ -1,5 +1,6 @@
 #include "core/baseline/centralized.hpp"
 
+#include <cassert>
 #include <chrono>
 #include <cmath>
 
@@ -53,14 +54,13 @@ std::string quickInfeasibility(const Problem& p, Automata& a, RobotId r, const T
   return {};
 }
 
-search::SearchTask task(const Problem& p, const TeamState& s, const Automata& a,
-                        std::vector<RobotId> active, std::vector<RobotId> tracked) {
+search::SearchTask task(const TeamState& s, const Automata& a, std::vector<RobotId> active,
+                        std::vector<RobotId> tracked) {
   search::SearchTask t;
   t.start = s;
   t.active = std::move(active);
   t.tracked = std::move(tracked);
   for (RobotId r : t.tracked) t.dfaStart.push_back(a.q[r.index()]);
-  (void)p;
   return t;
 }
 
@@ -97,7 +97,7 @@ PlanResult planCentralized(const Problem& p, const search::SearchOptions& option
   }
 
   search::SearchResult sr =
-      search::searchJoint(p, a.store, a.dfas, task(p, s, a, everyone, everyone), options);
+      search::searchJoint(p, a.store, a.dfas, task(s, a, everyone, everyone), options);
   res.statesExpanded = sr.stats.expanded;
   res.statesStored = sr.stats.stored;
   if (sr.status == search::SearchStatus::Found) {
@@ -114,7 +114,7 @@ PlanResult planCentralized(const Problem& p, const search::SearchOptions& option
     search::SearchOptions small = options;
     small.maxStates = std::min<std::size_t>(options.maxStates, 2'000'000);
     search::SearchResult one =
-        search::searchJoint(p, a.store, a.dfas, task(p, s, a, everyone, {r}), small);
+        search::searchJoint(p, a.store, a.dfas, task(s, a, everyone, {r}), small);
     if (one.status == search::SearchStatus::Exhausted) {
       return fail("the spec of " + p.robot(r).name +
                   " cannot be satisfied by any run of the team (" + one.reason + ")");
@@ -143,7 +143,7 @@ PlanResult planSelfish(const Problem& p, const search::SearchOptions& options) {
       return fail("selfish run: " + why +
                   (i > 0 ? " (after the earlier robots' runs, acting alone)" : " (acting alone)"));
     search::SearchResult sr =
-        search::searchJoint(p, a.store, a.dfas, task(p, s, a, alone, alone), options);
+        search::searchJoint(p, a.store, a.dfas, task(s, a, alone, alone), options);
     res.statesExpanded += sr.stats.expanded;
     res.statesStored += sr.stats.stored;
     if (sr.status != search::SearchStatus::Found)
@@ -157,13 +157,8 @@ PlanResult planSelfish(const Problem& p, const search::SearchOptions& options) {
     }
   }
   scoreRun(p, res);
-  if (!res.satisfied) {
-    std::string names;
-    for (std::size_t i = 0; i < p.robots.size(); ++i)
-      if (!res.robotSatisfied[i])
-        names += (names.empty() ? "" : ", ") + p.robot(RobotId::fromIndex(i)).name;
-    res.reason = "selfish run: the later robots' runs violated the specs of " + names;
-  }
+  // Every robot ran until its spec held, and a spec that holds stays satisfied.
+  assert(res.satisfied);
   res.seconds = since(t0);
   return res;
 }
