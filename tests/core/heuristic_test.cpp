@@ -17,8 +17,11 @@ struct Case {
 };
 
 TEST(Heuristic, AStarAndDijkstraAgreeOnRandomScenarios) {
-  const Case cases[] = {{"....\\n.#..\\n....", 2, 1}, {"....\\n....\\n..#.", 2, 2}, {".....\\n.#.#.", 3, 1},
-                        {"...\\n...\\n...", 2, 2}, {"......", 3, 2}};
+  const Case cases[] = {{"....\\n.#..\\n....", 2, 1},
+                        {"....\\n....\\n..#.", 2, 2},
+                        {".....\\n.#.#.", 3, 1},
+                        {"...\\n...\\n...", 2, 2},
+                        {"......", 3, 2}};
   int checked = 0;
   for (const Case& c : cases) {
     const std::string mapYaml = std::string("grid: \"") + c.grid + "\"\n";
