@@ -65,9 +65,9 @@ class JointSearch {
       return f;
     };
     const std::size_t R = p_.workspace.regionCount();
-    regionBits_ = bitsFor(R);
+    const unsigned regionBits = bitsFor(R);
     for (std::size_t i = 0; i < task_.active.size(); ++i) {
-      robotField_.push_back(field(regionBits_));
+      robotField_.push_back(field(regionBits));
       carryField_.push_back(field(bitsFor(p_.objects.size() + 1)));
     }
     for (std::size_t o = 0; o < p_.objects.size(); ++o)
@@ -219,13 +219,9 @@ class JointSearch {
       auto [idx, inserted] = table_.insert(key, e.hash);
       if (!inserted && e.g >= table_.g(idx)) continue;
       table_.setPath(idx, e.g, e.parent);
-      if (inserted) {
-        if (opt_.useHeuristic) {
-          unpack(key, next_, nextQ_);
-          table_.setH(idx, heuristic(next_, nextQ_));
-        } else {
-          table_.setH(idx, 0.0);
-        }
+      if (inserted && opt_.useHeuristic) {  // new states start with h = 0
+        unpack(key, next_, nextQ_);
+        table_.setH(idx, heuristic(next_, nextQ_));
       }
       const double h = table_.h(idx);
       if (std::isinf(h)) continue;
@@ -475,7 +471,6 @@ class JointSearch {
 
   std::vector<Field> robotField_, carryField_, placeField_, dfaField_;
   std::vector<std::size_t> dfaLimit_;
-  unsigned regionBits_ = 0;
   std::size_t totalBits_ = 0;
   std::size_t words_ = 1;
   std::vector<TrackedInfo> tracked_;
