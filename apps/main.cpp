@@ -160,5 +160,12 @@ int main(int argc, char** argv) {
   if (cmd == "map") return apps::runMap(rest);
   if (cmd == "generate") return apps::runGenerate(rest);
   if (cmd == "import-kiva") return apps::runImportKiva(rest);
+  if (cmd == "simulate" || cmd == "render") {
+    std::cerr
+        << "lockstep: error: '" << cmd << "' (the "
+        << (cmd == "simulate" ? "Box2D physics" : "video rendering")
+        << " layer) is not part of this version yet; 'lockstep plan' runs the discrete layer\n";
+    return 2;
+  }
   return usageError("unknown command '" + cmd + "'", kMainHelp);
 }

@@ -86,6 +86,12 @@ TEST(Cli, UsageErrorsExitTwo) {
   EXPECT_EQ(run("plan /nonexistent.yaml").status, 2);
 }
 
+TEST(Cli, CommandsOfLaterLayersSayTheyAreNotThereYet) {
+  const CliRun r = run("simulate " + lib("example-1.yaml") + " --out /tmp/x");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("not part of this version yet"), std::string::npos) << r.out;
+}
+
 TEST(Cli, EveryCommandHasHelp) {
   EXPECT_EQ(run("--help").status, 0);
   const CliRun r = run("plan --help");
