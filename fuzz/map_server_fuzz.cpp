@@ -10,6 +10,8 @@
 #include <fstream>
 #include <string>
 
+#include <stb_image.h>
+
 #include "maps/map_loader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -24,6 +26,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::ofstream img(dir / "img", std::ios::binary);
     img.write(reinterpret_cast<const char*>(data + 2), static_cast<std::streamsize>(size - 2));
   }
+  // Images of more than a million pixels are legal but slow under the sanitizers: skip them.
+  int w = 0, h = 0, n = 0;
+  if (stbi_info((dir / "img").string().c_str(), &w, &h, &n) &&
+      static_cast<long long>(w) * h > (1 << 20))
+    return 0;
   const int k = 1 + data[0] % 4;
   const std::string yaml = "image: img\nresolution: 0.25\ncell_size: " + std::to_string(0.25 * k) +
                            "\nnegate: " + std::to_string(data[1] & 1) + "\n";

@@ -20,19 +20,16 @@ Workspace::Workspace(std::string name, std::vector<std::vector<bool>> rows, doub
       if (!rows[r][c]) continue;
       cellToRegion_[static_cast<std::size_t>(r) * cols_ + c] = static_cast<int>(cells_.size());
       cells_.push_back({r, c});
-      names_.push_back(defaultName({r, c}));
     }
   }
+  // Default names are computed, not stored: maps of millions of cells stay cheap to load.
   for (const auto& [alias, cell] : aliases) {
     auto id = regionAt(cell);
     assert(id && "alias targets are validated by the loader");
-    names_[id->index()] = alias;
-  }
-  byName_.reserve(names_.size() * 2);
-  for (std::size_t i = 0; i < cells_.size(); ++i) {
-    byName_[names_[i]] = RegionId::fromIndex(i);
-    if (names_[i] != defaultName(cells_[i]))
-      replaced_[defaultName(cells_[i])] = RegionId::fromIndex(i);
+    if (alias == defaultName(cell)) continue;
+    aliasOf_[id->value] = alias;
+    byAlias_[alias] = *id;
+    replaced_[defaultName(cell)] = *id;
   }
 
   offsets_.reserve(cells_.size() + 1);
@@ -58,10 +55,26 @@ std::optional<RegionId> Workspace::regionAt(Cell c) const {
   return RegionId::fromIndex(v);
 }
 
+std::string Workspace::regionName(RegionId r) const {
+  if (!aliasOf_.empty()) {
+    if (auto it = aliasOf_.find(r.value); it != aliasOf_.end()) return it->second;
+  }
+  return defaultName(cells_[r.index()]);
+}
+
 std::optional<RegionId> Workspace::findRegion(std::string_view name) const {
-  auto it = byName_.find(std::string(name));
-  if (it == byName_.end()) return std::nullopt;
-  return it->second;
+  if (auto it = byAlias_.find(std::string(name)); it != byAlias_.end()) return it->second;
+  // A default name: 'p' and the 1-based row-major index, without leading zeros.
+  if (name.size() < 2 || name[0] != 'p' || name[1] == '0' || name.size() > 12) return std::nullopt;
+  long long k = 0;
+  for (char ch : name.substr(1)) {
+    if (ch < '0' || ch > '9') return std::nullopt;
+    k = k * 10 + (ch - '0');
+  }
+  if (cols_ == 0 || k < 1 || k > static_cast<long long>(rows_) * cols_) return std::nullopt;
+  const auto r = regionAt({static_cast<int>((k - 1) / cols_), static_cast<int>((k - 1) % cols_)});
+  if (!r || aliasOf_.count(r->value)) return std::nullopt;  // a wall, or renamed by an alias
+  return r;
 }
 
 std::optional<RegionId> Workspace::findReplacedDefault(std::string_view name) const {

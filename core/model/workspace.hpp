@@ -47,7 +47,8 @@ class Workspace {
   /// The region at a cell, or nullopt for a wall or a cell outside the grid.
   [[nodiscard]] std::optional<RegionId> regionAt(Cell c) const;
   [[nodiscard]] Cell cellOf(RegionId r) const { return cells_[r.index()]; }
-  [[nodiscard]] const std::string& regionName(RegionId r) const { return names_[r.index()]; }
+  /// The region's name: its alias, or its default name `p{r*W+c+1}`.
+  [[nodiscard]] std::string regionName(RegionId r) const;
   /// The region with this name (default or alias), or nullopt.
   [[nodiscard]] std::optional<RegionId> findRegion(std::string_view name) const;
   /// The region whose default name `name` was replaced by an alias (for error hints).
@@ -83,9 +84,9 @@ class Workspace {
   std::pair<double, double> origin_{0.0, 0.0};
   std::vector<std::int32_t> cellToRegion_;  // rows_*cols_, -1 for walls
   std::vector<Cell> cells_;
-  std::vector<std::string> names_;
-  std::unordered_map<std::string, RegionId> byName_;
-  std::unordered_map<std::string, RegionId> replaced_;
+  std::unordered_map<std::uint32_t, std::string> aliasOf_;  // region -> alias
+  std::unordered_map<std::string, RegionId> byAlias_;
+  std::unordered_map<std::string, RegionId> replaced_;  // default name -> aliased region
   std::vector<std::uint32_t> offsets_;
   std::vector<RegionId> adjacency_;
 };

@@ -518,7 +518,7 @@ struct BoundContext {
     if (why && why->empty()) *why = text;
   }
   const std::string& rname(RobotId r) const { return p.robot(r).name; }
-  const std::string& region(RegionId r) const { return p.workspace.regionName(r); }
+  std::string region(RegionId r) const { return p.workspace.regionName(r); }
 
   Bound atom(const ltl::Atom& a, bool positive) {
     const std::size_t ri = robot.index();

@@ -32,6 +32,17 @@ TEST(Workspace, AliasReplacesTheDefaultName) {
   EXPECT_EQ(w.findReplacedDefault("p9"), w.regionAt({2, 2}));
 }
 
+TEST(Workspace, FindsDefaultNamesOnlyInTheirExactSpelling) {
+  const Workspace w = sample();
+  EXPECT_EQ(w.findRegion("p4"), w.regionAt({1, 0}));
+  EXPECT_FALSE(w.findRegion("p04").has_value());
+  EXPECT_FALSE(w.findRegion("p5").has_value()) << "p5 is a wall";
+  EXPECT_FALSE(w.findRegion("p10").has_value()) << "beyond the grid";
+  EXPECT_FALSE(w.findRegion("p").has_value());
+  EXPECT_FALSE(w.findRegion("q1").has_value());
+  EXPECT_FALSE(w.findRegion("p1x").has_value());
+}
+
 TEST(Workspace, IsFourConnected) {
   const Workspace w = sample();
   const RegionId p1 = *w.findRegion("p1");
