@@ -1,6 +1,8 @@
 #pragma once
 
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace lockstep::apps {
@@ -15,6 +17,9 @@ int runImportKiva(const std::vector<std::string>& args);
 extern const char* const kMapHelp;
 extern const char* const kGenerateHelp;
 extern const char* const kImportKivaHelp;
+
+/// The whole of `s` as a decimal integer, or nullopt.
+std::optional<long long> parseInt(std::string_view s);
 
 /// Prints "lockstep: error: MSG" and the help text; returns exit status 2.
 int usageError(const std::string& msg, const char* help);

@@ -59,14 +59,8 @@ Exit status: 0 every spec satisfied, 1 no satisfying run found (the JSON says wh
 "reason"), 2 bad input (one line FILE:LINE:COLUMN: error: ... on stderr).
 )";
 
+using apps::parseInt;
 using apps::usageError;
-
-std::optional<long long> parseInt(std::string_view s) {
-  long long v = 0;
-  auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (r.ec != std::errc() || r.ptr != s.data() + s.size()) return std::nullopt;
-  return v;
-}
 
 int runPlan(const std::vector<std::string>& args) {
   std::string scenario;

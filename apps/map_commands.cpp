@@ -48,14 +48,14 @@ int usageError(const std::string& msg, const char* help) {
   return 2;
 }
 
-namespace {
-
-std::optional<long long> parseInt(const std::string& s) {
+std::optional<long long> parseInt(std::string_view s) {
   long long v = 0;
   auto r = std::from_chars(s.data(), s.data() + s.size(), v);
   if (r.ec != std::errc() || r.ptr != s.data() + s.size()) return std::nullopt;
   return v;
 }
+
+namespace {
 
 // How a scenario written to `out` refers to `map`: relative to the scenario's folder.
 std::string mapReference(const std::filesystem::path& map,

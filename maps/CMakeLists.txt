@@ -10,6 +10,4 @@ add_library(lockstep_maps
 )
 add_library(lockstep::maps ALIAS lockstep_maps)
 target_include_directories(lockstep_maps PUBLIC ${PROJECT_SOURCE_DIR})
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 target_link_libraries(lockstep_maps PUBLIC lockstep::core PRIVATE yaml-cpp PkgConfig::STB lockstep_warnings)

@@ -33,8 +33,6 @@ add_executable(maps_tests
   maps/kiva_test.cpp
   maps/generator_test.cpp
 )
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 target_link_libraries(maps_tests PRIVATE lockstep_test_support GTest::gtest_main PkgConfig::STB lockstep_warnings)
 gtest_discover_tests(maps_tests PROPERTIES LABELS maps DISCOVERY_TIMEOUT 60)
 

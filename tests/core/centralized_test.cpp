@@ -14,9 +14,7 @@ namespace {
 
 using core::baseline::planCentralized;
 
-core::Problem scenario(const std::string& yaml) {
-  return maps::loadScenarioFromString(yaml, "test.yaml", testing::sourceDir());
-}
+using testing::scenarioFromText;
 
 void expectValid(const core::Problem& p, const core::PlanResult& r) {
   const auto v = testing::checkReplay(p, testing::toNamed(p, r.events));
@@ -68,7 +66,7 @@ TEST(Centralized, SameInputGivesTheSameRun) {
 
 TEST(Centralized, HonoursCostWeights) {
   // r2 is expensive to move, so r1 fetches the object although r2 is closer.
-  const auto p = scenario(R"yaml(
+  const auto p = scenarioFromText(R"yaml(
 map: {grid: "......."}
 robots:
   - {name: r1, start: p1, spec: "true"}
@@ -84,7 +82,7 @@ objects:
 }
 
 TEST(Centralized, FractionalWeightsUseTheExactHeap) {
-  const auto p = scenario(R"yaml(
+  const auto p = scenarioFromText(R"yaml(
 map: {grid: "....."}
 robots:
   - {name: r1, start: p1, spec: "F at(p5)", costs: {move: 0.5}}
@@ -95,7 +93,7 @@ robots:
 }
 
 TEST(Centralized, UnreachableRegionIsInfeasibleWithAReasonNamingTheRobot) {
-  const auto p = scenario(R"yaml(
+  const auto p = scenarioFromText(R"yaml(
 map: {grid: "..#.."}
 robots:
   - {name: r1, start: p1, spec: "F at(p5)"}
@@ -107,7 +105,7 @@ robots:
 }
 
 TEST(Centralized, ContradictorySpecIsInfeasibleWithoutSearching) {
-  const auto p = scenario(R"yaml(
+  const auto p = scenarioFromText(R"yaml(
 map: {grid: "....."}
 robots:
   - {name: r1, start: p1, spec: "(at(p1) U at(p3)) & (at(p2) U at(p3)) & !at(p3)"}
@@ -120,7 +118,7 @@ robots:
 }
 
 TEST(Centralized, SpecViolatedByTheInitialStateIsInfeasible) {
-  const auto p = scenario(R"yaml(
+  const auto p = scenarioFromText(R"yaml(
 map: {grid: "....."}
 robots:
   - {name: r1, start: p1, spec: "at(p2) U at(p3)"}
@@ -135,7 +133,7 @@ robots:
 TEST(Centralized, SpecsThatCannotHoldTogetherNameTheRobots) {
   // Each spec can be met by the team; together o1 would have to lie in p3 before p2 and in p2
   // before p3.
-  const auto p = scenario(R"yaml(
+  const auto p = scenarioFromText(R"yaml(
 map: {grid: "..."}
 robots:
   - {name: r1, start: p1, spec: "!in(o1, p2) U in(o1, p3)"}
@@ -159,7 +157,7 @@ TEST(Centralized, StopsAtTheStateLimit) {
 
 TEST(Centralized, HelpIsNeededWhenAnObjectMustBeHandedOver) {
   // r1 may never enter p3, r2 may never enter p1: o1 must change hands in p2.
-  const auto p = scenario(R"yaml(
+  const auto p = scenarioFromText(R"yaml(
 map: {grid: "..."}
 robots:
   - {name: r1, start: p1, spec: "!at(p3) U in(o1, p3)"}

@@ -10,9 +10,7 @@ namespace {
 
 using core::baseline::planSelfish;
 
-core::Problem scenario(const std::string& yaml) {
-  return maps::loadScenarioFromString(yaml, "test.yaml", testing::sourceDir());
-}
+using testing::scenarioFromText;
 
 TEST(Selfish, Example1CostsElevenBecauseR2FetchesTheObjectItself) {
   // The thesis' walkthrough: r1 goes to p3 (2); r2 goes to p5, takes o1, carries it to p1 and
@@ -41,7 +39,7 @@ TEST(Selfish, RobotsActOneAfterTheOtherInFileOrder) {
 
 TEST(Selfish, FailsWhenARobotCannotDoItAlone) {
   // Only a hand-over satisfies both; alone, r1 may not enter p3.
-  const auto p = scenario(R"yaml(
+  const auto p = scenarioFromText(R"yaml(
 map: {grid: "..."}
 robots:
   - {name: r1, start: p1, spec: "!at(p3) U in(o1, p3)"}
@@ -56,7 +54,7 @@ objects:
 }
 
 TEST(Selfish, FailsWhenAnEarlierRobotViolatedALaterSpec) {
-  const auto p = scenario(R"yaml(
+  const auto p = scenarioFromText(R"yaml(
 map: {grid: "..."}
 robots:
   - {name: r1, start: p1, spec: "F in(o1, p2)"}

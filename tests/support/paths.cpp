@@ -2,6 +2,8 @@
 
 #include <cstdlib>
 
+#include "maps/scenario_loader.hpp"
+
 namespace lockstep::testing {
 
 std::filesystem::path sourceDir() {
@@ -11,6 +13,10 @@ std::filesystem::path sourceDir() {
 std::filesystem::path sharedDir() {
   if (const char* env = std::getenv("LOCKSTEP_SHARED_DIR")) return env;
   return LOCKSTEP_SHARED_DIR;
+}
+
+core::Problem scenarioFromText(const std::string& yaml) {
+  return maps::loadScenarioFromString(yaml, "test.yaml", sourceDir());
 }
 
 std::filesystem::path libraryFile(const std::string& name) {
