@@ -1,7 +1,6 @@
 #include "maps/map_loader.hpp"
 
 #include <fstream>
-#include <set>
 #include <sstream>
 
 #include "maps/kiva.hpp"
