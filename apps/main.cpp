@@ -1,6 +1,7 @@
 // The `lockstep` command line. See `lockstep --help` and docs/cli.md.
 #include <charconv>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -10,6 +11,7 @@
 #include "apps/commands.hpp"
 #include "apps/plan_output.hpp"
 #include "core/baseline/centralized.hpp"
+#include "core/coord/decentralized.hpp"
 #include "maps/scenario_loader.hpp"
 
 namespace {
@@ -45,14 +47,19 @@ constexpr const char* kPlanHelp = R"(usage: lockstep plan SCENARIO [options]
 Plans a synchronized run in which every robot's spec holds and prints it.
 
 options:
-  --planner NAME     centralized (exact optimum of the team; default in this version)
-                     selfish     (robots in file order, each alone, one after the other)
-                     decentralized is the thesis pipeline; it is not part of this version yet
+  --planner NAME     decentralized (default: the thesis pipeline, robots as agents)
+                     centralized   (exact optimum of the team, A* over joint states)
+                     selfish       (robots in file order, each alone, one after the other)
   --json             print the contract's JSON object instead of a table
-  --max-states N     bound on the joint states the search may store (default 10000000)
+  --horizon N        decentralized: requests per object ordered at a time (default 4)
+  --seed N           decentralized: seed of the choice of locked objects (default 1)
+  --strict-thesis    decentralized: behave exactly as the thesis (a robot whose spec holds
+                     stops, also helping; initial states are not locked)
+  --no-help          decentralized: no cooperation (Alg. 5 off)
+  --trace FILE       decentralized: write every message between agents to FILE (JSON lines)
+  --max-states N     bound on the states one search may store (default 10000000 for
+                     centralized and selfish, 2000000 per search for decentralized)
   --no-heuristic     search with Dijkstra instead of A* (same optimum, for comparison)
-  --horizon N        ordering horizon of the decentralized planner (accepted, default 4)
-  --seed N           seed of the decentralized planner's choices (accepted, default 0)
   -h, --help         show this help
 
 Exit status: 0 every spec satisfied, 1 no satisfying run found (the JSON says why in
@@ -64,9 +71,12 @@ using apps::usageError;
 
 int runPlan(const std::vector<std::string>& args) {
   std::string scenario;
-  std::string planner = "centralized";
+  std::string planner = "decentralized";
   bool json = false;
+  bool maxStatesGiven = false;
+  std::string tracePath;
   core::search::SearchOptions opt = core::search::defaultSearchOptions();
+  core::coord::DecentralizedOptions dopt = core::coord::defaultDecentralizedOptions();
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto valueOf = [&](const char* flag) -> std::optional<std::string> {
@@ -81,6 +91,15 @@ int runPlan(const std::vector<std::string>& args) {
       json = true;
     } else if (a == "--no-heuristic") {
       opt.useHeuristic = false;
+      dopt.search.useHeuristic = false;
+    } else if (a == "--strict-thesis") {
+      dopt.strictThesis = true;
+    } else if (a == "--no-help") {
+      dopt.helping = false;
+    } else if (a == "--trace") {
+      auto v = valueOf("--trace");
+      if (!v || v->empty()) return usageError("--trace needs a file name", kPlanHelp);
+      tracePath = *v;
     } else if (a == "--planner" || a.starts_with("--planner=")) {
       auto v = a == "--planner" ? valueOf("--planner") : std::optional<std::string>(a.substr(10));
       if (!v) return usageError("--planner needs a value", kPlanHelp);
@@ -91,7 +110,13 @@ int runPlan(const std::vector<std::string>& args) {
       auto n = parseInt(*v);
       if (!n || *n < (a == "--seed" ? 0 : 1))
         return usageError(a + " needs a positive integer, not '" + *v + "'", kPlanHelp);
-      if (a == "--max-states") opt.maxStates = static_cast<std::size_t>(*n);
+      if (a == "--max-states") {
+        opt.maxStates = static_cast<std::size_t>(*n);
+        dopt.search.maxStates = opt.maxStates;
+        maxStatesGiven = true;
+      }
+      if (a == "--horizon") dopt.horizon = static_cast<std::size_t>(*n);
+      if (a == "--seed") dopt.seed = static_cast<std::uint64_t>(*n);
     } else if (!a.empty() && a[0] == '-') {
       return usageError("unknown option '" + a + "'", kPlanHelp);
     } else if (scenario.empty()) {
@@ -102,21 +127,27 @@ int runPlan(const std::vector<std::string>& args) {
     }
   }
   if (scenario.empty()) return usageError("plan needs a SCENARIO file", kPlanHelp);
-  if (planner != "centralized" && planner != "selfish") {
-    if (planner == "decentralized")
-      return usageError(
-          "the decentralized planner is not part of this version; use --planner centralized or "
-          "selfish",
-          kPlanHelp);
-    return usageError("unknown planner '" + planner + "' (expected centralized or selfish)",
-                      kPlanHelp);
-  }
+  if (planner != "centralized" && planner != "selfish" && planner != "decentralized")
+    return usageError(
+        "unknown planner '" + planner + "' (expected decentralized, centralized or selfish)",
+        kPlanHelp);
+  (void)maxStatesGiven;
 
   try {
     const core::Problem problem = maps::loadScenario(scenario);
-    const core::PlanResult result = planner == "centralized"
-                                        ? core::baseline::planCentralized(problem, opt)
-                                        : core::baseline::planSelfish(problem, opt);
+    if (planner != "decentralized" && !problem.disturbances.empty())
+      return usageError("the scenario has disturbances; only --planner decentralized handles them",
+                        kPlanHelp);
+    std::ofstream traceFile;
+    if (!tracePath.empty()) {
+      traceFile.open(tracePath, std::ios::binary | std::ios::trunc);
+      if (!traceFile) return usageError("cannot write the trace file '" + tracePath + "'", kPlanHelp);
+      dopt.trace = [&traceFile](const std::string& line) { traceFile << line << '\n'; };
+    }
+    const core::PlanResult result =
+        planner == "centralized" ? core::baseline::planCentralized(problem, opt)
+        : planner == "selfish"   ? core::baseline::planSelfish(problem, opt)
+                                 : core::coord::planDecentralized(problem, dopt);
     std::cout << (json ? apps::planJson(problem, result) : apps::planText(problem, result));
     return result.satisfied ? kExitSatisfied : kExitUnsatisfied;
   } catch (const maps::LoadError& e) {

@@ -8,6 +8,12 @@ add_library(lockstep_core
   model/run.cpp
   search/joint_search.cpp
   baseline/centralized.cpp
+  plan/robot_plan.cpp
+  coord/ordering.cpp
+  coord/messages.cpp
+  coord/bus.cpp
+  coord/agent.cpp
+  coord/decentralized.cpp
 )
 add_library(lockstep::core ALIAS lockstep_core)
 target_include_directories(lockstep_core PUBLIC ${PROJECT_SOURCE_DIR})

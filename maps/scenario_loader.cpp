@@ -1,5 +1,6 @@
 #include "maps/scenario_loader.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <optional>
 #include <regex>
@@ -68,7 +69,7 @@ core::Problem loadScenarioFromString(const std::string& text, const std::string&
                                      const std::filesystem::path& baseDir) {
   YamlSource src(displayName, text, "scenario");
   const YAML::Node& root = src.root();
-  src.checkMapping(root, "the scenario", {"name", "map", "robots", "objects", "physics"});
+  src.checkMapping(root, "the scenario", {"name", "map", "robots", "objects", "physics", "disturbances"});
 
   std::string name = std::filesystem::path(displayName).stem().string();
   if (auto n = YamlSource::get(root, "name"); n.IsDefined())
@@ -78,7 +79,7 @@ core::Problem loadScenarioFromString(const std::string& text, const std::string&
   if (!mapNode.IsDefined()) src.fail(root, "the scenario has no 'map'");
   core::Workspace ws = loadScenarioMap(src, mapNode, baseDir, name);
 
-  core::Problem p{name, std::move(ws), {}, {}, {}, {}};
+  core::Problem p{name, std::move(ws), {}, {}, {}, {}, {}};
 
   // Objects first: specs refer to them.
   std::vector<YAML::Node> objectNodes;
@@ -104,7 +105,7 @@ core::Problem loadScenarioFromString(const std::string& text, const std::string&
   std::set<std::string> seen;
   const core::ltl::NameResolver names{[&](std::string_view r) { return p.workspace.findRegion(r); },
                                       [&](std::string_view o) { return p.findObject(o); }};
-  for (const YAML::Node& r : robots) {
+  auto parseRobot = [&](const YAML::Node& r) {
     src.checkMapping(r, "a robot", {"name", "start", "spec", "costs"});
     const YAML::Node n = YamlSource::get(r, "name");
     if (!n.IsDefined()) src.fail(r, "a robot needs a 'name'");
@@ -137,7 +138,59 @@ core::Problem loadScenarioFromString(const std::string& text, const std::string&
       src.optionalPositive(c, "pick", "the pick cost", def.costs.pick);
       src.optionalPositive(c, "drop", "the drop cost", def.costs.drop);
     }
-    p.robots.push_back(std::move(def));
+    return def;
+  };
+  for (const YAML::Node& r : robots) p.robots.push_back(parseRobot(r));
+
+  // Extension: changes to the team and the world during the run.
+  if (auto ds = YamlSource::get(root, "disturbances"); ds.IsDefined() && !ds.IsNull()) {
+    if (!ds.IsSequence()) src.fail(ds, "'disturbances' must be a list");
+    for (const YAML::Node& d : ds) {
+      src.checkMapping(d, "a disturbance", {"after", "leave", "join", "displace"});
+      const YAML::Node after = YamlSource::get(d, "after");
+      if (!after.IsDefined()) src.fail(d, "a disturbance needs 'after' (a number of events)");
+      const double k = src.number(after, "a number of events");
+      if (k < 0 || k != static_cast<double>(static_cast<long long>(k)) || k > 1e9)
+        src.fail(after, "'after' must be a whole number of events, 0 or more");
+      core::Disturbance dist;
+      dist.after = static_cast<std::size_t>(k);
+      const YAML::Node leave = YamlSource::get(d, "leave");
+      const YAML::Node join = YamlSource::get(d, "join");
+      const YAML::Node displace = YamlSource::get(d, "displace");
+      const int kinds = leave.IsDefined() + join.IsDefined() + displace.IsDefined();
+      if (kinds != 1) src.fail(d, "a disturbance needs exactly one of 'leave', 'join', 'displace'");
+      if (leave.IsDefined()) {
+        dist.kind = core::Disturbance::Kind::Leave;
+        const std::string rn = src.scalar(leave, "a robot name");
+        const auto r = p.findRobot(rn);
+        if (!r) src.fail(leave, "unknown robot '" + rn + "' leaves");
+        dist.robot = *r;
+      } else if (join.IsDefined()) {
+        dist.kind = core::Disturbance::Kind::Join;
+        if (!join.IsMap()) src.fail(join, "'join' must be a robot: {name, start, spec, costs}");
+        core::RobotDef def = parseRobot(join);
+        def.initiallyPresent = false;
+        dist.robot = core::RobotId::fromIndex(p.robots.size());
+        p.robots.push_back(std::move(def));
+      } else {
+        dist.kind = core::Disturbance::Kind::Displace;
+        src.checkMapping(displace, "'displace'", {"object", "to"});
+        const YAML::Node o = YamlSource::get(displace, "object");
+        const YAML::Node to = YamlSource::get(displace, "to");
+        if (!o.IsDefined() || !to.IsDefined())
+          src.fail(displace, "'displace' needs 'object' and 'to'");
+        const std::string on = src.scalar(o, "an object name");
+        const auto obj = p.findObject(on);
+        if (!obj) src.fail(o, "unknown object '" + on + "' to displace");
+        dist.object = *obj;
+        dist.to = region(src, p.workspace, to, "the displaced object '" + on + "'");
+      }
+      p.disturbances.push_back(dist);
+    }
+    std::stable_sort(p.disturbances.begin(), p.disturbances.end(),
+                     [](const core::Disturbance& a, const core::Disturbance& b) {
+                       return a.after < b.after;
+                     });
   }
 
   if (auto ph = YamlSource::get(root, "physics"); ph.IsDefined()) {

@@ -15,6 +15,7 @@ struct PlanResult {
   double cost = 0.0;                 ///< team cost of `events`
   std::vector<double> robotCost;     ///< per robot
   std::vector<bool> robotSatisfied;  ///< per robot
+  std::vector<bool> robotPresent;    ///< per robot: still in the team at the end
   std::string reason;                ///< when !satisfied: names robots/objects and why
   std::size_t statesExpanded = 0;    ///< search effort, summed over all searches
   std::size_t statesStored = 0;

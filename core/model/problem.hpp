@@ -33,12 +33,29 @@ struct RobotDef {
   ltl::FormulaId spec;   ///< in Problem::formulas
   std::string specText;  ///< as written in the scenario
   Costs costs;
+  /// False for a robot that joins the team later through a Disturbance.
+  bool initiallyPresent = true;
 };
 
 /// A movable object and the region it starts in.
 struct ObjectDef {
   std::string name;
   RegionId start;
+};
+
+/// A change to the team or the world while the team runs (a scenario extension, see
+/// docs/scenario-format.md): applied once `after` events of the run have taken effect.
+struct Disturbance {
+  enum class Kind : std::uint8_t {
+    Leave,     ///< `robot` leaves; it first drops what it carries in its region
+    Join,      ///< `robot` (initiallyPresent == false) joins at its start region
+    Displace,  ///< someone outside the team puts `object` into region `to`
+  };
+  std::size_t after = 0;  ///< number of events of the run before it happens
+  Kind kind = Kind::Leave;
+  RobotId robot;
+  ObjectId object;
+  RegionId to;
 };
 
 /// Problem 1 of the thesis: a workspace, a team with co-safe specs, objects. A plain value;
@@ -50,6 +67,8 @@ struct Problem {
   std::vector<ObjectDef> objects;
   ltl::FormulaStore formulas;
   PhysicsParams physics;
+  /// Changes during the run, sorted by `after` (stable: file order among equal counts).
+  std::vector<Disturbance> disturbances;
 
   [[nodiscard]] std::optional<RobotId> findRobot(std::string_view n) const;
   [[nodiscard]] std::optional<ObjectId> findObject(std::string_view n) const;

@@ -10,6 +10,7 @@ TeamState TeamState::initial(const Problem& p) {
   for (const auto& r : p.robots) {
     s.robotAt.push_back(r.start);
     s.carrying.emplace_back();
+    s.present.push_back(r.initiallyPresent ? 1 : 0);
   }
   for (const auto& o : p.objects) s.objectAt.push_back(o.start);
   return s;
@@ -25,6 +26,10 @@ std::optional<std::string> applyEvent(const Problem& p, TeamState& s, const Even
   if (!e.robot.valid() || e.robot.index() >= s.robotAt.size()) return "unknown robot";
   const std::string& rn = p.robot(e.robot).name;
   const RegionId at = s.robotAt[e.robot.index()];
+  const std::uint8_t presence =
+      e.robot.index() < s.present.size() ? s.present[e.robot.index()] : std::uint8_t{1};
+  if (presence == 0) return rn + " is not part of the team";
+  if (presence == 2 && e.kind != ActionKind::Drop) return rn + " is leaving the team";
   switch (e.kind) {
     case ActionKind::Move: {
       if (e.from != at) return rn + " is not in " + p.workspace.regionName(e.from);
@@ -50,10 +55,31 @@ std::optional<std::string> applyEvent(const Problem& p, TeamState& s, const Even
         return rn + " does not carry " + p.object(e.object).name;
       s.carrying[e.robot.index()] = ObjectId();
       s.objectAt[e.object.index()] = at;
+      if (presence == 2) s.present[e.robot.index()] = 0;
       return std::nullopt;
     }
   }
   return "unknown action";
+}
+
+void applyDisturbance(TeamState& s, const Disturbance& d) {
+  switch (d.kind) {
+    case Disturbance::Kind::Leave:
+      s.present[d.robot.index()] = s.carrying[d.robot.index()].valid() ? 2 : 0;
+      return;
+    case Disturbance::Kind::Join:
+      s.present[d.robot.index()] = 1;
+      return;
+    case Disturbance::Kind::Displace: {
+      const RobotId h = s.holder(d.object);
+      if (h.valid()) {
+        s.carrying[h.index()] = ObjectId();
+        if (s.present[h.index()] == 2) s.present[h.index()] = 0;
+      }
+      s.objectAt[d.object.index()] = d.to;
+      return;
+    }
+  }
 }
 
 bool holds(const ltl::Atom& atom, RobotId robot, const TeamState& s) {
@@ -90,8 +116,10 @@ double actionCost(const Costs& c, ActionKind k) {
 }
 
 bool RunReport::allSatisfied() const {
-  return legal &&
-         std::all_of(robotSatisfied.begin(), robotSatisfied.end(), [](bool b) { return b; });
+  if (!legal) return false;
+  for (std::size_t i = 0; i < robotSatisfied.size(); ++i)
+    if (!robotSatisfied[i] && (i >= robotPresent.size() || robotPresent[i])) return false;
+  return true;
 }
 
 RunReport replay(const Problem& p, const std::vector<Event>& events) {
@@ -101,11 +129,26 @@ RunReport replay(const Problem& p, const std::vector<Event>& events) {
   for (const auto& r : p.robots) dfas.emplace_back(store, r.spec);
   TeamState s = TeamState::initial(p);
   std::vector<ltl::Dfa::State> q(p.robots.size());
+  std::vector<bool> started(p.robots.size(), false);  // the automaton has read a letter
   auto advance = [&] {
-    for (std::size_t i = 0; i < dfas.size(); ++i)
+    for (std::size_t i = 0; i < dfas.size(); ++i) {
+      if (s.present[i] == 0) continue;
       q[i] = dfas[i].step(q[i], letterOf(store, dfas[i], RobotId::fromIndex(i), s));
+      started[i] = true;
+    }
   };
   for (auto& v : q) v = ltl::Dfa::kInitial;
+  std::size_t nextDisturbance = 0;
+  auto disturb = [&](std::size_t done) {
+    bool any = false;
+    while (nextDisturbance < p.disturbances.size() &&
+           p.disturbances[nextDisturbance].after <= done) {
+      applyDisturbance(s, p.disturbances[nextDisturbance++]);
+      any = true;
+    }
+    return any;
+  };
+  disturb(0);
   advance();
   RunReport rep;
   rep.robotCost.assign(p.robots.size(), 0.0);
@@ -119,9 +162,14 @@ RunReport replay(const Problem& p, const std::vector<Event>& events) {
     rep.robotCost[events[k].robot.index()] +=
         actionCost(p.robot(events[k].robot).costs, events[k].kind);
     advance();
+    if (disturb(k + 1)) advance();
   }
   rep.robotSatisfied.resize(p.robots.size());
-  for (std::size_t i = 0; i < dfas.size(); ++i) rep.robotSatisfied[i] = dfas[i].accepting(q[i]);
+  rep.robotPresent.resize(p.robots.size());
+  for (std::size_t i = 0; i < dfas.size(); ++i) {
+    rep.robotSatisfied[i] = started[i] && dfas[i].accepting(q[i]);
+    rep.robotPresent[i] = s.present[i] != 0;
+  }
   for (double c : rep.robotCost) rep.cost += c;
   return rep;
 }
@@ -151,6 +199,7 @@ void scoreRun(const Problem& p, PlanResult& result) {
   result.cost = rep.cost;
   result.robotCost = rep.robotCost;
   result.robotSatisfied = rep.robotSatisfied;
+  result.robotPresent = rep.robotPresent;
   result.satisfied = rep.allSatisfied();
 }
 

@@ -29,6 +29,9 @@ struct TeamState {
   std::vector<RegionId> robotAt;   ///< per robot
   std::vector<ObjectId> carrying;  ///< per robot; invalid when empty-handed
   std::vector<RegionId> objectAt;  ///< per object; invalid while carried
+  /// Per robot: 1 while it is part of the team, 0 before it joins and after it left, 2 while it
+  /// is leaving (it may only drop what it carries).
+  std::vector<std::uint8_t> present;
 
   /// The initial state of a problem.
   static TeamState initial(const Problem& p);
@@ -39,6 +42,10 @@ struct TeamState {
 
 /// Applies `e` to `s` when it is legal; otherwise leaves `s` alone and says why.
 std::optional<std::string> applyEvent(const Problem& p, TeamState& s, const Event& e);
+
+/// Applies a disturbance to `s` (a leaving robot that carries something becomes `leaving`
+/// until its drop event; see applyEvent).
+void applyDisturbance(TeamState& s, const Disturbance& d);
 
 /// Does `atom` hold for `robot` in `s`?
 bool holds(const ltl::Atom& atom, RobotId robot, const TeamState& s);
@@ -57,11 +64,14 @@ struct RunReport {
   std::size_t errorIndex = 0;
   std::vector<double> robotCost;     ///< per robot
   std::vector<bool> robotSatisfied;  ///< per robot, by progression of its spec
+  std::vector<bool> robotPresent;    ///< per robot: still in the team at the end
   double cost = 0.0;
   [[nodiscard]] bool allSatisfied() const;
 };
 
-/// Replays `events` from the initial state and evaluates every spec by progression.
+/// Replays `events` from the initial state and evaluates every spec by progression. The
+/// problem's disturbances are applied when their event counts are reached; a robot's spec is
+/// evaluated from the moment it joins, and only robots still present at the end must hold.
 RunReport replay(const Problem& p, const std::vector<Event>& events);
 
 /// Short text of an event, e.g. "r1 move p5 -> p4".

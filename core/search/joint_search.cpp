@@ -21,9 +21,28 @@ unsigned bitsFor(std::size_t values) {
 
 class JointSearch {
  public:
-  JointSearch(const Problem& p, ltl::FormulaStore& store, std::vector<ltl::Dfa>& dfas,
+  JointSearch(const Problem& p, ltl::FormulaStore& store, std::vector<ltl::Dfa*> dfaOf,
               const SearchTask& task, const SearchOptions& opt)
-      : p_(p), store_(store), dfas_(dfas), task_(task), opt_(opt), dist_(p.workspace) {}
+      : p_(p),
+        store_(store),
+        dfaOf_(std::move(dfaOf)),
+        task_(task),
+        opt_(opt),
+        ownDist_(p.workspace),
+        dist_(task.distances ? *task.distances : ownDist_) {
+    slot_.assign(p.objects.size(), -1);
+    if (task.movable.empty() && !task.restrictObjects) {
+      for (std::size_t o = 0; o < p.objects.size(); ++o) movable_.push_back(o);
+    } else {
+      for (ObjectId o : task.movable) movable_.push_back(o.index());
+      for (RobotId r : task.active)
+        if (task.start.carrying[r.index()].valid())
+          movable_.push_back(task.start.carrying[r.index()].index());
+      std::sort(movable_.begin(), movable_.end());
+      movable_.erase(std::unique(movable_.begin(), movable_.end()), movable_.end());
+    }
+    for (std::size_t k = 0; k < movable_.size(); ++k) slot_[movable_[k]] = static_cast<int>(k);
+  }
 
   SearchResult run() {
     const auto t0 = std::chrono::steady_clock::now();
@@ -70,10 +89,9 @@ class JointSearch {
       robotField_.push_back(field(regionBits));
       carryField_.push_back(field(bitsFor(p_.objects.size() + 1)));
     }
-    for (std::size_t o = 0; o < p_.objects.size(); ++o)
-      placeField_.push_back(field(bitsFor(R + 1)));
+    for (std::size_t k = 0; k < movable_.size(); ++k) placeField_.push_back(field(bitsFor(R + 1)));
     for (RobotId r : task_.tracked) {
-      const ltl::Dfa& d = dfas_[r.index()];
+      const ltl::Dfa& d = dfa(r.index());
       const unsigned bits = d.complete() ? bitsFor(d.size()) : 16u;
       dfaLimit_.push_back(std::size_t{1} << bits);
       dfaField_.push_back(field(bits));
@@ -98,9 +116,9 @@ class JointSearch {
       const ObjectId c = s.carrying[r.index()];
       set(key, carryField_[i], c.valid() ? c.value + 1 : 0);
     }
-    for (std::size_t o = 0; o < p_.objects.size(); ++o) {
-      const RegionId at = s.objectAt[o];
-      set(key, placeField_[o], at.valid() ? at.value : R);
+    for (std::size_t k = 0; k < movable_.size(); ++k) {
+      const RegionId at = s.objectAt[movable_[k]];
+      set(key, placeField_[k], at.valid() ? at.value : R);
     }
     for (std::size_t t = 0; t < q.size(); ++t) set(key, dfaField_[t], q[t]);
   }
@@ -113,9 +131,9 @@ class JointSearch {
       const auto c = get(key, carryField_[i]);
       s.carrying[r.index()] = c == 0 ? ObjectId() : ObjectId(static_cast<ObjectId::Rep>(c - 1));
     }
-    for (std::size_t o = 0; o < p_.objects.size(); ++o) {
-      const auto v = get(key, placeField_[o]);
-      s.objectAt[o] = v == R ? RegionId() : RegionId(static_cast<RegionId::Rep>(v));
+    for (std::size_t k = 0; k < movable_.size(); ++k) {
+      const auto v = get(key, placeField_[k]);
+      s.objectAt[movable_[k]] = v == R ? RegionId() : RegionId(static_cast<RegionId::Rep>(v));
     }
     for (std::size_t t = 0; t < q.size(); ++t)
       q[t] = static_cast<ltl::Dfa::State>(get(key, dfaField_[t]));
@@ -130,7 +148,7 @@ class JointSearch {
     double ownSum = 0.0, teamMax = 0.0;
     std::fill(objectNeed_.begin(), objectNeed_.end(), 0.0);
     for (std::size_t t = 0; t < q.size(); ++t) {
-      const ltl::Dfa& d = dfas_[tracked_[t].robot.index()];
+      const ltl::Dfa& d = dfa(tracked_[t].robot.index());
       if (d.accepting(q[t])) continue;
       const ltl::FormulaId f = d.formula(q[t]);
       const Bound b = lowerBound(p_, store_, f, tracked_[t].robot, s, task_.active, dist_);
@@ -155,7 +173,7 @@ class JointSearch {
     auto& entry = cache[q];
     if (!entry.first) {
       entry.first = true;
-      const ltl::Dfa& d = dfas_[tracked_[t].robot.index()];
+      const ltl::Dfa& d = dfa(tracked_[t].robot.index());
       for (ltl::AtomId a : store_.atomsOf(d.formula(q))) {
         const ltl::Atom& atom = store_.atomInfo(a);
         if (atom.kind != ltl::AtomKind::At &&
@@ -170,7 +188,7 @@ class JointSearch {
 
   // Advances tracked robot t on the current state; false when its automaton died.
   bool advance(std::size_t t, const TeamState& s, std::vector<ltl::Dfa::State>& q) {
-    ltl::Dfa& d = dfas_[tracked_[t].robot.index()];
+    ltl::Dfa& d = dfa(tracked_[t].robot.index());
     const ltl::Dfa::State next = d.step(q[t], letterOf(store_, d, tracked_[t].robot, s));
     if (next >= dfaLimit_[t]) {
       overflow_ = true;
@@ -262,14 +280,14 @@ class JointSearch {
       }
       const ObjectId carried = cur_.carrying[ri];
       if (!carried.valid()) {
-        for (std::size_t o = 0; o < p_.objects.size(); ++o) {
+        for (std::size_t o : movable_) {
           if (cur_.objectAt[o] != here) continue;
           cur_.carrying[ri] = ObjectId::fromIndex(o);
           cur_.objectAt[o] = RegionId();
           if (advanceObject(o)) {
             std::uint64_t* key = beginSuccessor();
             set(key, carryField_[a], o + 1);
-            set(key, placeField_[o], R);
+            set(key, placeField_[static_cast<std::size_t>(slot_[o])], R);
             setDfaFields(key, o);
             commitSuccessor(idx, g + w.pick);
           }
@@ -279,12 +297,13 @@ class JointSearch {
         }
       } else {
         const std::size_t o = carried.index();
+        assert(slot_[o] >= 0 && "a carried object is movable");
         cur_.carrying[ri] = ObjectId();
         cur_.objectAt[o] = here;
         if (advanceObject(o)) {
           std::uint64_t* key = beginSuccessor();
           set(key, carryField_[a], 0);
-          set(key, placeField_[o], here.value);
+          set(key, placeField_[static_cast<std::size_t>(slot_[o])], here.value);
           setDfaFields(key, o);
           commitSuccessor(idx, g + w.drop);
         }
@@ -308,7 +327,7 @@ class JointSearch {
 
   bool goal(const std::vector<ltl::Dfa::State>& q) const {
     for (std::size_t t = 0; t < q.size(); ++t)
-      if (!dfas_[tracked_[t].robot.index()].accepting(q[t])) return false;
+      if (!dfa(tracked_[t].robot.index()).accepting(q[t])) return false;
     return true;
   }
 
@@ -369,7 +388,7 @@ class JointSearch {
       info.robot = r;
       info.atRegion.assign(p_.workspace.regionCount(), 0);
       info.objectUse.assign(p_.objects.size(), 0);
-      for (ltl::AtomId a : dfas_[r.index()].atoms()) {
+      for (ltl::AtomId a : dfa(r.index()).atoms()) {
         const ltl::Atom& atom = store_.atomInfo(a);
         if (atom.kind == ltl::AtomKind::At)
           info.atRegion[atom.region.index()] = 1;
@@ -462,12 +481,20 @@ class JointSearch {
   static constexpr std::size_t kMaxWords = 8;
   static constexpr std::size_t kBatch = 8;
 
+  ltl::Dfa& dfa(std::size_t robot) const {
+    assert(dfaOf_[robot] && "tracked robots have an automaton");
+    return *dfaOf_[robot];
+  }
+
   const Problem& p_;
   ltl::FormulaStore& store_;
-  std::vector<ltl::Dfa>& dfas_;
+  std::vector<ltl::Dfa*> dfaOf_;  // per robot of the problem; null for untracked robots
   const SearchTask& task_;
   SearchOptions opt_;
-  DistanceCache dist_;
+  DistanceCache ownDist_;
+  DistanceCache& dist_;
+  std::vector<std::size_t> movable_;  // objects that may be picked, in index order
+  std::vector<int> slot_;             // per object: its index in movable_, or -1
 
   std::vector<Field> robotField_, carryField_, placeField_, dfaField_;
   std::vector<std::size_t> dfaLimit_;
@@ -711,7 +738,17 @@ double objectLowerBound(const Problem& problem, const ltl::FormulaStore& store, 
 SearchResult searchJoint(const Problem& problem, ltl::FormulaStore& store,
                          std::vector<ltl::Dfa>& dfas, const SearchTask& task,
                          const SearchOptions& options) {
-  return JointSearch(problem, store, dfas, task, options).run();
+  std::vector<ltl::Dfa*> dfaOf(problem.robots.size(), nullptr);
+  for (std::size_t i = 0; i < dfas.size() && i < dfaOf.size(); ++i) dfaOf[i] = &dfas[i];
+  return JointSearch(problem, store, std::move(dfaOf), task, options).run();
+}
+
+SearchResult searchRobot(const Problem& problem, ltl::FormulaStore& store, ltl::Dfa& dfa,
+                         const SearchTask& task, const SearchOptions& options) {
+  assert(task.tracked.size() == 1 && "one tracked robot");
+  std::vector<ltl::Dfa*> dfaOf(problem.robots.size(), nullptr);
+  dfaOf[task.tracked[0].index()] = &dfa;
+  return JointSearch(problem, store, std::move(dfaOf), task, options).run();
 }
 
 }  // namespace lockstep::core::search

@@ -46,6 +46,13 @@ struct SearchTask {
   std::vector<RobotId> active;            ///< robots that may act; the others stay idle
   std::vector<RobotId> tracked;           ///< robots whose specs must all be accepted
   std::vector<ltl::Dfa::State> dfaStart;  ///< per tracked robot: its state after `start`'s letter
+  /// When non-empty, only these objects (and any an active robot carries at the start) may be
+  /// picked up; the others stay where they are and are not part of the packed state.
+  std::vector<ObjectId> movable;
+  /// Use `movable` even when it is empty (no object may be picked up).
+  bool restrictObjects = false;
+  /// Shared distance tables (must outlive the call); a private cache when null.
+  DistanceCache* distances = nullptr;
 };
 
 struct SearchResult {
@@ -62,6 +69,12 @@ struct SearchResult {
 /// `store`; both are extended lazily during the search.
 SearchResult searchJoint(const Problem& problem, ltl::FormulaStore& store,
                          std::vector<ltl::Dfa>& dfas, const SearchTask& task,
+                         const SearchOptions& options = defaultSearchOptions());
+
+/// searchJoint for one tracked robot whose automaton is `dfa` (over `store`), which need not
+/// be the automaton of its scenario spec: agents search for their current task this way.
+SearchResult searchRobot(const Problem& problem, ltl::FormulaStore& store, ltl::Dfa& dfa,
+                         const SearchTask& task,
                          const SearchOptions& options = defaultSearchOptions());
 
 /// Lower bounds on the cost still needed to satisfy a robot's progressed formula.

@@ -1,0 +1,142 @@
+#pragma once
+
+#include <functional>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "core/coord/bus.hpp"
+#include "core/coord/messages.hpp"
+#include "core/ltl/dfa.hpp"
+#include "core/model/problem.hpp"
+#include "core/model/run.hpp"
+#include "core/plan/robot_plan.hpp"
+#include "core/search/joint_search.hpp"
+
+namespace lockstep::core::coord {
+
+/// How agents behave; see DecentralizedOptions.
+struct AgentConfig {
+  bool strictThesis = false;  ///< stop (and stop helping) once the own spec holds; no q0 locks
+  bool helping = true;        ///< Alg. 5: ask for and offer help
+  std::size_t horizon = 4;    ///< Alg. 2 horizon
+  std::uint64_t seed = 1;     ///< Alg. 1 lock choice
+  std::size_t helpCandidates = 32;  ///< regions a helper tries for the hand-over (Alg. 5 limit)
+  search::SearchOptions search;     ///< bounds of each model-checking search
+};
+
+/// Carries out an event in the world; returns why it could not, or nothing on success.
+using ActFn = std::function<std::optional<std::string>(const Event&)>;
+
+/// One robot of the team (thesis Sections 4-5): it plans alone, takes part in ordering, and
+/// executes its actions (Alg. 4) while helping and being helped (Alg. 5). It knows the problem
+/// description (map, robots' names and weights, specs it hears of) and what it hears on the
+/// bus; it shares no state with other agents.
+class RobotAgent final : public Endpoint {
+ public:
+  enum class Status : std::uint8_t { Active, Idle, ShutDown, Failed, Gone };
+
+  RobotAgent(const Problem& problem, RobotId robot, const AgentConfig& config, MessageBus& bus,
+             const TeamState& world);
+
+  /// Plans (Def. 12, Prop. 3) and locks (Alg. 1) from the current view.
+  void plan();
+  /// Ordering round `epoch` among `members`, phase 1: announce the remaining actions.
+  void announce(std::uint32_t epoch, const std::vector<RobotId>& members);
+  /// Phase 2: send the cost of each own request after every other request to the leaders.
+  void sendPairCosts();
+  /// Phase 3: as leader of objects, order their requests (Alg. 2).
+  void lead();
+  /// Phase 4: as coordinator, remove deadlocks (Alg. 3) and publish the final order.
+  void coordinate();
+
+  /// Alg. 5, requester side: when the next action on an object may start, ask the team for
+  /// help once and accept the best offer. Called for every robot at the start of a round.
+  void solicit();
+  /// One turn of execution (Alg. 4): does at most one event. True when it acted.
+  bool step(const ActFn& act);
+  /// The robot leaves the team (it has already dropped what it carried).
+  void leave();
+
+  void onMessage(const Message& m) override;
+
+  [[nodiscard]] Status status() const { return status_; }
+  [[nodiscard]] bool satisfied() const { return dfa_.accepting(q_); }
+  [[nodiscard]] bool wantsReorder() const { return wantsReorder_; }
+  void clearReorder() { wantsReorder_ = false; }
+  [[nodiscard]] const std::string& failure() const { return failure_; }
+  /// What the robot waits for, when it did not act in its last turn.
+  [[nodiscard]] const std::string& waiting() const { return waiting_; }
+  [[nodiscard]] bool busy() const;
+  [[nodiscard]] std::size_t statesExpanded() const { return expanded_; }
+  [[nodiscard]] const plan::RobotPlan& currentPlan() const { return plan_; }
+
+ private:
+  struct Goal {
+    ltl::Atom atom;
+    RobotId requester;  ///< for help goals: who asked
+  };
+  struct SearchOutcome {
+    bool found = false;
+    double cost = 0.0;
+    std::vector<Event> events;
+  };
+
+  void see(const Event& e);            // updates the view and the automaton
+  void progress();                     // finishes actions whose proposition holds
+  void finishAll();                    // own spec holds
+  void announceDone();                 // ActionDone for finished, unlocked object actions
+  void publishLocks();
+  bool mayStart(const plan::Action& a);
+  ltl::Atom atomOf(const plan::Action& a) const;
+  SearchOutcome searchGoals(const std::vector<ltl::Atom>& goals, bool withSpec);
+  double requestCost(const plan::Action& a);
+  void answerHelp(const Message& m);
+  bool execute(const std::vector<ltl::Atom>& goals, const ActFn& act);
+  void fail(std::string why);
+  [[nodiscard]] std::vector<ObjectId> currentLocks() const;
+
+  const Problem& problem_;
+  RobotId self_;
+  AgentConfig config_;
+  MessageBus& bus_;
+  ltl::FormulaStore store_;
+  ltl::Dfa dfa_;
+  ltl::Dfa::State q_ = ltl::Dfa::kInitial, qBefore_ = ltl::Dfa::kInitial;
+  TeamState view_;
+  DistanceCache dist_;
+  Status status_ = Status::Active;
+  std::string failure_, waiting_;
+  bool wantsReorder_ = false;
+  std::size_t expanded_ = 0;
+
+  plan::RobotPlan plan_;
+  std::size_t pos_ = 0;  // actions of plan_ done
+  std::set<std::uint32_t> announced_;  // action indices reported done
+  std::vector<ObjectId> lastLocks_;
+
+  // ordering
+  std::uint32_t epoch_ = 0;
+  std::vector<RobotId> members_;
+  std::map<std::uint32_t, Message> heard_;  // robot -> its Requests of this epoch
+  std::map<std::uint32_t, std::vector<Message::PairCost>> pairCosts_;  // object -> costs
+  std::map<std::uint32_t, Message> sequences_;  // object -> Sequence
+  std::map<std::uint32_t, std::vector<std::pair<RobotId, std::uint32_t>>> order_;
+  bool ordered_ = false;
+  std::set<std::pair<std::uint32_t, std::uint32_t>> done_;  // (robot, index) done
+  std::map<std::uint32_t, std::vector<ObjectId>> lockedBy_;  // robot -> its locks
+
+  // execution and cooperation
+  std::vector<Event> run_;
+  std::size_t runPos_ = 0;
+  bool runValid_ = false;
+  std::uint32_t requestedFor_ = 0;  // action index help was asked for (0: none)
+  std::vector<Message> offers_;
+  enum class Helped : std::uint8_t { No, Delegated, Partial } helped_ = Helped::No;
+  RobotId helper_;
+  std::vector<Goal> helpGoals_;
+};
+
+}  // namespace lockstep::core::coord

@@ -1,0 +1,252 @@
+#include "core/coord/decentralized.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <memory>
+
+#include "core/coord/agent.hpp"
+#include "core/coord/bus.hpp"
+
+namespace lockstep::core::coord {
+namespace {
+
+class Executor {
+ public:
+  Executor(const Problem& p, const DecentralizedOptions& opt)
+      : p_(p),
+        opt_(opt),
+        world_(TeamState::initial(p)),
+        agents_(p.robots.size()),
+        bus_([this](RobotId r) -> Endpoint* {
+               return r.index() < agents_.size() ? agents_[r.index()].get() : nullptr;
+             },
+             p.robots.size(),
+             opt.trace ? std::function<void(const Message&)>([this](const Message& m) {
+               opt_.trace(toJson(p_, m, traced_++, events_.size()));
+             })
+                       : std::function<void(const Message&)>()) {
+    config_.strictThesis = opt.strictThesis;
+    config_.helping = opt.helping;
+    config_.horizon = opt.horizon;
+    config_.seed = opt.seed;
+    config_.helpCandidates = opt.helpCandidates;
+    config_.search = opt.search;
+  }
+
+  PlanResult run() {
+    const auto t0 = std::chrono::steady_clock::now();
+    PlanResult res;
+    res.planner = "decentralized";
+    std::string reason = execute();
+    res.events = events_;
+    scoreRun(p_, res);
+    for (const auto& a : agents_)
+      if (a) res.statesExpanded += a->statesExpanded();
+    res.statesExpanded += retiredExpanded_;
+    if (!reason.empty()) {
+      res.satisfied = false;
+      res.reason = reason;
+    } else if (!res.satisfied) {
+      res.reason = "the run ended before every spec held";
+    }
+    res.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return res;
+  }
+
+ private:
+  std::vector<RobotId> members() const {
+    std::vector<RobotId> m;
+    for (std::size_t r = 0; r < agents_.size(); ++r)
+      if (agents_[r] && agents_[r]->status() != RobotAgent::Status::Gone)
+        m.push_back(RobotId::fromIndex(r));
+    return m;
+  }
+
+  void addAgent(RobotId r) {
+    agents_[r.index()] = std::make_unique<RobotAgent>(p_, r, config_, bus_, world_);
+  }
+
+  // One ordering round: every phase is a round of messages.
+  void reorder() {
+    ++epoch_;
+    const std::vector<RobotId> m = members();
+    for (RobotId r : m) agents_[r.index()]->announce(epoch_, m);
+    bus_.flush();
+    for (RobotId r : m) agents_[r.index()]->sendPairCosts();
+    bus_.flush();
+    for (RobotId r : m) agents_[r.index()]->lead();
+    bus_.flush();
+    for (RobotId r : m) agents_[r.index()]->coordinate();
+    bus_.flush();
+    for (RobotId r : m) agents_[r.index()]->clearReorder();
+  }
+
+  std::optional<std::string> act(const Event& e) {
+    if (auto err = applyEvent(p_, world_, e)) return err;
+    events_.push_back(e);
+    return std::nullopt;
+  }
+
+  // Applies the disturbances due after the events so far; true when the team must reorder.
+  bool disturb() {
+    bool changed = false;
+    while (nextDisturbance_ < p_.disturbances.size() &&
+           p_.disturbances[nextDisturbance_].after <= events_.size()) {
+      const Disturbance& d = p_.disturbances[nextDisturbance_++];
+      applyDisturbance(world_, d);
+      changed = true;
+      switch (d.kind) {
+        case Disturbance::Kind::Leave: {
+          RobotAgent* a = agents_[d.robot.index()].get();
+          const ObjectId held = world_.carrying[d.robot.index()];
+          if (held.valid()) {
+            // The leaving robot puts down what it carries, in its region.
+            const RegionId here = world_.robotAt[d.robot.index()];
+            Event drop{d.robot, ActionKind::Drop, here, here, held};
+            [[maybe_unused]] auto err = act(drop);
+            Message m;
+            m.kind = Message::Kind::Transition;
+            m.from = d.robot;
+            m.event = drop;
+            bus_.publish(std::move(m));
+          }
+          world_.present[d.robot.index()] = 0;
+          if (a) a->leave();
+          bus_.flush();
+          if (a) retiredExpanded_ += a->statesExpanded();
+          agents_[d.robot.index()].reset();
+          break;
+        }
+        case Disturbance::Kind::Join: {
+          addAgent(d.robot);
+          Message m;
+          m.kind = Message::Kind::Joined;
+          m.from = d.robot;
+          m.region = world_.robotAt[d.robot.index()];
+          bus_.publish(std::move(m));
+          bus_.flush();
+          agents_[d.robot.index()]->plan();
+          break;
+        }
+        case Disturbance::Kind::Displace: {
+          Message m;
+          m.kind = Message::Kind::Displaced;
+          m.object = d.object;
+          m.region = d.to;
+          bus_.publish(std::move(m));
+          bus_.flush();
+          break;
+        }
+      }
+      bus_.flush();
+    }
+    return changed;
+  }
+
+  bool allDone() const {
+    for (const auto& a : agents_) {
+      if (!a) continue;
+      if (a->status() == RobotAgent::Status::Gone) continue;
+      if (!a->satisfied() || a->busy()) return false;
+    }
+    return true;
+  }
+
+  std::string execute() {
+    for (std::size_t r = 0; r < p_.robots.size(); ++r)
+      if (p_.robots[r].initiallyPresent) addAgent(RobotId::fromIndex(r));
+    disturb();
+    for (auto& a : agents_)
+      if (a) a->plan();
+    bus_.flush();
+    reorder();
+    std::size_t maxRounds = opt_.maxRounds;
+    if (maxRounds == 0) maxRounds = 1000 + 20 * p_.workspace.regionCount() + 100 * p_.robots.size();
+    std::size_t stalls = 0;
+    for (std::size_t round = 0; round < maxRounds; ++round) {
+      if (auto why = failure()) return *why;
+      if (allDone() && nextDisturbance_ >= p_.disturbances.size()) return {};
+      bool acted = false;
+      for (auto& a : agents_)
+        if (a) {
+          a->solicit();
+          bus_.flush();
+        }
+      for (std::size_t r = 0; r < agents_.size(); ++r) {
+        if (disturb()) reorder();
+        RobotAgent* a = agents_[r].get();
+        if (!a) continue;
+        const std::size_t before = events_.size();
+        a->step([this](const Event& e) { return act(e); });
+        bus_.flush();
+        if (events_.size() != before) acted = true;
+        bool again = false;
+        for (const auto& b : agents_)
+          if (b && b->wantsReorder()) again = true;
+        if (again) reorder();
+      }
+      if (disturb()) {
+        reorder();
+        acted = true;
+      }
+      if (acted) {
+        stalls = 0;
+        continue;
+      }
+      if (allDone()) {
+        if (nextDisturbance_ >= p_.disturbances.size()) return {};
+        // Nothing left to do before the remaining disturbances: they cannot happen.
+        return {};
+      }
+      ++stalls;
+      if (stalls == 1) {
+        // Nobody can act: replan from the current state and order again.
+        for (auto& a : agents_)
+          if (a && a->status() == RobotAgent::Status::Active) a->plan();
+        bus_.flush();
+        reorder();
+        continue;
+      }
+      std::string why = "no robot can act:";
+      for (std::size_t r = 0; r < agents_.size(); ++r) {
+        const RobotAgent* a = agents_[r].get();
+        if (!a || a->satisfied()) continue;
+        why += " " + p_.robots[r].name + " " +
+               (a->waiting().empty() ? std::string("has nothing left to do") : a->waiting()) + ";";
+      }
+      why.pop_back();
+      return "deadlock: " + why;
+    }
+    return "the run stopped after " + std::to_string(maxRounds) + " rounds";
+  }
+
+  std::optional<std::string> failure() const {
+    std::string why;
+    for (const auto& a : agents_)
+      if (a && a->status() == RobotAgent::Status::Failed)
+        why += (why.empty() ? "" : "; ") + a->failure();
+    if (why.empty()) return std::nullopt;
+    return why;
+  }
+
+  const Problem& p_;
+  DecentralizedOptions opt_;
+  AgentConfig config_;
+  TeamState world_;
+  std::vector<std::unique_ptr<RobotAgent>> agents_;
+  std::vector<Event> events_;
+  std::size_t traced_ = 0;
+  InProcessBus bus_;
+  std::uint32_t epoch_ = 0;
+  std::size_t nextDisturbance_ = 0;
+  std::size_t retiredExpanded_ = 0;
+};
+
+}  // namespace
+
+PlanResult planDecentralized(const Problem& problem, const DecentralizedOptions& options) {
+  return Executor(problem, options).run();
+}
+
+}  // namespace lockstep::core::coord
