@@ -57,7 +57,20 @@ void RobotAgent::plan() {
   po.seed = config_.seed;
   plan_ = plan::planRobot(problem_, store_, dfa_, self_, view_, q_, dist_, po);
   if (!plan_.found) {
-    fail(plan_.reason);
+    // Say why when a bound can tell (an unreachable region or object), as the other planners do.
+    std::vector<RobotId> team;
+    for (std::size_t r = 0; r < view_.present.size(); ++r)
+      if (view_.present[r] == 1) team.push_back(RobotId::fromIndex(r));
+    std::string why;
+    const search::Bound b =
+        search::lowerBound(problem_, store_, dfa_.formula(q_), self_, view_, team, dist_, &why);
+    if ((std::isinf(b.team) || std::isinf(b.own)) && !why.empty())
+      fail("the spec of " + problem_.robot(self_).name + " cannot be satisfied: " + why);
+    else if (dfa_.dead(ltl::Dfa::kInitial))
+      fail("the spec of " + problem_.robot(self_).name + " can never be satisfied (\"" +
+           problem_.robot(self_).specText + "\" is contradictory)");
+    else
+      fail(plan_.reason + " (\"" + problem_.robot(self_).specText + "\")");
     return;
   }
   plan::lockPlan(plan_, problem_, store_, dfa_, qBefore_, q_, dist_, po);

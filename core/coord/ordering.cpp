@@ -97,13 +97,15 @@ DeadlockResult removeDeadlocks(
   std::vector<std::vector<std::uint8_t>> done(nObjects);
   for (std::size_t o = 0; o < nObjects; ++o) done[o].assign(sequences[o].size(), 0);
   // position of each object action in its sequence
-  std::vector<std::vector<std::ptrdiff_t>> where(robots.size());
+  // Per robot action: (sequence, position in it), or -1.
+  std::vector<std::vector<std::pair<std::ptrdiff_t, std::ptrdiff_t>>> where(robots.size());
   for (std::size_t r = 0; r < robots.size(); ++r)
-    where[r].assign(robots[r].object.size(), -1);
+    where[r].assign(robots[r].object.size(), {-1, -1});
   for (std::size_t o = 0; o < nObjects; ++o)
     for (std::size_t k = 0; k < sequences[o].size(); ++k) {
       const auto [r, pos] = sequences[o][k];
-      where[r.index()][pos] = static_cast<std::ptrdiff_t>(k);
+      assert(r.index() < robots.size() && pos < robots[r.index()].object.size());
+      where[r.index()][pos] = {static_cast<std::ptrdiff_t>(o), static_cast<std::ptrdiff_t>(k)};
     }
   auto lockedByOthers = [&](ObjectId o, std::size_t self) {
     for (std::size_t r = 0; r < robots.size(); ++r) {
@@ -159,18 +161,18 @@ DeadlockResult removeDeadlocks(
         candidates.push_back(r);
     for (std::size_t r : candidates) {
       const std::size_t pos = progress[r];
-      const ObjectId o = robots[r].object[pos];
-      const std::ptrdiff_t k = o.valid() ? where[r][pos] : -1;
-      if (k >= 0) {
-        done[o.index()][static_cast<std::size_t>(k)] = 1;
-        taken[o.index()].push_back({RobotId::fromIndex(r), pos});
+      const auto [sq, k] = where[r][pos];
+      const auto si = static_cast<std::size_t>(sq);
+      if (sq >= 0) {
+        done[si][static_cast<std::size_t>(k)] = 1;
+        taken[si].push_back({RobotId::fromIndex(r), pos});
       }
       ++progress[r];
       if (dfs()) return true;
       --progress[r];
-      if (k >= 0) {
-        done[o.index()][static_cast<std::size_t>(k)] = 0;
-        taken[o.index()].pop_back();
+      if (sq >= 0) {
+        done[si][static_cast<std::size_t>(k)] = 0;
+        taken[si].pop_back();
       }
       if (gaveUp) return false;
     }
