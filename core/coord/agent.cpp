@@ -55,7 +55,16 @@ void RobotAgent::plan() {
   plan::PlanOptions po;
   po.lockInitialState = !config_.strictThesis;
   po.seed = config_.seed;
-  plan_ = plan::planRobot(problem_, store_, dfa_, self_, view_, q_, dist_, po);
+  // Objects in another robot's hands are planned as if lying where that robot is: it will
+  // have to put them down (and is asked to, see answerHelp).
+  TeamState planView = view_;
+  for (std::size_t r = 0; r < planView.carrying.size(); ++r) {
+    const ObjectId o = planView.carrying[r];
+    if (!o.valid() || RobotId::fromIndex(r) == self_) continue;
+    planView.objectAt[o.index()] = planView.robotAt[r];
+    planView.carrying[r] = ObjectId();
+  }
+  plan_ = plan::planRobot(problem_, store_, dfa_, self_, planView, q_, dist_, po);
   if (!plan_.found) {
     // Say why when a bound can tell (an unreachable region or object), as the other planners do.
     std::vector<RobotId> team;
@@ -345,7 +354,14 @@ void RobotAgent::onMessage(const Message& m) {
       if (m.to == self_) offers_.push_back(m);
       break;
     case K::HelpAccept:
-      if (m.to == self_) helpGoals_.push_back({{ltl::AtomKind::In, m.object, m.region}, m.from});
+      if (m.to == self_) {
+        helpGoals_.push_back({{ltl::AtomKind::In, m.object, m.region}, m.from});
+        if (m.swapObject.valid()) {
+          // An exchange: the requester does my current action.
+          helped_ = Helped::Delegated;
+          helper_ = m.from;
+        }
+      }
       runValid_ = false;
       break;
     case K::HelpDone:
@@ -497,7 +513,7 @@ void RobotAgent::progress() {
   }
 }
 
-bool RobotAgent::mayStart(const plan::Action& a) {
+bool RobotAgent::mayStart(const plan::Action& a, bool ignoreHolder) {
   const std::string& on = problem_.object(a.object).name;
   if (!ordered_) {
     waiting_ = "waits for the ordering of its actions";
@@ -521,7 +537,7 @@ bool RobotAgent::mayStart(const plan::Action& a) {
       return false;
     }
   const RobotId h = view_.holder(a.object);
-  if (h.valid() && h != self_) {
+  if (h.valid() && h != self_ && !ignoreHolder) {
     waiting_ = "waits for " + problem_.robot(h).name + " to put down " + on;
     return false;
   }
@@ -573,11 +589,13 @@ RobotAgent::SearchOutcome RobotAgent::searchGoals(const std::vector<ltl::Atom>& 
 void RobotAgent::answerHelp(const Message& m) {
   if (!config_.helping || m.from == self_) return;
   if (status_ != Status::Active && status_ != Status::Idle) return;
-  if (busy() || view_.carrying[self_.index()].valid()) return;
   const Costs& w = problem_.robot(self_).costs;
   const RegionId here = view_.robotAt[self_.index()];
   const ObjectId o = m.object;
-  const RegionId objAt = view_.objectAt[o.index()];
+  const ObjectId held = view_.carrying[self_.index()];
+  if (busy() || (held.valid() && (held != o || status_ != Status::Idle))) return;
+  // A robot done with its spec that holds the object brings it along (or puts it down).
+  const RegionId objAt = held == o ? here : view_.objectAt[o.index()];
   if (!objAt.valid()) return;
   // My current goal, if any, and its cost alone.
   std::vector<ltl::Atom> own;
@@ -586,8 +604,34 @@ void RobotAgent::answerHelp(const Message& m) {
     if (a.onObject() && a.object == o) return;
     own.push_back(atomOf(a));
   }
-  for (const ltl::Atom& at : own)
-    if (at.kind != ltl::AtomKind::At) return;  // busy with an object of its own
+  if (!own.empty() && own.front().kind != ltl::AtomKind::At) {
+    // Busy with an object of its own: offer an exchange of the two actions when that is
+    // cheaper for the team (beyond the thesis).
+    const plan::Action mine = plan_.actions[pos_];
+    if (mine.kind != plan::StepKind::Deliver || !m.region.valid() || !mayStart(mine)) return;
+    const plan::Action theirs{m.from, plan::StepKind::Deliver, o, m.region, 0};
+    const double myOwn = requestCost(mine);
+    const double iDoTheirs = requestCost(theirs);
+    const RegionId myObjAt = view_.objectAt[mine.object.index()];
+    const double theyDoMine =
+        plan::actionCost(problem_.robot(m.from).costs, dist_, view_.robotAt[m.from.index()],
+                         view_.carrying[m.from.index()], myObjAt, mine);
+    const double teamCost = iDoTheirs + theyDoMine - myOwn;
+    if (!(teamCost < m.cost - kEps)) return;
+    Message offer;
+    offer.kind = Message::Kind::HelpOffer;
+    offer.from = self_;
+    offer.to = m.from;
+    offer.epoch = epoch_;
+    offer.object = o;
+    offer.region = m.region;
+    offer.cost = teamCost;
+    offer.extra = iDoTheirs - myOwn;
+    offer.swapObject = mine.object;
+    offer.swapRegion = mine.region;
+    bus_.publish(std::move(offer));
+    return;
+  }
   double ownCost = 0.0;
   if (!own.empty()) {
     const SearchOutcome s = searchGoals(own, false);
@@ -597,7 +641,7 @@ void RobotAgent::answerHelp(const Message& m) {
   // Alg. 5 line 1: reaching the object must not cost more than the requester's whole action.
   const std::uint32_t reach = dist_.distance(here, objAt);
   if (reach == Workspace::kUnreachable) return;
-  const double reachCost = reach * w.move + w.pick;
+  const double reachCost = held == o ? 0.0 : reach * w.move + w.pick;
   if (std::max(ownCost, reachCost) - ownCost > m.cost) return;
   // Candidate hand-over regions along a shortest path from the object to where it must go
   // (to the requester, for a pick).
@@ -618,6 +662,7 @@ void RobotAgent::answerHelp(const Message& m) {
       cur = next;
     }
   }
+  if (held == o) path.insert(path.begin(), here);  // putting it down right here
   if (path.empty()) return;
   const Costs& rw = problem_.robot(m.from).costs;
   const RegionId reqAt = view_.robotAt[m.from.index()];
@@ -742,8 +787,13 @@ void RobotAgent::solicit() {
   if (!config_.helping || status_ != Status::Active || pos_ >= plan_.actions.size()) return;
   const plan::Action a = plan_.actions[pos_];
   if (!a.onObject() || requestedFor_ == a.index || helped_ != Helped::No) return;
-  if (!mayStart(a)) return;
-  requestedFor_ = a.index;
+  if (!mayStart(a, true)) return;
+  const RobotId holder = view_.holder(a.object);
+  if (holder.valid() && holder != self_) {
+    // Ask (again each round) for the object another robot holds.
+  } else {
+    requestedFor_ = a.index;
+  }
   if (view_.carrying[self_.index()].valid()) return;
   const double cost = requestCost(a);
   offers_.clear();
@@ -767,9 +817,13 @@ void RobotAgent::solicit() {
     acc.epoch = epoch_;
     acc.object = best->object;
     acc.region = best->region;
+    acc.swapObject = best->swapObject;
+    acc.swapRegion = best->swapRegion;
     helper_ = best->from;
     helped_ = (a.kind == plan::StepKind::Deliver && best->region == a.region) ? Helped::Delegated
                                                                               : Helped::Partial;
+    if (best->swapObject.valid())
+      helpGoals_.push_back({{ltl::AtomKind::In, best->swapObject, best->swapRegion}, best->from});
     bus_.publish(std::move(acc));
   }
   offers_.clear();

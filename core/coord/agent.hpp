@@ -89,7 +89,7 @@ class RobotAgent final : public Endpoint {
   void finishAll();                    // own spec holds
   void announceDone();                 // ActionDone for finished, unlocked object actions
   void publishLocks();
-  bool mayStart(const plan::Action& a);
+  bool mayStart(const plan::Action& a, bool ignoreHolder = false);
   ltl::Atom atomOf(const plan::Action& a) const;
   SearchOutcome searchGoals(const std::vector<ltl::Atom>& goals, bool withSpec);
   double requestCost(const plan::Action& a);

@@ -50,6 +50,10 @@ struct Message {
   std::uint32_t index = 0;
   double cost = 0.0;
   double extra = 0.0;
+  /// HelpOffer / HelpAccept of an exchange: the helper does the requester's action and the
+  /// requester does the helper's: bring `swapObject` to `swapRegion`.
+  ObjectId swapObject;
+  RegionId swapRegion;
   std::vector<ObjectId> objects;
   std::vector<RequestInfo> requests;
   /// PairCosts: the cost of `robot`'s action `index` right after `before`'s `beforeIndex`.
