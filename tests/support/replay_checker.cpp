@@ -36,7 +36,42 @@ ReplayVerdict checkReplay(const core::Problem& p, const std::vector<NamedEvent>&
     v.robotCost.push_back(0.0);
   }
   for (const auto& o : p.objects) s.objectAt[o.name] = p.workspace.regionName(o.start);
-  std::vector<NamedState> word{s};
+  // Team membership: 1 present, 2 leaving (may only drop), 0 absent.
+  std::map<std::string, int> member;
+  std::map<std::string, std::size_t> joinedAt;  // index into `word`
+  for (const auto& r : p.robots) {
+    member[r.name] = r.initiallyPresent ? 1 : 0;
+    joinedAt[r.name] = 0;
+  }
+  std::vector<NamedState> word;
+  std::size_t nextDisturbance = 0;
+  auto disturb = [&](std::size_t done) {
+    bool any = false;
+    while (nextDisturbance < p.disturbances.size() &&
+           p.disturbances[nextDisturbance].after <= done) {
+      const core::Disturbance& d = p.disturbances[nextDisturbance++];
+      any = true;
+      if (d.kind == core::Disturbance::Kind::Leave) {
+        const std::string& n = p.robot(d.robot).name;
+        member[n] = s.carrying[n].empty() ? 0 : 2;
+      } else if (d.kind == core::Disturbance::Kind::Join) {
+        const std::string& n = p.robot(d.robot).name;
+        member[n] = 1;
+        joinedAt[n] = word.size();
+      } else {
+        const std::string& on = p.object(d.object).name;
+        for (auto& [rn, held] : s.carrying)
+          if (held == on) {
+            held = "";
+            if (member[rn] == 2) member[rn] = 0;
+          }
+        s.objectAt[on] = p.workspace.regionName(d.to);
+      }
+    }
+    return any;
+  };
+  disturb(0);
+  word.push_back(s);
   for (std::size_t k = 0; k < events.size() && v.legal; ++k) {
     const NamedEvent& e = events[k];
     auto bad = [&](const std::string& why) {
@@ -50,6 +85,10 @@ ReplayVerdict checkReplay(const core::Problem& p, const std::vector<NamedEvent>&
       break;
     }
     const std::size_t ri = static_cast<std::size_t>(rit - p.robots.begin());
+    if (member[e.robot] == 0 || (member[e.robot] == 2 && e.action != "drop")) {
+      bad(e.robot + " is not part of the team");
+      break;
+    }
     std::string& at = s.robotAt[e.robot];
     std::string& held = s.carrying[e.robot];
     if (e.action == "move") {
@@ -95,19 +134,28 @@ ReplayVerdict checkReplay(const core::Problem& p, const std::vector<NamedEvent>&
       held = "";
       s.objectAt[e.object] = at;
       v.robotCost[ri] += rit->costs.drop;
+      if (member[e.robot] == 2) member[e.robot] = 0;
     } else {
       bad("unknown action " + e.action);
       break;
     }
     word.push_back(s);
+    if (disturb(k + 1)) word.push_back(s);
   }
   for (double c : v.robotCost) v.cost += c;
   for (const auto& r : p.robots) {
+    if (member[r.name] == 0) {  // left the team (or never joined): its spec no longer counts
+      v.satisfied.push_back(v.legal);
+      v.present.push_back(false);
+      continue;
+    }
+    v.present.push_back(true);
+    const std::size_t from = joinedAt[r.name];
     const auto tree = core::ltl::parseLtl(r.specText);
     const bool ok =
         tree.ok() &&
-        holdsOnWord(tree, word.size(), [&](const core::ltl::SyntaxNode& a, std::size_t i) {
-          const NamedState& w = word[i];
+        holdsOnWord(tree, word.size() - from, [&](const core::ltl::SyntaxNode& a, std::size_t i) {
+          const NamedState& w = word[from + i];
           switch (a.op) {
             case core::ltl::SyntaxOp::At:
               return w.robotAt.at(r.name) == a.name1;

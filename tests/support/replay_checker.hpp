@@ -20,7 +20,8 @@ struct NamedEvent {
 struct ReplayVerdict {
   bool legal = true;
   std::string error;
-  std::vector<bool> satisfied;  ///< per robot
+  std::vector<bool> satisfied;  ///< per robot (true for a robot that left the team)
+  std::vector<bool> present;    ///< per robot: in the team at the end
   std::vector<double> robotCost;
   double cost = 0.0;
   [[nodiscard]] bool allSatisfied() const;
@@ -28,7 +29,8 @@ struct ReplayVerdict {
 
 /// Replays `events` from the scenario's initial state with its own bookkeeping (by name) and
 /// decides each robot's spec with holdsOnWord on the spec text as written. Shares nothing with
-/// the planners beyond the scenario's names, costs and the LTL parser.
+/// the planners beyond the scenario's names, costs and the LTL parser. Disturbances apply when
+/// their event counts are reached; a joining robot's spec is decided from the moment it joins.
 ReplayVerdict checkReplay(const core::Problem& problem, const std::vector<NamedEvent>& events);
 
 /// The events of a plan, by name.
