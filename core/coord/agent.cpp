@@ -308,8 +308,10 @@ void RobotAgent::onMessage(const Message& m) {
   switch (m.kind) {
     case K::Transition: {
       see(m.event);
-      // Someone else's pick or drop may change what my run relies on.
-      if (m.event.kind != ActionKind::Move) runValid_ = false;
+      // Someone else's pick or drop of an object my run relies on invalidates it.
+      if (m.event.kind != ActionKind::Move &&
+          std::binary_search(runObjects_.begin(), runObjects_.end(), m.event.object))
+        runValid_ = false;
       if (status_ == Status::Active || status_ == Status::Idle) progress();
       if (status_ == Status::Active && dfa_.dead(q_))
         fail("the spec of " + problem_.robot(self_).name + " was violated by " +
@@ -544,8 +546,17 @@ bool RobotAgent::mayStart(const plan::Action& a, bool ignoreHolder) {
   return true;
 }
 
+bool RobotAgent::canBeViolated(ltl::FormulaId f) const {
+  using ltl::Op;
+  const Op op = store_.op(f);
+  if (op == Op::NotAtom || op == Op::Until) return true;
+  for (ltl::FormulaId k : store_.kids(f))
+    if (canBeViolated(k)) return true;
+  return false;
+}
+
 RobotAgent::SearchOutcome RobotAgent::searchGoals(const std::vector<ltl::Atom>& goals,
-                                                  bool withSpec) {
+                                                  bool withSpec, std::size_t maxStates) {
   SearchOutcome out;
   std::vector<ObjectId> movable;
   for (const ltl::Atom& g : goals)
@@ -575,12 +586,14 @@ RobotAgent::SearchOutcome RobotAgent::searchGoals(const std::vector<ltl::Atom>& 
   task.movable = movable;
   task.restrictObjects = true;
   task.distances = &dist_;
-  const search::SearchOptions opt = config_.search;
+  search::SearchOptions opt = config_.search;
+  if (maxStates != 0) opt.maxStates = std::min(opt.maxStates, maxStates);
   search::SearchResult r;
   r = search::searchRobot(problem_, store_, dfa, task, opt);
   expanded_ += r.stats.expanded;
   if (r.status != search::SearchStatus::Found) return out;
   out.found = true;
+  out.objects = movable;
   out.cost = r.cost;
   out.events = std::move(r.events);
   return out;
@@ -632,12 +645,16 @@ void RobotAgent::answerHelp(const Message& m) {
     bus_.publish(std::move(offer));
     return;
   }
-  double ownCost = 0.0;
-  if (!own.empty()) {
-    const SearchOutcome s = searchGoals(own, false);
-    if (!s.found) return;
-    ownCost = s.cost;
-  }
+  // Costs of the helper's own goal (a region to visit, or none) with and without moving o to
+  // pk. Without spec constraints the cheapest run is one of three orders, so no search is
+  // needed: visit R before the pick, between pick and drop, or after the drop.
+  auto d = [&](RegionId x, RegionId y) {
+    const std::uint32_t v = dist_.distance(x, y);
+    return v == Workspace::kUnreachable ? kInf : static_cast<double>(v);
+  };
+  const RegionId ownAt = own.empty() ? RegionId() : own.front().region;
+  const double ownCost = ownAt.valid() ? d(here, ownAt) * w.move : 0.0;
+  if (std::isinf(ownCost)) return;
   // Alg. 5 line 1: reaching the object must not cost more than the requester's whole action.
   const std::uint32_t reach = dist_.distance(here, objAt);
   if (reach == Workspace::kUnreachable) return;
@@ -681,11 +698,21 @@ void RobotAgent::answerHelp(const Message& m) {
   double prev = kInf;
   for (std::size_t k : tryIdx) {
     const RegionId pk = path[k];
-    std::vector<ltl::Atom> goals = own;
-    goals.push_back({ltl::AtomKind::In, o, pk});
-    const SearchOutcome s = searchGoals(goals, false);
-    if (!s.found) continue;
-    const double extra = s.cost - ownCost;
+    double both;
+    if (held == o) {
+      both = ownAt.valid() ? std::min(d(here, ownAt) + d(ownAt, pk), d(here, pk) + d(pk, ownAt))
+                           : d(here, pk);
+      both = both * w.move + w.drop;
+    } else {
+      double moves = d(here, objAt) + d(objAt, pk);
+      if (ownAt.valid())
+        moves = std::min({d(here, ownAt) + d(ownAt, objAt) + d(objAt, pk),
+                          d(here, objAt) + d(objAt, ownAt) + d(ownAt, pk),
+                          d(here, objAt) + d(objAt, pk) + d(pk, ownAt)});
+      both = moves * w.move + w.pick + w.drop;
+    }
+    if (std::isinf(both)) continue;
+    const double extra = both - ownCost;
     double rest = 0.0;
     if (m.region.valid() ? pk != m.region : pk != reqAt)
       rest = plan::actionCost(rw, dist_, reqAt, view_.carrying[m.from.index()], pk, reqAction);
@@ -715,7 +742,10 @@ void RobotAgent::answerHelp(const Message& m) {
 
 bool RobotAgent::execute(const std::vector<ltl::Atom>& goals, const ActFn& act) {
   if (!runValid_ || runPos_ >= run_.size()) {
-    SearchOutcome s = searchGoals(goals, true);
+    // The run also completes the own spec (thesis Section 5), which matters only when the spec
+    // can still be violated: a spec of eventualities alone is never broken by the goals' run.
+    SearchOutcome s;
+    if (canBeViolated(dfa_.formula(q_))) s = searchGoals(goals, true, config_.specSearchStates);
     if (!s.found) s = searchGoals(goals, false);
     if (!s.found) {
       std::string what;
@@ -724,6 +754,7 @@ bool RobotAgent::execute(const std::vector<ltl::Atom>& goals, const ActFn& act) 
       return false;
     }
     run_ = std::move(s.events);
+    runObjects_ = std::move(s.objects);
     runPos_ = 0;
     runValid_ = true;
     if (run_.empty()) {

@@ -25,6 +25,9 @@ struct AgentConfig {
   std::uint64_t seed = 1;     ///< Alg. 1 lock choice
   std::size_t helpCandidates = 32;  ///< regions a helper tries for the hand-over (Alg. 5 limit)
   search::SearchOptions search;     ///< bounds of each model-checking search
+  /// Bound of the search that also completes the own spec; beyond it the robot searches for
+  /// its current goals alone (and keeps its spec by the automaton's dead states).
+  std::size_t specSearchStates = 200'000;
 };
 
 /// Carries out an event in the world; returns why it could not, or nothing on success.
@@ -82,6 +85,7 @@ class RobotAgent final : public Endpoint {
     bool found = false;
     double cost = 0.0;
     std::vector<Event> events;
+    std::vector<ObjectId> objects;  ///< the objects the run may touch (sorted)
   };
 
   void see(const Event& e);            // updates the view and the automaton
@@ -91,7 +95,9 @@ class RobotAgent final : public Endpoint {
   void publishLocks();
   bool mayStart(const plan::Action& a, bool ignoreHolder = false);
   ltl::Atom atomOf(const plan::Action& a) const;
-  SearchOutcome searchGoals(const std::vector<ltl::Atom>& goals, bool withSpec);
+  SearchOutcome searchGoals(const std::vector<ltl::Atom>& goals, bool withSpec,
+                            std::size_t maxStates = 0);
+  bool canBeViolated(ltl::FormulaId f) const;
   double requestCost(const plan::Action& a);
   void answerHelp(const Message& m);
   bool execute(const std::vector<ltl::Atom>& goals, const ActFn& act);
@@ -130,6 +136,7 @@ class RobotAgent final : public Endpoint {
 
   // execution and cooperation
   std::vector<Event> run_;
+  std::vector<ObjectId> runObjects_;
   std::size_t runPos_ = 0;
   bool runValid_ = false;
   std::uint32_t requestedFor_ = 0;  // action index help was asked for (0: none)

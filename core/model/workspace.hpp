@@ -96,8 +96,13 @@ class Workspace {
 class DistanceCache {
  public:
   explicit DistanceCache(const Workspace& ws) : ws_(&ws), tables_(ws.regionCount()) {}
-  /// Moves from `from` to `to`, or Workspace::kUnreachable.
-  std::uint32_t distance(RegionId from, RegionId to) { return table(from)[to.index()]; }
+  /// Moves from `from` to `to`, or Workspace::kUnreachable. Adjacency is symmetric, so a
+  /// table of either end answers; when neither is cached, the table of `to` is computed:
+  /// callers pass the more stable end (a target region, an object) second.
+  std::uint32_t distance(RegionId from, RegionId to) {
+    if (!tables_[from.index()].empty()) return tables_[from.index()][to.index()];
+    return table(to)[from.index()];
+  }
   /// All distances from `from` (the table stays valid as long as the cache lives).
   const std::vector<std::uint32_t>& table(RegionId from);
 
