@@ -1,5 +1,6 @@
 #include "core/baseline/centralized.hpp"
 
+#include <algorithm>
 #include <cassert>
 #include <chrono>
 #include <cmath>
@@ -142,8 +143,17 @@ PlanResult planSelfish(const Problem& p, const search::SearchOptions& options) {
     if (std::string why = quickInfeasibility(p, a, r, s, alone, dist); !why.empty())
       return fail("selfish run: " + why +
                   (i > 0 ? " (after the earlier robots' runs, acting alone)" : " (acting alone)"));
-    search::SearchResult sr =
-        search::searchJoint(p, a.store, a.dfas, task(s, a, alone, alone), options);
+    // Alone, a robot has no reason to touch objects its spec does not mention: only those are
+    // part of its search (exact for the robot's own optimum, and small on big maps).
+    search::SearchTask t = task(s, a, alone, alone);
+    for (ltl::AtomId atom : a.dfas[i].atoms())
+      if (a.store.atomInfo(atom).kind != ltl::AtomKind::At)
+        t.movable.push_back(a.store.atomInfo(atom).object);
+    std::sort(t.movable.begin(), t.movable.end());
+    t.movable.erase(std::unique(t.movable.begin(), t.movable.end()), t.movable.end());
+    t.restrictObjects = true;
+    t.distances = &dist;
+    search::SearchResult sr = search::searchJoint(p, a.store, a.dfas, t, options);
     res.statesExpanded += sr.stats.expanded;
     res.statesStored += sr.stats.stored;
     if (sr.status != search::SearchStatus::Found)

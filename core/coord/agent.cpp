@@ -367,7 +367,7 @@ void RobotAgent::onMessage(const Message& m) {
       runValid_ = false;
       break;
     case K::HelpDone:
-      if (m.to == self_ && helped_ == Helped::Partial) {
+      if (m.to == self_ && helped_ != Helped::No) {
         helped_ = Helped::No;
         runValid_ = false;
       }
@@ -747,6 +747,24 @@ bool RobotAgent::execute(const std::vector<ltl::Atom>& goals, const ActFn& act) 
     SearchOutcome s;
     if (canBeViolated(dfa_.formula(q_))) s = searchGoals(goals, true, config_.specSearchStates);
     if (!s.found) s = searchGoals(goals, false);
+    if (!s.found && !helpGoals_.empty()) {
+      // The help can no longer be given (e.g. someone else took the object): say so, and go
+      // on with the own action.
+      for (const Goal& g : helpGoals_) {
+        Message m;
+        m.kind = Message::Kind::HelpDone;
+        m.from = self_;
+        m.to = g.requester;
+        m.epoch = epoch_;
+        m.object = g.atom.object;
+        m.region = g.atom.region;
+        m.text = "abandoned";
+        bus_.publish(std::move(m));
+      }
+      helpGoals_.clear();
+      runValid_ = false;
+      return false;
+    }
     if (!s.found) {
       std::string what;
       for (const ltl::Atom& g : goals) what += (what.empty() ? "" : " and ") + problem_.atomText(g);
