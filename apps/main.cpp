@@ -141,7 +141,8 @@ int runPlan(const std::vector<std::string>& args) {
     std::ofstream traceFile;
     if (!tracePath.empty()) {
       traceFile.open(tracePath, std::ios::binary | std::ios::trunc);
-      if (!traceFile) return usageError("cannot write the trace file '" + tracePath + "'", kPlanHelp);
+      if (!traceFile)
+        return usageError("cannot write the trace file '" + tracePath + "'", kPlanHelp);
       dopt.trace = [&traceFile](const std::string& line) { traceFile << line << '\n'; };
     }
     const core::PlanResult result =

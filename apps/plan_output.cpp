@@ -36,6 +36,7 @@ std::string planJson(const core::Problem& p, const core::PlanResult& r) {
     w.key("name").value(p.robots[i].name);
     w.key("cost").value(i < r.robotCost.size() ? r.robotCost[i] : 0.0);
     w.key("satisfied").value(i < r.robotSatisfied.size() && r.robotSatisfied[i]);
+    if (i < r.robotPresent.size() && !r.robotPresent[i]) w.key("present").value(false);
     w.endObject();
   }
   w.endArray();

@@ -69,7 +69,8 @@ core::Problem loadScenarioFromString(const std::string& text, const std::string&
                                      const std::filesystem::path& baseDir) {
   YamlSource src(displayName, text, "scenario");
   const YAML::Node& root = src.root();
-  src.checkMapping(root, "the scenario", {"name", "map", "robots", "objects", "physics", "disturbances"});
+  src.checkMapping(root, "the scenario",
+                   {"name", "map", "robots", "objects", "physics", "disturbances"});
 
   std::string name = std::filesystem::path(displayName).stem().string();
   if (auto n = YamlSource::get(root, "name"); n.IsDefined())
@@ -187,10 +188,9 @@ core::Problem loadScenarioFromString(const std::string& text, const std::string&
       }
       p.disturbances.push_back(dist);
     }
-    std::stable_sort(p.disturbances.begin(), p.disturbances.end(),
-                     [](const core::Disturbance& a, const core::Disturbance& b) {
-                       return a.after < b.after;
-                     });
+    std::stable_sort(
+        p.disturbances.begin(), p.disturbances.end(),
+        [](const core::Disturbance& a, const core::Disturbance& b) { return a.after < b.after; });
   }
 
   if (auto ph = YamlSource::get(root, "physics"); ph.IsDefined()) {

@@ -138,7 +138,8 @@ void RobotAgent::announce(std::uint32_t epoch, const std::vector<RobotId>& membe
       r.carrying = k == pos_ ? view_.carrying[self_.index()] : before.carrying;
       r.objectAfter = plan_.states[k + 1].robotAt;
       const RegionId objAt = a.object.valid() ? view_.objectAt[a.object.index()] : RegionId();
-      r.cost0 = plan::actionCost(problem_.robot(self_).costs, dist_, r.robotAt, r.carrying, objAt, a);
+      r.cost0 =
+          plan::actionCost(problem_.robot(self_).costs, dist_, r.robotAt, r.carrying, objAt, a);
       r.locksAfter = plan_.locks[k + 1];
       m.requests.push_back(std::move(r));
     }
@@ -170,9 +171,11 @@ void RobotAgent::sendPairCosts() {
         if (RobotId(r) == self_ && i.action.index == j.action.index) continue;
         double c;
         if (i.action.kind == plan::StepKind::Pick && RobotId(r) == self_) {
-          c = plan::actionCost(problem_.robot(self_).costs, dist_, j.robotAt, o, RegionId(), j.action);
+          c = plan::actionCost(problem_.robot(self_).costs, dist_, j.robotAt, o, RegionId(),
+                               j.action);
         } else {
-          RegionId place = i.action.kind == plan::StepKind::Deliver ? i.action.region : i.objectAfter;
+          RegionId place =
+              i.action.kind == plan::StepKind::Deliver ? i.action.region : i.objectAfter;
           c = plan::actionCost(problem_.robot(self_).costs, dist_, j.robotAt,
                                j.carrying == o ? ObjectId() : j.carrying, place, j.action);
         }
@@ -400,8 +403,7 @@ void RobotAgent::onMessage(const Message& m) {
         // Noticed: replan when the plan involves the object.
         bool involved = false;
         for (ltl::AtomId a : dfa_.atoms())
-          if (store_.atomInfo(a).kind != ltl::AtomKind::At &&
-              store_.atomInfo(a).object == m.object)
+          if (store_.atomInfo(a).kind != ltl::AtomKind::At && store_.atomInfo(a).object == m.object)
             involved = true;
         if (involved || h == self_) {
           plan();
@@ -565,7 +567,8 @@ RobotAgent::SearchOutcome RobotAgent::searchGoals(const std::vector<ltl::Atom>& 
   const ltl::FormulaId spec = withSpec ? dfa_.formula(q_) : store_.trueF();
   if (withSpec)
     for (ltl::AtomId a : store_.atomsOf(spec))
-      if (store_.atomInfo(a).kind != ltl::AtomKind::At) movable.push_back(store_.atomInfo(a).object);
+      if (store_.atomInfo(a).kind != ltl::AtomKind::At)
+        movable.push_back(store_.atomInfo(a).object);
   std::sort(movable.begin(), movable.end());
   movable.erase(std::unique(movable.begin(), movable.end()), movable.end());
   // Do not touch other objects until the goals hold (thesis: (AND !carry(o_k)) U goal).

@@ -88,10 +88,10 @@ class RobotAgent final : public Endpoint {
     std::vector<ObjectId> objects;  ///< the objects the run may touch (sorted)
   };
 
-  void see(const Event& e);            // updates the view and the automaton
-  void progress();                     // finishes actions whose proposition holds
-  void finishAll();                    // own spec holds
-  void announceDone();                 // ActionDone for finished, unlocked object actions
+  void see(const Event& e);  // updates the view and the automaton
+  void progress();           // finishes actions whose proposition holds
+  void finishAll();          // own spec holds
+  void announceDone();       // ActionDone for finished, unlocked object actions
   void publishLocks();
   bool mayStart(const plan::Action& a, bool ignoreHolder = false);
   ltl::Atom atomOf(const plan::Action& a) const;
@@ -119,7 +119,7 @@ class RobotAgent final : public Endpoint {
   std::size_t expanded_ = 0;
 
   plan::RobotPlan plan_;
-  std::size_t pos_ = 0;  // actions of plan_ done
+  std::size_t pos_ = 0;                // actions of plan_ done
   std::set<std::uint32_t> announced_;  // action indices reported done
   std::vector<ObjectId> lastLocks_;
 
@@ -128,10 +128,10 @@ class RobotAgent final : public Endpoint {
   std::vector<RobotId> members_;
   std::map<std::uint32_t, Message> heard_;  // robot -> its Requests of this epoch
   std::map<std::uint32_t, std::vector<Message::PairCost>> pairCosts_;  // object -> costs
-  std::map<std::uint32_t, Message> sequences_;  // object -> Sequence
+  std::map<std::uint32_t, Message> sequences_;                         // object -> Sequence
   std::map<std::uint32_t, std::vector<std::pair<RobotId, std::uint32_t>>> order_;
   bool ordered_ = false;
-  std::set<std::pair<std::uint32_t, std::uint32_t>> done_;  // (robot, index) done
+  std::set<std::pair<std::uint32_t, std::uint32_t>> done_;   // (robot, index) done
   std::map<std::uint32_t, std::vector<ObjectId>> lockedBy_;  // robot -> its locks
 
   // execution and cooperation

@@ -17,14 +17,15 @@ class Executor {
         opt_(opt),
         world_(TeamState::initial(p)),
         agents_(p.robots.size()),
-        bus_([this](RobotId r) -> Endpoint* {
-               return r.index() < agents_.size() ? agents_[r.index()].get() : nullptr;
-             },
-             p.robots.size(),
-             opt.trace ? std::function<void(const Message&)>([this](const Message& m) {
-               opt_.trace(toJson(p_, m, traced_++, events_.size()));
-             })
-                       : std::function<void(const Message&)>()) {
+        bus_(
+            [this](RobotId r) -> Endpoint* {
+              return r.index() < agents_.size() ? agents_[r.index()].get() : nullptr;
+            },
+            p.robots.size(),
+            opt.trace ? std::function<void(const Message&)>([this](const Message& m) {
+              opt_.trace(toJson(p_, m, traced_++, events_.size()));
+            })
+                      : std::function<void(const Message&)>()) {
     config_.strictThesis = opt.strictThesis;
     config_.helping = opt.helping;
     config_.horizon = opt.horizon;
@@ -49,8 +50,7 @@ class Executor {
     } else if (!res.satisfied) {
       res.reason = "the run ended before every spec held";
     }
-    res.seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return res;
   }
 

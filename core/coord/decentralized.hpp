@@ -16,9 +16,9 @@ struct DecentralizedOptions {
   /// states are not locked, and a helper stops trying hand-over regions as soon as the team
   /// cost rises. Off by default: satisfied robots keep helping (Example 2 reaches 8, not 9).
   bool strictThesis = false;
-  bool helping = true;        ///< cooperation (Alg. 5)
-  std::size_t horizon = 4;    ///< Alg. 2 horizon (requests ordered at a time)
-  std::uint64_t seed = 1;     ///< Alg. 1's choice of the object to lock
+  bool helping = true;              ///< cooperation (Alg. 5)
+  std::size_t horizon = 4;          ///< Alg. 2 horizon (requests ordered at a time)
+  std::uint64_t seed = 1;           ///< Alg. 1's choice of the object to lock
   std::size_t helpCandidates = 32;  ///< hand-over regions a helper tries (Alg. 5 iteration limit)
   /// Stop after this many rounds (every robot has one turn per round); 0: from the map size.
   std::size_t maxRounds = 0;

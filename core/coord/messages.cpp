@@ -49,28 +49,45 @@ const char* stepKind(plan::StepKind k) {
 const char* kindName(Message::Kind k) {
   using K = Message::Kind;
   switch (k) {
-    case K::Transition: return "transition";
-    case K::Requests: return "requests";
-    case K::PairCosts: return "pair_costs";
-    case K::Sequence: return "sequence";
-    case K::Order: return "order";
-    case K::Deadlock: return "deadlock";
-    case K::Locks: return "locks";
-    case K::ActionDone: return "action_done";
-    case K::HelpRequest: return "help_request";
-    case K::HelpOffer: return "help_offer";
-    case K::HelpAccept: return "help_accept";
-    case K::HelpDone: return "help_done";
-    case K::Joined: return "joined";
-    case K::Left: return "left";
-    case K::Displaced: return "displaced";
+    case K::Transition:
+      return "transition";
+    case K::Requests:
+      return "requests";
+    case K::PairCosts:
+      return "pair_costs";
+    case K::Sequence:
+      return "sequence";
+    case K::Order:
+      return "order";
+    case K::Deadlock:
+      return "deadlock";
+    case K::Locks:
+      return "locks";
+    case K::ActionDone:
+      return "action_done";
+    case K::HelpRequest:
+      return "help_request";
+    case K::HelpOffer:
+      return "help_offer";
+    case K::HelpAccept:
+      return "help_accept";
+    case K::HelpDone:
+      return "help_done";
+    case K::Joined:
+      return "joined";
+    case K::Left:
+      return "left";
+    case K::Displaced:
+      return "displaced";
   }
   return "?";
 }
 
 std::string toJson(const Problem& p, const Message& m, std::size_t seq, std::size_t step) {
   auto robot = [&](RobotId r) { return r.valid() ? quote(p.robot(r).name) : std::string("null"); };
-  auto object = [&](ObjectId o) { return o.valid() ? quote(p.object(o).name) : std::string("null"); };
+  auto object = [&](ObjectId o) {
+    return o.valid() ? quote(p.object(o).name) : std::string("null");
+  };
   auto region = [&](RegionId r) {
     return r.valid() ? quote(p.workspace.regionName(r)) : std::string("null");
   };
@@ -87,15 +104,17 @@ std::string toJson(const Problem& p, const Message& m, std::size_t seq, std::siz
     return s + "]";
   };
   std::string s = "{\"seq\":" + std::to_string(seq) + ",\"step\":" + std::to_string(step) +
-                  ",\"type\":\"" + kindName(m.kind) + "\",\"from\":" +
-                  (m.from.valid() ? robot(m.from) : std::string("\"world\"")) +
+                  ",\"type\":\"" + kindName(m.kind) +
+                  "\",\"from\":" + (m.from.valid() ? robot(m.from) : std::string("\"world\"")) +
                   ",\"to\":" + (m.to.valid() ? robot(m.to) : std::string("\"*\"")) +
                   ",\"epoch\":" + std::to_string(m.epoch);
   using K = Message::Kind;
   switch (m.kind) {
     case K::Transition: {
       const Event& e = m.event;
-      const char* a = e.kind == ActionKind::Move ? "move" : e.kind == ActionKind::Pick ? "pick" : "drop";
+      const char* a = e.kind == ActionKind::Move   ? "move"
+                      : e.kind == ActionKind::Pick ? "pick"
+                                                   : "drop";
       s += std::string(",\"action\":\"") + a + "\"";
       if (e.kind == ActionKind::Move)
         s += ",\"from_region\":" + region(e.from) + ",\"to_region\":" + region(e.to);
@@ -155,7 +174,8 @@ std::string toJson(const Problem& p, const Message& m, std::size_t seq, std::siz
       if (m.kind == K::HelpRequest || m.kind == K::HelpOffer) s += ",\"cost\":" + number(m.cost);
       if (m.kind == K::HelpOffer) s += ",\"extra\":" + number(m.extra);
       if (m.swapObject.valid())
-        s += ",\"swap_object\":" + object(m.swapObject) + ",\"swap_region\":" + region(m.swapRegion);
+        s +=
+            ",\"swap_object\":" + object(m.swapObject) + ",\"swap_region\":" + region(m.swapRegion);
       break;
     case K::Joined:
       s += ",\"region\":" + region(m.region);

@@ -24,25 +24,25 @@ struct RequestInfo {
 /// Everything agents say to each other. Agents share nothing else.
 struct Message {
   enum class Kind : std::uint8_t {
-    Transition,  ///< `event` took effect (a synchronized transition for everyone else)
-    Requests,    ///< `requests`: the sender's remaining actions (starts an ordering round)
-    PairCosts,   ///< `costs`: the sender's cost of each of its requests after each other one
-    Sequence,    ///< the leader of `object` orders its requests: `order` (Alg. 2)
-    Order,       ///< the coordinator's final sequences for every object (Alg. 3): `orders`
-    Deadlock,    ///< the coordinator found no order; `text` says why
-    Locks,       ///< the sender now locks exactly `objects`
-    ActionDone,  ///< the sender's action `index` on `object` is done and the object unlocked
-    HelpRequest, ///< the sender starts moving `object` to `region` (invalid: to pick it), `cost`
-    HelpOffer,   ///< the sender can bring `object` to `region`; team cost `cost` (extra `extra`)
-    HelpAccept,  ///< the receiver should bring `object` to `region`
-    HelpDone,    ///< the sender put `object` in `region` for the receiver
-    Joined,      ///< the sender joined the team in `region`
-    Left,        ///< the sender left the team
-    Displaced,   ///< someone outside the team put `object` into `region`
+    Transition,   ///< `event` took effect (a synchronized transition for everyone else)
+    Requests,     ///< `requests`: the sender's remaining actions (starts an ordering round)
+    PairCosts,    ///< `costs`: the sender's cost of each of its requests after each other one
+    Sequence,     ///< the leader of `object` orders its requests: `order` (Alg. 2)
+    Order,        ///< the coordinator's final sequences for every object (Alg. 3): `orders`
+    Deadlock,     ///< the coordinator found no order; `text` says why
+    Locks,        ///< the sender now locks exactly `objects`
+    ActionDone,   ///< the sender's action `index` on `object` is done and the object unlocked
+    HelpRequest,  ///< the sender starts moving `object` to `region` (invalid: to pick it), `cost`
+    HelpOffer,    ///< the sender can bring `object` to `region`; team cost `cost` (extra `extra`)
+    HelpAccept,   ///< the receiver should bring `object` to `region`
+    HelpDone,     ///< the sender put `object` in `region` for the receiver
+    Joined,       ///< the sender joined the team in `region`
+    Left,         ///< the sender left the team
+    Displaced,    ///< someone outside the team put `object` into `region`
   };
   Kind kind = Kind::Transition;
-  RobotId from;  ///< invalid for the environment (Displaced)
-  RobotId to;    ///< invalid: broadcast
+  RobotId from;             ///< invalid for the environment (Displaced)
+  RobotId to;               ///< invalid: broadcast
   std::uint32_t epoch = 0;  ///< ordering round the message belongs to
   Event event;
   ObjectId object;

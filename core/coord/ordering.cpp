@@ -21,8 +21,7 @@ struct BranchAndBound {
   // Request j keeps its robot's order when every earlier action of that robot is placed.
   bool ready(std::size_t j) const {
     for (std::size_t k = 0; k < req.who.size(); ++k)
-      if (!used[k] && req.who[k].first == req.who[j].first &&
-          req.who[k].second < req.who[j].second)
+      if (!used[k] && req.who[k].first == req.who[j].first && req.who[k].second < req.who[j].second)
         return false;
     return true;
   }
@@ -183,9 +182,9 @@ DeadlockResult removeDeadlocks(
   if (res.ok) {
     res.sequences = std::move(taken);
   } else {
-    res.reason = gaveUp ? "deadlock removal gave up after " + std::to_string(res.nodes) +
-                              " search nodes"
-                        : "the locks of the plans leave no order in which every action can be done";
+    res.reason =
+        gaveUp ? "deadlock removal gave up after " + std::to_string(res.nodes) + " search nodes"
+               : "the locks of the plans leave no order in which every action can be done";
   }
   return res;
 }

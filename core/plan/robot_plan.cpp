@@ -23,9 +23,9 @@ std::uint64_t mix(std::uint64_t x) {
 // to carry.
 struct Targets {
   std::vector<RegionId> at;
-  std::vector<ObjectId> objects;                // mentioned by any atom, sorted
-  std::vector<std::vector<RegionId>> in;        // per entry of `objects`
-  std::vector<std::uint8_t> carry;              // per entry of `objects`
+  std::vector<ObjectId> objects;          // mentioned by any atom, sorted
+  std::vector<std::vector<RegionId>> in;  // per entry of `objects`
+  std::vector<std::uint8_t> carry;        // per entry of `objects`
 
   Targets(const ltl::FormulaStore& store, const ltl::Dfa& dfa) {
     for (ltl::AtomId a : dfa.atoms()) {
@@ -150,8 +150,8 @@ double actionCost(const Costs& w, DistanceCache& distances, RegionId robotAt, Ob
 }
 
 RobotPlan planRobot(const Problem& problem, const ltl::FormulaStore& store, ltl::Dfa& dfa,
-                    RobotId robot, const TeamState& s, ltl::Dfa::State q0,
-                    DistanceCache& distances, const PlanOptions& options) {
+                    RobotId robot, const TeamState& s, ltl::Dfa::State q0, DistanceCache& distances,
+                    const PlanOptions& options) {
   RobotPlan plan;
   plan.robot = robot;
   const Costs& w = problem.robot(robot).costs;
@@ -299,8 +299,8 @@ RobotPlan planRobot(const Problem& problem, const ltl::FormulaStore& store, ltl:
 }
 
 void lockPlan(RobotPlan& plan, const Problem& problem, const ltl::FormulaStore& store,
-              ltl::Dfa& dfa, ltl::Dfa::State qBefore, ltl::Dfa::State q,
-              DistanceCache& distances, const PlanOptions& options) {
+              ltl::Dfa& dfa, ltl::Dfa::State qBefore, ltl::Dfa::State q, DistanceCache& distances,
+              const PlanOptions& options) {
   (void)distances;
   plan.locks.assign(plan.states.size(), {});
   if (!plan.found || plan.states.size() < 2) return;
@@ -346,7 +346,9 @@ void lockPlan(RobotPlan& plan, const Problem& problem, const ltl::FormulaStore& 
       candidates.push_back(o);
     }
     std::vector<ObjectId>& locks = plan.locks[i];
-    auto locked = [&](ObjectId o) { return std::find(locks.begin(), locks.end(), o) != locks.end(); };
+    auto locked = [&](ObjectId o) {
+      return std::find(locks.begin(), locks.end(), o) != locks.end();
+    };
     for (ObjectId o : candidates) {
       for (RegionId r : alternatives(o, st.objectAt[o.index()])) {
         PlanState v = st;

@@ -22,8 +22,8 @@ enum class StepKind : std::uint8_t {
 struct Action {
   RobotId robot;
   StepKind kind = StepKind::Go;
-  ObjectId object;         ///< invalid for Go (the thesis' o0)
-  RegionId region;         ///< invalid for Pick (the thesis' p0)
+  ObjectId object;          ///< invalid for Go (the thesis' o0)
+  RegionId region;          ///< invalid for Pick (the thesis' p0)
   std::uint32_t index = 0;  ///< transition index in the robot plan, 1-based
   bool operator==(const Action&) const = default;
   /// True for Deliver and Pick: the actions the per-object ordering sorts.
@@ -44,12 +44,12 @@ struct PlanState {
 struct RobotPlan {
   RobotId robot;
   bool found = false;
-  std::string reason;             ///< when !found
-  std::vector<PlanState> states;  ///< q0 (the current state) .. qa
-  std::vector<Action> actions;    ///< actions[i] brings states[i] to states[i+1]
+  std::string reason;                        ///< when !found
+  std::vector<PlanState> states;             ///< q0 (the current state) .. qa
+  std::vector<Action> actions;               ///< actions[i] brings states[i] to states[i+1]
   std::vector<std::vector<ObjectId>> locks;  ///< per state, sorted; locks.back() is empty
-  double cost = 0.0;             ///< cost of the run of T' (Def. 12 weights)
-  std::size_t nodes = 0;         ///< T' states stored by the search
+  double cost = 0.0;                         ///< cost of the run of T' (Def. 12 weights)
+  std::size_t nodes = 0;                     ///< T' states stored by the search
 };
 
 /// The plan state of robot `r` in the team state `s`.
@@ -61,8 +61,8 @@ std::uint64_t letterOf(const ltl::FormulaStore& store, const ltl::Dfa& dfa, cons
 /// Tuning of plan creation.
 struct PlanOptions {
   std::size_t maxNodes = 200'000;  ///< bound on the T' states stored by one plan search
-  bool lockInitialState = true;  ///< Alg. 1 also locks what state q0 needs (the thesis does not)
-  std::uint64_t seed = 1;        ///< seeds Alg. 1's choice of the object to lock
+  bool lockInitialState = true;    ///< Alg. 1 also locks what state q0 needs (the thesis does not)
+  std::uint64_t seed = 1;          ///< seeds Alg. 1's choice of the object to lock
 };
 
 /// A robot plan by model checking on T' (Def. 12, Prop. 3): a cheapest run of T' from the
@@ -70,8 +70,8 @@ struct PlanOptions {
 /// Transitions are restricted to the targets the automaton mentions (plus one region out of
 /// the way of a negated atom), so the search hardly depends on the size of the map.
 RobotPlan planRobot(const Problem& problem, const ltl::FormulaStore& store, ltl::Dfa& dfa,
-                    RobotId robot, const TeamState& s, ltl::Dfa::State q,
-                    DistanceCache& distances, const PlanOptions& options = {});
+                    RobotId robot, const TeamState& s, ltl::Dfa::State q, DistanceCache& distances,
+                    const PlanOptions& options = {});
 
 /// Alg. 1 (Synchronize): fills `plan.locks`. For every plan state it tries the states another
 /// robot could make of it by moving objects the plan does not move there; when the plan's word
@@ -79,8 +79,8 @@ RobotPlan planRobot(const Problem& problem, const ltl::FormulaStore& store, ltl:
 /// generator) is locked in that state. `qBefore` is the automaton state before the letter of
 /// q0 (used only when options.lockInitialState).
 void lockPlan(RobotPlan& plan, const Problem& problem, const ltl::FormulaStore& store,
-              ltl::Dfa& dfa, ltl::Dfa::State qBefore, ltl::Dfa::State q,
-              DistanceCache& distances, const PlanOptions& options = {});
+              ltl::Dfa& dfa, ltl::Dfa::State qBefore, ltl::Dfa::State q, DistanceCache& distances,
+              const PlanOptions& options = {});
 
 /// The cost of an action (Def. 17) for a robot with weights `w` in region `robotAt` carrying
 /// `carrying`, with the action's object in `objectAt` (invalid when the robot carries it): the

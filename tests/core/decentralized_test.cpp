@@ -99,12 +99,11 @@ TEST(Decentralized, GeneratedScenariosAreValidWithMedianCostWithinTenPercent) {
     g.objects = 1 + seed % 3;
     g.mix = true;
     g.seed = seed;
-    const std::string text =
-        maps::generateScenario(maps::loadScenarioFromString(
-                                   "map: m.yaml\nrobots: [{name: x, start: p1}]\n",
-                                   (tmp / "probe.yaml").string(), tmp)
-                                   .workspace,
-                               "m.yaml", g);
+    const std::string text = maps::generateScenario(
+        maps::loadScenarioFromString("map: m.yaml\nrobots: [{name: x, start: p1}]\n",
+                                     (tmp / "probe.yaml").string(), tmp)
+            .workspace,
+        "m.yaml", g);
     const auto p = maps::loadScenarioFromString(text, (tmp / "s.yaml").string(), tmp);
     const auto c = core::baseline::planCentralized(p);
     if (!c.satisfied) continue;
@@ -202,11 +201,12 @@ TEST(Deadlocks, ASequenceThatWouldDeadlockIsPermuted) {
   robots[0].locks = {{o2}, {}};
   robots[1].object = {o2, o1};
   robots[1].locks = {{}, {}, {}};
-  const std::vector<std::vector<std::pair<core::RobotId, std::size_t>>> seqs = {
-      {{r1, 1}, {r0, 0}}, {{r1, 0}}};
+  const std::vector<std::vector<std::pair<core::RobotId, std::size_t>>> seqs = {{{r1, 1}, {r0, 0}},
+                                                                                {{r1, 0}}};
   const auto res = core::coord::removeDeadlocks(robots, seqs);
   ASSERT_TRUE(res.ok) << res.reason;
-  EXPECT_EQ(res.sequences[0], (std::vector<std::pair<core::RobotId, std::size_t>>{{r0, 0}, {r1, 1}}));
+  EXPECT_EQ(res.sequences[0],
+            (std::vector<std::pair<core::RobotId, std::size_t>>{{r0, 0}, {r1, 1}}));
   EXPECT_EQ(res.sequences[1], (std::vector<std::pair<core::RobotId, std::size_t>>{{r1, 0}}));
 }
 

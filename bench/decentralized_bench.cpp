@@ -1,0 +1,65 @@
+// Warehouse-scale figures of the decentralized planner: planning plus discrete execution on
+// the MovingAI map warehouse-10-20-10-2-1 (5,699 regions) with generated delivery, sequencing
+// and until specs. Also reports the selfish baseline's cost on the same scenario when it
+// finishes within its state bound.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/baseline/centralized.hpp"
+#include "core/coord/decentralized.hpp"
+#include "maps/generator.hpp"
+#include "maps/map_loader.hpp"
+#include "maps/scenario_loader.hpp"
+
+namespace {
+
+using namespace lockstep;
+
+core::Problem warehouseScenario(std::size_t robots, std::size_t objects, std::uint64_t seed) {
+  const std::filesystem::path map =
+      std::filesystem::path(LOCKSTEP_SHARED_DIR) / "data/movingai/warehouse-10-20-10-2-1.map";
+  const core::Workspace ws = maps::loadMap(map);
+  maps::GenerateOptions g;
+  g.robots = robots;
+  g.objects = objects;
+  g.mix = true;
+  g.seed = seed;
+  const std::string text = maps::generateScenario(ws, map.string(), g);
+  return maps::loadScenarioFromString(text, "warehouse-bench.yaml", map.parent_path());
+}
+
+void BM_DecentralizedWarehouse(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const core::Problem p = warehouseScenario(n, n, 1);
+  core::PlanResult r;
+  for (auto _ : state) {
+    r = core::coord::planDecentralized(p);
+    const double team = r.cost;
+    benchmark::DoNotOptimize(team);
+  }
+  state.counters["satisfied"] = r.satisfied ? 1 : 0;
+  state.counters["team_cost"] = benchmark::Counter(r.cost);
+  state.counters["events"] = static_cast<double>(r.events.size());
+  state.counters["expanded"] = static_cast<double>(r.statesExpanded);
+}
+BENCHMARK(BM_DecentralizedWarehouse)->Arg(20)->Arg(50)->Unit(benchmark::kSecond)->Iterations(1);
+
+void BM_SelfishWarehouse(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const core::Problem p = warehouseScenario(n, n, 1);
+  core::search::SearchOptions o;
+  o.maxStates = 2'000'000;
+  core::PlanResult r;
+  for (auto _ : state) {
+    r = core::baseline::planSelfish(p, o);
+    const double team = r.cost;
+    benchmark::DoNotOptimize(team);
+  }
+  state.counters["satisfied"] = r.satisfied ? 1 : 0;
+  state.counters["team_cost"] = benchmark::Counter(r.cost);
+}
+BENCHMARK(BM_SelfishWarehouse)->Arg(20)->Unit(benchmark::kSecond)->Iterations(1);
+
+}  // namespace
