@@ -73,7 +73,6 @@ int runPlan(const std::vector<std::string>& args) {
   std::string scenario;
   std::string planner = "decentralized";
   bool json = false;
-  bool maxStatesGiven = false;
   std::string tracePath;
   core::search::SearchOptions opt = core::search::defaultSearchOptions();
   core::coord::DecentralizedOptions dopt = core::coord::defaultDecentralizedOptions();
@@ -113,7 +112,6 @@ int runPlan(const std::vector<std::string>& args) {
       if (a == "--max-states") {
         opt.maxStates = static_cast<std::size_t>(*n);
         dopt.search.maxStates = opt.maxStates;
-        maxStatesGiven = true;
       }
       if (a == "--horizon") dopt.horizon = static_cast<std::size_t>(*n);
       if (a == "--seed") dopt.seed = static_cast<std::uint64_t>(*n);
@@ -131,7 +129,6 @@ int runPlan(const std::vector<std::string>& args) {
     return usageError(
         "unknown planner '" + planner + "' (expected decentralized, centralized or selfish)",
         kPlanHelp);
-  (void)maxStatesGiven;
 
   try {
     const core::Problem problem = maps::loadScenario(scenario);
