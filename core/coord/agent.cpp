@@ -82,7 +82,7 @@ void RobotAgent::plan() {
       fail(plan_.reason + " (\"" + problem_.robot(self_).specText + "\")");
     return;
   }
-  plan::lockPlan(plan_, problem_, store_, dfa_, qBefore_, q_, dist_, po);
+  plan::lockPlan(plan_, problem_, store_, dfa_, qBefore_, q_, po);
   pos_ = 0;
   announced_.clear();
   runValid_ = false;
@@ -188,11 +188,9 @@ void RobotAgent::sendPairCosts() {
     m.epoch = epoch_;
     m.object = ObjectId(o);
     m.to = leaderOf(heard_, ObjectId(o));
-    if (m.to == self_) {
+    if (m.to == self_) {  // the leader keeps its own costs
       auto& v = pairCosts_[o];
       v.insert(v.end(), m.costs.begin(), m.costs.end());
-      m.to = RobotId();
-      m.kind = Message::Kind::PairCosts;
       continue;
     }
     bus_.publish(std::move(m));
@@ -209,25 +207,20 @@ void RobotAgent::lead() {
     const ObjectId o(ov);
     if (leaderOf(heard_, o) != self_) continue;
     ObjectRequests req;
-    std::vector<std::pair<RobotId, std::uint32_t>> keys;
+    std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t> slot;  // (robot, index)
     for (const auto& [r, m] : heard_)
       for (const RequestInfo& q : m.requests)
         if (q.action.onObject() && q.action.object == o) {
-          keys.push_back({RobotId(r), q.action.index});
+          slot[{r, q.action.index}] = req.who.size();
           req.who.push_back({RobotId(r), q.action.index});
           req.cost0.push_back(q.cost0);
         }
-    const std::size_t n = keys.size();
+    const std::size_t n = req.who.size();
     req.after.assign(n, std::vector<double>(n, kInf));
     for (const Message::PairCost& c : pairCosts_[ov]) {
-      // PairCosts come from the robot of request j.
-      for (std::size_t i = 0; i < n; ++i) {
-        if (keys[i] != std::make_pair(c.before, c.beforeIndex)) continue;
-        for (std::size_t j = 0; j < n; ++j) {
-          if (keys[j] != std::make_pair(c.robot, c.index)) continue;
-          req.after[i][j] = c.cost;
-        }
-      }
+      const auto i = slot.find({c.before.value, c.beforeIndex});
+      const auto j = slot.find({c.robot.value, c.index});
+      if (i != slot.end() && j != slot.end()) req.after[i->second][j->second] = c.cost;
     }
     double cost = 0.0;
     const std::vector<std::size_t> order = orderRequests(req, config_.horizon, &cost);
@@ -237,7 +230,8 @@ void RobotAgent::lead() {
     s.epoch = epoch_;
     s.object = o;
     s.cost = cost;
-    for (std::size_t k : order) s.order.push_back(keys[k]);
+    for (std::size_t k : order)
+      s.order.push_back({req.who[k].first, static_cast<std::uint32_t>(req.who[k].second)});
     sequences_[ov] = s;
     bus_.publish(std::move(s));
   }
@@ -591,8 +585,7 @@ RobotAgent::SearchOutcome RobotAgent::searchGoals(const std::vector<ltl::Atom>& 
   task.distances = &dist_;
   search::SearchOptions opt = config_.search;
   if (maxStates != 0) opt.maxStates = std::min(opt.maxStates, maxStates);
-  search::SearchResult r;
-  r = search::searchRobot(problem_, store_, dfa, task, opt);
+  search::SearchResult r = search::searchRobot(problem_, store_, dfa, task, opt);
   expanded_ += r.stats.expanded;
   if (r.status != search::SearchStatus::Found) return out;
   out.found = true;
@@ -882,26 +875,16 @@ void RobotAgent::solicit() {
 }
 
 void RobotAgent::leave() {
-  std::vector<ObjectId> none;
-  // Tell the others not to wait for this robot's actions or locks.
-  for (std::size_t k = pos_; k < plan_.actions.size(); ++k) {
-    const plan::Action& a = plan_.actions[k];
-    if (!a.onObject()) continue;
-    Message m;
-    m.kind = Message::Kind::ActionDone;
-    m.from = self_;
-    m.epoch = epoch_;
-    m.object = a.object;
-    m.index = a.index;
-    bus_.publish(std::move(m));
-  }
+  // Tell the others not to wait for this robot's remaining actions; its locks go with it.
+  status_ = Status::Gone;
+  pos_ = plan_.actions.size();
+  announceDone();
+  helpGoals_.clear();
   Message l;
   l.kind = Message::Kind::Left;
   l.from = self_;
   l.epoch = epoch_;
   bus_.publish(std::move(l));
-  status_ = Status::Gone;
-  helpGoals_.clear();
 }
 
 }  // namespace lockstep::core::coord

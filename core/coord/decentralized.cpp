@@ -156,10 +156,10 @@ class Executor {
   std::string execute() {
     for (std::size_t r = 0; r < p_.robots.size(); ++r)
       if (p_.robots[r].initiallyPresent) addAgent(RobotId::fromIndex(r));
-    disturb();
     for (auto& a : agents_)
       if (a) a->plan();
     bus_.flush();
+    disturb();  // those due before the first event (a joining robot plans when it joins)
     reorder();
     std::size_t maxRounds = opt_.maxRounds;
     if (maxRounds == 0) maxRounds = 1000 + 20 * p_.workspace.regionCount() + 100 * p_.robots.size();
@@ -194,11 +194,9 @@ class Executor {
         stalls = 0;
         continue;
       }
-      if (allDone()) {
-        if (nextDisturbance_ >= p_.disturbances.size()) return {};
-        // Nothing left to do before the remaining disturbances: they cannot happen.
-        return {};
-      }
+      // Every spec holds and nobody acts: disturbances still pending would need events that
+      // will never happen.
+      if (allDone()) return {};
       ++stalls;
       if (stalls == 1) {
         // Nobody can act: replan from the current state and order again.

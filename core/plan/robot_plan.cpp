@@ -299,9 +299,8 @@ RobotPlan planRobot(const Problem& problem, const ltl::FormulaStore& store, ltl:
 }
 
 void lockPlan(RobotPlan& plan, const Problem& problem, const ltl::FormulaStore& store,
-              ltl::Dfa& dfa, ltl::Dfa::State qBefore, ltl::Dfa::State q, DistanceCache& distances,
+              ltl::Dfa& dfa, ltl::Dfa::State qBefore, ltl::Dfa::State q,
               const PlanOptions& options) {
-  (void)distances;
   plan.locks.assign(plan.states.size(), {});
   if (!plan.found || plan.states.size() < 2) return;
   const Targets t(store, dfa);

@@ -79,7 +79,7 @@ RobotPlan planRobot(const Problem& problem, const ltl::FormulaStore& store, ltl:
 /// generator) is locked in that state. `qBefore` is the automaton state before the letter of
 /// q0 (used only when options.lockInitialState).
 void lockPlan(RobotPlan& plan, const Problem& problem, const ltl::FormulaStore& store,
-              ltl::Dfa& dfa, ltl::Dfa::State qBefore, ltl::Dfa::State q, DistanceCache& distances,
+              ltl::Dfa& dfa, ltl::Dfa::State qBefore, ltl::Dfa::State q,
               const PlanOptions& options = {});
 
 /// The cost of an action (Def. 17) for a robot with weights `w` in region `robotAt` carrying

@@ -154,7 +154,7 @@ TEST(Locks, AnObjectTheSpecNeedsInPlaceIsLocked) {
   core::DistanceCache dist(p.workspace);
   auto plan = core::plan::planRobot(p, store, dfa, r1, s, q, dist);
   ASSERT_TRUE(plan.found) << plan.reason;
-  core::plan::lockPlan(plan, p, store, dfa, core::ltl::Dfa::kInitial, q, dist);
+  core::plan::lockPlan(plan, p, store, dfa, core::ltl::Dfa::kInitial, q);
   const core::ObjectId o2 = core::ObjectId::fromIndex(1);
   bool locked = false;
   for (std::size_t i = 0; i + 1 < plan.states.size(); ++i)
