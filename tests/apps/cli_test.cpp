@@ -139,4 +139,42 @@ TEST(Cli, GenerateWritesAScenarioThatPlans) {
       << "--objects missing";
 }
 
+TEST(Cli, DecentralizedIsTheDefaultPlanner) {
+  const CliRun d = run("plan " + lib("example-2.yaml") + " --json");
+  EXPECT_EQ(d.status, 0) << d.out;
+  EXPECT_NE(d.out.find("\"planner\": \"decentralized\""), std::string::npos) << d.out;
+  EXPECT_NE(d.out.find("\"cost\": 8"), std::string::npos) << d.out;
+  const CliRun s = run("plan " + lib("example-2.yaml") + " --strict-thesis --json");
+  EXPECT_NE(s.out.find("\"cost\": 9"), std::string::npos) << s.out;
+}
+
+TEST(Cli, TraceWritesOneJsonObjectPerMessage) {
+  const auto f = std::filesystem::temp_directory_path() / "lockstep-cli-trace.jsonl";
+  std::filesystem::remove(f);
+  const CliRun r = run("plan " + lib("example-1.yaml") + " --trace " + f.string());
+  EXPECT_EQ(r.status, 0) << r.out;
+  std::ifstream in(f);
+  std::string line;
+  std::size_t lines = 0;
+  bool help = false;
+  while (std::getline(in, line)) {
+    ++lines;
+    EXPECT_EQ(line.front(), '{');
+    EXPECT_EQ(line.back(), '}');
+    help |= line.find("\"type\":\"help_offer\"") != std::string::npos;
+  }
+  EXPECT_GT(lines, 3u);
+  EXPECT_TRUE(help) << "in Example 1, r1 offers to bring the object";
+}
+
+TEST(Cli, DisturbancesNeedTheDecentralizedPlanner) {
+  const auto f = std::filesystem::temp_directory_path() / "lockstep-cli-disturbed.yaml";
+  std::ofstream(f) << "map: {grid: '....'}\nrobots: [{name: r1, start: p1, spec: 'F at(p4)'}]\n"
+                      "disturbances: [{after: 1, leave: r1}]\n";
+  EXPECT_EQ(run("plan " + f.string() + " --planner centralized").status, 2);
+  const CliRun d = run("plan " + f.string() + " --json");
+  EXPECT_EQ(d.status, 0) << "only robots still in the team must be satisfied: " << d.out;
+  EXPECT_NE(d.out.find("\"present\": false"), std::string::npos) << d.out;
+}
+
 }  // namespace
