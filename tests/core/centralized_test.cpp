@@ -16,22 +16,13 @@ using core::baseline::planCentralized;
 
 using testing::scenarioFromText;
 
-void expectValid(const core::Problem& p, const core::PlanResult& r) {
-  const auto v = testing::checkReplay(p, testing::toNamed(p, r.events));
-  ASSERT_TRUE(v.legal) << v.error;
-  EXPECT_TRUE(v.allSatisfied());
-  EXPECT_DOUBLE_EQ(v.cost, r.cost);
-  for (std::size_t i = 0; i < p.robots.size(); ++i)
-    EXPECT_DOUBLE_EQ(v.robotCost[i], r.robotCost[i]);
-}
-
 TEST(Centralized, ThesisExample1CostsSix) {
   const auto p = maps::loadScenario(testing::libraryFile("example-1.yaml"));
   const auto r = planCentralized(p);
   ASSERT_TRUE(r.satisfied) << r.reason;
   EXPECT_EQ(r.cost, 6.0);
   EXPECT_EQ(r.robotCost[0], 6.0) << "r1 brings the vacuum cleaner on its way";
-  expectValid(p, r);
+  testing::expectValidRun(p, r);
 }
 
 TEST(Centralized, ThesisExample2CostsEight) {
@@ -39,7 +30,7 @@ TEST(Centralized, ThesisExample2CostsEight) {
   const auto r = planCentralized(p);
   ASSERT_TRUE(r.satisfied) << r.reason;
   EXPECT_EQ(r.cost, 8.0);
-  expectValid(p, r);
+  testing::expectValidRun(p, r);
 }
 
 TEST(Centralized, HeuristicAndDijkstraAgreeAndTheHeuristicExpandsLess) {
@@ -51,8 +42,8 @@ TEST(Centralized, HeuristicAndDijkstraAgreeAndTheHeuristicExpandsLess) {
   ASSERT_TRUE(a.satisfied && d.satisfied);
   EXPECT_EQ(a.cost, d.cost);
   EXPECT_LT(a.statesExpanded, d.statesExpanded);
-  expectValid(p, a);
-  expectValid(p, d);
+  testing::expectValidRun(p, a);
+  testing::expectValidRun(p, d);
 }
 
 TEST(Centralized, SameInputGivesTheSameRun) {
@@ -61,7 +52,7 @@ TEST(Centralized, SameInputGivesTheSameRun) {
   const auto b = planCentralized(p);
   ASSERT_TRUE(a.satisfied) << a.reason;
   EXPECT_EQ(a.events, b.events);
-  expectValid(p, a);
+  testing::expectValidRun(p, a);
 }
 
 TEST(Centralized, HonoursCostWeights) {
@@ -78,7 +69,7 @@ objects:
   ASSERT_TRUE(r.satisfied);
   EXPECT_EQ(r.cost, 3.0 + 1 + 3 + 1);
   EXPECT_EQ(r.robotCost[1], 0.0);
-  expectValid(p, r);
+  testing::expectValidRun(p, r);
 }
 
 TEST(Centralized, FractionalWeightsUseTheExactHeap) {
@@ -168,7 +159,7 @@ objects:
   const auto r = planCentralized(p);
   ASSERT_TRUE(r.satisfied) << r.reason;
   EXPECT_EQ(r.cost, 1 + 1 + 1 + 1 + 1 + 1 + 1);  // r1: pick, move, drop; r2: move, pick, move, drop
-  expectValid(p, r);
+  testing::expectValidRun(p, r);
 }
 
 // The shared test vectors: scenarios with exact optima computed independently.
@@ -190,7 +181,7 @@ TEST(Centralized, ReachesEveryTestVectorOptimum) {
     const auto r = planCentralized(p);
     ASSERT_TRUE(r.satisfied) << r.reason;
     EXPECT_DOUBLE_EQ(r.cost, optimum);
-    expectValid(p, r);
+    testing::expectValidRun(p, r);
     ++count;
   }
   EXPECT_EQ(count, 14);

@@ -21,13 +21,6 @@ using core::coord::DecentralizedOptions;
 using core::coord::planDecentralized;
 using testing::scenarioFromText;
 
-void expectValid(const core::Problem& p, const core::PlanResult& r) {
-  const auto v = testing::checkReplay(p, testing::toNamed(p, r.events));
-  ASSERT_TRUE(v.legal) << v.error;
-  EXPECT_TRUE(v.allSatisfied()) << "every remaining spec holds";
-  EXPECT_DOUBLE_EQ(v.cost, r.cost);
-}
-
 DecentralizedOptions strict() {
   DecentralizedOptions o;
   o.strictThesis = true;
@@ -40,7 +33,7 @@ TEST(Decentralized, ThesisExample1CostsSixBothWays) {
     const auto r = planDecentralized(p, opt);
     ASSERT_TRUE(r.satisfied) << r.reason;
     EXPECT_EQ(r.cost, 6.0) << "r1 brings the vacuum cleaner on its way (Section 6)";
-    expectValid(p, r);
+    testing::expectValidRun(p, r);
   }
 }
 
@@ -49,11 +42,11 @@ TEST(Decentralized, ThesisExample2StrictGivesNineDefaultReachesEight) {
   const auto s = planDecentralized(p, strict());
   ASSERT_TRUE(s.satisfied) << s.reason;
   EXPECT_EQ(s.cost, 9.0) << "the thesis' robot 2 stops helping once its spec holds";
-  expectValid(p, s);
+  testing::expectValidRun(p, s);
   const auto d = planDecentralized(p);
   ASSERT_TRUE(d.satisfied) << d.reason;
   EXPECT_EQ(d.cost, 8.0) << "a satisfied robot that keeps helping reaches the optimum";
-  expectValid(p, d);
+  testing::expectValidRun(p, d);
 }
 
 TEST(Decentralized, HelpOfferLowersTheCost) {
@@ -77,7 +70,7 @@ TEST(Decentralized, EveryTestVectorRunIsValidAndCloseToTheOptimum) {
     const auto p = maps::loadScenario(dir / name);
     const auto r = planDecentralized(p);
     ASSERT_TRUE(r.satisfied) << name << ": " << r.reason;
-    expectValid(p, r);
+    testing::expectValidRun(p, r);
     const auto c = core::baseline::planCentralized(p);
     ASSERT_TRUE(c.satisfied);
     EXPECT_GE(r.cost, c.cost - 1e-9) << name << ": nothing beats the optimum";
@@ -109,7 +102,7 @@ TEST(Decentralized, GeneratedScenariosAreValidWithMedianCostWithinTenPercent) {
     if (!c.satisfied) continue;
     const auto r = planDecentralized(p);
     ASSERT_TRUE(r.satisfied) << "seed " << seed << ": " << r.reason;
-    expectValid(p, r);
+    testing::expectValidRun(p, r);
     ratios.push_back(r.cost / c.cost);
   }
   ASSERT_GE(ratios.size(), 12u);
@@ -167,7 +160,7 @@ TEST(Locks, TheLockMakesTheOtherRobotWait) {
   const auto p = scenarioFromText(kLockScenario);
   const auto r = planDecentralized(p);
   ASSERT_TRUE(r.satisfied) << r.reason;
-  expectValid(p, r);
+  testing::expectValidRun(p, r);
 }
 
 TEST(Ordering, BranchAndBoundFindsTheCheaperOrder) {
@@ -236,7 +229,7 @@ disturbances:
 )yaml");
   const auto r = planDecentralized(p);
   ASSERT_TRUE(r.satisfied) << r.reason;
-  expectValid(p, r);
+  testing::expectValidRun(p, r);
   bool dropped = false;
   for (const auto& e : r.events)
     if (e.robot.index() == 0 && e.kind == core::ActionKind::Drop) dropped = true;
@@ -257,7 +250,7 @@ disturbances:
 )yaml");
   const auto r = planDecentralized(p);
   ASSERT_TRUE(r.satisfied) << r.reason;
-  expectValid(p, r);
+  testing::expectValidRun(p, r);
   ASSERT_EQ(r.robotSatisfied.size(), 2u);
   EXPECT_TRUE(r.robotSatisfied[1]);
 }
@@ -274,7 +267,7 @@ disturbances:
 )yaml");
   const auto r = planDecentralized(p);
   ASSERT_TRUE(r.satisfied) << r.reason;
-  expectValid(p, r);
+  testing::expectValidRun(p, r);
 }
 
 TEST(Decentralized, UnsatisfiableSpecEndsWithAReasonNamingTheRobot) {

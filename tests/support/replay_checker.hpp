@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "core/model/plan_result.hpp"
 #include "core/model/problem.hpp"
 #include "core/model/run.hpp"
 
@@ -32,6 +33,10 @@ struct ReplayVerdict {
 /// the planners beyond the scenario's names, costs and the LTL parser. Disturbances apply when
 /// their event counts are reached; a joining robot's spec is decided from the moment it joins.
 ReplayVerdict checkReplay(const core::Problem& problem, const std::vector<NamedEvent>& events);
+
+/// GoogleTest expectations that a planner's run replays legally (checkReplay), satisfies every
+/// spec that must hold, and costs what the planner says, in total and per robot.
+void expectValidRun(const core::Problem& problem, const core::PlanResult& result);
 
 /// The events of a plan, by name.
 std::vector<NamedEvent> toNamed(const core::Problem& problem,
