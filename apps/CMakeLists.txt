@@ -1,6 +1,5 @@
 add_executable(lockstep
   main.cpp
-  json.cpp
   plan_output.cpp
   map_commands.cpp
 )

@@ -4,23 +4,12 @@
 #include <cstdio>
 #include <sstream>
 
-#include "apps/json.hpp"
+#include "core/io/json_writer.hpp"
 
 namespace lockstep::apps {
 
-namespace {
-const char* actionName(core::ActionKind k) {
-  switch (k) {
-    case core::ActionKind::Move:
-      return "move";
-    case core::ActionKind::Pick:
-      return "pick";
-    case core::ActionKind::Drop:
-      return "drop";
-  }
-  return "?";
-}
-}  // namespace
+using core::actionName;
+using core::JsonWriter;
 
 std::string planJson(const core::Problem& p, const core::PlanResult& r) {
   JsonWriter w;

@@ -6,6 +6,7 @@ add_library(lockstep_core
   model/workspace.cpp
   model/problem.cpp
   model/run.cpp
+  io/json_writer.cpp
   search/joint_search.cpp
   baseline/centralized.cpp
   plan/robot_plan.cpp

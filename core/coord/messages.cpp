@@ -1,35 +1,15 @@
 #include "core/coord/messages.hpp"
 
-#include <cmath>
-#include <sstream>
+#include "core/io/json_writer.hpp"
 
 namespace lockstep::core::coord {
 namespace {
 
 std::string quote(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      static const char* hex = "0123456789abcdef";
-      out += "\\u00";
-      out += hex[(c >> 4) & 0xf];
-      out += hex[c & 0xf];
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
+  return JsonWriter::quote(s);
 }
-
 std::string number(double v) {
-  if (!std::isfinite(v)) return "null";
-  std::ostringstream os;
-  os.precision(12);
-  os << v;
-  return os.str();
+  return JsonWriter::number(v);
 }
 
 const char* stepKind(plan::StepKind k) {

@@ -103,6 +103,18 @@ std::uint64_t letterOf(const ltl::FormulaStore& store, const ltl::Dfa& dfa, Robo
   return letter;
 }
 
+const char* actionName(ActionKind k) {
+  switch (k) {
+    case ActionKind::Move:
+      return "move";
+    case ActionKind::Pick:
+      return "pick";
+    case ActionKind::Drop:
+      return "drop";
+  }
+  return "?";
+}
+
 double actionCost(const Costs& c, ActionKind k) {
   switch (k) {
     case ActionKind::Move:

@@ -54,6 +54,9 @@ bool holds(const ltl::Atom& atom, RobotId robot, const TeamState& s);
 std::uint64_t letterOf(const ltl::FormulaStore& store, const ltl::Dfa& dfa, RobotId robot,
                        const TeamState& s);
 
+/// The contract's name of an action: "move", "pick" or "drop".
+const char* actionName(ActionKind k);
+
 /// Cost of one action under a robot's weights.
 double actionCost(const Costs& c, ActionKind k);
 

@@ -1,10 +1,10 @@
-#include "apps/json.hpp"
+#include "core/io/json_writer.hpp"
 
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 
-namespace lockstep::apps {
+namespace lockstep::core {
 
 void JsonWriter::separate() {
   if (afterKey_) {
@@ -137,4 +137,4 @@ std::string JsonWriter::quote(std::string_view s) {
   return o;
 }
 
-}  // namespace lockstep::apps
+}  // namespace lockstep::core

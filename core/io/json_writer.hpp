@@ -3,9 +3,10 @@
 #include <string>
 #include <string_view>
 
-namespace lockstep::apps {
+namespace lockstep::core {
 
-/// A minimal streaming JSON writer: objects, arrays, strings, numbers, booleans.
+/// A minimal streaming JSON writer: objects, arrays, strings, numbers, booleans (the CLI's
+/// output and the agents' message traces).
 /// The caller nests begin/end calls correctly; keys are written only inside objects.
 class JsonWriter {
  public:
@@ -39,4 +40,4 @@ class JsonWriter {
   int depth_ = 0;
 };
 
-}  // namespace lockstep::apps
+}  // namespace lockstep::core
