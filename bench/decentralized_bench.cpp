@@ -60,6 +60,6 @@ void BM_SelfishWarehouse(benchmark::State& state) {
   state.counters["satisfied"] = r.satisfied ? 1 : 0;
   state.counters["team_cost"] = benchmark::Counter(r.cost);
 }
-BENCHMARK(BM_SelfishWarehouse)->Arg(20)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_SelfishWarehouse)->Arg(20)->Arg(50)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace

@@ -707,11 +707,87 @@ struct BoundContext {
         return b;
       }
       case Op::Finally:
-        return eval(store.kids(f)[0]);
+        return withChain(store.kids(f)[0]);
       case Op::Until:
-        return eval(store.kids(f)[1]);
+        return withChain(store.kids(f)[1]);
     }
     return {0, 0};
+  }
+
+  // `F (a & F g)`: once the anchor atom `a` first becomes true the robot stands in a known
+  // region L, and g must hold from then on, so the costs before and after add up:
+  // bound(a) + bound(g from L). Used when g only mentions the robot's own `at` atoms and L is
+  // certain: `at(L)`, or `in(o, L)` / `carry(o)` when this robot is the only one acting (it
+  // must make the drop or the pick itself).
+  Bound withChain(ltl::FormulaId f) {
+    Bound b = eval(f);
+    if (store.op(f) != ltl::Op::And || !robotActive) return b;
+    const bool alone = active.size() == 1;
+    const auto kids = store.kids(f);
+    for (ltl::FormulaId a : kids) {
+      if (store.op(a) != ltl::Op::Atom) continue;
+      const ltl::Atom& atom = store.atomInfo(store.atomOf(a));
+      if (holds(atom, robot, s)) continue;
+      RegionId at;
+      if (atom.kind == ltl::AtomKind::At)
+        at = atom.region;
+      else if (alone && atom.kind == ltl::AtomKind::In)
+        at = atom.region;
+      else if (alone && atom.kind == ltl::AtomKind::Carry)
+        at = s.objectAt[atom.object.index()];
+      if (!at.valid()) continue;
+      double after = 0.0;
+      for (ltl::FormulaId g : kids)
+        if (g != a && store.op(g) == ltl::Op::Finally && onlyOwnAt(g))
+          after = std::max(after, fromRegion(g, at));
+      if (after == 0.0) continue;
+      const Bound first = eval(a);
+      b.team = std::max(b.team, first.team + after);
+      b.own = std::max(b.own, first.own + after);
+    }
+    return b;
+  }
+
+  bool onlyOwnAt(ltl::FormulaId f) const {
+    const ltl::Op op = store.op(f);
+    if (op == ltl::Op::Atom || op == ltl::Op::NotAtom)
+      return store.atomInfo(store.atomOf(f)).kind == ltl::AtomKind::At;
+    for (ltl::FormulaId k : store.kids(f))
+      if (!onlyOwnAt(k)) return false;
+    return true;
+  }
+
+  // The robot's own cost of an `at`-only formula if it stood in region `from`.
+  double fromRegion(ltl::FormulaId f, RegionId from) {
+    using ltl::Op;
+    const double move = p.robot(robot).costs.move;
+    switch (store.op(f)) {
+      case Op::True:
+        return 0.0;
+      case Op::False:
+        return kInf;
+      case Op::Atom: {
+        const RegionId r = store.atomInfo(store.atomOf(f)).region;
+        return from == r ? 0.0 : d(from, r) * move;
+      }
+      case Op::NotAtom:
+        return from == store.atomInfo(store.atomOf(f)).region ? move : 0.0;
+      case Op::And: {
+        double v = 0.0;
+        for (ltl::FormulaId k : store.kids(f)) v = std::max(v, fromRegion(k, from));
+        return v;
+      }
+      case Op::Or: {
+        double v = kInf;
+        for (ltl::FormulaId k : store.kids(f)) v = std::min(v, fromRegion(k, from));
+        return v;
+      }
+      case Op::Finally:
+        return fromRegion(store.kids(f)[0], from);
+      case Op::Until:
+        return fromRegion(store.kids(f)[1], from);
+    }
+    return 0.0;
   }
 };
 

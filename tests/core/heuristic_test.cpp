@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include "core/baseline/centralized.hpp"
+#include "core/search/joint_search.hpp"
 #include "maps/generator.hpp"
 #include "maps/map_loader.hpp"
 #include "maps/scenario_loader.hpp"
+#include "tests/support/paths.hpp"
 #include "tests/support/replay_checker.hpp"
 
 namespace lockstep {
@@ -55,6 +57,29 @@ TEST(Heuristic, AStarAndDijkstraAgreeOnRandomScenarios) {
     }
   }
   EXPECT_GT(checked, 90);
+}
+
+TEST(Heuristic, SequencingBoundAddsTheLegAfterTheFirstTarget) {
+  // Alone, r1 must bring o1 from p3 to p5 (2 + 2 moves, pick, drop) and then walk back to p1
+  // (4 moves): the bound sees the whole chain, which is also the optimum.
+  const auto p = testing::scenarioFromText(R"yaml(
+map: {grid: "....."}
+robots:
+  - {name: r1, start: p1, spec: "F (in(o1, p5) & F at(p1))"}
+  - {name: r2, start: p1}
+objects:
+  - {name: o1, start: p3}
+)yaml");
+  core::DistanceCache dist(p.workspace);
+  const core::TeamState s = core::TeamState::initial(p);
+  const core::RobotId r1 = core::RobotId::fromIndex(0), r2 = core::RobotId::fromIndex(1);
+  const auto alone = core::search::lowerBound(p, p.formulas, p.robots[0].spec, r1, s, {r1}, dist);
+  EXPECT_EQ(alone.team, 10.0);
+  // With r2 acting too, r2 might make the drop while r1 waits at p1: no chain through p5.
+  const auto team =
+      core::search::lowerBound(p, p.formulas, p.robots[0].spec, r1, s, {r1, r2}, dist);
+  EXPECT_EQ(team.team, 6.0);
+  EXPECT_EQ(core::baseline::planCentralized(p).cost, 6.0);
 }
 
 }  // namespace
