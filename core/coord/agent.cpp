@@ -354,7 +354,7 @@ void RobotAgent::onMessage(const Message& m) {
       break;
     case K::HelpAccept:
       if (m.to == self_) {
-        helpGoals_.push_back({{ltl::AtomKind::In, m.object, m.region}, m.from});
+        helpGoals_.push_back({{ltl::AtomKind::In, m.object, m.region}, m.from, m.afterOwn});
         if (m.swapObject.valid()) {
           // An exchange: the requester does my current action.
           helped_ = Helped::Delegated;
@@ -501,6 +501,7 @@ void RobotAgent::progress() {
     runValid_ = false;
     requestedFor_ = 0;
     helped_ = Helped::No;
+    for (Goal& g : helpGoals_) g.afterOwn = false;  // promised help comes next
   }
   announceDone();
   publishLocks();
@@ -602,7 +603,8 @@ void RobotAgent::answerHelp(const Message& m) {
   const RegionId here = view_.robotAt[self_.index()];
   const ObjectId o = m.object;
   const ObjectId held = view_.carrying[self_.index()];
-  if (busy() || (held.valid() && (held != o || status_ != Status::Idle))) return;
+  if (busy() || (held.valid() && (held != o || status_ != Status::Idle || config_.strictThesis)))
+    return;
   // A robot done with its spec that holds the object brings it along (or puts it down).
   const RegionId objAt = held == o ? here : view_.objectAt[o.index()];
   if (!objAt.valid()) return;
@@ -616,17 +618,12 @@ void RobotAgent::answerHelp(const Message& m) {
   if (!own.empty() && own.front().kind != ltl::AtomKind::At) {
     // Busy with an object of its own: offer an exchange of the two actions when that is
     // cheaper for the team (beyond the thesis).
+    // Busy with an object of its own. Beyond the thesis, two offers: exchange the two actions,
+    // or do the requester's action after its own (the requester then stays where it is).
+    if (config_.strictThesis) return;  // a thesis helper only helps with moves of its own
     const plan::Action mine = plan_.actions[pos_];
-    if (mine.kind != plan::StepKind::Deliver || !m.region.valid() || !mayStart(mine)) return;
+    if (mine.kind != plan::StepKind::Deliver || !m.region.valid()) return;
     const plan::Action theirs{m.from, plan::StepKind::Deliver, o, m.region, 0};
-    const double myOwn = requestCost(mine);
-    const double iDoTheirs = requestCost(theirs);
-    const RegionId myObjAt = view_.objectAt[mine.object.index()];
-    const double theyDoMine =
-        plan::actionCost(problem_.robot(m.from).costs, dist_, view_.robotAt[m.from.index()],
-                         view_.carrying[m.from.index()], myObjAt, mine);
-    const double teamCost = iDoTheirs + theyDoMine - myOwn;
-    if (!(teamCost < m.cost - kEps)) return;
     Message offer;
     offer.kind = Message::Kind::HelpOffer;
     offer.from = self_;
@@ -634,11 +631,47 @@ void RobotAgent::answerHelp(const Message& m) {
     offer.epoch = epoch_;
     offer.object = o;
     offer.region = m.region;
-    offer.cost = teamCost;
-    offer.extra = iDoTheirs - myOwn;
-    offer.swapObject = mine.object;
-    offer.swapRegion = mine.region;
-    bus_.publish(std::move(offer));
+    offer.cost = m.cost - kEps;
+    // How much more my next move costs when I end in `end` instead of my own target.
+    auto nextMoveDelta = [&](RegionId end) {
+      if (pos_ + 1 >= plan_.actions.size() || plan_.actions[pos_ + 1].kind != plan::StepKind::Go)
+        return 0.0;
+      const RegionId next = plan_.actions[pos_ + 1].region;
+      return (static_cast<double>(dist_.distance(end, next)) -
+              static_cast<double>(dist_.distance(mine.region, next))) *
+             w.move;
+    };
+    if (mayStart(mine)) {
+      const double myOwn = requestCost(mine);
+      const double iDoTheirs = requestCost(theirs);
+      const RegionId myObjAt = view_.objectAt[mine.object.index()];
+      const double theyDoMine =
+          plan::actionCost(problem_.robot(m.from).costs, dist_, view_.robotAt[m.from.index()],
+                           view_.carrying[m.from.index()], myObjAt, mine);
+      // (The requester adds what ending in my target instead of its own costs it.)
+      const double swapCost = iDoTheirs + theyDoMine - myOwn + nextMoveDelta(m.region);
+      if (swapCost < offer.cost - kEps) {
+        offer.cost = swapCost;
+        offer.extra = iDoTheirs - myOwn;
+        offer.swapObject = mine.object;
+        offer.swapRegion = mine.region;
+      }
+    }
+    // Afterwards: from where my delivery ends, fetch o and bring it to the target; my next
+    // move then starts from there.
+    const double after = plan::actionCost(w, dist_, mine.region, ObjectId(), objAt, theirs) +
+                         nextMoveDelta(m.region);
+    if (after - m.extra < offer.cost - kEps) {
+      offer.cost = after - m.extra;
+      offer.extra = after;
+      offer.swapObject = ObjectId();
+      offer.swapRegion = RegionId();
+      offer.afterOwn = true;
+    }
+    // The requester judges an exchange with its own next move counted in: offer it when it
+    // might pay off.
+    const double slack = offer.swapObject.valid() ? std::max(0.0, m.extra) : 0.0;
+    if (offer.cost - slack < m.cost - kEps) bus_.publish(std::move(offer));
     return;
   }
   // Costs of the helper's own goal (a region to visit, or none) with and without moving o to
@@ -709,7 +742,8 @@ void RobotAgent::answerHelp(const Message& m) {
     }
     if (std::isinf(both)) continue;
     const double extra = both - ownCost;
-    double rest = 0.0;
+    // Done outright, the requester also keeps what being at the target would have cost it.
+    double rest = m.region.valid() && pk == m.region ? -m.extra : 0.0;
     if (m.region.valid() ? pk != m.region : pk != reqAt)
       rest = plan::actionCost(rw, dist_, reqAt, view_.carrying[m.from.index()], pk, reqAction);
     if (!m.region.valid() && pk == reqAt) rest = rw.pick;
@@ -823,7 +857,10 @@ bool RobotAgent::step(const ActFn& act) {
       return false;  // solicit() asks first, at the start of the next round
     }
   }
-  std::vector<ltl::Atom> goals = help;
+  // Help promised for later waits until the own action is done.
+  std::vector<ltl::Atom> goals;
+  for (const Goal& g : helpGoals_)
+    if (!g.afterOwn) goals.push_back(g.atom);
   goals.push_back(atomOf(a));
   return execute(goals, act);
 }
@@ -849,11 +886,35 @@ void RobotAgent::solicit() {
   m.object = a.object;
   m.region = a.kind == plan::StepKind::Deliver ? a.region : RegionId();
   m.cost = cost;
+  // What this robot gains if someone else does the whole delivery: its next move starts from
+  // where it stands instead of from the target.
+  if (!config_.strictThesis && a.kind == plan::StepKind::Deliver &&
+      pos_ + 1 < plan_.actions.size() && plan_.actions[pos_ + 1].kind == plan::StepKind::Go) {
+    const RegionId next = plan_.actions[pos_ + 1].region;
+    const RegionId here = view_.robotAt[self_.index()];
+    m.extra = (static_cast<double>(dist_.distance(a.region, next)) -
+               static_cast<double>(dist_.distance(here, next))) *
+              problem_.robot(self_).costs.move;
+  }
   bus_.publish(std::move(m));
   bus_.flush();
+  // An exchange leaves this robot in the other robot's target: its next move changes by that.
+  auto effective = [&](const Message& o) {
+    if (!o.swapObject.valid() || pos_ + 1 >= plan_.actions.size() ||
+        plan_.actions[pos_ + 1].kind != plan::StepKind::Go)
+      return o.cost;
+    const RegionId next = plan_.actions[pos_ + 1].region;
+    return o.cost + (static_cast<double>(dist_.distance(o.swapRegion, next)) -
+                     static_cast<double>(dist_.distance(a.region, next))) *
+                        problem_.robot(self_).costs.move;
+  };
   const Message* best = nullptr;
+  double bestCost = cost - kEps;
   for (const Message& o : offers_)
-    if (o.cost < cost - kEps && (!best || o.cost < best->cost - kEps)) best = &o;
+    if (const double c = effective(o); c < bestCost - kEps) {
+      best = &o;
+      bestCost = c;
+    }
   if (best) {
     Message acc;
     acc.kind = Message::Kind::HelpAccept;
@@ -864,6 +925,7 @@ void RobotAgent::solicit() {
     acc.region = best->region;
     acc.swapObject = best->swapObject;
     acc.swapRegion = best->swapRegion;
+    acc.afterOwn = best->afterOwn;
     helper_ = best->from;
     helped_ = (a.kind == plan::StepKind::Deliver && best->region == a.region) ? Helped::Delegated
                                                                               : Helped::Partial;

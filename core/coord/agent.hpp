@@ -79,7 +79,8 @@ class RobotAgent final : public Endpoint {
  private:
   struct Goal {
     ltl::Atom atom;
-    RobotId requester;  ///< for help goals: who asked
+    RobotId requester;      ///< for help goals: who asked
+    bool afterOwn = false;  ///< promised after the current own action
   };
   struct SearchOutcome {
     bool found = false;

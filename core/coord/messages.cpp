@@ -153,6 +153,8 @@ std::string toJson(const Problem& p, const Message& m, std::size_t seq, std::siz
       s += ",\"object\":" + object(m.object) + ",\"region\":" + region(m.region);
       if (m.kind == K::HelpRequest || m.kind == K::HelpOffer) s += ",\"cost\":" + number(m.cost);
       if (m.kind == K::HelpOffer) s += ",\"extra\":" + number(m.extra);
+      if (m.kind == K::HelpRequest) s += ",\"gain\":" + number(m.extra);
+      if (m.afterOwn) s += ",\"after_own\":true";
       if (m.swapObject.valid())
         s +=
             ",\"swap_object\":" + object(m.swapObject) + ",\"swap_region\":" + region(m.swapRegion);

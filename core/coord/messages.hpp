@@ -32,7 +32,8 @@ struct Message {
     Deadlock,     ///< the coordinator found no order; `text` says why
     Locks,        ///< the sender now locks exactly `objects`
     ActionDone,   ///< the sender's action `index` on `object` is done and the object unlocked
-    HelpRequest,  ///< the sender starts moving `object` to `region` (invalid: to pick it), `cost`
+    HelpRequest,  ///< the sender starts moving `object` to `region` (invalid: to pick it) at
+                  ///< `cost`; `extra`: what it saves afterwards if someone does all of it
     HelpOffer,    ///< the sender can bring `object` to `region`; team cost `cost` (extra `extra`)
     HelpAccept,   ///< the receiver should bring `object` to `region`
     HelpDone,     ///< the sender put `object` in `region` for the receiver
@@ -54,6 +55,8 @@ struct Message {
   /// requester does the helper's: bring `swapObject` to `swapRegion`.
   ObjectId swapObject;
   RegionId swapRegion;
+  /// HelpOffer / HelpAccept: the helper does it after its own current action.
+  bool afterOwn = false;
   std::vector<ObjectId> objects;
   std::vector<RequestInfo> requests;
   /// PairCosts: the cost of `robot`'s action `index` right after `before`'s `beforeIndex`.

@@ -60,6 +60,38 @@ TEST(Decentralized, HelpOfferLowersTheCost) {
   EXPECT_LT(h.cost, a.cost);
 }
 
+TEST(Decentralized, RobotsExchangeDeliveriesWhenThatIsCheaper) {
+  // Each robot's object lies next to the other robot.
+  const auto p = scenarioFromText(R"yaml(
+map: {grid: "......."}
+robots:
+  - {name: r1, start: p1, spec: "F in(o1, p5)"}
+  - {name: r2, start: p7, spec: "F in(o2, p3)"}
+objects:
+  - {name: o1, start: p6}
+  - {name: o2, start: p2}
+)yaml");
+  DecentralizedOptions alone;
+  alone.helping = false;
+  EXPECT_EQ(planDecentralized(p, alone).cost, 16.0);
+  const auto r = planDecentralized(p);
+  ASSERT_TRUE(r.satisfied) << r.reason;
+  EXPECT_EQ(r.cost, 8.0) << "r1 takes o2 and r2 takes o1";
+  testing::expectValidRun(p, r);
+}
+
+TEST(Decentralized, ABusyRobotTakesOnAnotherDeliveryAfterItsOwn) {
+  // In the small warehouse r1 can fetch tote_2 after its own delivery; r2 need not leave its
+  // dock, where its spec wants it in the end.
+  const auto p = maps::loadScenario(testing::libraryFile("warehouse-small.yaml"));
+  const auto r = planDecentralized(p);
+  ASSERT_TRUE(r.satisfied) << r.reason;
+  EXPECT_EQ(r.cost, 29.0) << "the optimum";
+  EXPECT_EQ(r.robotCost[1], 0.0);
+  testing::expectValidRun(p, r);
+  EXPECT_EQ(planDecentralized(p, strict()).cost, 43.0) << "thesis helpers only help when free";
+}
+
 TEST(Decentralized, EveryTestVectorRunIsValidAndCloseToTheOptimum) {
   const auto dir = testing::sharedDir() / "testvectors";
   if (!std::filesystem::exists(dir)) GTEST_SKIP() << "no shared test vectors";
