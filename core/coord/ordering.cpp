@@ -14,6 +14,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 struct BranchAndBound {
   const ObjectRequests& req;
   std::size_t length;
+  std::ptrdiff_t last;  // the request committed before this window, or -1
   std::vector<std::uint8_t> used;
   std::vector<std::size_t> seq, best;
   double bestCost = kInf;
@@ -34,7 +35,9 @@ struct BranchAndBound {
     }
     for (std::size_t j = 0; j < req.who.size(); ++j) {
       if (used[j] || !ready(j)) continue;
-      const double c = seq.empty() ? req.cost0[j] : req.after[seq.back()][j];
+      const double c = !seq.empty() ? req.after[seq.back()][j]
+                       : last >= 0  ? req.after[static_cast<std::size_t>(last)][j]
+                                    : req.cost0[j];
       used[j] = 1;
       seq.push_back(j);
       dfs(cost + c);
@@ -54,19 +57,10 @@ std::vector<std::size_t> orderRequests(const ObjectRequests& req, std::size_t ho
   double total = 0.0;
   horizon = std::max<std::size_t>(horizon, 1);
   while (order.size() < n) {
-    BranchAndBound bb{req, std::min(horizon, n - order.size()), used, {}, {}, kInf};
-    // Continue from the last committed request: its successor costs come from `after`.
-    if (!order.empty()) {
-      const std::size_t last = order.back();
-      ObjectRequests shifted = req;
-      for (std::size_t j = 0; j < n; ++j) shifted.cost0[j] = req.after[last][j];
-      BranchAndBound b2{shifted, bb.length, used, {}, {}, kInf};
-      b2.dfs(0.0);
-      bb.best = b2.best;
-      bb.bestCost = b2.bestCost;
-    } else {
-      bb.dfs(0.0);
-    }
+    // Each window continues from the last committed request.
+    const std::ptrdiff_t last = order.empty() ? -1 : static_cast<std::ptrdiff_t>(order.back());
+    BranchAndBound bb{req, std::min(horizon, n - order.size()), last, used, {}, {}, kInf};
+    bb.dfs(0.0);
     if (bb.best.empty()) {  // only infinite costs: keep the robots' own order
       for (std::size_t j = 0; j < n; ++j)
         if (!used[j] && bb.ready(j)) {

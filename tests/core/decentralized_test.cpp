@@ -207,6 +207,20 @@ TEST(Ordering, BranchAndBoundFindsTheCheaperOrder) {
   EXPECT_EQ(cost, 9.0);
 }
 
+TEST(Ordering, AShortHorizonCommitsGreedilyWindowByWindow) {
+  core::coord::ObjectRequests req;
+  req.who = {{core::RobotId::fromIndex(0), 1},
+             {core::RobotId::fromIndex(1), 1},
+             {core::RobotId::fromIndex(2), 1}};
+  req.cost0 = {2, 1, 9};
+  req.after = {{0, 1, 1}, {5, 0, 5}, {9, 1, 0}};
+  double cost = 0;
+  EXPECT_EQ(core::coord::orderRequests(req, 3, &cost), (std::vector<std::size_t>{0, 2, 1}));
+  EXPECT_EQ(cost, 4.0);
+  EXPECT_EQ(core::coord::orderRequests(req, 1, &cost), (std::vector<std::size_t>{1, 0, 2}));
+  EXPECT_EQ(cost, 7.0) << "each window continues from the request committed before it";
+}
+
 TEST(Ordering, KeepsEachRobotsOwnOrder) {
   core::coord::ObjectRequests req;
   const auto r0 = core::RobotId::fromIndex(0);
