@@ -17,14 +17,23 @@
 
 namespace lockstep::core::coord {
 
-/// How agents behave; see DecentralizedOptions.
+/// How agents behave (the agent part of DecentralizedOptions).
 struct AgentConfig {
-  bool strictThesis = false;  ///< stop (and stop helping) once the own spec holds; no q0 locks
-  bool helping = true;        ///< Alg. 5: ask for and offer help
-  std::size_t horizon = 4;    ///< Alg. 2 horizon
-  std::uint64_t seed = 1;     ///< Alg. 1 lock choice
-  std::size_t helpCandidates = 32;  ///< regions a helper tries for the hand-over (Alg. 5 limit)
-  search::SearchOptions search;     ///< bounds of each model-checking search
+  /// Reproduce the thesis: a robot whose spec holds shuts down and stops helping, initial
+  /// states are not locked, a helper stops trying hand-over regions as soon as the team cost
+  /// rises, and none of the cooperation beyond the thesis (exchanges, help after the own
+  /// action, hand-overs by idle holders) happens. Off by default.
+  bool strictThesis = false;
+  bool helping = true;              ///< cooperation (Alg. 5)
+  std::size_t horizon = 4;          ///< Alg. 2 horizon (requests ordered at a time)
+  std::uint64_t seed = 1;           ///< Alg. 1's choice of the object to lock
+  std::size_t helpCandidates = 32;  ///< hand-over regions a helper tries (Alg. 5 iteration limit)
+  /// Bounds of each model-checking search of an agent.
+  search::SearchOptions search = [] {
+    search::SearchOptions o;
+    o.maxStates = 2'000'000;
+    return o;
+  }();
   /// Bound of the search that also completes the own spec; beyond it the robot searches for
   /// its current goals alone (and keeps its spec by the automaton's dead states).
   std::size_t specSearchStates = 200'000;

@@ -25,14 +25,7 @@ class Executor {
             opt.trace ? std::function<void(const Message&)>([this](const Message& m) {
               opt_.trace(toJson(p_, m, traced_++, events_.size()));
             })
-                      : std::function<void(const Message&)>()) {
-    config_.strictThesis = opt.strictThesis;
-    config_.helping = opt.helping;
-    config_.horizon = opt.horizon;
-    config_.seed = opt.seed;
-    config_.helpCandidates = opt.helpCandidates;
-    config_.search = opt.search;
-  }
+                      : std::function<void(const Message&)>()) {}
 
   PlanResult run() {
     const auto t0 = std::chrono::steady_clock::now();
@@ -64,7 +57,7 @@ class Executor {
   }
 
   void addAgent(RobotId r) {
-    agents_[r.index()] = std::make_unique<RobotAgent>(p_, r, config_, bus_, world_);
+    agents_[r.index()] = std::make_unique<RobotAgent>(p_, r, opt_, bus_, world_);
   }
 
   // One ordering round: every phase is a round of messages.
@@ -230,7 +223,6 @@ class Executor {
 
   const Problem& p_;
   DecentralizedOptions opt_;
-  AgentConfig config_;
   TeamState world_;
   std::vector<std::unique_ptr<RobotAgent>> agents_;
   std::vector<Event> events_;
