@@ -194,10 +194,11 @@ RobotPlan planRobot(const Problem& problem, const ltl::FormulaStore& store, ltl:
   while (!open.empty()) {
     const auto [g, ni] = open.top();
     open.pop();
-    if (closed.size() <= static_cast<std::size_t>(ni)) closed.resize(nodes.size(), 0);
-    if (closed[static_cast<std::size_t>(ni)] || g > nodes[static_cast<std::size_t>(ni)].g) continue;
-    closed[static_cast<std::size_t>(ni)] = 1;
-    if (dfa.accepting(nodes[static_cast<std::size_t>(ni)].q)) {
+    const auto n = static_cast<std::size_t>(ni);
+    if (closed.size() <= n) closed.resize(nodes.size(), 0);
+    if (closed[n] || g > nodes[n].g) continue;
+    closed[n] = 1;
+    if (dfa.accepting(nodes[n].q)) {
       goal = ni;
       break;
     }
@@ -205,8 +206,8 @@ RobotPlan planRobot(const Problem& problem, const ltl::FormulaStore& store, ltl:
       plan.reason = "the plan search stopped after " + std::to_string(nodes.size()) + " states";
       break;
     }
-    const PlanState cur = nodes[static_cast<std::size_t>(ni)].state;
-    const ltl::Dfa::State cq = nodes[static_cast<std::size_t>(ni)].q;
+    const PlanState cur = nodes[n].state;
+    const ltl::Dfa::State cq = nodes[n].q;
     auto push = [&](PlanState next, double cost, const Action& a) {
       if (std::isinf(cost)) return;
       const ltl::Dfa::State nq = dfa.step(cq, letterOf(store, dfa, next));
