@@ -194,11 +194,11 @@ RobotPlan planRobot(const Problem& problem, const ltl::FormulaStore& store, ltl:
   while (!open.empty()) {
     const auto [g, ni] = open.top();
     open.pop();
-    const auto at = static_cast<std::size_t>(ni);
-    if (closed.size() <= at) closed.resize(nodes.size(), 0);
-    if (closed[at] || g > nodes[at].g) continue;
-    closed[at] = 1;
-    if (dfa.accepting(nodes[at].q)) {
+    const auto idx = static_cast<std::size_t>(ni);
+    if (closed.size() <= idx) closed.resize(nodes.size(), 0);
+    if (closed[idx] || g > nodes[idx].g) continue;
+    closed[idx] = 1;
+    if (dfa.accepting(nodes[idx].q)) {
       goal = ni;
       break;
     }
@@ -206,8 +206,8 @@ RobotPlan planRobot(const Problem& problem, const ltl::FormulaStore& store, ltl:
       plan.reason = "the plan search stopped after " + std::to_string(nodes.size()) + " states";
       break;
     }
-    const PlanState cur = nodes[at].state;
-    const ltl::Dfa::State cq = nodes[at].q;
+    const PlanState cur = nodes[idx].state;
+    const ltl::Dfa::State cq = nodes[idx].q;
     auto push = [&](PlanState next, double cost, const Action& a) {
       if (std::isinf(cost)) return;
       const ltl::Dfa::State nq = dfa.step(cq, letterOf(store, dfa, next));
