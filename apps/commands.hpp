@@ -13,10 +13,13 @@ int runMap(const std::vector<std::string>& args);
 int runGenerate(const std::vector<std::string>& args);
 /// `lockstep import-kiva MAP TASKS [--tasks K] [--out FILE]`.
 int runImportKiva(const std::vector<std::string>& args);
+/// `lockstep render SCENARIO --out DIR [--video FILE.mp4] [--figures] ...`.
+int runRender(const std::vector<std::string>& args);
 
 extern const char* const kMapHelp;
 extern const char* const kGenerateHelp;
 extern const char* const kImportKivaHelp;
+extern const char* const kRenderHelp;
 
 /// The whole of `s` as a decimal integer, or nullopt.
 std::optional<long long> parseInt(std::string_view s);

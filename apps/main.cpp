@@ -32,6 +32,7 @@ commands:
   map info|show FILE    describe a map, or draw it to a PNG
   generate --map FILE   write a random scenario (--robots N --objects K [--mix] --seed S)
   import-kiva MAP TASKS turn MAPD benchmark tasks into a scenario
+  render SCENARIO       plan and render the run: PNG frames, MP4 (--video), figures
   help [COMMAND]        show help for a command
 
 options:
@@ -175,6 +176,8 @@ int main(int argc, char** argv) {
   if (cmd == "help") {
     if (!rest.empty() && rest[0] == "plan")
       std::cout << kPlanHelp;
+    else if (!rest.empty() && rest[0] == "render")
+      std::cout << apps::kRenderHelp;
     else
       std::cout << kMainHelp;
     return 0;
@@ -183,11 +186,11 @@ int main(int argc, char** argv) {
   if (cmd == "map") return apps::runMap(rest);
   if (cmd == "generate") return apps::runGenerate(rest);
   if (cmd == "import-kiva") return apps::runImportKiva(rest);
-  if (cmd == "simulate" || cmd == "render") {
-    std::cerr
-        << "lockstep: error: '" << cmd << "' (the "
-        << (cmd == "simulate" ? "Box2D physics" : "video rendering")
-        << " layer) is not part of this version yet; 'lockstep plan' runs the discrete layer\n";
+  if (cmd == "render") return apps::runRender(rest);
+  if (cmd == "simulate") {
+    std::cerr << "lockstep: error: 'simulate' (the Box2D physics layer) is not part of this "
+                 "version yet; 'lockstep plan' runs the discrete layer and 'lockstep render' "
+                 "draws it\n";
     return 2;
   }
   return usageError("unknown command '" + cmd + "'", kMainHelp);

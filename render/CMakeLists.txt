@@ -1,7 +1,19 @@
 
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+pkg_check_modules(GL REQUIRED IMPORTED_TARGET gl)
+find_package(Threads REQUIRED)
+
 add_library(lockstep_render
   map_image.cpp
+  gl_context.cpp
+  scene.cpp
+  timeline.cpp
+  video.cpp
+  render_run.cpp
 )
 add_library(lockstep::render ALIAS lockstep_render)
 target_include_directories(lockstep_render PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(lockstep_render PUBLIC lockstep::core PRIVATE PkgConfig::STB lockstep_warnings)
+target_link_libraries(lockstep_render PUBLIC lockstep::core PRIVATE PkgConfig::STB PkgConfig::OSMESA PkgConfig::EGL PkgConfig::GL Threads::Threads
+                      lockstep_warnings)

@@ -92,8 +92,9 @@ Image drawMap(const core::Workspace& ws, const MapImageDef& def) {
   return img;
 }
 
-bool writePng(const std::filesystem::path& file, const Image& image) {
-  stbi_write_png_compression_level = 6;
+bool writePng(const std::filesystem::path& file, const Image& image, bool fast) {
+  stbi_write_png_compression_level = fast ? 1 : 6;
+  stbi_write_force_png_filter = fast ? 0 : -1;
   return stbi_write_png(file.string().c_str(), image.width, image.height, 3, image.rgb.data(),
                         image.width * 3) != 0;
 }

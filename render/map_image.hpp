@@ -31,7 +31,8 @@ inline MapImageDef defaultMapImageDef() {
 /// regions light with thin grid lines, walls and shelves dark, each region's name in its cell.
 Image drawMap(const core::Workspace& ws, const MapImageDef& def = defaultMapImageDef());
 
-/// Writes a PNG; returns false (and leaves no partial promise) when the file cannot be written.
-bool writePng(const std::filesystem::path& file, const Image& image);
+/// Writes a PNG; false when the file cannot be written. `fast` trades size for speed (no row
+/// filter, light compression), for video frames.
+bool writePng(const std::filesystem::path& file, const Image& image, bool fast = false);
 
 }  // namespace lockstep::render

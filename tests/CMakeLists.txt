@@ -39,8 +39,10 @@ gtest_discover_tests(maps_tests PROPERTIES LABELS maps DISCOVERY_TIMEOUT 60)
 
 add_executable(render_tests
   render/map_image_test.cpp
+  render/scene_test.cpp
 )
-target_link_libraries(render_tests PRIVATE lockstep::render GTest::gtest_main lockstep_warnings)
+target_link_libraries(render_tests PRIVATE lockstep::render lockstep_test_support GTest::gtest_main
+                      lockstep_warnings)
 target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR})
 gtest_discover_tests(render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)
 

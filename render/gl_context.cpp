@@ -1,0 +1,166 @@
+#include "render/gl_context.hpp"
+
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+#include <GL/gl.h>
+#include <GL/osmesa.h>
+
+#include <cstring>
+#include <vector>
+
+namespace lockstep::render {
+namespace {
+
+// Copies a bottom-up RGBA buffer into a top-down RGB image.
+void toImage(const std::uint8_t* rgba, int w, int h, Image& out) {
+  out.width = w;
+  out.height = h;
+  out.rgb.resize(static_cast<std::size_t>(w) * h * 3);
+  for (int y = 0; y < h; ++y) {
+    const std::uint8_t* src = rgba + static_cast<std::size_t>(h - 1 - y) * w * 4;
+    std::uint8_t* dst = out.rgb.data() + static_cast<std::size_t>(y) * w * 3;
+    for (int x = 0; x < w; ++x) {
+      dst[3 * x] = src[4 * x];
+      dst[3 * x + 1] = src[4 * x + 1];
+      dst[3 * x + 2] = src[4 * x + 2];
+    }
+  }
+}
+
+// Mesa's off-screen library: renders into a buffer we own.
+class OsmesaGl final : public GlContext {
+ public:
+  OsmesaGl(int w, int h) : GlContext(w, h), buffer_(static_cast<std::size_t>(w) * h * 4, 0) {}
+  ~OsmesaGl() override {
+    if (ctx_) OSMesaDestroyContext(ctx_);
+  }
+  bool init(std::string* why) {
+    ctx_ = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, nullptr);
+    if (!ctx_) return fail(why, "OSMesaCreateContextExt failed");
+    if (!OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, width(), height()))
+      return fail(why, "OSMesaMakeCurrent failed");
+    return true;
+  }
+  const char* name() const override { return "osmesa"; }
+  void read(Image& out) override {
+    glFinish();
+    toImage(buffer_.data(), width(), height(), out);
+  }
+
+ private:
+  static bool fail(std::string* why, const char* what) {
+    if (why) *why = what;
+    return false;
+  }
+  ::OSMesaContext ctx_ = nullptr;
+  std::vector<std::uint8_t> buffer_;
+};
+
+// EGL on Mesa's surfaceless platform, drawing into a pbuffer.
+class EglGl final : public GlContext {
+ public:
+  EglGl(int w, int h) : GlContext(w, h) {}
+  ~EglGl() override {
+    if (display_ != EGL_NO_DISPLAY) {
+      eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+      if (surface_ != EGL_NO_SURFACE) eglDestroySurface(display_, surface_);
+      if (context_ != EGL_NO_CONTEXT) eglDestroyContext(display_, context_);
+      eglTerminate(display_);
+    }
+  }
+  bool init(std::string* why) {
+    auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
+        eglGetProcAddress("eglGetPlatformDisplayEXT"));
+    if (!getPlatformDisplay) return fail(why, "EGL has no eglGetPlatformDisplayEXT");
+    display_ = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+    if (display_ == EGL_NO_DISPLAY) return fail(why, "no EGL surfaceless display");
+    EGLint major = 0, minor = 0;
+    if (!eglInitialize(display_, &major, &minor)) {
+      display_ = EGL_NO_DISPLAY;
+      return fail(why, "eglInitialize failed");
+    }
+    const EGLint attribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RED_SIZE,        8,
+                              EGL_GREEN_SIZE,   8,               EGL_BLUE_SIZE,       8,
+                              EGL_ALPHA_SIZE,   8,               EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
+                              EGL_NONE};
+    EGLConfig config = nullptr;
+    EGLint count = 0;
+    if (!eglChooseConfig(display_, attribs, &config, 1, &count) || count < 1)
+      return fail(why, "no EGL config with an OpenGL pbuffer");
+    if (!eglBindAPI(EGL_OPENGL_API)) return fail(why, "eglBindAPI(OpenGL) failed");
+    context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, nullptr);
+    if (context_ == EGL_NO_CONTEXT) return fail(why, "eglCreateContext failed");
+    const EGLint pbuffer[] = {EGL_WIDTH, width(), EGL_HEIGHT, height(), EGL_NONE};
+    surface_ = eglCreatePbufferSurface(display_, config, pbuffer);
+    if (surface_ == EGL_NO_SURFACE) return fail(why, "eglCreatePbufferSurface failed");
+    if (!eglMakeCurrent(display_, surface_, surface_, context_))
+      return fail(why, "eglMakeCurrent failed");
+    pixels_.assign(static_cast<std::size_t>(width()) * height() * 4, 0);
+    return true;
+  }
+  const char* name() const override { return "egl"; }
+  void read(Image& out) override {
+    glFinish();
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width(), height(), GL_RGBA, GL_UNSIGNED_BYTE, pixels_.data());
+    toImage(pixels_.data(), width(), height(), out);
+  }
+
+ private:
+  static bool fail(std::string* why, const char* what) {
+    if (why) *why = what;
+    return false;
+  }
+  EGLDisplay display_ = EGL_NO_DISPLAY;
+  EGLContext context_ = EGL_NO_CONTEXT;
+  EGLSurface surface_ = EGL_NO_SURFACE;
+  std::vector<std::uint8_t> pixels_;
+};
+
+template <class Backend>
+std::unique_ptr<GlContext> make(int w, int h, std::string* why) {
+  auto c = std::make_unique<Backend>(w, h);
+  if (!c->init(why)) return nullptr;
+  return c;
+}
+
+}  // namespace
+
+// Mesa's software rasterizer keeps its own copy of the framebuffer, so copies go through GL.
+void GlContext::saveFrame() {
+  glFinish();
+  saved_.resize(static_cast<std::size_t>(width_) * height_ * 4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, saved_.data());
+}
+
+void GlContext::restoreFrame() {
+  if (saved_.empty()) return;
+  glViewport(0, 0, width_, height_);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(0, width_, 0, height_, -1, 1);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glRasterPos2i(0, 0);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glDrawPixels(width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, saved_.data());
+}
+
+std::unique_ptr<GlContext> createGlContext(int width, int height, GlBackend backend,
+                                           std::string* why) {
+  if (width < 1 || height < 1) {
+    if (why) *why = "the image needs at least one pixel";
+    return nullptr;
+  }
+  if (backend == GlBackend::OSMesa) return make<OsmesaGl>(width, height, why);
+  if (backend == GlBackend::Egl) return make<EglGl>(width, height, why);
+  std::string first;
+  if (auto c = make<OsmesaGl>(width, height, &first)) return c;
+  std::string second;
+  if (auto c = make<EglGl>(width, height, &second)) return c;
+  if (why) *why = "no offscreen OpenGL: OSMesa: " + first + "; EGL: " + second;
+  return nullptr;
+}
+
+}  // namespace lockstep::render

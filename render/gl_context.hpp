@@ -1,0 +1,52 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "render/map_image.hpp"
+
+namespace lockstep::render {
+
+/// Which offscreen OpenGL implementation to use.
+enum class GlBackend {
+  Auto,    ///< OSMesa when it is available, else EGL surfaceless
+  OSMesa,  ///< Mesa's off-screen library (Debian 12; removed from Mesa 25.1)
+  Egl,     ///< EGL on Mesa's surfaceless platform with a pbuffer
+};
+
+/// An offscreen OpenGL context of a fixed size, current on the calling thread from creation
+/// until destruction. The scene code only sees this interface.
+class GlContext {
+ public:
+  virtual ~GlContext() = default;
+  GlContext(const GlContext&) = delete;
+  GlContext& operator=(const GlContext&) = delete;
+
+  /// "osmesa" or "egl".
+  [[nodiscard]] virtual const char* name() const = 0;
+  [[nodiscard]] int width() const { return width_; }
+  [[nodiscard]] int height() const { return height_; }
+  /// Finishes drawing and copies the framebuffer into `out` (RGB, rows from the top).
+  virtual void read(Image& out) = 0;
+  /// Keeps a copy of the framebuffer (e.g. a static background drawn once).
+  void saveFrame();
+  /// Puts the copy kept by saveFrame back into the framebuffer (resets the projection).
+  void restoreFrame();
+
+ protected:
+  GlContext(int width, int height) : width_(width), height_(height) {}
+
+ private:
+  int width_;
+  int height_;
+  std::vector<std::uint8_t> saved_;  // RGBA, bottom-up
+};
+
+/// Creates a context of `width` x `height` pixels (each at least 1). Returns null and sets
+/// `why` when no backend can provide one.
+std::unique_ptr<GlContext> createGlContext(int width, int height, GlBackend backend,
+                                           std::string* why = nullptr);
+
+}  // namespace lockstep::render

@@ -1,0 +1,54 @@
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/model/problem.hpp"
+#include "core/model/run.hpp"
+#include "render/gl_context.hpp"
+#include "render/scene.hpp"
+#include "render/timeline.hpp"
+
+namespace lockstep::render {
+
+/// What renderRun writes.
+struct RenderDef {
+  int width = 1280;  ///< pixels
+  int height = 720;  ///< pixels
+  int fps = 30;      ///< frames per simulated second
+  GlBackend backend = GlBackend::Auto;
+  std::filesystem::path outDir;               ///< frames go to outDir/frames/frame-NNNNN.png
+  bool frames = true;                         ///< write the PNG frames
+  std::optional<std::filesystem::path> video;  ///< also encode an MP4 here
+  bool figures = false;  ///< outDir/figures/step-NNN.png per discrete step + contact-sheet.png
+  SceneDef scene = defaultSceneDef();
+  TimelineDef timeline = defaultTimelineDef();
+  /// Called after each frame with the fraction done (0..1), when set.
+  std::function<void(double)> progress;
+};
+
+/// Default: 1280x720 at 30 fps, PNG frames, no video, no figures.
+inline RenderDef defaultRenderDef() {
+  return {};
+}
+
+/// What renderRun did.
+struct RenderReport {
+  bool ok = false;
+  std::string error;        ///< when !ok
+  std::string backend;      ///< "osmesa" or "egl"
+  std::size_t frames = 0;   ///< frames rendered
+  std::size_t figures = 0;  ///< figure PNGs written
+  double seconds = 0.0;     ///< wall time
+};
+
+/// Renders a run of `problem` (events in effect order) as the thesis' figures: frames
+/// interpolated at `fps` along the run's timeline, optionally an MP4 and one figure per step.
+/// Deterministic: the same input gives the same pixels.
+RenderReport renderRun(const core::Problem& problem, const std::vector<core::Event>& events,
+                       const RenderDef& def = defaultRenderDef());
+
+}  // namespace lockstep::render

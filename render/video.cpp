@@ -1,0 +1,79 @@
+#include "render/video.hpp"
+
+#include <cstdlib>
+#include <sstream>
+#include <unistd.h>
+
+namespace lockstep::render {
+namespace {
+
+std::string shellQuote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) {
+    if (c == '\'')
+      out += "'\\''";
+    else
+      out += c;
+  }
+  return out + "'";
+}
+
+}  // namespace
+
+std::filesystem::path findOnPath(const std::string& program) {
+  const char* path = std::getenv("PATH");
+  if (!path) return {};
+  std::stringstream dirs(path);
+  std::string dir;
+  while (std::getline(dirs, dir, ':')) {
+    if (dir.empty()) continue;
+    const std::filesystem::path p = std::filesystem::path(dir) / program;
+    if (::access(p.c_str(), X_OK) == 0) return p;
+  }
+  return {};
+}
+
+std::unique_ptr<VideoWriter> VideoWriter::open(const std::filesystem::path& file, int width,
+                                               int height, int fps, std::string* why) {
+  const std::filesystem::path ffmpeg = findOnPath("ffmpeg");
+  if (ffmpeg.empty()) {
+    if (why) *why = "ffmpeg is not installed (apt-get install ffmpeg); PNG frames still work";
+    return nullptr;
+  }
+  const std::string cmd = shellQuote(ffmpeg.string()) +
+                          " -loglevel error -y -f rawvideo -pix_fmt rgb24 -s " +
+                          std::to_string(width) + "x" + std::to_string(height) + " -r " +
+                          std::to_string(fps) +
+                          " -i - -vf " + shellQuote("pad=ceil(iw/2)*2:ceil(ih/2)*2") +
+                          " -c:v libx264 -preset veryfast"
+                          " -pix_fmt yuv420p -movflags +faststart " +
+                          shellQuote(file.string());
+  std::FILE* pipe = ::popen(cmd.c_str(), "w");
+  if (!pipe) {
+    if (why) *why = "cannot start ffmpeg";
+    return nullptr;
+  }
+  return std::make_unique<VideoWriter>(Key{}, pipe, width, height);
+}
+
+VideoWriter::~VideoWriter() {
+  if (pipe_) ::pclose(pipe_);
+}
+
+bool VideoWriter::write(const Image& frame) {
+  if (!pipe_ || frame.width != width_ || frame.height != height_) return false;
+  return std::fwrite(frame.rgb.data(), 1, frame.rgb.size(), pipe_) == frame.rgb.size();
+}
+
+bool VideoWriter::close(std::string* why) {
+  if (!pipe_) return false;
+  const int status = ::pclose(pipe_);
+  pipe_ = nullptr;
+  if (status != 0) {
+    if (why) *why = "ffmpeg failed (exit status " + std::to_string(status) + ")";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace lockstep::render

@@ -1,0 +1,173 @@
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "render/gl_context.hpp"
+#include "render/render_run.hpp"
+#include "render/scene.hpp"
+#include "render/timeline.hpp"
+#include "render/video.hpp"
+#include "tests/support/paths.hpp"
+
+namespace lockstep::render {
+namespace {
+
+using core::ActionKind;
+using core::Event;
+using core::ObjectId;
+using core::RegionId;
+using core::RobotId;
+
+// r1 at p1 takes o1 from p2 to p3; r2 stands in p5; p4 is a wall.
+constexpr const char* kScenario = R"yaml(
+map: {grid: "...#.\n....."}
+robots:
+  - {name: r1, start: p1, spec: "F in(o1, p3)"}
+  - {name: r2, start: p5, spec: "true"}
+objects:
+  - {name: o1, start: p2}
+)yaml";
+
+std::vector<Event> run(const core::Problem& p) {
+  auto R = [&](const char* n) { return *p.workspace.findRegion(n); };
+  const RobotId r1 = RobotId::fromIndex(0);
+  const ObjectId o1 = ObjectId::fromIndex(0);
+  return {{r1, ActionKind::Move, R("p1"), R("p2"), {}},
+          {r1, ActionKind::Pick, R("p2"), R("p2"), o1},
+          {r1, ActionKind::Move, R("p2"), R("p3"), {}},
+          {r1, ActionKind::Drop, R("p3"), R("p3"), o1}};
+}
+
+struct Rgb {
+  int r, g, b;
+};
+
+Rgb pixel(const Image& img, std::pair<int, int> at) {
+  const std::uint8_t* p =
+      img.rgb.data() + (static_cast<std::size_t>(at.second) * img.width + at.first) * 3;
+  return {p[0], p[1], p[2]};
+}
+
+Image draw(const core::Problem& p, const SceneState& s, int w, int h, GlBackend b = GlBackend::Auto) {
+  std::string why;
+  auto ctx = createGlContext(w, h, b, &why);
+  EXPECT_TRUE(ctx) << why;
+  if (!ctx) return {};
+  const Scene scene(p, w, h);
+  scene.drawBackground();
+  scene.drawBodies(s);
+  Image img;
+  ctx->read(img);
+  return img;
+}
+
+std::pair<int, int> centreOf(const core::Problem& p, const Scene& scene, const char* region) {
+  const auto [x, y] = p.workspace.centre(*p.workspace.findRegion(region));
+  return scene.pixelOf(x, y);
+}
+
+TEST(Scene, PixelProbesShowRobotsObjectsAndWalls) {
+  const auto p = testing::scenarioFromText(kScenario);
+  const Timeline timeline(p, run(p));
+  const Scene scene(p, 640, 360);
+  const Image start = draw(p, timeline.afterEvents(0), 640, 360);
+  ASSERT_EQ(start.width, 640);
+  const Rgb robot = pixel(start, centreOf(p, scene, "p5"));
+  EXPECT_EQ(robot.r, robot.g) << "robots are gray";
+  EXPECT_GT(robot.r, 100);
+  EXPECT_LT(robot.r, 200);
+  const Rgb floor = pixel(start, centreOf(p, scene, "p2"));
+  EXPECT_GT(floor.b, 150) << "an object on the floor is blue";
+  EXPECT_LT(floor.r, 100);
+  const Rgb wall = pixel(start, scene.pixelOf(3.5, 1.5));  // centre of the wall at row 0, col 3
+  EXPECT_LT(wall.r + wall.g + wall.b, 3 * 100) << "walls are dark";
+  const Image carried = draw(p, timeline.afterEvents(2), 640, 360);
+  const Rgb held = pixel(carried, centreOf(p, scene, "p2"));
+  EXPECT_GT(held.r, 150) << "a carried object is red";
+  EXPECT_LT(held.b, 100);
+}
+
+TEST(Scene, TheSameStateDrawsTheSamePixelsOnEveryBackend) {
+  const auto p = testing::scenarioFromText(kScenario);
+  const Timeline timeline(p, run(p));
+  const Image a = draw(p, timeline.at(1.3), 320, 200);
+  const Image b = draw(p, timeline.at(1.3), 320, 200);
+  EXPECT_EQ(a.rgb, b.rgb);
+  std::string why;
+  if (!createGlContext(8, 8, GlBackend::Egl, &why)) GTEST_SKIP() << "no EGL here: " << why;
+  const Image egl = draw(p, timeline.at(1.3), 320, 200, GlBackend::Egl);
+  EXPECT_EQ(egl.rgb, a.rgb) << "both are Mesa's rasterizer";
+}
+
+TEST(Timeline, RobotsGlideAndPicksKeepTheirOrder) {
+  const auto p = testing::scenarioFromText(kScenario);
+  TimelineDef def;
+  def.moveSeconds = 1.0;
+  def.handleSeconds = 0.5;
+  const Timeline t(p, run(p), def);
+  EXPECT_DOUBLE_EQ(t.duration(), 3.0);  // move 1 + pick 0.5 + move 1 + drop 0.5
+  const SceneState mid = t.at(0.5);
+  EXPECT_DOUBLE_EQ(mid.robotAt[0].first, 1.0) << "halfway from p1 (x 0.5) to p2 (x 1.5)";
+  EXPECT_EQ(mid.holder[0], -1);
+  const SceneState holding = t.at(2.0);
+  EXPECT_EQ(holding.holder[0], 0);
+  EXPECT_DOUBLE_EQ(holding.objectAt[0].first, holding.robotAt[0].first) << "carried along";
+  const SceneState end = t.at(10.0);
+  EXPECT_EQ(end.holder[0], -1);
+  EXPECT_EQ(end.robotSatisfied[0], 1);
+  EXPECT_EQ(end.cost, 4.0);
+}
+
+std::filesystem::path scratch(const char* name) {
+  const auto dir = std::filesystem::temp_directory_path() / name;
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+TEST(RenderRun, OddSizesAndFiguresWork) {
+  const auto p = testing::scenarioFromText(kScenario);
+  RenderDef def;
+  def.width = 333;
+  def.height = 201;
+  def.fps = 4;
+  def.figures = true;
+  def.outDir = scratch("lockstep-render-odd");
+  const RenderReport rep = renderRun(p, run(p), def);
+  ASSERT_TRUE(rep.ok) << rep.error;
+  EXPECT_EQ(rep.frames, 17u);  // (3 s + 1 s) * 4 fps, both ends included
+  EXPECT_EQ(rep.figures, 5u);  // the start and after each of the 4 events
+  EXPECT_TRUE(std::filesystem::exists(def.outDir / "frames" / "frame-00016.png"));
+  EXPECT_TRUE(std::filesystem::exists(def.outDir / "figures" / "contact-sheet.png"));
+  if (findOnPath("ffmpeg").empty()) GTEST_SKIP() << "no ffmpeg";
+  def.video = def.outDir / "odd.mp4";
+  def.figures = false;
+  const RenderReport v = renderRun(p, run(p), def);
+  ASSERT_TRUE(v.ok) << v.error;
+  EXPECT_GT(std::filesystem::file_size(*def.video), 0u) << "padded to even size for yuv420p";
+}
+
+TEST(RenderRun, AMissingFfmpegIsAClearErrorAndPngsStillWork) {
+  const auto p = testing::scenarioFromText(kScenario);
+  const char* old = std::getenv("PATH");
+  const std::string saved = old ? old : "";
+  ::setenv("PATH", "/nonexistent", 1);
+  RenderDef def;
+  def.width = 64;
+  def.height = 48;
+  def.fps = 2;
+  def.outDir = scratch("lockstep-render-noffmpeg");
+  def.video = def.outDir / "x.mp4";
+  const RenderReport bad = renderRun(p, run(p), def);
+  def.video.reset();
+  const RenderReport good = renderRun(p, run(p), def);
+  ::setenv("PATH", saved.c_str(), 1);
+  EXPECT_FALSE(bad.ok);
+  EXPECT_NE(bad.error.find("ffmpeg is not installed"), std::string::npos) << bad.error;
+  ASSERT_TRUE(good.ok) << good.error;
+  EXPECT_TRUE(std::filesystem::exists(def.outDir / "frames" / "frame-00000.png"));
+}
+
+}  // namespace
+}  // namespace lockstep::render
