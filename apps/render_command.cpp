@@ -110,9 +110,10 @@ int runRender(const std::vector<std::string>& args) {
                         kRenderHelp);
     core::coord::DecentralizedOptions dopt;
     dopt.strictThesis = strict;
-    const core::PlanResult plan = planner == "centralized" ? core::baseline::planCentralized(problem)
-                                  : planner == "selfish"   ? core::baseline::planSelfish(problem)
-                                                           : core::coord::planDecentralized(problem, dopt);
+    const core::PlanResult plan =
+        planner == "centralized" ? core::baseline::planCentralized(problem)
+        : planner == "selfish"   ? core::baseline::planSelfish(problem)
+                                 : core::coord::planDecentralized(problem, dopt);
     const bool bar = ::isatty(2) != 0;
     if (bar)
       def.progress = [](double f) {
@@ -126,8 +127,8 @@ int runRender(const std::vector<std::string>& args) {
       std::cerr << "lockstep: error: " << rep.error << "\n";
       return 2;
     }
-    std::cout << "rendered " << rep.frames << " frames (" << def.width << "x" << def.height
-              << ", " << def.fps << " fps, " << rep.backend << ") in " << rep.seconds << " s";
+    std::cout << "rendered " << rep.frames << " frames (" << def.width << "x" << def.height << ", "
+              << def.fps << " fps, " << rep.backend << ") in " << rep.seconds << " s";
     if (def.frames) std::cout << " to " << (def.outDir / "frames").string();
     if (def.video) std::cout << "; video " << def.video->string();
     if (def.figures)

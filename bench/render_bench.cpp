@@ -64,8 +64,8 @@ void BM_RenderFrame1280x720(benchmark::State& state) {
     t += 1.0 / 30.0;
     if (t > timeline.duration()) t = 0.0;
   }
-  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()),
-                                             benchmark::Counter::kIsRate);
+  state.counters["fps"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["robots"] = static_cast<double>(f.problem.robots.size());
   state.SetLabel(ctx->name());
 }

@@ -79,9 +79,18 @@ class EglGl final : public GlContext {
       display_ = EGL_NO_DISPLAY;
       return fail(why, "eglInitialize failed");
     }
-    const EGLint attribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RED_SIZE,        8,
-                              EGL_GREEN_SIZE,   8,               EGL_BLUE_SIZE,       8,
-                              EGL_ALPHA_SIZE,   8,               EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
+    const EGLint attribs[] = {EGL_SURFACE_TYPE,
+                              EGL_PBUFFER_BIT,
+                              EGL_RED_SIZE,
+                              8,
+                              EGL_GREEN_SIZE,
+                              8,
+                              EGL_BLUE_SIZE,
+                              8,
+                              EGL_ALPHA_SIZE,
+                              8,
+                              EGL_RENDERABLE_TYPE,
+                              EGL_OPENGL_BIT,
                               EGL_NONE};
     EGLConfig config = nullptr;
     EGLint count = 0;

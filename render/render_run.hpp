@@ -20,8 +20,8 @@ struct RenderDef {
   int height = 720;  ///< pixels
   int fps = 30;      ///< frames per simulated second
   GlBackend backend = GlBackend::Auto;
-  std::filesystem::path outDir;               ///< frames go to outDir/frames/frame-NNNNN.png
-  bool frames = true;                         ///< write the PNG frames
+  std::filesystem::path outDir;                ///< frames go to outDir/frames/frame-NNNNN.png
+  bool frames = true;                          ///< write the PNG frames
   std::optional<std::filesystem::path> video;  ///< also encode an MP4 here
   bool figures = false;  ///< outDir/figures/step-NNN.png per discrete step + contact-sheet.png
   SceneDef scene = defaultSceneDef();

@@ -20,8 +20,8 @@
 namespace lockstep::render {
 namespace {
 
-constexpr int kMargin = 4;     // pixels around the map
-constexpr int kGlyphH = 7;     // stb_easy_font glyph height at scale 1 (pixels)
+constexpr int kMargin = 4;  // pixels around the map
+constexpr int kGlyphH = 7;  // stb_easy_font glyph height at scale 1 (pixels)
 
 void rgb(int r, int g, int b) {
   glColor3ub(static_cast<GLubyte>(r), static_cast<GLubyte>(g), static_cast<GLubyte>(b));

@@ -10,8 +10,8 @@ namespace lockstep::render {
 
 /// What one frame shows, in world coordinates (metres, x right, y up).
 struct SceneState {
-  double time = 0.0;  ///< seconds, for the header
-  double cost = 0.0;  ///< team cost so far
+  double time = 0.0;                                ///< seconds, for the header
+  double cost = 0.0;                                ///< team cost so far
   std::vector<std::pair<double, double>> robotAt;   ///< per robot of the problem
   std::vector<std::uint8_t> robotPresent;           ///< per robot: drawn when non-zero
   std::vector<std::uint8_t> robotSatisfied;         ///< per robot: its spec holds

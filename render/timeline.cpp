@@ -16,8 +16,9 @@ Timeline::Timeline(const core::Problem& problem, std::vector<core::Event> events
                    const TimelineDef& def)
     : problem_(&problem), events_(std::move(events)) {
   const core::Workspace& ws = problem.workspace;
-  const double moveS =
-      def.moveSeconds > 0 ? def.moveSeconds : ws.cellSize() / std::max(1e-9, problem.physics.maxSpeed);
+  const double moveS = def.moveSeconds > 0
+                           ? def.moveSeconds
+                           : ws.cellSize() / std::max(1e-9, problem.physics.maxSpeed);
   const std::size_t nr = problem.robots.size(), no = problem.objects.size();
   std::vector<double> robotFree(nr, 0.0);
   double objectFree = 0.0;  // picks and drops keep their order
@@ -123,7 +124,8 @@ SceneState Timeline::afterEvents(std::size_t k) const {
 SceneState Timeline::at(double t) const {
   SceneState out;
   out.time = t;
-  const auto c = std::upper_bound(costAt_.begin(), costAt_.end(), std::pair<double, double>{t, kForever});
+  const auto c =
+      std::upper_bound(costAt_.begin(), costAt_.end(), std::pair<double, double>{t, kForever});
   out.cost = c == costAt_.begin() ? 0.0 : std::prev(c)->second;
   const std::size_t nr = moves_.size();
   for (std::size_t r = 0; r < nr; ++r) {

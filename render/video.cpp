@@ -1,8 +1,8 @@
 #include "render/video.hpp"
 
+#include <unistd.h>
 #include <cstdlib>
 #include <sstream>
-#include <unistd.h>
 
 namespace lockstep::render {
 namespace {
@@ -40,14 +40,13 @@ std::unique_ptr<VideoWriter> VideoWriter::open(const std::filesystem::path& file
     if (why) *why = "ffmpeg is not installed (apt-get install ffmpeg); PNG frames still work";
     return nullptr;
   }
-  const std::string cmd = shellQuote(ffmpeg.string()) +
-                          " -loglevel error -y -f rawvideo -pix_fmt rgb24 -s " +
-                          std::to_string(width) + "x" + std::to_string(height) + " -r " +
-                          std::to_string(fps) +
-                          " -i - -vf " + shellQuote("pad=ceil(iw/2)*2:ceil(ih/2)*2") +
-                          " -c:v libx264 -preset veryfast"
-                          " -pix_fmt yuv420p -movflags +faststart " +
-                          shellQuote(file.string());
+  const std::string cmd =
+      shellQuote(ffmpeg.string()) + " -loglevel error -y -f rawvideo -pix_fmt rgb24 -s " +
+      std::to_string(width) + "x" + std::to_string(height) + " -r " + std::to_string(fps) +
+      " -i - -vf " + shellQuote("pad=ceil(iw/2)*2:ceil(ih/2)*2") +
+      " -c:v libx264 -preset veryfast"
+      " -pix_fmt yuv420p -movflags +faststart " +
+      shellQuote(file.string());
   std::FILE* pipe = ::popen(cmd.c_str(), "w");
   if (!pipe) {
     if (why) *why = "cannot start ffmpeg";

@@ -17,8 +17,8 @@ std::filesystem::path findOnPath(const std::string& program);
 class VideoWriter {
  public:
   /// Starts ffmpeg; null (and `why`) when it is not installed or cannot start.
-  static std::unique_ptr<VideoWriter> open(const std::filesystem::path& file, int width,
-                                           int height, int fps, std::string* why);
+  static std::unique_ptr<VideoWriter> open(const std::filesystem::path& file, int width, int height,
+                                           int fps, std::string* why);
   ~VideoWriter();
   VideoWriter(const VideoWriter&) = delete;
   VideoWriter& operator=(const VideoWriter&) = delete;

@@ -177,4 +177,16 @@ TEST(Cli, DisturbancesNeedTheDecentralizedPlanner) {
   EXPECT_NE(d.out.find("\"present\": false"), std::string::npos) << d.out;
 }
 
+TEST(Cli, RenderWritesFiguresAndNeedsAnOutputFolder) {
+  const auto dir = std::filesystem::temp_directory_path() / "lockstep-cli-render";
+  std::filesystem::remove_all(dir);
+  const CliRun r = run("render " + lib("example-1.yaml") + " --out " + dir.string() +
+                       " --no-frames --figures --size 320x180");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(dir / "figures" / "step-006.png")) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(dir / "figures" / "contact-sheet.png"));
+  EXPECT_EQ(run("render " + lib("example-1.yaml")).status, 2) << "--out is required";
+  EXPECT_EQ(run("render " + lib("example-1.yaml") + " --out x --size 9x9").status, 2);
+}
+
 }  // namespace

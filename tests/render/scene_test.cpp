@@ -50,7 +50,8 @@ Rgb pixel(const Image& img, std::pair<int, int> at) {
   return {p[0], p[1], p[2]};
 }
 
-Image draw(const core::Problem& p, const SceneState& s, int w, int h, GlBackend b = GlBackend::Auto) {
+Image draw(const core::Problem& p, const SceneState& s, int w, int h,
+           GlBackend b = GlBackend::Auto) {
   std::string why;
   auto ctx = createGlContext(w, h, b, &why);
   EXPECT_TRUE(ctx) << why;
