@@ -51,14 +51,11 @@ void BM_RenderFrame1280x720(benchmark::State& state) {
     return;
   }
   const render::Timeline timeline(f.problem, f.events);
-  const render::Scene scene(f.problem, 1280, 720);
-  scene.drawBackground();
-  ctx->saveFrame();
+  render::Scene scene(f.problem, 1280, 720);
   render::Image frame;
   double t = 0.0;
   for (auto _ : state) {
-    ctx->restoreFrame();
-    scene.drawBodies(timeline.at(t));
+    scene.drawFrame(*ctx, timeline.at(t));
     ctx->read(frame);
     benchmark::DoNotOptimize(frame.rgb.data());
     t += 1.0 / 30.0;
@@ -80,15 +77,12 @@ void BM_RenderAndEncode60Seconds(benchmark::State& state) {
   for (auto _ : state) {
     auto ctx = render::createGlContext(1280, 720, render::GlBackend::Auto);
     const render::Timeline timeline(f.problem, f.events);
-    const render::Scene scene(f.problem, 1280, 720);
-    scene.drawBackground();
-    ctx->saveFrame();
+    render::Scene scene(f.problem, 1280, 720);
     std::string why;
     auto video = render::VideoWriter::open("/tmp/lockstep-bench-60s.mp4", 1280, 720, 30, &why);
     render::Image frame;
     for (int i = 0; i < 60 * 30; ++i) {
-      ctx->restoreFrame();
-      scene.drawBodies(timeline.at(std::fmod(i / 30.0, timeline.duration())));
+      scene.drawFrame(*ctx, timeline.at(std::fmod(i / 30.0, timeline.duration())));
       ctx->read(frame);
       video->write(frame);
     }

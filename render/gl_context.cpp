@@ -5,6 +5,7 @@
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 
+#include <algorithm>
 #include <cstring>
 #include <vector>
 
@@ -154,6 +155,31 @@ void GlContext::restoreFrame() {
   glRasterPos2i(0, 0);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glDrawPixels(width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, saved_.data());
+}
+
+void GlContext::restoreRects(const std::vector<PixelRect>& rects) {
+  if (saved_.empty()) return;
+  glViewport(0, 0, width_, height_);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(0, width_, 0, height_, -1, 1);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, width_);
+  for (const PixelRect& r : rects) {
+    const int x0 = std::max(r.x0, 0), x1 = std::min(r.x1, width_);
+    const int y0 = std::max(r.y0, 0), y1 = std::min(r.y1, height_);
+    if (x0 >= x1 || y0 >= y1) continue;
+    const int bottom = height_ - y1;  // the copy is bottom-up
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, x0);
+    glPixelStorei(GL_UNPACK_SKIP_ROWS, bottom);
+    glRasterPos2i(x0, bottom);
+    glDrawPixels(x1 - x0, y1 - y0, GL_RGBA, GL_UNSIGNED_BYTE, saved_.data());
+  }
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+  glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
 }
 
 std::unique_ptr<GlContext> createGlContext(int width, int height, GlBackend backend,

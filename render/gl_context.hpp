@@ -16,8 +16,14 @@ enum class GlBackend {
   Egl,     ///< EGL on Mesa's surfaceless platform with a pbuffer
 };
 
+/// A rectangle of pixels: columns [x0, x1), rows [y0, y1) from the top.
+struct PixelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
 /// An offscreen OpenGL context of a fixed size, current on the calling thread from creation
-/// until destruction. The scene code only sees this interface.
+/// until destruction; creating another context makes that one current instead. The scene
+/// code only sees this interface.
 class GlContext {
  public:
   virtual ~GlContext() = default;
@@ -34,6 +40,8 @@ class GlContext {
   void saveFrame();
   /// Puts the copy kept by saveFrame back into the framebuffer (resets the projection).
   void restoreFrame();
+  /// Puts back only these parts of the copy (clipped to the frame; resets the projection).
+  void restoreRects(const std::vector<PixelRect>& rects);
 
  protected:
   GlContext(int width, int height) : width_(width), height_(height) {}

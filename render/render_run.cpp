@@ -117,17 +117,14 @@ RenderReport renderRun(const core::Problem& problem, const std::vector<core::Eve
     }
   }
   const Timeline timeline(problem, events, def.timeline);
-  const Scene scene(problem, def.width, def.height, def.scene);
-  scene.drawBackground();
-  ctx->saveFrame();
+  Scene scene(problem, def.width, def.height, def.scene);
   Image frame;
   PngWriters pngs;
   // One more second at the end, so the last state can be seen.
   const std::size_t count =
       static_cast<std::size_t>(std::ceil((timeline.duration() + 1.0) * def.fps)) + 1;
   for (std::size_t i = 0; i < count; ++i) {
-    ctx->restoreFrame();
-    scene.drawBodies(timeline.at(static_cast<double>(i) / def.fps));
+    scene.drawFrame(*ctx, timeline.at(static_cast<double>(i) / def.fps));
     ctx->read(frame);
     if (def.frames) pngs.add(numbered(frameDir, "frame", i, 5), frame);
     if (video && !video->write(frame)) {
@@ -158,8 +155,7 @@ RenderReport renderRun(const core::Problem& problem, const std::vector<core::Eve
     sheet.height = rows * (thumbH + 4) + 4;
     sheet.rgb.assign(static_cast<std::size_t>(sheet.width) * sheet.height * 3, 255);
     for (std::size_t k = 0; k < steps; ++k) {
-      ctx->restoreFrame();
-      scene.drawBodies(timeline.afterEvents(k));
+      scene.drawFrame(*ctx, timeline.afterEvents(k));
       ctx->read(frame);
       if (!writePng(numbered(figDir, "step", k, 3), frame, true)) {
         rep.error = "cannot write the figures in " + figDir.string();

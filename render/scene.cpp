@@ -20,8 +20,9 @@
 namespace lockstep::render {
 namespace {
 
-constexpr int kMargin = 4;  // pixels around the map
-constexpr int kGlyphH = 7;  // stb_easy_font glyph height at scale 1 (pixels)
+constexpr int kMargin = 4;    // pixels around the map
+constexpr int kGlyphH = 7;    // stb_easy_font glyph height at scale 1 (pixels)
+constexpr int kTextBox = 10;  // height that also holds descenders, at scale 1 (pixels)
 
 void rgb(int r, int g, int b) {
   glColor3ub(static_cast<GLubyte>(r), static_cast<GLubyte>(g), static_cast<GLubyte>(b));
@@ -162,7 +163,26 @@ void Scene::drawBackground() const {
   }
 }
 
-void Scene::drawBodies(const SceneState& s) const {
+void Scene::drawFrame(GlContext& ctx, const SceneState& state) {
+  if (!haveBackground_) {
+    drawBackground();
+    ctx.saveFrame();
+    haveBackground_ = true;
+  } else {
+    ctx.restoreRects(covered_);
+  }
+  covered_.clear();
+  drawBodies(state, &covered_);
+}
+
+void Scene::drawBodies(const SceneState& s, std::vector<PixelRect>* covered) const {
+  // Every drawing below reports a box around what it draws (one pixel of slack).
+  auto cover = [&](double x0, double y0, double x1, double y1) {
+    if (covered)
+      covered->push_back({static_cast<int>(std::floor(x0)) - 1,
+                          static_cast<int>(std::floor(y0)) - 1, static_cast<int>(std::ceil(x1)) + 1,
+                          static_cast<int>(std::ceil(y1)) + 1});
+  };
   pixelProjection(width_, height_);
   const core::PhysicsParams& ph = problem_->physics;
   const double cell = problem_->workspace.cellSize() * scale_;
@@ -173,6 +193,7 @@ void Scene::drawBodies(const SceneState& s) const {
     if (!s.robotPresent[r]) continue;
     const auto [x, y] = pixelOf(s.robotAt[r].first, s.robotAt[r].second);
     const double cx = x + 0.5, cy = y + 0.5;
+    cover(cx - side / 2 - 1, cy - side / 2 - 1, cx + side / 2 + 1, cy + side / 2 + 1);
     rgb(40, 40, 40);
     rect(cx - side / 2 - 1, cy - side / 2 - 1, cx + side / 2 + 1, cy + side / 2 + 1);
     rgb(150, 150, 150);
@@ -182,6 +203,8 @@ void Scene::drawBodies(const SceneState& s) const {
       const double ts = cell >= 80 ? 2.0 : 1.0;
       rgb(0, 0, 0);
       drawText(cx - textWidth(n) * ts / 2.0, cy + side / 2 + 3, ts, n);  // below the square
+      cover(cx - textWidth(n) * ts / 2.0, cy + side / 2 + 3, cx + textWidth(n) * ts / 2.0,
+            cy + side / 2 + 3 + kTextBox * ts);
     }
   }
   // Objects on the floor over the robots, so one waiting to be picked stays visible.
@@ -190,16 +213,19 @@ void Scene::drawBodies(const SceneState& s) const {
     if (s.holder[o] >= 0) continue;
     const auto [x, y] = pixelOf(s.objectAt[o].first, s.objectAt[o].second);
     disc(x + 0.5, y + 0.5, objR);
+    cover(x + 0.5 - objR, y + 0.5 - objR, x + 0.5 + objR, y + 0.5 + objR);
   }
   rgb(220, 30, 30);
   for (std::size_t o = 0; o < s.objectAt.size(); ++o) {
     if (s.holder[o] < 0) continue;
     const auto [x, y] = pixelOf(s.objectAt[o].first, s.objectAt[o].second);
     disc(x + 0.5, y + 0.5, objR);
+    cover(x + 0.5 - objR, y + 0.5 - objR, x + 0.5 + objR, y + 0.5 + objR);
   }
   if (def_.header) {
     rgb(255, 255, 255);
     rect(0, 0, width_, headerPx_);
+    cover(0, 0, width_, headerPx_);
     char head[64];
     std::snprintf(head, sizeof head, "t %.1f s   cost %g  ", s.time, s.cost);
     std::string text = head;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/model/problem.hpp"
+#include "render/gl_context.hpp"
 
 namespace lockstep::render {
 
@@ -41,8 +42,13 @@ class Scene {
 
   /// Draws the static layer (map, names, targets) into the current context.
   void drawBackground() const;
-  /// Draws robots, objects and the header over the background.
-  void drawBodies(const SceneState& state) const;
+  /// Draws robots, objects and the header over the background; `covered`, when given,
+  /// receives rectangles that contain every pixel drawn.
+  void drawBodies(const SceneState& state, std::vector<PixelRect>* covered = nullptr) const;
+  /// One frame in `ctx`: the first call draws the background and keeps it in the context;
+  /// later calls put back only what the previous frame's bodies covered, then draw the bodies.
+  /// Same pixels as drawing everything anew.
+  void drawFrame(GlContext& ctx, const SceneState& state);
 
   /// The pixel (column, row from the top) showing world point (x, y).
   [[nodiscard]] std::pair<int, int> pixelOf(double x, double y) const;
@@ -57,6 +63,8 @@ class Scene {
   double scale_ = 1.0;  // pixels per metre
   double offsetX_ = 0.0, offsetY_ = 0.0;
   std::vector<std::uint8_t> target_;  // per region: some spec mentions it
+  bool haveBackground_ = false;
+  std::vector<PixelRect> covered_;  // by the bodies of the last frame drawn with drawFrame
 };
 
 }  // namespace lockstep::render

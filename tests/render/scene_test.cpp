@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -102,6 +104,23 @@ TEST(Scene, TheSameStateDrawsTheSamePixelsOnEveryBackend) {
   EXPECT_EQ(egl.rgb, a.rgb) << "both are Mesa's rasterizer";
 }
 
+TEST(Scene, RestoringOnlyWhatBodiesCoveredGivesTheSameFrames) {
+  const auto p = testing::scenarioFromText(kScenario);
+  const Timeline timeline(p, run(p));
+  const std::vector<double> times{0.0, 0.4, 1.0, 1.3, 2.2, 2.9, 6.0};
+  std::vector<Image> fresh;  // each drawn anew, in its own context
+  for (double t : times) fresh.push_back(draw(p, timeline.at(t), 400, 240));
+  auto ctx = createGlContext(400, 240, GlBackend::Auto);  // one context is current at a time
+  ASSERT_TRUE(ctx);
+  Scene scene(p, 400, 240);
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    scene.drawFrame(*ctx, timeline.at(times[k]));
+    Image incremental;
+    ctx->read(incremental);
+    EXPECT_EQ(incremental.rgb, fresh[k].rgb) << "t = " << times[k];
+  }
+}
+
 TEST(Timeline, RobotsGlideAndPicksKeepTheirOrder) {
   const auto p = testing::scenarioFromText(kScenario);
   TimelineDef def;
@@ -121,8 +140,10 @@ TEST(Timeline, RobotsGlideAndPicksKeepTheirOrder) {
   EXPECT_EQ(end.cost, 4.0);
 }
 
+// A fresh folder of this test process (runs of the suite may overlap).
 std::filesystem::path scratch(const char* name) {
-  const auto dir = std::filesystem::temp_directory_path() / name;
+  const auto dir = std::filesystem::temp_directory_path() /
+                   (std::string(name) + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   return dir;
 }
