@@ -44,6 +44,7 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)  # stb_image, stb_ima
 
 add_subdirectory(core)
 add_subdirectory(maps)
+add_subdirectory(physics)
 add_subdirectory(render)
 add_subdirectory(apps)
 

@@ -3,6 +3,7 @@ add_executable(lockstep
   plan_output.cpp
   map_commands.cpp
   render_command.cpp
+  simulate_command.cpp
 )
 target_include_directories(lockstep PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(lockstep PRIVATE lockstep::core lockstep::maps lockstep::render lockstep_warnings)
+target_link_libraries(lockstep PRIVATE lockstep::core lockstep::maps lockstep::render lockstep::physics lockstep_warnings)

@@ -15,11 +15,14 @@ int runGenerate(const std::vector<std::string>& args);
 int runImportKiva(const std::vector<std::string>& args);
 /// `lockstep render SCENARIO --out DIR [--video FILE.mp4] [--figures] ...`.
 int runRender(const std::vector<std::string>& args);
+/// `lockstep simulate SCENARIO --out DIR [--planner ...]`.
+int runSimulate(const std::vector<std::string>& args);
 
 extern const char* const kMapHelp;
 extern const char* const kGenerateHelp;
 extern const char* const kImportKivaHelp;
 extern const char* const kRenderHelp;
+extern const char* const kSimulateHelp;
 
 /// The whole of `s` as a decimal integer, or nullopt.
 std::optional<long long> parseInt(std::string_view s);

@@ -32,6 +32,7 @@ commands:
   map info|show FILE    describe a map, or draw it to a PNG
   generate --map FILE   write a random scenario (--robots N --objects K [--mix] --seed S)
   import-kiva MAP TASKS turn MAPD benchmark tasks into a scenario
+  simulate SCENARIO     plan, then carry the plan out with Box2D bodies (events, trajectory)
   render SCENARIO       plan and render the run: PNG frames, MP4 (--video), figures
   help [COMMAND]        show help for a command
 
@@ -178,6 +179,8 @@ int main(int argc, char** argv) {
       std::cout << kPlanHelp;
     else if (!rest.empty() && rest[0] == "render")
       std::cout << apps::kRenderHelp;
+    else if (!rest.empty() && rest[0] == "simulate")
+      std::cout << apps::kSimulateHelp;
     else
       std::cout << kMainHelp;
     return 0;
@@ -187,11 +190,6 @@ int main(int argc, char** argv) {
   if (cmd == "generate") return apps::runGenerate(rest);
   if (cmd == "import-kiva") return apps::runImportKiva(rest);
   if (cmd == "render") return apps::runRender(rest);
-  if (cmd == "simulate") {
-    std::cerr << "lockstep: error: 'simulate' (the Box2D physics layer) is not part of this "
-                 "version yet; 'lockstep plan' runs the discrete layer and 'lockstep render' "
-                 "draws it\n";
-    return 2;
-  }
+  if (cmd == "simulate") return apps::runSimulate(rest);
   return usageError("unknown command '" + cmd + "'", kMainHelp);
 }

@@ -11,7 +11,8 @@ namespace lockstep::apps {
 using core::actionName;
 using core::JsonWriter;
 
-std::string planJson(const core::Problem& p, const core::PlanResult& r) {
+std::string planJson(const core::Problem& p, const core::PlanResult& r,
+                     const std::vector<double>* eventTimes) {
   JsonWriter w;
   w.beginObject();
   w.key("scenario").value(p.name);
@@ -43,6 +44,7 @@ std::string planJson(const core::Problem& p, const core::PlanResult& r) {
       w.key("region").value(p.workspace.regionName(e.from));
     }
     w.key("step").value(k + 1);
+    if (eventTimes && k < eventTimes->size()) w.key("t").value((*eventTimes)[k]);
     w.endObject();
   }
   w.endArray();

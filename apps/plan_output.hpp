@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "core/model/plan_result.hpp"
 #include "core/model/problem.hpp"
@@ -9,7 +10,9 @@ namespace lockstep::apps {
 
 /// The contract's JSON object for a plan (scenario, planner, satisfied, cost, robots, events,
 /// and `reason` when unsatisfied), plus a `stats` object.
-std::string planJson(const core::Problem& p, const core::PlanResult& r);
+/// `eventTimes`, when given, adds each event's time in seconds as `"t"` (for `simulate`).
+std::string planJson(const core::Problem& p, const core::PlanResult& r,
+                     const std::vector<double>* eventTimes = nullptr);
 
 /// A readable summary: a robot table and the event list.
 std::string planText(const core::Problem& p, const core::PlanResult& r);

@@ -46,6 +46,13 @@ target_link_libraries(render_tests PRIVATE lockstep::render lockstep_test_suppor
 target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR})
 gtest_discover_tests(render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)
 
+add_executable(physics_tests
+  physics/follower_test.cpp
+)
+target_link_libraries(physics_tests PRIVATE lockstep::physics lockstep_test_support GTest::gtest_main
+                      lockstep_warnings)
+gtest_discover_tests(physics_tests PROPERTIES LABELS physics DISCOVERY_TIMEOUT 60)
+
 add_executable(apps_tests
   apps/cli_test.cpp
 )

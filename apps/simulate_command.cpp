@@ -1,0 +1,133 @@
+// `lockstep simulate SCENARIO --out DIR [--planner ...]`
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "apps/commands.hpp"
+#include "apps/plan_output.hpp"
+#include "core/baseline/centralized.hpp"
+#include "core/coord/decentralized.hpp"
+#include "maps/scenario_loader.hpp"
+#include "physics/follower.hpp"
+
+namespace lockstep::apps {
+
+const char* const kSimulateHelp = R"(usage: lockstep simulate SCENARIO --out DIR [options]
+
+Plans the scenario, then carries the plan out with Box2D bodies: robots are discs driven by
+force-limited controllers (max_speed, max_accel), objects are welded to the robot that picks
+them. Writes DIR/events.json (the contract's JSON, each event with its time "t" in seconds, in
+the order the events took effect physically) and DIR/trajectory.csv (t,kind,name,x,y,holder
+every 0.1 s), and prints a summary.
+
+options:
+  --out DIR          where events.json and trajectory.csv go (required)
+  --planner NAME     decentralized (default), centralized or selfish
+  --strict-thesis    decentralized planner as in the thesis
+  --max-time S       stop after S simulated seconds (default 30 s + 3 s per planned event)
+  -h, --help         show this help
+
+Exit status: 0 the physical run satisfies every spec, 1 it does not (blocked robot, time
+limit, or an unsatisfied plan; "reason" says why), 2 bad input.
+)";
+
+int runSimulate(const std::vector<std::string>& args) {
+  std::string scenario, planner = "decentralized";
+  std::filesystem::path out;
+  bool strict = false;
+  physics::SimulationDef def;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "-h" || a == "--help") {
+      std::cout << kSimulateHelp;
+      return 0;
+    } else if (a == "--strict-thesis") {
+      strict = true;
+    } else if (a == "--out" || a == "--planner" || a == "--max-time") {
+      if (i + 1 >= args.size() || args[i + 1].empty())
+        return usageError(a + " needs a value", kSimulateHelp);
+      const std::string v = args[++i];
+      if (a == "--out") {
+        out = v;
+      } else if (a == "--planner") {
+        planner = v;
+        if (planner != "decentralized" && planner != "centralized" && planner != "selfish")
+          return usageError("unknown planner '" + planner + "'", kSimulateHelp);
+      } else {
+        const auto n = parseInt(v);
+        if (!n || *n < 1) return usageError("--max-time needs whole seconds, not '" + v + "'", kSimulateHelp);
+        def.maxTimeSeconds = static_cast<double>(*n);
+      }
+    } else if (!a.empty() && a[0] == '-') {
+      return usageError("unknown option '" + a + "'", kSimulateHelp);
+    } else if (scenario.empty()) {
+      scenario = a;
+    } else {
+      return usageError("more than one scenario given", kSimulateHelp);
+    }
+  }
+  if (scenario.empty()) return usageError("simulate needs a SCENARIO file", kSimulateHelp);
+  if (out.empty()) return usageError("simulate needs --out DIR", kSimulateHelp);
+  try {
+    const core::Problem problem = maps::loadScenario(scenario);
+    if (planner != "decentralized" && !problem.disturbances.empty())
+      return usageError("the scenario has disturbances; only --planner decentralized handles them",
+                        kSimulateHelp);
+    core::coord::DecentralizedOptions dopt;
+    dopt.strictThesis = strict;
+    const core::PlanResult plan = planner == "centralized" ? core::baseline::planCentralized(problem)
+                                  : planner == "selfish"   ? core::baseline::planSelfish(problem)
+                                                           : core::coord::planDecentralized(problem, dopt);
+    const physics::SimulationResult sim = physics::simulatePlan(problem, plan.events, def);
+    core::PlanResult physical;
+    physical.planner = plan.planner;
+    physical.events = sim.events;
+    core::scoreRun(problem, physical);
+    physical.seconds = sim.wallSeconds;
+    if (!plan.satisfied) {
+      physical.satisfied = false;
+      physical.reason = "the plan does not satisfy every spec: " + plan.reason;
+    } else if (!sim.finished) {
+      physical.satisfied = false;
+      physical.reason = sim.reason;
+    }
+    std::error_code ec;
+    std::filesystem::create_directories(out, ec);
+    std::ofstream ev(out / "events.json");
+    ev << planJson(problem, physical, &sim.eventTimes);
+    std::ofstream tr(out / "trajectory.csv");
+    tr << "t,kind,name,x,y,holder\n";
+    char line[256];
+    for (const physics::Sample& smp : sim.samples) {
+      for (std::size_t r = 0; r < smp.robots.size(); ++r) {
+        if (!smp.present[r]) continue;
+        std::snprintf(line, sizeof line, "%.4f,robot,%s,%.5f,%.5f,\n", smp.t,
+                      problem.robots[r].name.c_str(), smp.robots[r].first, smp.robots[r].second);
+        tr << line;
+      }
+      for (std::size_t o = 0; o < smp.objects.size(); ++o) {
+        const int h = smp.holder[o];
+        std::snprintf(line, sizeof line, "%.4f,object,%s,%.5f,%.5f,%s\n", smp.t,
+                      problem.objects[o].name.c_str(), smp.objects[o].first, smp.objects[o].second,
+                      h >= 0 ? problem.robots[static_cast<std::size_t>(h)].name.c_str() : "");
+        tr << line;
+      }
+    }
+    if (!ev || !tr) {
+      std::cerr << "lockstep: error: cannot write to " << out.string() << "\n";
+      return 2;
+    }
+    const double rtf = sim.wallSeconds > 0 ? sim.simulatedSeconds / sim.wallSeconds : 0.0;
+    std::printf("simulated %.1f s in %.3f s wall time (%.0fx real time); %zu events, team cost %g%s\n",
+                sim.simulatedSeconds, sim.wallSeconds, rtf, sim.events.size(), physical.cost,
+                physical.satisfied ? "" : ("; NOT satisfied: " + physical.reason).c_str());
+    std::printf("wrote %s and %s\n", (out / "events.json").c_str(), (out / "trajectory.csv").c_str());
+    return physical.satisfied ? 0 : 1;
+  } catch (const maps::LoadError& e) {
+    std::cerr << e.diagnostic().str() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace lockstep::apps

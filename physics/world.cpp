@@ -1,0 +1,209 @@
+#include "physics/world.hpp"
+
+#include <box2d/box2d.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace lockstep::physics {
+
+struct World::Impl {
+  const core::Problem* problem;
+  WorldDef def;
+  b2World world{b2Vec2(0.0f, 0.0f)};
+  b2Body* ground = nullptr;
+  std::vector<b2Body*> robots, objects;
+  std::vector<b2Joint*> welds;  // per robot: the weld to its carried object
+  std::vector<int> carried;     // per robot: object index or -1
+  std::uint64_t steps = 0;
+
+  b2Body* disc(Vec at, double radius, double mass, std::uint16_t category, std::uint16_t mask,
+               double friction) {
+    b2BodyDef bd;
+    bd.type = b2_dynamicBody;
+    bd.position.Set(static_cast<float>(at.first), static_cast<float>(at.second));
+    bd.fixedRotation = true;
+    b2Body* b = world.CreateBody(&bd);
+    b2CircleShape shape;
+    shape.m_radius = static_cast<float>(radius);
+    b2FixtureDef fd;
+    fd.shape = &shape;
+    fd.density = static_cast<float>(mass / (M_PI * radius * radius));
+    fd.friction = 0.0f;
+    fd.filter.categoryBits = category;
+    fd.filter.maskBits = mask;
+    b->CreateFixture(&fd);
+    b2FrictionJointDef jd;
+    jd.Initialize(ground, b, b->GetWorldCenter());
+    jd.maxForce = static_cast<float>(friction * b->GetMass() * 9.81);
+    jd.maxTorque = 0.0f;
+    world.CreateJoint(&jd);
+    return b;
+  }
+};
+
+namespace {
+constexpr std::uint16_t kWall = 1, kRobot = 2, kObject = 4;
+}  // namespace
+
+World::World(const core::Problem& problem, const WorldDef& def) : impl_(std::make_unique<Impl>()) {
+  Impl& w = *impl_;
+  w.problem = &problem;
+  w.def = def;
+  const core::Workspace& ws = problem.workspace;
+  b2BodyDef gd;
+  w.ground = w.world.CreateBody(&gd);
+  // Walls: each row's runs of blocked cells become one box; the bounds are four thin boxes.
+  const double s = ws.cellSize();
+  const core::Box bounds = ws.bounds();
+  auto box = [&](double x0, double y0, double x1, double y1) {
+    b2PolygonShape shape;
+    shape.SetAsBox(static_cast<float>((x1 - x0) / 2), static_cast<float>((y1 - y0) / 2),
+                   b2Vec2(static_cast<float>((x0 + x1) / 2), static_cast<float>((y0 + y1) / 2)),
+                   0.0f);
+    b2FixtureDef fd;
+    fd.shape = &shape;
+    fd.filter.categoryBits = kWall;
+    w.ground->CreateFixture(&fd);
+  };
+  for (int r = 0; r < ws.rows(); ++r) {
+    int c = 0;
+    while (c < ws.cols()) {
+      if (ws.isFree({r, c})) {
+        ++c;
+        continue;
+      }
+      const int c0 = c;
+      while (c < ws.cols() && !ws.isFree({r, c})) ++c;
+      const double y1 = bounds.maxY - r * s, y0 = y1 - s;
+      box(bounds.minX + c0 * s, y0, bounds.minX + c * s, y1);
+    }
+  }
+  const double t = 0.1 * s;
+  box(bounds.minX - t, bounds.minY - t, bounds.maxX + t, bounds.minY);
+  box(bounds.minX - t, bounds.maxY, bounds.maxX + t, bounds.maxY + t);
+  box(bounds.minX - t, bounds.minY, bounds.minX, bounds.maxY);
+  box(bounds.maxX, bounds.minY, bounds.maxX + t, bounds.maxY);
+  for (const auto& r : problem.robots)
+    w.robots.push_back(w.disc(ws.centre(r.start), problem.physics.robotRadius, def.robotMassKg,
+                              kRobot, kWall | kRobot, def.robotRollingResistance));
+  for (const auto& o : problem.objects)
+    w.objects.push_back(w.disc(ws.centre(o.start), problem.physics.objectRadius,
+                               def.objectMassKg, kObject, kWall, def.objectFriction));
+  w.welds.assign(problem.robots.size(), nullptr);
+  w.carried.assign(problem.robots.size(), -1);
+  for (std::size_t r = 0; r < problem.robots.size(); ++r)
+    if (!problem.robots[r].initiallyPresent) setActive(core::RobotId::fromIndex(r), false);
+}
+
+World::~World() = default;
+
+void World::step() {
+  impl_->world.Step(static_cast<float>(impl_->def.timeStepSeconds), impl_->def.velocityIterations,
+                    impl_->def.positionIterations);
+  ++impl_->steps;
+}
+
+double World::time() const {
+  return static_cast<double>(impl_->steps) * impl_->def.timeStepSeconds;
+}
+
+double World::timeStep() const {
+  return impl_->def.timeStepSeconds;
+}
+
+Vec World::robotPosition(core::RobotId r) const {
+  const b2Vec2 p = impl_->robots[r.index()]->GetPosition();
+  return {p.x, p.y};
+}
+
+Vec World::robotVelocity(core::RobotId r) const {
+  const b2Vec2 v = impl_->robots[r.index()]->GetLinearVelocity();
+  return {v.x, v.y};
+}
+
+Vec World::objectPosition(core::ObjectId o) const {
+  const b2Vec2 p = impl_->objects[o.index()]->GetPosition();
+  return {p.x, p.y};
+}
+
+double World::robotMass(core::RobotId r) const {
+  const Impl& w = *impl_;
+  double m = w.robots[r.index()]->GetMass();
+  if (w.carried[r.index()] >= 0)
+    m += w.objects[static_cast<std::size_t>(w.carried[r.index()])]->GetMass();
+  return m;
+}
+
+void World::drive(core::RobotId r, Vec v) {
+  Impl& w = *impl_;
+  b2Body* b = w.robots[r.index()];
+  const core::PhysicsParams& ph = w.problem->physics;
+  double vx = v.first, vy = v.second;
+  const double speed = std::hypot(vx, vy);
+  if (speed > ph.maxSpeed) {
+    vx *= ph.maxSpeed / speed;
+    vy *= ph.maxSpeed / speed;
+  }
+  const b2Vec2 cur = b->GetLinearVelocity();
+  const double m = robotMass(r);
+  const double dt = w.def.timeStepSeconds;
+  double fx = m * (vx - cur.x) / dt, fy = m * (vy - cur.y) / dt;
+  // The floor's rolling resistance is compensated on top of the acceleration limit.
+  const double limit = m * (ph.maxAccel + w.def.robotRollingResistance * 9.81);
+  const double f = std::hypot(fx, fy);
+  if (f > limit) {
+    fx *= limit / f;
+    fy *= limit / f;
+  }
+  b->ApplyForceToCenter(b2Vec2(static_cast<float>(fx), static_cast<float>(fy)), true);
+}
+
+void World::attach(core::RobotId r, core::ObjectId o) {
+  Impl& w = *impl_;
+  b2Body* rb = w.robots[r.index()];
+  b2Body* ob = w.objects[o.index()];
+  ob->SetTransform(rb->GetPosition(), 0.0f);
+  ob->SetLinearVelocity(rb->GetLinearVelocity());
+  // Lifted: it no longer touches walls, and the floor no longer holds it.
+  for (b2JointEdge* je = ob->GetJointList(); je;) {
+    b2Joint* j = je->joint;
+    je = je->next;
+    if (j->GetType() == e_frictionJoint) static_cast<b2FrictionJoint*>(j)->SetMaxForce(0.0f);
+  }
+  b2WeldJointDef wd;
+  wd.Initialize(rb, ob, rb->GetPosition());
+  wd.collideConnected = false;
+  w.welds[r.index()] = w.world.CreateJoint(&wd);
+  w.carried[r.index()] = static_cast<int>(o.index());
+}
+
+void World::release(core::RobotId r) {
+  Impl& w = *impl_;
+  if (w.carried[r.index()] < 0) return;
+  b2Body* ob = w.objects[static_cast<std::size_t>(w.carried[r.index()])];
+  w.world.DestroyJoint(w.welds[r.index()]);
+  w.welds[r.index()] = nullptr;
+  w.carried[r.index()] = -1;
+  ob->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
+  for (b2JointEdge* je = ob->GetJointList(); je; je = je->next)
+    if (je->joint->GetType() == e_frictionJoint)
+      static_cast<b2FrictionJoint*>(je->joint)
+          ->SetMaxForce(static_cast<float>(w.def.objectFriction * ob->GetMass() * 9.81));
+}
+
+void World::setActive(core::RobotId r, bool active) {
+  impl_->robots[r.index()]->SetEnabled(active);
+}
+
+void World::place(core::ObjectId o, Vec at) {
+  Impl& w = *impl_;
+  for (std::size_t r = 0; r < w.carried.size(); ++r)
+    if (w.carried[r] == static_cast<int>(o.index())) release(core::RobotId::fromIndex(r));
+  b2Body* b = w.objects[o.index()];
+  b->SetTransform(b2Vec2(static_cast<float>(at.first), static_cast<float>(at.second)), 0.0f);
+  b->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
+}
+
+}  // namespace lockstep::physics

@@ -1,0 +1,71 @@
+#pragma once
+
+#include <memory>
+#include <utility>
+
+#include "core/model/problem.hpp"
+
+namespace lockstep::physics {
+
+/// How the Box2D world is built and stepped. Units in the names.
+struct WorldDef {
+  double timeStepSeconds = 1.0 / 60.0;
+  int velocityIterations = 8;
+  int positionIterations = 3;
+  double robotMassKg = 10.0;
+  double objectMassKg = 2.0;
+  double robotRollingResistance = 0.05;  ///< friction coefficient of robots on the floor
+  double objectFriction = 0.6;           ///< friction coefficient of objects on the floor
+};
+
+/// Default world: 1/60 s steps, 8 velocity and 3 position iterations.
+inline WorldDef defaultWorldDef() {
+  return {};
+}
+
+/// A position or velocity in world coordinates (metres, or metres per second).
+using Vec = std::pair<double, double>;
+
+/// A Box2D world built from a problem: static walls (runs of wall cells merged into boxes,
+/// plus the map's bounds), robots and objects as dynamic discs with top-down friction joints
+/// to a ground body, zero gravity. Bodies are created in a fixed order and the world runs on
+/// one thread with a fixed step: the same input gives the same trajectory, bit for bit.
+/// Floor objects do not collide with robots (robots drive over the regions they lie in); a
+/// carried object is welded to its robot, so its mass counts.
+class World {
+ public:
+  explicit World(const core::Problem& problem, const WorldDef& def = defaultWorldDef());
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  /// Advances one fixed step.
+  void step();
+  /// Simulated seconds so far.
+  [[nodiscard]] double time() const;
+  [[nodiscard]] double timeStep() const;
+
+  [[nodiscard]] Vec robotPosition(core::RobotId r) const;
+  [[nodiscard]] Vec robotVelocity(core::RobotId r) const;
+  [[nodiscard]] Vec objectPosition(core::ObjectId o) const;
+  /// Mass of the robot and what it carries (kg).
+  [[nodiscard]] double robotMass(core::RobotId r) const;
+
+  /// The robot's controller this step: a force toward velocity `v` (m/s), limited by the
+  /// scenario's max_speed and max_accel.
+  void drive(core::RobotId r, Vec v);
+  /// Welds object `o` to robot `r` at the robot's centre (the object is moved onto it).
+  void attach(core::RobotId r, core::ObjectId o);
+  /// Releases what `r` carries where it is.
+  void release(core::RobotId r);
+  /// Takes a robot out of the world (it left the team) or puts it back.
+  void setActive(core::RobotId r, bool active);
+  /// Puts object `o` at `at` (someone outside the team moved it).
+  void place(core::ObjectId o, Vec at);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace lockstep::physics

@@ -1,0 +1,121 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "core/baseline/centralized.hpp"
+#include "core/coord/decentralized.hpp"
+#include "maps/scenario_loader.hpp"
+#include "physics/follower.hpp"
+#include "physics/world.hpp"
+#include "tests/support/paths.hpp"
+#include "tests/support/replay_checker.hpp"
+
+namespace lockstep::physics {
+namespace {
+
+std::uint64_t hashOf(const SimulationResult& r) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&](double v) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    h = (h ^ bits) * 1099511628211ull;
+  };
+  for (const Sample& s : r.samples) {
+    mix(s.t);
+    for (const Vec& v : s.robots) mix(v.first), mix(v.second);
+    for (const Vec& v : s.objects) mix(v.first), mix(v.second);
+  }
+  return h;
+}
+
+void expectValidPhysicalRun(const core::Problem& p, const SimulationResult& r) {
+  ASSERT_TRUE(r.finished) << r.reason;
+  const auto v = testing::checkReplay(p, testing::toNamed(p, r.events));
+  ASSERT_TRUE(v.legal) << v.error;
+  EXPECT_TRUE(v.allSatisfied());
+  const core::Box b = p.workspace.bounds();
+  const double s = p.workspace.cellSize();
+  for (const Sample& smp : r.samples) {
+    for (std::size_t i = 0; i < smp.robots.size(); ++i) {
+      const auto [x, y] = smp.robots[i];
+      const core::Cell c{static_cast<int>(std::floor((b.maxY - y) / s)),
+                         static_cast<int>(std::floor((x - b.minX) / s))};
+      EXPECT_TRUE(p.workspace.isFree(c)) << "robot " << i << " centre in a wall at t " << smp.t;
+      for (std::size_t j = i + 1; j < smp.robots.size(); ++j) {
+        const double d = std::hypot(x - smp.robots[j].first, y - smp.robots[j].second);
+        EXPECT_GE(d, 0.9 * 2 * p.physics.robotRadius) << "robots " << i << ", " << j << " at t " << smp.t;
+      }
+    }
+    for (std::size_t o = 0; o < smp.objects.size(); ++o) {
+      if (smp.holder[o] < 0) continue;
+      const Vec h = smp.robots[static_cast<std::size_t>(smp.holder[o])];
+      EXPECT_LT(std::hypot(h.first - smp.objects[o].first, h.second - smp.objects[o].second), 0.01)
+          << "a carried object stays with its holder";
+    }
+  }
+}
+
+TEST(Physics, TheSameScenarioTwiceGivesTheSameTrajectory) {
+  const auto p = maps::loadScenario(testing::libraryFile("warehouse-small.yaml"));
+  const auto plan = core::coord::planDecentralized(p);
+  const auto a = simulatePlan(p, plan.events);
+  const auto b = simulatePlan(p, plan.events);
+  EXPECT_EQ(hashOf(a), hashOf(b));
+  EXPECT_EQ(a.events, b.events);
+}
+
+TEST(Physics, ThesisExamplesAndTheSmallWarehouseRunPhysically) {
+  for (const char* f : {"example-1.yaml", "example-2.yaml", "example-3.yaml", "warehouse-small.yaml"}) {
+    const auto p = maps::loadScenario(testing::libraryFile(f));
+    const auto plan = core::coord::planDecentralized(p);
+    const auto r = simulatePlan(p, plan.events);
+    SCOPED_TRACE(f);
+    expectValidPhysicalRun(p, r);
+    EXPECT_EQ(r.events.size(), plan.events.size());
+    // A move takes about a cell at max_speed: the run takes at least as long as the longest
+    // robot's moves.
+    EXPECT_GT(r.simulatedSeconds, 2.0);
+  }
+}
+
+TEST(Physics, ACarriedObjectsMassCounts) {
+  const auto p = maps::loadScenario(testing::libraryFile("example-1.yaml"));
+  World w(p);
+  const core::RobotId r1 = core::RobotId::fromIndex(0);
+  const double before = w.robotMass(r1);
+  w.attach(r1, core::ObjectId::fromIndex(0));
+  EXPECT_NEAR(w.robotMass(r1) - before, defaultWorldDef().objectMassKg, 1e-3);
+  w.release(r1);
+  EXPECT_NEAR(w.robotMass(r1), before, 1e-6);
+}
+
+constexpr const char* kCorridor = R"yaml(
+map: {grid: "......."}
+robots:
+  - {name: r1, start: p1, spec: "F at(p7)"}
+  - {name: r2, start: p7, spec: "F at(p1)"}
+)yaml";
+
+TEST(Physics, TwoRobotsPassEachOtherInAOneCellCorridor) {
+  const auto p = testing::scenarioFromText(kCorridor);
+  const auto plan = core::baseline::planCentralized(p);
+  ASSERT_TRUE(plan.satisfied);
+  expectValidPhysicalRun(p, simulatePlan(p, plan.events));
+}
+
+TEST(Physics, ABlockedRobotIsReportedNotLeftSpinning) {
+  // Without lane discipline the two robots meet head on.
+  const auto p = testing::scenarioFromText(kCorridor);
+  const auto plan = core::baseline::planCentralized(p);
+  SimulationDef def;
+  def.laneOffset = 0.0;
+  def.stuckSeconds = 2.0;
+  const auto r = simulatePlan(p, plan.events, def);
+  EXPECT_FALSE(r.finished);
+  EXPECT_NE(r.reason.find("blocked"), std::string::npos) << r.reason;
+  EXPECT_LT(r.simulatedSeconds, 30.0) << "found early, not at the time limit";
+}
+
+}  // namespace
+}  // namespace lockstep::physics
