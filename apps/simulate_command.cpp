@@ -56,7 +56,8 @@ int runSimulate(const std::vector<std::string>& args) {
           return usageError("unknown planner '" + planner + "'", kSimulateHelp);
       } else {
         const auto n = parseInt(v);
-        if (!n || *n < 1) return usageError("--max-time needs whole seconds, not '" + v + "'", kSimulateHelp);
+        if (!n || *n < 1)
+          return usageError("--max-time needs whole seconds, not '" + v + "'", kSimulateHelp);
         def.maxTimeSeconds = static_cast<double>(*n);
       }
     } else if (!a.empty() && a[0] == '-') {
@@ -76,9 +77,10 @@ int runSimulate(const std::vector<std::string>& args) {
                         kSimulateHelp);
     core::coord::DecentralizedOptions dopt;
     dopt.strictThesis = strict;
-    const core::PlanResult plan = planner == "centralized" ? core::baseline::planCentralized(problem)
-                                  : planner == "selfish"   ? core::baseline::planSelfish(problem)
-                                                           : core::coord::planDecentralized(problem, dopt);
+    const core::PlanResult plan =
+        planner == "centralized" ? core::baseline::planCentralized(problem)
+        : planner == "selfish"   ? core::baseline::planSelfish(problem)
+                                 : core::coord::planDecentralized(problem, dopt);
     const physics::SimulationResult sim = physics::simulatePlan(problem, plan.events, def);
     core::PlanResult physical;
     physical.planner = plan.planner;
@@ -119,10 +121,12 @@ int runSimulate(const std::vector<std::string>& args) {
       return 2;
     }
     const double rtf = sim.wallSeconds > 0 ? sim.simulatedSeconds / sim.wallSeconds : 0.0;
-    std::printf("simulated %.1f s in %.3f s wall time (%.0fx real time); %zu events, team cost %g%s\n",
-                sim.simulatedSeconds, sim.wallSeconds, rtf, sim.events.size(), physical.cost,
-                physical.satisfied ? "" : ("; NOT satisfied: " + physical.reason).c_str());
-    std::printf("wrote %s and %s\n", (out / "events.json").c_str(), (out / "trajectory.csv").c_str());
+    std::printf(
+        "simulated %.1f s in %.3f s wall time (%.0fx real time); %zu events, team cost %g%s\n",
+        sim.simulatedSeconds, sim.wallSeconds, rtf, sim.events.size(), physical.cost,
+        physical.satisfied ? "" : ("; NOT satisfied: " + physical.reason).c_str());
+    std::printf("wrote %s and %s\n", (out / "events.json").c_str(),
+                (out / "trajectory.csv").c_str());
     return physical.satisfied ? 0 : 1;
   } catch (const maps::LoadError& e) {
     std::cerr << e.diagnostic().str() << "\n";

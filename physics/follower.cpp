@@ -12,8 +12,8 @@ namespace {
 struct Cursor {
   std::vector<std::size_t> events;  // plan indices of this robot's events
   std::size_t next = 0;
-  double best = std::numeric_limits<double>::infinity();  // closest approach to the target
-  double lastProgress = 0.0;                                // time of the last improvement
+  double best = std::numeric_limits<double>::infinity();           // closest approach to the target
+  double lastProgress = 0.0;                                       // time of the last improvement
   std::size_t tracking = std::numeric_limits<std::size_t>::max();  // event being tracked
 };
 
@@ -101,14 +101,14 @@ SimulationResult simulatePlan(const core::Problem& p, const std::vector<core::Ev
 
   const double maxTime =
       def.maxTimeSeconds > 0 ? def.maxTimeSeconds : 30.0 + 3.0 * static_cast<double>(plan.size());
-  const auto sampleEvery =
-      std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(def.sampleSeconds / world.timeStep())));
+  const auto sampleEvery = std::max<std::uint64_t>(
+      1, static_cast<std::uint64_t>(std::llround(def.sampleSeconds / world.timeStep())));
   std::uint64_t stepCount = 0;
   sample();
   while (emittedCount < plan.size()) {
     if (world.time() > maxTime) {
-      res.reason = "the plan was not carried out within " + std::to_string(maxTime) +
-                   " s of simulated time";
+      res.reason =
+          "the plan was not carried out within " + std::to_string(maxTime) + " s of simulated time";
       break;
     }
     for (std::size_t r = 0; r < nr; ++r) {
@@ -131,10 +131,11 @@ SimulationResult simulatePlan(const core::Problem& p, const std::vector<core::Ev
           const double dx = to.first - from.first, dy = to.second - from.second;
           const double len = std::hypot(dx, dy);
           // Right of the direction of travel: (dy, -dx).
-          target = {to.first + def.laneOffset * s * dy / len, to.second - def.laneOffset * s * dx / len};
+          target = {to.first + def.laneOffset * s * dy / len,
+                    to.second - def.laneOffset * s * dx / len};
         } else {
-          const Vec spot = e.kind == core::ActionKind::Pick ? world.objectPosition(e.object)
-                                                            : ws.centre(e.from);
+          const Vec spot =
+              e.kind == core::ActionKind::Pick ? world.objectPosition(e.object) : ws.centre(e.from);
           const double d = std::hypot(spot.first - at.first, spot.second - at.second);
           const Vec v = world.robotVelocity(id);
           const bool still = std::hypot(v.first, v.second) < 0.15;
@@ -165,9 +166,8 @@ SimulationResult simulatePlan(const core::Problem& p, const std::vector<core::Ev
         } else if (world.time() - c.lastProgress > def.stuckSeconds) {
           res.reason = p.robots[r].name + " is blocked: no progress for " +
                        std::to_string(def.stuckSeconds) + " s on its way to " +
-                       ws.regionName(e.kind == core::ActionKind::Move ? e.to : e.from) +
-                       " (from " + (cellAt(at) ? ws.regionName(*cellAt(at)) : "outside the map") +
-                       ")";
+                       ws.regionName(e.kind == core::ActionKind::Move ? e.to : e.from) + " (from " +
+                       (cellAt(at) ? ws.regionName(*cellAt(at)) : "outside the map") + ")";
           break;
         }
       }
@@ -189,8 +189,7 @@ SimulationResult simulatePlan(const core::Problem& p, const std::vector<core::Ev
   sample();
   res.finished = emittedCount == plan.size();
   res.simulatedSeconds = world.time();
-  res.wallSeconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  res.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return res;
 }
 

@@ -27,14 +27,14 @@ inline SimulationDef defaultSimulationDef() {
 struct Sample {
   double t = 0.0;  ///< seconds
   std::vector<Vec> robots, objects;
-  std::vector<int> holder;             ///< per object: robot index, or -1
-  std::vector<std::uint8_t> present;   ///< per robot
+  std::vector<int> holder;            ///< per object: robot index, or -1
+  std::vector<std::uint8_t> present;  ///< per robot
 };
 
 /// What happened physically.
 struct SimulationResult {
-  bool finished = false;           ///< every event of the plan took effect
-  std::string reason;              ///< when !finished: who is blocked, or the time limit
+  bool finished = false;            ///< every event of the plan took effect
+  std::string reason;               ///< when !finished: who is blocked, or the time limit
   std::vector<core::Event> events;  ///< in the order they took effect physically
   std::vector<double> eventTimes;   ///< seconds, per event
   std::vector<Sample> samples;

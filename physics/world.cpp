@@ -89,8 +89,8 @@ World::World(const core::Problem& problem, const WorldDef& def) : impl_(std::mak
     w.robots.push_back(w.disc(ws.centre(r.start), problem.physics.robotRadius, def.robotMassKg,
                               kRobot, kWall | kRobot, def.robotRollingResistance));
   for (const auto& o : problem.objects)
-    w.objects.push_back(w.disc(ws.centre(o.start), problem.physics.objectRadius,
-                               def.objectMassKg, kObject, kWall, def.objectFriction));
+    w.objects.push_back(w.disc(ws.centre(o.start), problem.physics.objectRadius, def.objectMassKg,
+                               kObject, kWall, def.objectFriction));
   w.welds.assign(problem.robots.size(), nullptr);
   w.carried.assign(problem.robots.size(), -1);
   for (std::size_t r = 0; r < problem.robots.size(); ++r)
@@ -189,8 +189,8 @@ void World::release(core::RobotId r) {
   ob->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
   for (b2JointEdge* je = ob->GetJointList(); je; je = je->next)
     if (je->joint->GetType() == e_frictionJoint)
-      static_cast<b2FrictionJoint*>(je->joint)
-          ->SetMaxForce(static_cast<float>(w.def.objectFriction * ob->GetMass() * 9.81));
+      static_cast<b2FrictionJoint*>(je->joint)->SetMaxForce(
+          static_cast<float>(w.def.objectFriction * ob->GetMass() * 9.81));
 }
 
 void World::setActive(core::RobotId r, bool active) {

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "tests/support/paths.hpp"
 
@@ -86,10 +87,21 @@ TEST(Cli, UsageErrorsExitTwo) {
   EXPECT_EQ(run("plan /nonexistent.yaml").status, 2);
 }
 
-TEST(Cli, CommandsOfLaterLayersSayTheyAreNotThereYet) {
-  const CliRun r = run("simulate " + lib("example-1.yaml") + " --out /tmp/x");
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.out.find("not part of this version yet"), std::string::npos) << r.out;
+TEST(Cli, SimulateWritesTimedEventsAndATrajectory) {
+  const auto dir = std::filesystem::temp_directory_path() / "lockstep-cli-simulate";
+  std::filesystem::remove_all(dir);
+  const CliRun r = run("simulate " + lib("example-1.yaml") + " --out " + dir.string());
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("real time"), std::string::npos) << r.out;
+  std::ifstream events(dir / "events.json");
+  const std::string json((std::istreambuf_iterator<char>(events)), {});
+  EXPECT_NE(json.find("\"satisfied\": true"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"t\": "), std::string::npos) << "each event has its time";
+  std::ifstream csv(dir / "trajectory.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "t,kind,name,x,y,holder");
+  EXPECT_EQ(run("simulate " + lib("example-1.yaml")).status, 2) << "--out is required";
 }
 
 TEST(Cli, EveryCommandHasHelp) {

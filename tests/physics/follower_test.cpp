@@ -44,7 +44,8 @@ void expectValidPhysicalRun(const core::Problem& p, const SimulationResult& r) {
       EXPECT_TRUE(p.workspace.isFree(c)) << "robot " << i << " centre in a wall at t " << smp.t;
       for (std::size_t j = i + 1; j < smp.robots.size(); ++j) {
         const double d = std::hypot(x - smp.robots[j].first, y - smp.robots[j].second);
-        EXPECT_GE(d, 0.9 * 2 * p.physics.robotRadius) << "robots " << i << ", " << j << " at t " << smp.t;
+        EXPECT_GE(d, 0.9 * 2 * p.physics.robotRadius)
+            << "robots " << i << ", " << j << " at t " << smp.t;
       }
     }
     for (std::size_t o = 0; o < smp.objects.size(); ++o) {
@@ -66,7 +67,8 @@ TEST(Physics, TheSameScenarioTwiceGivesTheSameTrajectory) {
 }
 
 TEST(Physics, ThesisExamplesAndTheSmallWarehouseRunPhysically) {
-  for (const char* f : {"example-1.yaml", "example-2.yaml", "example-3.yaml", "warehouse-small.yaml"}) {
+  for (const char* f :
+       {"example-1.yaml", "example-2.yaml", "example-3.yaml", "warehouse-small.yaml"}) {
     const auto p = maps::loadScenario(testing::libraryFile(f));
     const auto plan = core::coord::planDecentralized(p);
     const auto r = simulatePlan(p, plan.events);
