@@ -6,5 +6,6 @@ add_executable(lockstep_bench
 target_compile_definitions(lockstep_bench PRIVATE LOCKSTEP_SHARED_DIR="${LOCKSTEP_SHARED_DIR}")
 target_include_directories(lockstep_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(lockstep_bench PRIVATE lockstep::core lockstep::maps lockstep::render
+                      lockstep::physics
                       benchmark::benchmark
                       lockstep_warnings)

@@ -12,6 +12,7 @@
 #include "maps/generator.hpp"
 #include "maps/map_loader.hpp"
 #include "maps/scenario_loader.hpp"
+#include "physics/follower.hpp"
 
 namespace {
 
@@ -61,5 +62,27 @@ void BM_SelfishWarehouse(benchmark::State& state) {
   state.counters["team_cost"] = benchmark::Counter(r.cost);
 }
 BENCHMARK(BM_SelfishWarehouse)->Arg(20)->Arg(50)->Unit(benchmark::kSecond)->Iterations(1);
+
+// Box2D: 50 robots carrying out the decentralized plan of the 50-robot warehouse scenario
+// (planning is not timed). Reports simulated seconds per wall second and the wall time of one
+// simulation step per robot.
+void BM_SimulateWarehouse(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const core::Problem p = warehouseScenario(n, n, 1);
+  const core::PlanResult plan = core::coord::planDecentralized(p);
+  physics::SimulationResult r;
+  for (auto _ : state) {
+    r = physics::simulatePlan(p, plan.events);
+    const double simulated = r.simulatedSeconds;
+    benchmark::DoNotOptimize(simulated);
+  }
+  state.counters["finished"] = r.finished ? 1 : 0;
+  state.counters["simulated_s"] = benchmark::Counter(r.simulatedSeconds);
+  state.counters["realtime_x"] = benchmark::Counter(r.simulatedSeconds / r.wallSeconds);
+  const double steps = r.simulatedSeconds * 60.0;
+  state.counters["us_per_robot_step"] =
+      benchmark::Counter(r.wallSeconds / steps / static_cast<double>(n) * 1e6);
+}
+BENCHMARK(BM_SimulateWarehouse)->Arg(50)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
