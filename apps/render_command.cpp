@@ -8,15 +8,18 @@
 #include "core/baseline/centralized.hpp"
 #include "core/coord/decentralized.hpp"
 #include "maps/scenario_loader.hpp"
+#include "physics/follower.hpp"
 #include "render/render_run.hpp"
+#include "render/sampled_motion.hpp"
 
 namespace lockstep::apps {
 
 const char* const kRenderHelp = R"(usage: lockstep render SCENARIO --out DIR [options]
 
-Plans the scenario and renders its run like the thesis' figures, headless (Mesa software
-rendering): PNG frames in DIR/frames/, robots gliding between cells along the run's timeline
-(moves of different robots overlap; picks and drops keep their order).
+Plans the scenario, carries the plan out with Box2D bodies (as `simulate` does) and renders
+the physical run like the thesis' figures, headless (Mesa software rendering): PNG frames in
+DIR/frames/, poses interpolated to the frame rate. With --discrete, the discrete run is drawn
+on a timeline instead (robots gliding from cell centre to cell centre).
 
 options:
   --out DIR          where frames (and figures) go (required)
@@ -27,17 +30,18 @@ options:
   --fps N            frames per second of run time (default 30)
   --planner NAME     decentralized (default), centralized or selfish
   --strict-thesis    decentralized planner as in the thesis
+  --discrete         draw the discrete run, without physics
   --gl NAME          auto (default), osmesa or egl
   -h, --help         show this help
 
-Exit status: 0 rendered and every spec satisfied, 1 the plan did not satisfy every spec
-(it is rendered anyway), 2 bad input or a rendering error.
+Exit status: 0 rendered and every spec satisfied, 1 the plan did not satisfy every spec or the
+physical run stopped (what happened is rendered anyway), 2 bad input or a rendering error.
 )";
 
 int runRender(const std::vector<std::string>& args) {
   std::string scenario, planner = "decentralized";
   render::RenderDef def;
-  bool haveOut = false, strict = false;
+  bool haveOut = false, strict = false, discrete = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> std::optional<std::string> {
@@ -53,6 +57,8 @@ int runRender(const std::vector<std::string>& args) {
       def.frames = false;
     } else if (a == "--strict-thesis") {
       strict = true;
+    } else if (a == "--discrete") {
+      discrete = true;
     } else if (a == "--out" || a == "--video" || a == "--size" || a == "--fps" ||
                a == "--planner" || a == "--gl") {
       const auto v = value();
@@ -122,7 +128,26 @@ int runRender(const std::vector<std::string>& args) {
                      static_cast<int>(f * 100));
         if (f >= 1.0) std::fprintf(stderr, "\n");
       };
-    const render::RenderReport rep = render::renderRun(problem, plan.events, def);
+    std::string physicalFailure;
+    render::RenderReport rep;
+    if (discrete) {
+      rep = render::renderRun(problem, plan.events, def);
+    } else {
+      const physics::SimulationResult sim = physics::simulatePlan(problem, plan.events);
+      if (!sim.finished) physicalFailure = sim.reason;
+      std::vector<render::SceneState> keys;
+      for (const physics::Sample& smp : sim.samples) {
+        render::SceneState k;
+        k.time = smp.t;
+        k.robotAt = smp.robots;
+        k.robotPresent = smp.present;
+        k.objectAt = smp.objects;
+        k.holder = smp.holder;
+        keys.push_back(std::move(k));
+      }
+      const render::SampledMotion motion(problem, std::move(keys), sim.events, sim.eventTimes);
+      rep = render::renderRun(problem, motion, def);
+    }
     if (!rep.ok) {
       std::cerr << "lockstep: error: " << rep.error << "\n";
       return 2;
@@ -134,8 +159,10 @@ int runRender(const std::vector<std::string>& args) {
     if (def.figures)
       std::cout << "; " << rep.figures << " figures in " << (def.outDir / "figures").string();
     std::cout << "\nplan: " << planner << ", team cost " << plan.cost
-              << (plan.satisfied ? "" : ", NOT satisfied: " + plan.reason) << "\n";
-    return plan.satisfied ? 0 : 1;
+              << (plan.satisfied ? "" : ", NOT satisfied: " + plan.reason)
+              << (physicalFailure.empty() ? "" : "; physical run stopped: " + physicalFailure)
+              << "\n";
+    return plan.satisfied && physicalFailure.empty() ? 0 : 1;
   } catch (const maps::LoadError& e) {
     std::cerr << e.diagnostic().str() << "\n";
     return 2;

@@ -97,6 +97,7 @@ SimulationResult simulatePlan(const core::Problem& p, const std::vector<core::Ev
     res.eventTimes.push_back(world.time());
     advanceOpen();
     disturb();
+    sample();  // the state right after each event is a keyframe too
   };
 
   const double maxTime =

@@ -13,7 +13,7 @@ namespace lockstep::physics {
 struct SimulationDef {
   WorldDef world = defaultWorldDef();
   double maxTimeSeconds = 0.0;  ///< 0: 30 s plus 3 s per event of the plan
-  double sampleSeconds = 0.1;   ///< trajectory rows at least this often
+  double sampleSeconds = 0.1;   ///< trajectory rows at least this often (and after each event)
   double stuckSeconds = 5.0;    ///< no progress for this long: the robot is blocked
   double laneOffset = 0.22;     ///< drive this far right of the centre line (fraction of a cell)
 };

@@ -10,6 +10,7 @@ add_library(lockstep_render
   gl_context.cpp
   scene.cpp
   timeline.cpp
+  sampled_motion.cpp
   video.cpp
   render_run.cpp
 )

@@ -90,6 +90,11 @@ class PngWriters {
 
 RenderReport renderRun(const core::Problem& problem, const std::vector<core::Event>& events,
                        const RenderDef& def) {
+  const Timeline timeline(problem, events, def.timeline);
+  return renderRun(problem, timeline, def);
+}
+
+RenderReport renderRun(const core::Problem& problem, const Motion& timeline, const RenderDef& def) {
   const auto t0 = std::chrono::steady_clock::now();
   RenderReport rep;
   std::string why;
@@ -116,7 +121,6 @@ RenderReport renderRun(const core::Problem& problem, const std::vector<core::Eve
       return rep;
     }
   }
-  const Timeline timeline(problem, events, def.timeline);
   Scene scene(problem, def.width, def.height, def.scene);
   Image frame;
   PngWriters pngs;

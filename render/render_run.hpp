@@ -9,6 +9,7 @@
 #include "core/model/problem.hpp"
 #include "core/model/run.hpp"
 #include "render/gl_context.hpp"
+#include "render/motion.hpp"
 #include "render/scene.hpp"
 #include "render/timeline.hpp"
 
@@ -45,9 +46,13 @@ struct RenderReport {
   double seconds = 0.0;     ///< wall time
 };
 
-/// Renders a run of `problem` (events in effect order) as the thesis' figures: frames
-/// interpolated at `fps` along the run's timeline, optionally an MP4 and one figure per step.
-/// Deterministic: the same input gives the same pixels.
+/// Renders a run of `problem` as the thesis' figures: frames at `fps` along `motion` (physical
+/// poses or a discrete timeline), optionally an MP4 and one figure per step. Deterministic:
+/// the same input gives the same pixels.
+RenderReport renderRun(const core::Problem& problem, const Motion& motion,
+                       const RenderDef& def = defaultRenderDef());
+
+/// renderRun along the discrete Timeline of `events` (in effect order), timed by def.timeline.
 RenderReport renderRun(const core::Problem& problem, const std::vector<core::Event>& events,
                        const RenderDef& def = defaultRenderDef());
 

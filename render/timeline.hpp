@@ -4,6 +4,7 @@
 
 #include "core/model/problem.hpp"
 #include "core/model/run.hpp"
+#include "render/motion.hpp"
 #include "render/scene.hpp"
 
 namespace lockstep::render {
@@ -23,18 +24,18 @@ inline TimelineDef defaultTimelineDef() {
 /// moves of different robots overlap, and picks and drops keep their order in the run (each
 /// starts once the previous pick or drop has ended), so what the frames show is a legal run.
 /// Robots glide between cell centres during a move.
-class Timeline {
+class Timeline final : public Motion {
  public:
   Timeline(const core::Problem& problem, std::vector<core::Event> events,
            const TimelineDef& def = defaultTimelineDef());
 
   /// Seconds until the last event ends.
-  [[nodiscard]] double duration() const { return duration_; }
+  [[nodiscard]] double duration() const override { return duration_; }
   /// What is seen at time `t` (seconds).
-  [[nodiscard]] SceneState at(double t) const;
+  [[nodiscard]] SceneState at(double t) const override;
   /// The state right after the first `k` events (one per figure).
-  [[nodiscard]] SceneState afterEvents(std::size_t k) const;
-  [[nodiscard]] std::size_t eventCount() const { return events_.size(); }
+  [[nodiscard]] SceneState afterEvents(std::size_t k) const override;
+  [[nodiscard]] std::size_t eventCount() const override { return events_.size(); }
 
  private:
   SceneState stateOf(const core::TeamState& s, double time, double cost,

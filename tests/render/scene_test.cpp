@@ -8,6 +8,7 @@
 
 #include "render/gl_context.hpp"
 #include "render/render_run.hpp"
+#include "render/sampled_motion.hpp"
 #include "render/scene.hpp"
 #include "render/timeline.hpp"
 #include "render/video.hpp"
@@ -138,6 +139,28 @@ TEST(Timeline, RobotsGlideAndPicksKeepTheirOrder) {
   EXPECT_EQ(end.holder[0], -1);
   EXPECT_EQ(end.robotSatisfied[0], 1);
   EXPECT_EQ(end.cost, 4.0);
+}
+
+TEST(SampledMotion, InterpolatesRecordedPosesAndFollowsTheEventsTimes) {
+  const auto p = testing::scenarioFromText(kScenario);
+  const auto events = run(p);
+  Scene scene(p, 64, 64);
+  SceneState a = scene.initialState(), b = a, c = a;
+  a.time = 0.0;
+  b.time = 1.0;
+  b.robotAt[0] = {1.5, 1.5};  // r1 reached p2
+  c.time = 2.0;
+  c.robotAt[0] = {1.5, 1.5};
+  c.holder[0] = 0;  // and holds o1
+  c.objectAt[0] = {1.5, 1.5};
+  const SampledMotion m(p, {a, b, c}, events, {1.0, 2.0, 3.0, 3.5});
+  EXPECT_DOUBLE_EQ(m.at(0.5).robotAt[0].first, 1.0) << "halfway between the two keyframes";
+  EXPECT_EQ(m.at(1.5).holder[0], -1) << "holders change at keyframes, not in between";
+  EXPECT_EQ(m.at(2.0).holder[0], 0);
+  EXPECT_EQ(m.at(2.5).cost, 2.0) << "a move and a pick done";
+  EXPECT_EQ(m.at(3.4).robotSatisfied[0], 0);
+  EXPECT_EQ(m.at(3.5).robotSatisfied[0], 1) << "r1's delivery takes effect at 3.5 s";
+  EXPECT_DOUBLE_EQ(m.duration(), 3.5);
 }
 
 // A fresh folder of this test process (runs of the suite may overlap).

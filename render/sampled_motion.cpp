@@ -1,0 +1,79 @@
+#include "render/sampled_motion.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <limits>
+
+#include "core/ltl/dfa.hpp"
+
+namespace lockstep::render {
+
+SampledMotion::SampledMotion(const core::Problem& problem, std::vector<SceneState> keyframes,
+                             std::vector<core::Event> events, std::vector<double> eventTimes)
+    : keys_(std::move(keyframes)), events_(std::move(events)), times_(std::move(eventTimes)) {
+  assert(!keys_.empty() && times_.size() == events_.size());
+  const std::size_t nr = problem.robots.size();
+  satisfiedAt_.assign(nr, std::numeric_limits<double>::infinity());
+  core::TeamState s = core::TeamState::initial(problem);
+  core::ltl::FormulaStore store = problem.formulas;
+  std::vector<core::ltl::Dfa> dfas;
+  for (const auto& r : problem.robots) dfas.emplace_back(store, r.spec);
+  std::vector<core::ltl::Dfa::State> q(nr, core::ltl::Dfa::kInitial);
+  std::size_t nextDisturbance = 0;
+  double cost = 0.0;
+  auto advance = [&](std::size_t done, double t) {
+    while (nextDisturbance < problem.disturbances.size() &&
+           problem.disturbances[nextDisturbance].after <= done)
+      core::applyDisturbance(s, problem.disturbances[nextDisturbance++]);
+    for (std::size_t r = 0; r < nr; ++r) {
+      if (s.present[r] == 0) continue;
+      q[r] = dfas[r].step(q[r], core::letterOf(store, dfas[r], core::RobotId::fromIndex(r), s));
+      if (dfas[r].accepting(q[r])) satisfiedAt_[r] = std::min(satisfiedAt_[r], t);
+    }
+  };
+  advance(0, 0.0);
+  for (std::size_t k = 0; k < events_.size(); ++k) {
+    [[maybe_unused]] auto err = core::applyEvent(problem, s, events_[k]);
+    assert(!err && "recorded runs are legal");
+    cost += core::actionCost(problem.robot(events_[k].robot).costs, events_[k].kind);
+    costAfter_.push_back(cost);
+    advance(k + 1, times_[k]);
+  }
+}
+
+double SampledMotion::duration() const {
+  return std::max(keys_.back().time, times_.empty() ? 0.0 : times_.back());
+}
+
+SceneState SampledMotion::at(double t) const {
+  // The last keyframe at or before t, and the next one to interpolate towards.
+  const auto next = std::upper_bound(keys_.begin(), keys_.end(), t,
+                                     [](double v, const SceneState& k) { return v < k.time; });
+  const std::size_t i = next == keys_.begin() ? 0 : static_cast<std::size_t>(next - keys_.begin()) - 1;
+  SceneState out = keys_[i];
+  if (i + 1 < keys_.size() && keys_[i + 1].time > keys_[i].time) {
+    const SceneState& b = keys_[i + 1];
+    const double f = std::clamp((t - keys_[i].time) / (b.time - keys_[i].time), 0.0, 1.0);
+    auto lerp = [&](std::pair<double, double>& a, const std::pair<double, double>& c) {
+      a = {a.first + (c.first - a.first) * f, a.second + (c.second - a.second) * f};
+    };
+    for (std::size_t r = 0; r < out.robotAt.size(); ++r) lerp(out.robotAt[r], b.robotAt[r]);
+    for (std::size_t o = 0; o < out.objectAt.size(); ++o)
+      if (out.holder[o] == b.holder[o]) lerp(out.objectAt[o], b.objectAt[o]);
+  }
+  out.time = t;
+  const auto done = std::upper_bound(times_.begin(), times_.end(), t);
+  out.cost = done == times_.begin() ? 0.0 : costAfter_[static_cast<std::size_t>(done - times_.begin()) - 1];
+  out.robotSatisfied.assign(satisfiedAt_.size(), 0);
+  for (std::size_t r = 0; r < satisfiedAt_.size(); ++r) out.robotSatisfied[r] = satisfiedAt_[r] <= t;
+  return out;
+}
+
+SceneState SampledMotion::afterEvents(std::size_t k) const {
+  k = std::min(k, events_.size());
+  SceneState s = at(k == 0 ? 0.0 : times_[k - 1]);
+  if (k > 0) s.cost = costAfter_[k - 1];
+  return s;
+}
+
+}  // namespace lockstep::render
