@@ -49,7 +49,8 @@ SceneState SampledMotion::at(double t) const {
   // The last keyframe at or before t, and the next one to interpolate towards.
   const auto next = std::upper_bound(keys_.begin(), keys_.end(), t,
                                      [](double v, const SceneState& k) { return v < k.time; });
-  const std::size_t i = next == keys_.begin() ? 0 : static_cast<std::size_t>(next - keys_.begin()) - 1;
+  const std::size_t i =
+      next == keys_.begin() ? 0 : static_cast<std::size_t>(next - keys_.begin()) - 1;
   SceneState out = keys_[i];
   if (i + 1 < keys_.size() && keys_[i + 1].time > keys_[i].time) {
     const SceneState& b = keys_[i + 1];
@@ -63,9 +64,12 @@ SceneState SampledMotion::at(double t) const {
   }
   out.time = t;
   const auto done = std::upper_bound(times_.begin(), times_.end(), t);
-  out.cost = done == times_.begin() ? 0.0 : costAfter_[static_cast<std::size_t>(done - times_.begin()) - 1];
+  out.cost = done == times_.begin()
+                 ? 0.0
+                 : costAfter_[static_cast<std::size_t>(done - times_.begin()) - 1];
   out.robotSatisfied.assign(satisfiedAt_.size(), 0);
-  for (std::size_t r = 0; r < satisfiedAt_.size(); ++r) out.robotSatisfied[r] = satisfiedAt_[r] <= t;
+  for (std::size_t r = 0; r < satisfiedAt_.size(); ++r)
+    out.robotSatisfied[r] = satisfiedAt_[r] <= t;
   return out;
 }
 

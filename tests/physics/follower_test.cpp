@@ -1,7 +1,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <fstream>
+#include <sstream>
 
 #include "core/baseline/centralized.hpp"
 #include "core/coord/decentralized.hpp"
@@ -104,6 +108,84 @@ TEST(Physics, TwoRobotsPassEachOtherInAOneCellCorridor) {
   const auto plan = core::baseline::planCentralized(p);
   ASSERT_TRUE(plan.satisfied);
   expectValidPhysicalRun(p, simulatePlan(p, plan.events));
+}
+
+TEST(Physics, FourRobotsCrossAtAnIntersection) {
+  const auto p = testing::scenarioFromText(R"yaml(
+map:
+  grid: |
+    ##.##
+    ##.##
+    .....
+    ##.##
+    ##.##
+robots:
+  - {name: n, start: p3, spec: "F at(p23)"}
+  - {name: s, start: p23, spec: "F at(p3)"}
+  - {name: w, start: p11, spec: "F at(p15)"}
+  - {name: e, start: p15, spec: "F at(p11)"}
+)yaml");
+  const auto plan = core::coord::planDecentralized(p);
+  ASSERT_TRUE(plan.satisfied) << plan.reason;
+  expectValidPhysicalRun(p, simulatePlan(p, plan.events));
+}
+
+// Poses every half second, one line per body: "t name x y". Golden files live next to this
+// test; LOCKSTEP_UPDATE_GOLDEN=1 rewrites them (then review the diff).
+std::string goldenText(const core::Problem& p, const SimulationResult& r) {
+  std::ostringstream os;
+  char line[128];
+  double next = 0.0;
+  for (const Sample& smp : r.samples) {
+    if (smp.t + 1e-9 < next) continue;
+    next = smp.t + 0.5;
+    for (std::size_t i = 0; i < smp.robots.size(); ++i) {
+      std::snprintf(line, sizeof line, "%.3f %s %.4f %.4f\n", smp.t, p.robots[i].name.c_str(),
+                    smp.robots[i].first, smp.robots[i].second);
+      os << line;
+    }
+    for (std::size_t o = 0; o < smp.objects.size(); ++o) {
+      std::snprintf(line, sizeof line, "%.3f %s %.4f %.4f\n", smp.t, p.objects[o].name.c_str(),
+                    smp.objects[o].first, smp.objects[o].second);
+      os << line;
+    }
+  }
+  return os.str();
+}
+
+void expectGolden(const char* scenario, const char* golden) {
+  const auto p = maps::loadScenario(testing::libraryFile(scenario));
+  const auto r = simulatePlan(p, core::coord::planDecentralized(p).events);
+  const auto file = testing::sourceDir() / "tests" / "physics" / "golden" / golden;
+  const std::string now = goldenText(p, r);
+  if (std::getenv("LOCKSTEP_UPDATE_GOLDEN")) {
+    std::ofstream(file) << now;
+    GTEST_SKIP() << "rewrote " << file;
+  }
+  std::ifstream in(file);
+  ASSERT_TRUE(in) << "missing golden file " << file;
+  std::istringstream got(now);
+  double t0, x0, y0, t1, x1, y1;
+  std::string n0, n1;
+  std::size_t rows = 0;
+  while (in >> t0 >> n0 >> x0 >> y0) {
+    ASSERT_TRUE(got >> t1 >> n1 >> x1 >> y1) << "the run ended early, at row " << rows;
+    ++rows;
+    ASSERT_EQ(n0, n1);
+    EXPECT_NEAR(t0, t1, 1e-6);
+    EXPECT_NEAR(x0, x1, 1e-3) << n0 << " at t " << t0;
+    EXPECT_NEAR(y0, y1, 1e-3) << n0 << " at t " << t0;
+  }
+  EXPECT_FALSE(got >> t1) << "the run goes on longer than the golden one";
+  EXPECT_GT(rows, 10u);
+}
+
+TEST(Physics, Example1MatchesItsGoldenTrajectory) {
+  expectGolden("example-1.yaml", "example-1.txt");
+}
+
+TEST(Physics, Example2MatchesItsGoldenTrajectory) {
+  expectGolden("example-2.yaml", "example-2.txt");
 }
 
 TEST(Physics, ABlockedRobotIsReportedNotLeftSpinning) {
