@@ -1,8 +1,10 @@
 // `lockstep simulate SCENARIO --out DIR [--planner ...]`
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 
 #include "apps/commands.hpp"
 #include "apps/plan_output.hpp"
@@ -10,6 +12,7 @@
 #include "core/coord/decentralized.hpp"
 #include "maps/scenario_loader.hpp"
 #include "physics/follower.hpp"
+#include "physics/record.hpp"
 
 namespace lockstep::apps {
 
@@ -26,15 +29,22 @@ options:
   --planner NAME     decentralized (default), centralized or selfish
   --strict-thesis    decentralized planner as in the thesis
   --max-time S       stop after S simulated seconds (default 30 s + 3 s per planned event)
+  --record FILE      store the run (events and poses) in FILE
+  --compare FILE     run again and compare with a stored run: exit 0 when they match, 1 with
+                     the first difference named
+  --tolerance M      pose tolerance of --compare in metres (default 0.001)
   -h, --help         show this help
 
-Exit status: 0 the physical run satisfies every spec, 1 it does not (blocked robot, time
-limit, or an unsatisfied plan; "reason" says why), 2 bad input.
+--out is optional with --record or --compare.
+
+Exit status: 0 the physical run satisfies every spec (and matches, with --compare), 1 it does
+not (blocked robot, time limit, an unsatisfied plan, or a difference), 2 bad input.
 )";
 
 int runSimulate(const std::vector<std::string>& args) {
   std::string scenario, planner = "decentralized";
-  std::filesystem::path out;
+  std::filesystem::path out, record, compare;
+  double tolerance = 0.001;
   bool strict = false;
   physics::SimulationDef def;
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -44,12 +54,22 @@ int runSimulate(const std::vector<std::string>& args) {
       return 0;
     } else if (a == "--strict-thesis") {
       strict = true;
-    } else if (a == "--out" || a == "--planner" || a == "--max-time") {
+    } else if (a == "--out" || a == "--planner" || a == "--max-time" || a == "--record" ||
+               a == "--compare" || a == "--tolerance") {
       if (i + 1 >= args.size() || args[i + 1].empty())
         return usageError(a + " needs a value", kSimulateHelp);
       const std::string v = args[++i];
       if (a == "--out") {
         out = v;
+      } else if (a == "--record") {
+        record = v;
+      } else if (a == "--compare") {
+        compare = v;
+      } else if (a == "--tolerance") {
+        char* end = nullptr;
+        tolerance = std::strtod(v.c_str(), &end);
+        if (end == v.c_str() || *end != '\0' || !(tolerance >= 0))
+          return usageError("--tolerance needs metres, not '" + v + "'", kSimulateHelp);
       } else if (a == "--planner") {
         planner = v;
         if (planner != "decentralized" && planner != "centralized" && planner != "selfish")
@@ -69,7 +89,8 @@ int runSimulate(const std::vector<std::string>& args) {
     }
   }
   if (scenario.empty()) return usageError("simulate needs a SCENARIO file", kSimulateHelp);
-  if (out.empty()) return usageError("simulate needs --out DIR", kSimulateHelp);
+  if (out.empty() && record.empty() && compare.empty())
+    return usageError("simulate needs --out DIR (or --record / --compare FILE)", kSimulateHelp);
   try {
     const core::Problem problem = maps::loadScenario(scenario);
     if (planner != "decentralized" && !problem.disturbances.empty())
@@ -94,6 +115,29 @@ int runSimulate(const std::vector<std::string>& args) {
       physical.satisfied = false;
       physical.reason = sim.reason;
     }
+    if (!compare.empty()) {
+      std::ifstream in(compare, std::ios::binary);
+      if (!in) {
+        std::cerr << compare.string() << ":1:1: error: cannot read the recorded run\n";
+        return 2;
+      }
+      const std::string recorded((std::istreambuf_iterator<char>(in)), {});
+      if (auto diff = physics::compareRuns(recorded, physics::recordRun(problem, sim), tolerance)) {
+        std::printf("the run differs from %s: %s\n", compare.c_str(), diff->c_str());
+        return 1;
+      }
+      std::printf("the run matches %s (poses within %g m)\n", compare.c_str(), tolerance);
+    }
+    if (!record.empty()) {
+      std::ofstream rec(record, std::ios::binary);
+      rec << physics::recordRun(problem, sim);
+      if (!rec) {
+        std::cerr << "lockstep: error: cannot write " << record.string() << "\n";
+        return 2;
+      }
+      std::printf("recorded the run in %s\n", record.c_str());
+    }
+    if (out.empty()) return physical.satisfied ? 0 : 1;
     std::error_code ec;
     std::filesystem::create_directories(out, ec);
     std::ofstream ev(out / "events.json");

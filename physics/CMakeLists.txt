@@ -8,6 +8,7 @@ endif()
 add_library(lockstep_physics
   world.cpp
   follower.cpp
+  record.cpp
 )
 add_library(lockstep::physics ALIAS lockstep_physics)
 target_include_directories(lockstep_physics PUBLIC ${PROJECT_SOURCE_DIR})

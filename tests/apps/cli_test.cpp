@@ -102,6 +102,13 @@ TEST(Cli, SimulateWritesTimedEventsAndATrajectory) {
   std::getline(csv, header);
   EXPECT_EQ(header, "t,kind,name,x,y,holder");
   EXPECT_EQ(run("simulate " + lib("example-1.yaml")).status, 2) << "--out is required";
+  const auto rec = dir / "run.txt";
+  EXPECT_EQ(run("simulate " + lib("example-1.yaml") + " --record " + rec.string()).status, 0);
+  const CliRun same = run("simulate " + lib("example-1.yaml") + " --compare " + rec.string());
+  EXPECT_EQ(same.status, 0) << same.out;
+  const CliRun other = run("simulate " + lib("example-2.yaml") + " --compare " + rec.string());
+  EXPECT_EQ(other.status, 1) << other.out;
+  EXPECT_NE(other.out.find("differs"), std::string::npos) << other.out;
 }
 
 TEST(Cli, EveryCommandHasHelp) {

@@ -11,6 +11,7 @@
 #include "core/coord/decentralized.hpp"
 #include "maps/scenario_loader.hpp"
 #include "physics/follower.hpp"
+#include "physics/record.hpp"
 #include "physics/world.hpp"
 #include "tests/support/paths.hpp"
 #include "tests/support/replay_checker.hpp"
@@ -186,6 +187,23 @@ TEST(Physics, Example1MatchesItsGoldenTrajectory) {
 
 TEST(Physics, Example2MatchesItsGoldenTrajectory) {
   expectGolden("example-2.yaml", "example-2.txt");
+}
+
+TEST(Record, ARunMatchesItsRecordingAndAMovedPoseIsNamed) {
+  const auto p = maps::loadScenario(testing::libraryFile("example-1.yaml"));
+  const auto plan = core::coord::planDecentralized(p);
+  const std::string recorded = recordRun(p, simulatePlan(p, plan.events));
+  const std::string again = recordRun(p, simulatePlan(p, plan.events));
+  EXPECT_FALSE(compareRuns(recorded, again, 1e-3));
+  std::string moved = again;
+  const auto at = moved.find("pose 1.000000 robot r1 ");
+  ASSERT_NE(at, std::string::npos);
+  moved.replace(at + 23, 1, moved[at + 23] == '9' ? "8" : "9");  // first digit of x
+  const auto diff = compareRuns(recorded, moved, 1e-3);
+  ASSERT_TRUE(diff);
+  EXPECT_NE(diff->find("robot r1"), std::string::npos) << *diff;
+  EXPECT_TRUE(compareRuns(recorded, moved, 20.0) == std::nullopt) << "within a large tolerance";
+  EXPECT_TRUE(compareRuns(recorded, recorded.substr(0, recorded.size() / 2), 1e-3));
 }
 
 TEST(Physics, ABlockedRobotIsReportedNotLeftSpinning) {
