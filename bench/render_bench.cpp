@@ -52,12 +52,12 @@ void BM_RenderFrame1280x720(benchmark::State& state) {
   }
   const render::Timeline timeline(f.problem, f.events);
   render::Scene scene(f.problem, 1280, 720);
-  render::Image frame;
   double t = 0.0;
   for (auto _ : state) {
     scene.drawFrame(*ctx, timeline.at(t));
-    ctx->read(frame);
-    benchmark::DoNotOptimize(frame.rgb.data());
+    // The frame as the encoder takes it (RGBA, bottom row first).
+    const std::uint8_t* pixels = ctx->finish();
+    benchmark::DoNotOptimize(pixels);
     t += 1.0 / 30.0;
     if (t > timeline.duration()) t = 0.0;
   }
@@ -80,11 +80,9 @@ void BM_RenderAndEncode60Seconds(benchmark::State& state) {
     render::Scene scene(f.problem, 1280, 720);
     std::string why;
     auto video = render::VideoWriter::open("/tmp/lockstep-bench-60s.mp4", 1280, 720, 30, &why);
-    render::Image frame;
     for (int i = 0; i < 60 * 30; ++i) {
       scene.drawFrame(*ctx, timeline.at(std::fmod(i / 30.0, timeline.duration())));
-      ctx->read(frame);
-      video->write(frame);
+      video->write(ctx->finish());
     }
     video->close(&why);
   }

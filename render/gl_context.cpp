@@ -43,9 +43,9 @@ class OsmesaGl final : public GlContext {
     return true;
   }
   const char* name() const override { return "osmesa"; }
-  void read(Image& out) override {
-    glFinish();
-    toImage(buffer_.data(), width(), height(), out);
+  const std::uint8_t* finish() override {
+    glFinish();  // the rasterizer copies the frame into our buffer here
+    return buffer_.data();
   }
 
  private:
@@ -109,11 +109,11 @@ class EglGl final : public GlContext {
     return true;
   }
   const char* name() const override { return "egl"; }
-  void read(Image& out) override {
+  const std::uint8_t* finish() override {
     glFinish();
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, width(), height(), GL_RGBA, GL_UNSIGNED_BYTE, pixels_.data());
-    toImage(pixels_.data(), width(), height(), out);
+    return pixels_.data();
   }
 
  private:
@@ -135,6 +135,10 @@ std::unique_ptr<GlContext> make(int w, int h, std::string* why) {
 }
 
 }  // namespace
+
+void GlContext::read(Image& out) {
+  toImage(finish(), width_, height_, out);
+}
 
 // Mesa's software rasterizer keeps its own copy of the framebuffer, so copies go through GL.
 void GlContext::saveFrame() {

@@ -34,8 +34,11 @@ class GlContext {
   [[nodiscard]] virtual const char* name() const = 0;
   [[nodiscard]] int width() const { return width_; }
   [[nodiscard]] int height() const { return height_; }
-  /// Finishes drawing and copies the framebuffer into `out` (RGB, rows from the top).
-  virtual void read(Image& out) = 0;
+  /// Finishes drawing and returns the framebuffer: width * height RGBA pixels, rows from the
+  /// bottom (GL's order), valid until the next drawing call.
+  virtual const std::uint8_t* finish() = 0;
+  /// finish() converted into `out` (RGB, rows from the top).
+  void read(Image& out);
   /// Keeps a copy of the framebuffer (e.g. a static background drawn once).
   void saveFrame();
   /// Puts the copy kept by saveFrame back into the framebuffer (resets the projection).

@@ -129,9 +129,11 @@ RenderReport renderRun(const core::Problem& problem, const Motion& timeline, con
       static_cast<std::size_t>(std::ceil((timeline.duration() + 1.0) * def.fps)) + 1;
   for (std::size_t i = 0; i < count; ++i) {
     scene.drawFrame(*ctx, timeline.at(static_cast<double>(i) / def.fps));
-    ctx->read(frame);
-    if (def.frames) pngs.add(numbered(frameDir, "frame", i, 5), frame);
-    if (video && !video->write(frame)) {
+    if (def.frames) {
+      ctx->read(frame);
+      pngs.add(numbered(frameDir, "frame", i, 5), frame);
+    }
+    if (video && !video->write(ctx->finish())) {
       rep.error = "ffmpeg stopped taking frames";
       return rep;
     }

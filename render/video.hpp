@@ -12,8 +12,9 @@ namespace lockstep::render {
 /// Where an executable is found on PATH, or an empty path.
 std::filesystem::path findOnPath(const std::string& program);
 
-/// An MP4 (H.264, yuv420p) written by piping raw RGB frames into `ffmpeg`. Odd frame sizes are
-/// padded by one pixel (yuv420p needs even sizes).
+/// An MP4 (H.264, yuv420p) written by piping raw frames into `ffmpeg`: RGBA rows from the
+/// bottom, as GlContext::finish gives them (ffmpeg flips them, on its own core). Odd frame sizes
+/// are padded by one pixel (yuv420p needs even sizes).
 class VideoWriter {
  public:
   /// Starts ffmpeg; null (and `why`) when it is not installed or cannot start.
@@ -23,8 +24,8 @@ class VideoWriter {
   VideoWriter(const VideoWriter&) = delete;
   VideoWriter& operator=(const VideoWriter&) = delete;
 
-  /// Appends one frame of the size given to open.
-  bool write(const Image& frame);
+  /// Appends one frame of the size given to open: width * height RGBA pixels, bottom row first.
+  bool write(const std::uint8_t* rgbaBottomUp);
   /// Waits for ffmpeg; false (and `why`) when it failed.
   bool close(std::string* why);
 
