@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "render/gl_context.hpp"
 #include "render/render_run.hpp"
@@ -191,6 +192,29 @@ TEST(RenderRun, OddSizesAndFiguresWork) {
   const RenderReport v = renderRun(p, run(p), def);
   ASSERT_TRUE(v.ok) << v.error;
   EXPECT_GT(std::filesystem::file_size(*def.video), 0u) << "padded to even size for yuv420p";
+}
+
+TEST(RenderRun, TheSameScenarioRendersIdenticalFramesTwice) {
+  const auto p = testing::scenarioFromText(kScenario);
+  RenderDef def;
+  def.width = 160;
+  def.height = 96;
+  def.fps = 5;
+  def.outDir = scratch("lockstep-render-twice-a");
+  ASSERT_TRUE(renderRun(p, run(p), def).ok);
+  const auto first = def.outDir;
+  def.outDir = scratch("lockstep-render-twice-b");
+  ASSERT_TRUE(renderRun(p, run(p), def).ok);
+  std::size_t compared = 0;
+  for (const auto& e : std::filesystem::directory_iterator(first / "frames")) {
+    std::ifstream a(e.path(), std::ios::binary),
+        b(def.outDir / "frames" / e.path().filename(), std::ios::binary);
+    const std::string ba((std::istreambuf_iterator<char>(a)), {});
+    const std::string bb((std::istreambuf_iterator<char>(b)), {});
+    EXPECT_EQ(ba, bb) << e.path().filename();
+    ++compared;
+  }
+  EXPECT_EQ(compared, 21u);  // (3 s + 1 s) * 5 fps, both ends included
 }
 
 TEST(RenderRun, AMissingFfmpegIsAClearErrorAndPngsStillWork) {
