@@ -116,6 +116,13 @@ TEST(Cli, EveryCommandHasHelp) {
   const CliRun r = run("plan --help");
   EXPECT_EQ(r.status, 0);
   EXPECT_NE(r.out.find("--planner"), std::string::npos);
+  for (const char* cmd : {"simulate", "render", "map", "generate", "import-kiva"}) {
+    const CliRun h = run(std::string(cmd) + " --help");
+    EXPECT_EQ(h.status, 0) << cmd;
+    EXPECT_NE(h.out.find("usage: lockstep"), std::string::npos) << cmd << ": " << h.out;
+  }
+  EXPECT_NE(run("help simulate").out.find("--record"), std::string::npos);
+  EXPECT_NE(run("help render").out.find("--video"), std::string::npos);
 }
 
 }  // namespace
