@@ -5,7 +5,22 @@
 #include <string_view>
 #include <vector>
 
+#include "core/coord/decentralized.hpp"
+#include "core/model/plan_result.hpp"
+#include "core/model/problem.hpp"
+#include "core/search/joint_search.hpp"
+
 namespace lockstep::apps {
+
+/// Whether `name` is one of the planners: decentralized, centralized, selfish.
+bool isPlanner(const std::string& name);
+/// Why `planner` cannot take `problem` (only the decentralized planner handles disturbances),
+/// or an empty string.
+std::string plannerRefusal(const core::Problem& problem, const std::string& planner);
+/// Runs the named planner (`search` bounds centralized and selfish).
+core::PlanResult runPlanner(const core::Problem& problem, const std::string& planner,
+                            const core::search::SearchOptions& search,
+                            const core::coord::DecentralizedOptions& decentralized);
 
 /// `lockstep map info FILE` and `lockstep map show FILE --out PNG`.
 int runMap(const std::vector<std::string>& args);

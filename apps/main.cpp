@@ -10,7 +10,6 @@
 
 #include "apps/commands.hpp"
 #include "apps/plan_output.hpp"
-#include "core/baseline/centralized.hpp"
 #include "core/coord/decentralized.hpp"
 #include "maps/scenario_loader.hpp"
 
@@ -127,16 +126,15 @@ int runPlan(const std::vector<std::string>& args) {
     }
   }
   if (scenario.empty()) return usageError("plan needs a SCENARIO file", kPlanHelp);
-  if (planner != "centralized" && planner != "selfish" && planner != "decentralized")
+  if (!apps::isPlanner(planner))
     return usageError(
         "unknown planner '" + planner + "' (expected decentralized, centralized or selfish)",
         kPlanHelp);
 
   try {
     const core::Problem problem = maps::loadScenario(scenario);
-    if (planner != "decentralized" && !problem.disturbances.empty())
-      return usageError("the scenario has disturbances; only --planner decentralized handles them",
-                        kPlanHelp);
+    if (const std::string why = apps::plannerRefusal(problem, planner); !why.empty())
+      return usageError(why, kPlanHelp);
     std::ofstream traceFile;
     if (!tracePath.empty()) {
       traceFile.open(tracePath, std::ios::binary | std::ios::trunc);
@@ -144,10 +142,7 @@ int runPlan(const std::vector<std::string>& args) {
         return usageError("cannot write the trace file '" + tracePath + "'", kPlanHelp);
       dopt.trace = [&traceFile](const std::string& line) { traceFile << line << '\n'; };
     }
-    const core::PlanResult result =
-        planner == "centralized" ? core::baseline::planCentralized(problem, opt)
-        : planner == "selfish"   ? core::baseline::planSelfish(problem, opt)
-                                 : core::coord::planDecentralized(problem, dopt);
+    const core::PlanResult result = apps::runPlanner(problem, planner, opt, dopt);
     std::cout << (json ? apps::planJson(problem, result) : apps::planText(problem, result));
     return result.satisfied ? kExitSatisfied : kExitUnsatisfied;
   } catch (const maps::LoadError& e) {

@@ -5,8 +5,6 @@
 #include <iostream>
 
 #include "apps/commands.hpp"
-#include "core/baseline/centralized.hpp"
-#include "core/coord/decentralized.hpp"
 #include "maps/scenario_loader.hpp"
 #include "physics/follower.hpp"
 #include "render/render_run.hpp"
@@ -84,7 +82,7 @@ int runRender(const std::vector<std::string>& args) {
         def.fps = static_cast<int>(*n);
       } else if (a == "--planner") {
         planner = *v;
-        if (planner != "decentralized" && planner != "centralized" && planner != "selfish")
+        if (!isPlanner(planner))
           return usageError("unknown planner '" + planner + "'", kRenderHelp);
       } else {
         if (*v == "auto")
@@ -111,15 +109,12 @@ int runRender(const std::vector<std::string>& args) {
                       kRenderHelp);
   try {
     const core::Problem problem = maps::loadScenario(scenario);
-    if (planner != "decentralized" && !problem.disturbances.empty())
-      return usageError("the scenario has disturbances; only --planner decentralized handles them",
-                        kRenderHelp);
+    if (const std::string why = plannerRefusal(problem, planner); !why.empty())
+      return usageError(why, kRenderHelp);
     core::coord::DecentralizedOptions dopt;
     dopt.strictThesis = strict;
     const core::PlanResult plan =
-        planner == "centralized" ? core::baseline::planCentralized(problem)
-        : planner == "selfish"   ? core::baseline::planSelfish(problem)
-                                 : core::coord::planDecentralized(problem, dopt);
+        runPlanner(problem, planner, core::search::defaultSearchOptions(), dopt);
     const bool bar = ::isatty(2) != 0;
     if (bar)
       def.progress = [](double f) {

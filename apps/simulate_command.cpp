@@ -8,8 +8,6 @@
 
 #include "apps/commands.hpp"
 #include "apps/plan_output.hpp"
-#include "core/baseline/centralized.hpp"
-#include "core/coord/decentralized.hpp"
 #include "maps/scenario_loader.hpp"
 #include "physics/follower.hpp"
 #include "physics/record.hpp"
@@ -72,7 +70,7 @@ int runSimulate(const std::vector<std::string>& args) {
           return usageError("--tolerance needs metres, not '" + v + "'", kSimulateHelp);
       } else if (a == "--planner") {
         planner = v;
-        if (planner != "decentralized" && planner != "centralized" && planner != "selfish")
+        if (!isPlanner(planner))
           return usageError("unknown planner '" + planner + "'", kSimulateHelp);
       } else {
         const auto n = parseInt(v);
@@ -93,15 +91,12 @@ int runSimulate(const std::vector<std::string>& args) {
     return usageError("simulate needs --out DIR (or --record / --compare FILE)", kSimulateHelp);
   try {
     const core::Problem problem = maps::loadScenario(scenario);
-    if (planner != "decentralized" && !problem.disturbances.empty())
-      return usageError("the scenario has disturbances; only --planner decentralized handles them",
-                        kSimulateHelp);
+    if (const std::string why = plannerRefusal(problem, planner); !why.empty())
+      return usageError(why, kSimulateHelp);
     core::coord::DecentralizedOptions dopt;
     dopt.strictThesis = strict;
     const core::PlanResult plan =
-        planner == "centralized" ? core::baseline::planCentralized(problem)
-        : planner == "selfish"   ? core::baseline::planSelfish(problem)
-                                 : core::coord::planDecentralized(problem, dopt);
+        runPlanner(problem, planner, core::search::defaultSearchOptions(), dopt);
     const physics::SimulationResult sim = physics::simulatePlan(problem, plan.events, def);
     core::PlanResult physical;
     physical.planner = plan.planner;

@@ -148,19 +148,6 @@ void GlContext::saveFrame() {
   glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, saved_.data());
 }
 
-void GlContext::restoreFrame() {
-  if (saved_.empty()) return;
-  glViewport(0, 0, width_, height_);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrtho(0, width_, 0, height_, -1, 1);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-  glRasterPos2i(0, 0);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glDrawPixels(width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, saved_.data());
-}
-
 void GlContext::restoreRects(const std::vector<PixelRect>& rects) {
   if (saved_.empty()) return;
   glViewport(0, 0, width_, height_);

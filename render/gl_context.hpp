@@ -41,8 +41,6 @@ class GlContext {
   void read(Image& out);
   /// Keeps a copy of the framebuffer (e.g. a static background drawn once).
   void saveFrame();
-  /// Puts the copy kept by saveFrame back into the framebuffer (resets the projection).
-  void restoreFrame();
   /// Puts back only these parts of the copy (clipped to the frame; resets the projection).
   void restoreRects(const std::vector<PixelRect>& rects);
 

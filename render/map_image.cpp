@@ -6,16 +6,7 @@
 
 #include <stb_image_write.h>
 
-// stb_easy_font is header-only and all-static; keep its warnings out of ours.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wold-style-cast"
-#pragma GCC diagnostic ignored "-Wsign-compare"
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
-#pragma GCC diagnostic ignored "-Wshadow"
-#pragma GCC diagnostic ignored "-Wconversion"
-#include <stb_easy_font.h>
-#pragma GCC diagnostic pop
+#include "render/easy_font.hpp"
 
 namespace lockstep::render {
 namespace {
