@@ -2,14 +2,11 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "core/baseline/centralized.hpp"
 #include "core/coord/decentralized.hpp"
 #include "core/coord/ordering.hpp"
 #include "core/plan/robot_plan.hpp"
-#include "maps/generator.hpp"
 #include "maps/scenario_loader.hpp"
 #include "tests/support/paths.hpp"
 #include "tests/support/replay_checker.hpp"
@@ -113,23 +110,10 @@ TEST(Decentralized, EveryTestVectorRunIsValidAndCloseToTheOptimum) {
 }
 
 TEST(Decentralized, GeneratedScenariosAreValidWithMedianCostWithinTenPercent) {
-  const auto mapText = std::string("grid: |\n  .....\n  .#.#.\n  .....\n  .#...\n  .....\n");
-  const auto tmp = std::filesystem::temp_directory_path() / "lockstep-dec-gen";
-  std::filesystem::create_directories(tmp);
-  std::ofstream(tmp / "m.yaml") << mapText;
   std::vector<double> ratios;
   for (std::uint64_t seed = 1; seed <= 24; ++seed) {
-    maps::GenerateOptions g;
-    g.robots = 2 + seed % 2;
-    g.objects = 1 + seed % 3;
-    g.mix = true;
-    g.seed = seed;
-    const std::string text = maps::generateScenario(
-        maps::loadScenarioFromString("map: m.yaml\nrobots: [{name: x, start: p1}]\n",
-                                     (tmp / "probe.yaml").string(), tmp)
-            .workspace,
-        "m.yaml", g);
-    const auto p = maps::loadScenarioFromString(text, (tmp / "s.yaml").string(), tmp);
+    const auto p = testing::generatedScenario(".....\n.#.#.\n.....\n.#...\n.....", 2 + seed % 2,
+                                              1 + seed % 3, seed);
     const auto c = core::baseline::planCentralized(p);
     if (!c.satisfied) continue;
     const auto r = planDecentralized(p);

@@ -9,7 +9,6 @@
 
 #include "core/baseline/centralized.hpp"
 #include "core/coord/decentralized.hpp"
-#include "maps/generator.hpp"
 #include "maps/scenario_loader.hpp"
 #include "physics/follower.hpp"
 #include "physics/record.hpp"
@@ -90,18 +89,9 @@ TEST(Physics, ThesisExamplesAndTheSmallWarehouseRunPhysically) {
 TEST(Physics, GeneratedScenariosRunPhysicallyAndSatisfyEverySpec) {
   // Small crowded grids with mixed specs: the physical run of each decentralized plan replays
   // legally, satisfies every spec, keeps robots apart and out of walls.
-  const std::string grid = "map: {grid: \".....\\n.#.#.\\n.....\\n.#...\\n.....\"}\n";
-  const auto probe =
-      maps::loadScenarioFromString(grid + "robots: [{name: x, start: p1}]\n", "probe.yaml", ".");
   for (std::uint64_t seed = 1; seed <= 12; ++seed) {
-    maps::GenerateOptions g;
-    g.robots = 2 + seed % 2;
-    g.objects = 1 + seed % 3;
-    g.mix = true;
-    g.seed = seed;
-    std::string text = maps::generateScenario(probe.workspace, "inline", g);
-    text.replace(text.find("map: inline"), 11, grid.substr(0, grid.size() - 1));
-    const auto p = maps::loadScenarioFromString(text, "generated.yaml", ".");
+    const auto p = testing::generatedScenario(".....\n.#.#.\n.....\n.#...\n.....", 2 + seed % 2,
+                                              1 + seed % 3, seed);
     const auto plan = core::coord::planDecentralized(p);
     ASSERT_TRUE(plan.satisfied) << "seed " << seed << ": " << plan.reason;
     SCOPED_TRACE("seed " + std::to_string(seed));

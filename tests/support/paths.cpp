@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 
+#include "maps/generator.hpp"
 #include "maps/scenario_loader.hpp"
 
 namespace lockstep::testing {
@@ -17,6 +18,22 @@ std::filesystem::path sharedDir() {
 
 core::Problem scenarioFromText(const std::string& yaml) {
   return maps::loadScenarioFromString(yaml, "test.yaml", sourceDir());
+}
+
+core::Problem generatedScenario(const std::string& grid, std::size_t robots, std::size_t objects,
+                                std::uint64_t seed) {
+  std::string escaped;
+  for (char c : grid) escaped += c == '\n' ? std::string("\\n") : std::string(1, c);
+  const std::string map = "map: {grid: \"" + escaped + "\"}";
+  const core::Problem probe = scenarioFromText(map + "\nrobots: [{name: x, start: p1}]\n");
+  maps::GenerateOptions g;
+  g.robots = robots;
+  g.objects = objects;
+  g.mix = true;
+  g.seed = seed;
+  std::string text = maps::generateScenario(probe.workspace, "inline", g);
+  text.replace(text.find("map: inline"), 11, map);
+  return scenarioFromText(text);
 }
 
 std::filesystem::path libraryFile(const std::string& name) {

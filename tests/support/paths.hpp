@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 
@@ -13,6 +14,10 @@ std::filesystem::path sourceDir();
 std::filesystem::path sharedDir();
 /// Loads a scenario from text, as if it were the file `test.yaml` in the repository's top folder.
 core::Problem scenarioFromText(const std::string& yaml);
+/// A scenario made by the scenario generator (mixed specs) on an inline grid, e.g.
+/// ".....\n.#.#.\n.....": the same arguments give the same scenario.
+core::Problem generatedScenario(const std::string& grid, std::size_t robots, std::size_t objects,
+                                std::uint64_t seed);
 /// A scenario of the project's library, e.g. libraryFile("example-1.yaml").
 std::filesystem::path libraryFile(const std::string& name);
 
