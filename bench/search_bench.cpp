@@ -10,10 +10,9 @@ namespace {
 using namespace lockstep;
 namespace ltl = lockstep::core::ltl;
 
-// 5x5 free grid, 3 robots, 1 object. r1 wants o1 to lie in p13 before anything else and, at
-// that moment, to be in p25 itself, then to come back to p1: since o1 can only lie in p13 after
-// a drop there, while r1 is in p25 nobody can satisfy it, but neither the automaton nor the map
-// tells, so the search explores every reachable joint state.
+// 5x5 free grid, 3 robots, 1 object. r1 wants o1 to arrive in p13 while it stands in p25
+// itself, then to come back to p1: another robot must carry o1 to p13 and drop it at the right
+// moment. The optimum (22) lies deep, so Dijkstra stores most of the reachable joint states.
 const char* kExhaustive = R"yaml(
 name: bench-5x5-exhaustive
 map: {grid: ".....\n.....\n.....\n.....\n....."}

@@ -425,7 +425,7 @@ ltl::Atom RobotAgent::atomOf(const plan::Action& a) const {
 }
 
 bool RobotAgent::busy() const {
-  return !helpGoals_.empty() || helped_ != Helped::No;
+  return !helpGoals_.empty() || helped_ != Helped::No || inFlight_.has_value();
 }
 
 void RobotAgent::fail(std::string why) {
@@ -597,7 +597,7 @@ RobotAgent::SearchOutcome RobotAgent::searchGoals(const std::vector<ltl::Atom>& 
 }
 
 void RobotAgent::answerHelp(const Message& m) {
-  if (!config_.helping || m.from == self_) return;
+  if (!config_.helping || m.from == self_ || inFlight_) return;
   if (status_ != Status::Active && status_ != Status::Idle) return;
   const Costs& w = problem_.robot(self_).costs;
   const RegionId here = view_.robotAt[self_.index()];
@@ -805,18 +805,30 @@ bool RobotAgent::execute(const std::vector<ltl::Atom>& goals, const ActFn& act) 
     runObjects_ = std::move(s.objects);
     runPos_ = 0;
     runValid_ = true;
+    ++runId_;
     if (run_.empty()) {
       runValid_ = false;
       return false;
     }
   }
   const Event e = run_[runPos_];
-  if (auto err = act(e)) {
+  const ActResult r = act(e);
+  if (r.kind == ActResult::Kind::Refused) {
     runValid_ = false;
-    waiting_ = "could not " + describe(problem_, e) + ": " + *err;
+    waiting_ = "could not " + describe(problem_, e) + ": " + r.why;
     return false;
   }
+  if (r.kind == ActResult::Kind::Started) {
+    inFlight_ = e;
+    inFlightRun_ = runId_;
+    return true;
+  }
   ++runPos_;
+  took(e);
+  return true;
+}
+
+void RobotAgent::took(const Event& e) {
   Message m;
   m.kind = Message::Kind::Transition;
   m.from = self_;
@@ -825,10 +837,39 @@ bool RobotAgent::execute(const std::vector<ltl::Atom>& goals, const ActFn& act) 
   see(e);
   bus_.publish(std::move(m));
   progress();
-  return true;
+}
+
+void RobotAgent::completed(const Event& e) {
+  assert(e.robot == self_ && "an agent hears of its own events");
+  const bool planned = inFlight_ && *inFlight_ == e;
+  if (planned && runValid_ && inFlightRun_ == runId_ && runPos_ < run_.size() && run_[runPos_] == e)
+    ++runPos_;
+  else
+    runValid_ = false;  // a detour, or the run changed meanwhile: search again from here
+  if (planned) inFlight_.reset();
+  took(e);
+  if (status_ == Status::Active && dfa_.dead(q_))
+    fail("the spec of " + problem_.robot(self_).name + " was violated by its own " +
+         describe(problem_, e));
+}
+
+void RobotAgent::aborted(const std::string& why) {
+  inFlight_.reset();
+  runValid_ = false;
+  waiting_ = why;
+}
+
+bool RobotAgent::acceptsDetour(RegionId to) {
+  if (status_ == Status::Gone || status_ == Status::Failed) return false;
+  TeamState next = view_;
+  const RegionId here = view_.robotAt[self_.index()];
+  if (applyEvent(problem_, next, Event{self_, ActionKind::Move, here, to, ObjectId()}))
+    return false;
+  return !dfa_.dead(dfa_.step(q_, letterOf(store_, dfa_, self_, next)));
 }
 
 bool RobotAgent::step(const ActFn& act) {
+  if (inFlight_) return false;
   waiting_.clear();
   if (status_ == Status::Gone || status_ == Status::Failed || status_ == Status::ShutDown)
     return false;
@@ -866,7 +907,8 @@ bool RobotAgent::step(const ActFn& act) {
 }
 
 void RobotAgent::solicit() {
-  if (!config_.helping || status_ != Status::Active || pos_ >= plan_.actions.size()) return;
+  if (!config_.helping || status_ != Status::Active || pos_ >= plan_.actions.size() || inFlight_)
+    return;
   const plan::Action a = plan_.actions[pos_];
   if (!a.onObject() || requestedFor_ == a.index || helped_ != Helped::No) return;
   if (!mayStart(a, true)) return;

@@ -39,8 +39,19 @@ struct AgentConfig {
   std::size_t specSearchStates = 200'000;
 };
 
-/// Carries out an event in the world; returns why it could not, or nothing on success.
-using ActFn = std::function<std::optional<std::string>(const Event&)>;
+/// What became of an event an agent handed to the world.
+struct ActResult {
+  enum class Kind : std::uint8_t {
+    Done,     ///< it took effect at once
+    Started,  ///< it is under way; the agent hears of it by completed() or aborted()
+    Refused,  ///< it cannot happen now (`why` says why)
+  };
+  Kind kind = Kind::Done;
+  std::string why;
+};
+
+/// Carries out an event in the world, at once or by starting it.
+using ActFn = std::function<ActResult(const Event&)>;
 
 /// One robot of the team (thesis Sections 4-5): it plans alone, takes part in ordering, and
 /// executes its actions (Alg. 4) while helping and being helped (Alg. 5). It knows the problem
@@ -71,6 +82,18 @@ class RobotAgent final : public Endpoint {
   bool step(const ActFn& act);
   /// The robot leaves the team (it has already dropped what it carried).
   void leave();
+
+  /// An event of this robot took effect in the world: the action it started, or a move it
+  /// made only to get out of someone's way. The agent updates its view and automaton, tells
+  /// the team (a synchronized transition) and goes on from there.
+  void completed(const Event& e);
+  /// The action it started was given up (e.g. to resolve a standoff); it did not take effect.
+  void aborted(const std::string& why);
+  /// The event under way, if any.
+  [[nodiscard]] const std::optional<Event>& inFlight() const { return inFlight_; }
+  /// Whether a move to neighbouring region `to`, made only to get out of the way, keeps the
+  /// robot's spec satisfiable.
+  [[nodiscard]] bool acceptsDetour(RegionId to);
 
   void onMessage(const Message& m) override;
 
@@ -111,6 +134,7 @@ class RobotAgent final : public Endpoint {
   double requestCost(const plan::Action& a);
   void answerHelp(const Message& m);
   bool execute(const std::vector<ltl::Atom>& goals, const ActFn& act);
+  void took(const Event& e);  // an own event took effect
   void fail(std::string why);
   [[nodiscard]] std::vector<ObjectId> currentLocks() const;
 
@@ -149,6 +173,9 @@ class RobotAgent final : public Endpoint {
   std::vector<ObjectId> runObjects_;
   std::size_t runPos_ = 0;
   bool runValid_ = false;
+  std::uint64_t runId_ = 0;         // changes whenever run_ is searched again
+  std::optional<Event> inFlight_;   // started, not yet taken effect
+  std::uint64_t inFlightRun_ = 0;   // runId_ when it started
   std::uint32_t requestedFor_ = 0;  // action index help was asked for (0: none)
   std::vector<Message> offers_;
   enum class Helped : std::uint8_t { No, Delegated, Partial } helped_ = Helped::No;

@@ -1,6 +1,7 @@
 #include "core/coord/decentralized.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <chrono>
 #include <memory>
 
@@ -12,9 +13,10 @@ namespace {
 
 class Executor {
  public:
-  Executor(const Problem& p, const DecentralizedOptions& opt)
+  Executor(const Problem& p, const DecentralizedOptions& opt, ActionWorld* world)
       : p_(p),
         opt_(opt),
+        physical_(world),
         world_(TeamState::initial(p)),
         agents_(p.robots.size()),
         bus_(
@@ -75,9 +77,51 @@ class Executor {
     for (RobotId r : m) agents_[r.index()]->clearReorder();
   }
 
-  std::optional<std::string> act(const Event& e) {
-    if (auto err = applyEvent(p_, world_, e)) return err;
+  ActResult act(const Event& e) {
+    if (physical_) {
+      TeamState after = world_;
+      if (auto err = applyEvent(p_, after, e)) return {ActResult::Kind::Refused, *err};
+      physical_->start(e, world_);
+      return {ActResult::Kind::Started, {}};
+    }
+    if (auto err = applyEvent(p_, world_, e)) return {ActResult::Kind::Refused, *err};
     events_.push_back(e);
+    return {};
+  }
+
+  bool reorderWanted() const {
+    for (const auto& b : agents_)
+      if (b && b->wantsReorder()) return true;
+    return false;
+  }
+
+  // Closed loop: waits for the world and takes what happened into the discrete state.
+  std::optional<std::string> await() {
+    const WorldProgress prog = physical_->advance(world_, [this](RobotId r, RegionId to) {
+      RobotAgent* a = r.index() < agents_.size() ? agents_[r.index()].get() : nullptr;
+      return a != nullptr && a->acceptsDetour(to);
+    });
+    for (const WorldProgress::Abort& ab : prog.aborted)
+      if (RobotAgent* a = agents_[ab.robot.index()].get()) a->aborted(ab.why);
+    for (const Event& e : prog.ready) {
+      RobotAgent* a = agents_[e.robot.index()].get();
+      if (!a) {
+        physical_->reject(e);
+        continue;
+      }
+      if (auto err = applyEvent(p_, world_, e)) {
+        physical_->reject(e);
+        if (a->inFlight() && *a->inFlight() == e)
+          a->aborted("could not " + describe(p_, e) + ": " + *err);
+        continue;
+      }
+      events_.push_back(e);
+      physical_->commit(e);
+      a->completed(e);
+      bus_.flush();
+      if (disturb() || reorderWanted()) reorder();
+    }
+    if (!prog.failure.empty()) return prog.failure;
     return std::nullopt;
   }
 
@@ -88,6 +132,7 @@ class Executor {
            p_.disturbances[nextDisturbance_].after <= events_.size()) {
       const Disturbance& d = p_.disturbances[nextDisturbance_++];
       applyDisturbance(world_, d);
+      if (physical_) physical_->disturbed(d, world_);
       changed = true;
       switch (d.kind) {
         case Disturbance::Kind::Leave: {
@@ -97,7 +142,9 @@ class Executor {
             // The leaving robot puts down what it carries, in its region.
             const RegionId here = world_.robotAt[d.robot.index()];
             Event drop{d.robot, ActionKind::Drop, here, here, held};
-            [[maybe_unused]] auto err = act(drop);
+            [[maybe_unused]] auto err = applyEvent(p_, world_, drop);
+            assert(!err && "a robot can always put down what it carries");
+            events_.push_back(drop);
             Message m;
             m.kind = Message::Kind::Transition;
             m.from = d.robot;
@@ -156,10 +203,13 @@ class Executor {
     reorder();
     std::size_t maxRounds = opt_.maxRounds;
     if (maxRounds == 0) maxRounds = 1000 + 20 * p_.workspace.regionCount() + 100 * p_.robots.size();
+    // In closed loop a round ends when the world reports progress, often one event.
+    if (physical_ && opt_.maxRounds == 0) maxRounds *= p_.robots.size() + 1;
     std::size_t stalls = 0;
     for (std::size_t round = 0; round < maxRounds; ++round) {
       if (auto why = failure()) return *why;
-      if (allDone() && nextDisturbance_ >= p_.disturbances.size()) return {};
+      const bool moving = physical_ && physical_->busy();
+      if (allDone() && !moving && nextDisturbance_ >= p_.disturbances.size()) return {};
       bool acted = false;
       for (auto& a : agents_)
         if (a) {
@@ -174,10 +224,11 @@ class Executor {
         a->step([this](const Event& e) { return act(e); });
         bus_.flush();
         if (events_.size() != before) acted = true;
-        bool again = false;
-        for (const auto& b : agents_)
-          if (b && b->wantsReorder()) again = true;
-        if (again) reorder();
+        if (reorderWanted()) reorder();
+      }
+      if (physical_ && physical_->busy()) {
+        if (auto why = await()) return *why;
+        continue;
       }
       if (disturb()) {
         reorder();
@@ -223,6 +274,7 @@ class Executor {
 
   const Problem& p_;
   DecentralizedOptions opt_;
+  ActionWorld* physical_;  // null: events take effect at once
   TeamState world_;
   std::vector<std::unique_ptr<RobotAgent>> agents_;
   std::vector<Event> events_;
@@ -236,7 +288,12 @@ class Executor {
 }  // namespace
 
 PlanResult planDecentralized(const Problem& problem, const DecentralizedOptions& options) {
-  return Executor(problem, options).run();
+  return Executor(problem, options, nullptr).run();
+}
+
+PlanResult runDecentralized(const Problem& problem, ActionWorld& world,
+                            const DecentralizedOptions& options) {
+  return Executor(problem, options, &world).run();
 }
 
 }  // namespace lockstep::core::coord

@@ -4,6 +4,7 @@
 #include <functional>
 #include <string>
 
+#include "core/coord/action_world.hpp"
 #include "core/coord/agent.hpp"
 #include "core/model/plan_result.hpp"
 #include "core/model/problem.hpp"
@@ -30,5 +31,13 @@ inline DecentralizedOptions defaultDecentralizedOptions() {
 /// objects). Deterministic: the same problem and options give the same run.
 PlanResult planDecentralized(const Problem& problem,
                              const DecentralizedOptions& options = defaultDecentralizedOptions());
+
+/// The same executor in closed loop with a world where actions take time (a physics
+/// simulation): each agent starts its next event when it may, and the team hears of it when
+/// the world reports it done; events are taken into the discrete state one at a time, in the
+/// order they happen, so the result is a legal run. Moves the world makes a robot do to get
+/// out of the way are events of the run (and count in its cost).
+PlanResult runDecentralized(const Problem& problem, ActionWorld& world,
+                            const DecentralizedOptions& options = defaultDecentralizedOptions());
 
 }  // namespace lockstep::core::coord
