@@ -9,6 +9,7 @@
 #include "apps/commands.hpp"
 #include "apps/plan_output.hpp"
 #include "maps/scenario_loader.hpp"
+#include "physics/closed_loop.hpp"
 #include "physics/follower.hpp"
 #include "physics/record.hpp"
 
@@ -16,9 +17,15 @@ namespace lockstep::apps {
 
 const char* const kSimulateHelp = R"(usage: lockstep simulate SCENARIO --out DIR [options]
 
-Plans the scenario, then carries the plan out with Box2D bodies: robots are discs driven by
-force-limited controllers (max_speed, max_accel), objects are welded to the robot that picks
-them. Writes DIR/events.json (the contract's JSON, each event with its time "t" in seconds, in
+Runs the scenario with Box2D bodies: robots are discs driven by force-limited controllers
+(max_speed, max_accel), objects are welded to the robot that picks them. With the
+decentralized planner (the default) the agents' executor runs in closed loop with the
+physical world: an action starts a controller, and the team hears of it (a synchronized
+transition) when the robot's centre enters the next cell or the object is attached or
+released. Robots slow down for robots in their way; in a standoff the robot in the way moves
+aside (a real move: an event of the run, counted in the cost) or the one of lower priority
+gives its action up and backs off. Other planners plan first; their plan is then carried out
+by dependencies (each robot in its own order, picks and drops in the plan's order). Writes DIR/events.json (the contract's JSON, each event with its time "t" in seconds, in
 the order the events took effect physically) and DIR/trajectory.csv (t,kind,name,x,y,holder
 every 0.1 s), and prints a summary.
 
@@ -26,7 +33,9 @@ options:
   --out DIR          where events.json and trajectory.csv go (required)
   --planner NAME     decentralized (default), centralized or selfish
   --strict-thesis    decentralized planner as in the thesis
-  --max-time S       stop after S simulated seconds (default 30 s + 3 s per planned event)
+  --open-loop        decentralized: plan first, then carry the plan out by dependencies
+  --max-time S       stop after S simulated seconds (default: 30 s + 3 s per planned event;
+                     in closed loop 30 s + 3 s per region and 30 s per robot)
   --record FILE      store the run (events and poses) in FILE
   --compare FILE     run again and compare with a stored run: exit 0 when they match, 1 with
                      the first difference named
@@ -43,7 +52,7 @@ int runSimulate(const std::vector<std::string>& args) {
   std::string scenario, planner = "decentralized";
   std::filesystem::path out, record, compare;
   double tolerance = 0.001;
-  bool strict = false;
+  bool strict = false, openLoop = false;
   physics::SimulationDef def;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -52,6 +61,8 @@ int runSimulate(const std::vector<std::string>& args) {
       return 0;
     } else if (a == "--strict-thesis") {
       strict = true;
+    } else if (a == "--open-loop") {
+      openLoop = true;
     } else if (a == "--out" || a == "--planner" || a == "--max-time" || a == "--record" ||
                a == "--compare" || a == "--tolerance") {
       if (i + 1 >= args.size() || args[i + 1].empty())
@@ -95,15 +106,29 @@ int runSimulate(const std::vector<std::string>& args) {
       return usageError(why, kSimulateHelp);
     core::coord::DecentralizedOptions dopt;
     dopt.strictThesis = strict;
-    const core::PlanResult plan =
-        runPlanner(problem, planner, core::search::defaultSearchOptions(), dopt);
-    const physics::SimulationResult sim = physics::simulatePlan(problem, plan.events, def);
+    const bool closedLoop = planner == "decentralized" && !openLoop;
+    core::PlanResult plan;
+    physics::SimulationResult sim;
+    if (closedLoop) {
+      physics::ClosedLoopResult run = physics::runClosedLoop(problem, dopt, def);
+      plan = std::move(run.plan);
+      sim = std::move(run.simulation);
+    } else {
+      plan = runPlanner(problem, planner, core::search::defaultSearchOptions(), dopt);
+      sim = physics::simulatePlan(problem, plan.events, def);
+    }
     core::PlanResult physical;
     physical.planner = plan.planner;
     physical.events = sim.events;
     core::scoreRun(problem, physical);
     physical.seconds = sim.wallSeconds;
-    if (!plan.satisfied) {
+    if (closedLoop) {
+      if (!plan.satisfied || !plan.reason.empty()) {
+        physical.satisfied = false;
+        physical.reason =
+            plan.reason.empty() ? "the run ended before every spec held" : plan.reason;
+      }
+    } else if (!plan.satisfied) {
       physical.satisfied = false;
       physical.reason = "the plan does not satisfy every spec: " + plan.reason;
     } else if (!sim.finished) {

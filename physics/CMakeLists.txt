@@ -7,7 +7,9 @@ endif()
 
 add_library(lockstep_physics
   world.cpp
+  controller.cpp
   follower.cpp
+  closed_loop.cpp
   record.cpp
 )
 add_library(lockstep::physics ALIAS lockstep_physics)

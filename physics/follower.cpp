@@ -1,5 +1,7 @@
 #include "physics/follower.hpp"
 
+#include "physics/controller.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -25,7 +27,6 @@ SimulationResult simulatePlan(const core::Problem& p, const std::vector<core::Ev
   SimulationResult res;
   World world(p, def.world);
   const core::Workspace& ws = p.workspace;
-  const core::Box bounds = ws.bounds();
   const double s = ws.cellSize();
   const core::PhysicsParams& ph = p.physics;
   const std::size_t nr = p.robots.size(), no = p.objects.size();
@@ -63,11 +64,7 @@ SimulationResult simulatePlan(const core::Problem& p, const std::vector<core::Ev
   };
   disturb();
 
-  auto cellAt = [&](Vec at) -> std::optional<core::RegionId> {
-    const int col = static_cast<int>(std::floor((at.first - bounds.minX) / s));
-    const int row = static_cast<int>(std::floor((bounds.maxY - at.second) / s));
-    return ws.regionAt({row, col});
-  };
+  auto cellAt = [&](Vec at) { return physics::cellAt(ws, at); };
   auto startable = [&](std::size_t k) {
     if (firstOpenObject < k) return false;  // an earlier pick or drop is still to come
     if (plan[k].kind != core::ActionKind::Move && firstOpen < k) return false;
@@ -128,12 +125,7 @@ SimulationResult simulatePlan(const core::Problem& p, const std::vector<core::Ev
             ++c.next;
             continue;
           }
-          const Vec from = ws.centre(e.from), to = ws.centre(e.to);
-          const double dx = to.first - from.first, dy = to.second - from.second;
-          const double len = std::hypot(dx, dy);
-          // Right of the direction of travel: (dy, -dx).
-          target = {to.first + def.laneOffset * s * dy / len,
-                    to.second - def.laneOffset * s * dx / len};
+          target = laneTarget(ws, e.from, e.to, def.laneOffset);
         } else {
           const Vec spot =
               e.kind == core::ActionKind::Pick ? world.objectPosition(e.object) : ws.centre(e.from);
@@ -172,16 +164,7 @@ SimulationResult simulatePlan(const core::Problem& p, const std::vector<core::Ev
           break;
         }
       }
-      Vec v{0.0, 0.0};
-      if (active) {
-        const double dx = target.first - at.first, dy = target.second - at.second;
-        const double dist = std::hypot(dx, dy);
-        if (dist > 1e-6) {
-          const double speed = std::min(ph.maxSpeed, std::sqrt(2.0 * ph.maxAccel * dist));
-          v = {dx / dist * speed, dy / dist * speed};
-        }
-      }
-      world.drive(id, v);
+      world.drive(id, active ? approach(at, target, ph) : Vec{0.0, 0.0});
     }
     if (!res.reason.empty()) break;
     world.step();

@@ -69,8 +69,8 @@ class DelayWorld final : public ActionWorld {
 };
 
 TEST(ClosedLoop, ThesisExamplesSatisfyEverySpecWhenActionsTakeTime) {
-  for (const char* name : {"example-1.yaml", "example-2.yaml", "example-3.yaml",
-                           "warehouse-small.yaml"}) {
+  for (const char* name :
+       {"example-1.yaml", "example-2.yaml", "example-3.yaml", "warehouse-small.yaml"}) {
     const auto p = maps::loadScenario(testing::libraryFile(name));
     DelayWorld world(3);
     const auto r = core::coord::runDecentralized(p, world);
@@ -109,8 +109,7 @@ TEST(ClosedLoop, UnitDelaysGiveAValidRunOnGeneratedScenarios) {
 TEST(ClosedLoop, SameWorldGivesTheSameRun) {
   const auto p = maps::loadScenario(testing::libraryFile("example-3.yaml"));
   DelayWorld a(3), b(3);
-  EXPECT_EQ(core::coord::runDecentralized(p, a).events,
-            core::coord::runDecentralized(p, b).events);
+  EXPECT_EQ(core::coord::runDecentralized(p, a).events, core::coord::runDecentralized(p, b).events);
 }
 
 }  // namespace
