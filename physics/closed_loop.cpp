@@ -27,7 +27,11 @@ struct RobotState {
   double holdUntil = 0.0;       // seconds; keeps still until then after giving an action up
   ProgressWatch watch;
   bool resolving = false;  // a standoff resolution was tried for the current stall
-  Vec heading{0.0, 0.0};   // unit direction of the last commanded velocity
+  // After stepping aside for robot `yieldTo`, wait while it is in or heading into `vacated`.
+  std::optional<std::size_t> yieldTo;
+  RegionId vacated;
+  double yieldSince = 0.0;
+  Vec heading{0.0, 0.0};  // unit direction of the last commanded velocity
 };
 
 }  // namespace
@@ -97,7 +101,9 @@ struct PhysicalWorld::Impl {
   [[nodiscard]] Vec target(std::size_t r) const {
     const RobotState& s = robots[r];
     const Event& e = s.event;
-    if (e.kind == ActionKind::Move) return laneTarget(p.workspace, e.from, e.to, def.laneOffset);
+    if (e.kind == ActionKind::Move)
+      return laneTarget(p.workspace, e.from, e.to,
+                        sideOffset(p.workspace, radius(), def.laneOffset));
     if (e.kind == ActionKind::Pick) return world.objectPosition(e.object);
     return p.workspace.centre(e.from);
   }
@@ -115,7 +121,18 @@ struct PhysicalWorld::Impl {
   }
 
   [[nodiscard]] bool moving(std::size_t r) const {
-    return robots[r].task != Task::None && world.time() >= robots[r].holdUntil;
+    return robots[r].task != Task::None && world.time() >= robots[r].holdUntil && !yielding(r);
+  }
+
+  // Whether robot r waits for the robot it stepped aside for to get past.
+  [[nodiscard]] bool yielding(std::size_t r) const {
+    const RobotState& s = robots[r];
+    if (s.task != Task::Action || !s.yieldTo || !state || !s.vacated.valid()) return false;
+    const std::size_t w = *s.yieldTo;
+    if (!present[w] || world.time() - s.yieldSince > def.stuckSeconds) return false;
+    const RobotState& o = robots[w];
+    return state->robotAt[w] == s.vacated ||
+           (o.task != Task::None && o.event.kind == ActionKind::Move && o.event.to == s.vacated);
   }
 
   // The robot nearest to r that stands between r and its target, if any.
@@ -139,21 +156,27 @@ struct PhysicalWorld::Impl {
     return best;
   }
 
-  // Sends robot j to a free neighbouring cell away from robot r; true when it found one.
-  bool detour(std::size_t j, std::size_t r, const core::coord::DetourCheck& mayDetour) {
+  struct Aside {
+    RegionId cell;
+    double ahead;  // how far the cell lies along robot r's way (0: beside it)
+  };
+
+  // The free neighbouring cell robot j would best step into to get out of robot r's way:
+  // not r's cell nor its next one, not taken, allowed by j's spec; beside r's way rather
+  // than along it.
+  std::optional<Aside> asideCell(std::size_t j, std::size_t r,
+                                 const core::coord::DetourCheck& mayDetour) const {
     const RegionId here = state->robotAt[j];
     std::vector<RegionId> avoid{state->robotAt[r]};
-    if (robots[r].task != Task::None && robots[r].event.kind == ActionKind::Move)
-      avoid.push_back(robots[r].event.to);
-    // Aside rather than ahead: the robot waiting keeps going the way it was heading.
-    const Vec a = p.workspace.centre(here);
     Vec dir{0.0, 0.0};
     if (robots[r].task != Task::None && robots[r].event.kind == ActionKind::Move) {
-      const Vec f = p.workspace.centre(robots[r].event.from), t = p.workspace.centre(robots[r].event.to);
-      dir = {t.first - f.first, t.second - f.second};
+      avoid.push_back(robots[r].event.to);
+      const Vec f = p.workspace.centre(robots[r].event.from);
+      const Vec t = p.workspace.centre(robots[r].event.to);
+      dir = {(t.first - f.first) / cell(), (t.second - f.second) / cell()};
     }
-    std::optional<RegionId> best;
-    double bestScore = std::numeric_limits<double>::infinity();
+    const Vec a = p.workspace.centre(here);
+    std::optional<Aside> best;
     for (RegionId c : p.workspace.neighbours(here)) {
       if (std::find(avoid.begin(), avoid.end(), c) != avoid.end()) continue;
       bool taken = false;
@@ -166,21 +189,26 @@ struct PhysicalWorld::Impl {
       }
       if (taken || !mayDetour(RobotId::fromIndex(j), c)) continue;
       const Vec b = p.workspace.centre(c);
-      const double ahead = (b.first - a.first) * dir.first + (b.second - a.second) * dir.second;
-      if (ahead < bestScore - 1e-9) {
-        bestScore = ahead;
-        best = c;
-      }
+      const double ahead =
+          ((b.first - a.first) * dir.first + (b.second - a.second) * dir.second) / cell();
+      if (!best || ahead < best->ahead - 1e-9) best = Aside{c, ahead};
     }
-    if (!best) return false;
+    return best;
+  }
+
+  // Robot j steps into `to` to let robot `forRobot` pass.
+  void startDetour(std::size_t j, RegionId to, std::size_t forRobot) {
     RobotState& s = robots[j];
+    s.yieldTo = forRobot;
+    s.vacated = state->robotAt[j];
+    s.yieldSince = world.time();
     s.task = Task::Detour;
-    s.event = Event{RobotId::fromIndex(j), ActionKind::Move, here, *best, core::ObjectId()};
+    s.event =
+        Event{RobotId::fromIndex(j), ActionKind::Move, state->robotAt[j], to, core::ObjectId()};
     s.ready = false;
     s.watch = ProgressWatch{};
     s.resolving = false;
     s.holdUntil = 0.0;
-    return true;
   }
 
   void giveUp(std::size_t r, const std::string& why) {
@@ -198,14 +226,18 @@ struct PhysicalWorld::Impl {
     RobotState& other = robots[*j];
     if (other.task == Task::Detour) return;  // already moving away
     if (other.task == Task::None) {
-      detour(*j, r, mayDetour);
+      if (const auto c = asideCell(*j, r, mayDetour)) startDetour(*j, c->cell, r);
       return;
     }
-    // Both are busy (head-on, or a cycle at a crossing): the robot of lower priority (higher
-    // index) gives its action up and, if it stands in the other's way, moves aside.
-    const std::size_t loser = std::max(r, *j), winner = std::min(r, *j);
+    // Both are busy (head-on, or a cycle at a crossing): the one that can step beside the
+    // other's way gives its action up and does; if both or neither can, the robot of lower
+    // priority (higher index) does, stepping wherever it can.
+    const auto forJ = asideCell(*j, r, mayDetour), forR = asideCell(r, *j, mayDetour);
+    const bool besideJ = forJ && forJ->ahead <= 1e-9, besideR = forR && forR->ahead <= 1e-9;
+    const std::size_t loser = besideJ != besideR ? (besideJ ? *j : r) : std::max(r, *j);
+    const std::size_t winner = loser == r ? *j : r;
     giveUp(loser, "gave way to " + name(winner));
-    detour(loser, winner, mayDetour);
+    if (const auto c = loser == r ? forR : forJ) startDetour(loser, c->cell, winner);
   }
 
   // Velocity command of robot r this step, with its speed reduced for robots in the way.
@@ -213,9 +245,9 @@ struct PhysicalWorld::Impl {
     RobotState& s = robots[r];
     const Vec at = pos(r);
     if (!moving(r) || s.ready) {
-      if (s.task != Task::None || !state) return {0.0, 0.0};
-      // Idle: stay on the own cell's centre, or left of a robot passing through the cell
-      // (it drives right of the centre line).
+      if (s.ready || !state) return {0.0, 0.0};
+      // Idle, holding or waiting for a robot to pass: stay on the own cell's centre, or left
+      // of a robot passing through the cell (it drives right of the centre line).
       const RegionId mine = state->robotAt[r];
       Vec home = p.workspace.centre(mine);
       for (std::size_t j = 0; j < robots.size(); ++j) {
@@ -230,7 +262,8 @@ struct PhysicalWorld::Impl {
           Vec shift{0.0, 0.0};
           for (RegionId c : p.workspace.neighbours(mine)) {
             const Vec b = p.workspace.centre(c);
-            const double ux = (b.first - home.first) / cell(), uy = (b.second - home.second) / cell();
+            const double ux = (b.first - home.first) / cell(),
+                         uy = (b.second - home.second) / cell();
             const double dot = (at.first - pj.first) * ux + (at.second - pj.second) * uy;
             if (dot > bestDot) {
               bestDot = dot;
@@ -246,8 +279,10 @@ struct PhysicalWorld::Impl {
         const Vec f = p.workspace.centre(m.event.from), t = p.workspace.centre(m.event.to);
         const double dx = t.first - f.first, dy = t.second - f.second;
         const double len = std::hypot(dx, dy);
-        home = {home.first - traffic.makeRoomCells * cell() * dy / len,
-                home.second + traffic.makeRoomCells * cell() * dx / len};
+        home = {home.first -
+                    sideOffset(p.workspace, radius(), traffic.makeRoomCells) * cell() * dy / len,
+                home.second +
+                    sideOffset(p.workspace, radius(), traffic.makeRoomCells) * cell() * dx / len};
         break;
       }
       return distance(home, at) > 0.02 * cell() ? approach(at, home, p.physics) : Vec{0.0, 0.0};
@@ -268,13 +303,18 @@ struct PhysicalWorld::Impl {
       if (ahead <= 0.0 || ahead > look) continue;
       if (std::abs(rx * dir.second - ry * dir.first) >= clear) continue;  // passes beside
       const bool sameWay =
-          moving(j) && robots[j].heading.first * dir.first + robots[j].heading.second * dir.second >
-                           0.7;
-      // A busy robot of lower priority gives way; a robot ahead going the same way is followed.
-      if (moving(j) && !sameWay && j > r) continue;
+          moving(j) &&
+          robots[j].heading.first * dir.first + robots[j].heading.second * dir.second > 0.7;
+      // A busy robot of lower priority gives way, unless it is stepping aside; a robot ahead
+      // going the same way is followed; a robot stepping aside ignores the one it makes room
+      // for.
+      if (moving(j) && !sameWay && j > r && robots[j].task != Task::Detour) continue;
+      if (s.task == Task::Detour && s.yieldTo == j) continue;
       // Near a pick or drop spot an idle robot makes room; contact settles the rest.
       if (s.event.kind != ActionKind::Move && robots[j].task == Task::None) continue;
-      scale = std::min(scale, std::clamp((ahead - clear) / (look - clear), 0.0, 1.0));
+      // Stops short of contact (rather than creeping toward it), so a standoff is noticed.
+      scale =
+          std::min(scale, std::clamp((ahead - clear - 0.05 * cell()) / (look - clear), 0.0, 1.0));
     }
     return {v.first * scale, v.second * scale};
   }
@@ -303,7 +343,7 @@ struct PhysicalWorld::Impl {
       for (std::size_t r = 0; r < robots.size() && out.failure.empty(); ++r) {
         RobotState& s = robots[r];
         if (!present[r] || s.task == Task::None || s.ready) continue;
-        if (world.time() < s.holdUntil) {
+        if (world.time() < s.holdUntil || yielding(r)) {
           s.watch = ProgressWatch{};
           continue;
         }
@@ -315,15 +355,16 @@ struct PhysicalWorld::Impl {
         } else if (stalled > def.stuckSeconds) {
           const auto j = inTheWay(r);
           const auto c = cellAt(p.workspace, pos(r));
-          out.failure = name(r) + " is blocked: no progress for " +
-                        std::to_string(def.stuckSeconds) + " s on its way to " +
-                        p.workspace.regionName(s.event.kind == ActionKind::Move ? s.event.to
-                                                                                : s.event.from) +
-                        " (from " + (c ? p.workspace.regionName(*c) : "outside the map") + ")" +
-                        (j ? ", " + name(*j) + " in the way" : "");
+          out.failure =
+              name(r) + " is blocked: no progress for " + std::to_string(def.stuckSeconds) +
+              " s on its way to " +
+              p.workspace.regionName(s.event.kind == ActionKind::Move ? s.event.to : s.event.from) +
+              " (from " + (c ? p.workspace.regionName(*c) : "outside the map") + ")" +
+              (j ? ", " + name(*j) + " in the way" : "");
         }
       }
-      if (!out.failure.empty() || !aborts.empty()) continue;
+      if (!out.failure.empty()) break;
+      if (!aborts.empty()) continue;  // reported at once
       for (std::size_t r = 0; r < robots.size(); ++r)
         if (present[r]) world.drive(RobotId::fromIndex(r), command(r));
       world.step();

@@ -24,6 +24,11 @@ Vec laneTarget(const core::Workspace& ws, core::RegionId from, core::RegionId to
   return {b.first + off * dy / len, b.second - off * dx / len};
 }
 
+double sideOffset(const core::Workspace& ws, double radius, double wanted) {
+  const double room = 0.5 - radius / ws.cellSize() - 0.02;
+  return std::max(0.0, std::min(wanted, room));
+}
+
 Vec approach(Vec at, Vec target, const core::PhysicsParams& physics) {
   const double dx = target.first - at.first, dy = target.second - at.second;
   const double dist = std::hypot(dx, dy);

@@ -16,6 +16,10 @@ std::optional<core::RegionId> cellAt(const core::Workspace& ws, Vec at);
 Vec laneTarget(const core::Workspace& ws, core::RegionId from, core::RegionId to,
                double laneOffset);
 
+/// The largest offset from a cell's centre line (in cells) at which a disc of `radius`
+/// metres stays inside the cell, with a 2% margin; `wanted` when that fits.
+double sideOffset(const core::Workspace& ws, double radius, double wanted);
+
 /// Velocity (m/s) toward `target` that stops there: at most max_speed, and slow enough to
 /// brake within max_accel over the remaining distance.
 Vec approach(Vec at, Vec target, const core::PhysicsParams& physics);

@@ -31,6 +31,8 @@ SimulationResult simulatePlan(const core::Problem& p, const std::vector<core::Ev
   const core::PhysicsParams& ph = p.physics;
   const std::size_t nr = p.robots.size(), no = p.objects.size();
 
+  // Right of the centre line, as far as the disc stays in the cell.
+  const double lane = sideOffset(ws, ph.robotRadius, def.laneOffset);
   std::vector<Cursor> cursor(nr);
   for (std::size_t k = 0; k < plan.size(); ++k) cursor[plan[k].robot.index()].events.push_back(k);
   std::vector<std::uint8_t> emitted(plan.size(), 0);
@@ -125,7 +127,7 @@ SimulationResult simulatePlan(const core::Problem& p, const std::vector<core::Ev
             ++c.next;
             continue;
           }
-          target = laneTarget(ws, e.from, e.to, def.laneOffset);
+          target = laneTarget(ws, e.from, e.to, lane);
         } else {
           const Vec spot =
               e.kind == core::ActionKind::Pick ? world.objectPosition(e.object) : ws.centre(e.from);

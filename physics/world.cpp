@@ -12,7 +12,8 @@ struct World::Impl {
   const core::Problem* problem;
   WorldDef def;
   b2World world{b2Vec2(0.0f, 0.0f)};
-  b2Body* ground = nullptr;
+  b2Body* ground = nullptr;  // anchor of the floor's friction joints
+  b2Body* walls = nullptr;   // a body of its own: bodies joined by a joint do not collide
   std::vector<b2Body*> robots, objects;
   std::vector<b2Joint*> welds;  // per robot: the weld to its carried object
   std::vector<int> carried;     // per robot: object index or -1
@@ -54,6 +55,7 @@ World::World(const core::Problem& problem, const WorldDef& def) : impl_(std::mak
   const core::Workspace& ws = problem.workspace;
   b2BodyDef gd;
   w.ground = w.world.CreateBody(&gd);
+  w.walls = w.world.CreateBody(&gd);
   // Walls: each row's runs of blocked cells become one box; the bounds are four thin boxes.
   const double s = ws.cellSize();
   const core::Box bounds = ws.bounds();
@@ -65,7 +67,7 @@ World::World(const core::Problem& problem, const WorldDef& def) : impl_(std::mak
     b2FixtureDef fd;
     fd.shape = &shape;
     fd.filter.categoryBits = kWall;
-    w.ground->CreateFixture(&fd);
+    w.walls->CreateFixture(&fd);
   };
   for (int r = 0; r < ws.rows(); ++r) {
     int c = 0;

@@ -48,7 +48,9 @@ target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR})
 gtest_discover_tests(render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)
 
 add_executable(physics_tests
+  physics/physical_checks.cpp
   physics/follower_test.cpp
+  physics/closed_loop_test.cpp
 )
 target_link_libraries(physics_tests PRIVATE lockstep::physics lockstep_test_support GTest::gtest_main
                       lockstep_warnings)

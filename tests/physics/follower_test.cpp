@@ -13,54 +13,12 @@
 #include "physics/follower.hpp"
 #include "physics/record.hpp"
 #include "physics/world.hpp"
+#include "tests/physics/physical_checks.hpp"
 #include "tests/support/paths.hpp"
 #include "tests/support/replay_checker.hpp"
 
 namespace lockstep::physics {
 namespace {
-
-std::uint64_t hashOf(const SimulationResult& r) {
-  std::uint64_t h = 1469598103934665603ull;
-  auto mix = [&](double v) {
-    std::uint64_t bits;
-    std::memcpy(&bits, &v, sizeof bits);
-    h = (h ^ bits) * 1099511628211ull;
-  };
-  for (const Sample& s : r.samples) {
-    mix(s.t);
-    for (const Vec& v : s.robots) mix(v.first), mix(v.second);
-    for (const Vec& v : s.objects) mix(v.first), mix(v.second);
-  }
-  return h;
-}
-
-void expectValidPhysicalRun(const core::Problem& p, const SimulationResult& r) {
-  ASSERT_TRUE(r.finished) << r.reason;
-  const auto v = testing::checkReplay(p, testing::toNamed(p, r.events));
-  ASSERT_TRUE(v.legal) << v.error;
-  EXPECT_TRUE(v.allSatisfied());
-  const core::Box b = p.workspace.bounds();
-  const double s = p.workspace.cellSize();
-  for (const Sample& smp : r.samples) {
-    for (std::size_t i = 0; i < smp.robots.size(); ++i) {
-      const auto [x, y] = smp.robots[i];
-      const core::Cell c{static_cast<int>(std::floor((b.maxY - y) / s)),
-                         static_cast<int>(std::floor((x - b.minX) / s))};
-      EXPECT_TRUE(p.workspace.isFree(c)) << "robot " << i << " centre in a wall at t " << smp.t;
-      for (std::size_t j = i + 1; j < smp.robots.size(); ++j) {
-        const double d = std::hypot(x - smp.robots[j].first, y - smp.robots[j].second);
-        EXPECT_GE(d, 0.9 * 2 * p.physics.robotRadius)
-            << "robots " << i << ", " << j << " at t " << smp.t;
-      }
-    }
-    for (std::size_t o = 0; o < smp.objects.size(); ++o) {
-      if (smp.holder[o] < 0) continue;
-      const Vec h = smp.robots[static_cast<std::size_t>(smp.holder[o])];
-      EXPECT_LT(std::hypot(h.first - smp.objects[o].first, h.second - smp.objects[o].second), 0.01)
-          << "a carried object stays with its holder";
-    }
-  }
-}
 
 TEST(Physics, TheSameScenarioTwiceGivesTheSameTrajectory) {
   const auto p = maps::loadScenario(testing::libraryFile("warehouse-small.yaml"));
@@ -108,6 +66,21 @@ TEST(Physics, ACarriedObjectsMassCounts) {
   EXPECT_NEAR(w.robotMass(r1) - before, defaultWorldDef().objectMassKg, 1e-3);
   w.release(r1);
   EXPECT_NEAR(w.robotMass(r1), before, 1e-6);
+}
+
+TEST(Physics, ARobotDrivenIntoAWallStopsAtIt) {
+  // Regression: walls hung on the body the floor's friction joints use, and bodies joined by
+  // a joint do not collide, so robots drove through walls.
+  const auto p = maps::loadScenario(testing::libraryFile("example-1.yaml"));
+  World w(p);
+  const core::RobotId r1 = core::RobotId::fromIndex(0);
+  for (int i = 0; i < 180; ++i) {
+    w.drive(r1, {0.0, 1.0});
+    w.step();
+  }
+  const double top = w.robotPosition(r1).second + p.physics.robotRadius;
+  EXPECT_LT(top, p.workspace.bounds().maxY + 0.01) << "the disc stays inside the map";
+  EXPECT_GT(top, p.workspace.bounds().maxY - 0.01) << "it got there";
 }
 
 constexpr const char* kCorridor = R"yaml(
