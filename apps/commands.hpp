@@ -9,6 +9,7 @@
 #include "core/model/plan_result.hpp"
 #include "core/model/problem.hpp"
 #include "core/search/joint_search.hpp"
+#include "physics/follower.hpp"
 
 namespace lockstep::apps {
 
@@ -21,6 +22,17 @@ std::string plannerRefusal(const core::Problem& problem, const std::string& plan
 core::PlanResult runPlanner(const core::Problem& problem, const std::string& planner,
                             const core::search::SearchOptions& search,
                             const core::coord::DecentralizedOptions& decentralized);
+
+/// A run on the Box2D world: the decentralized planner in closed loop with it (unless
+/// `openLoop`), other planners' plans carried out by dependencies.
+struct PhysicalRun {
+  core::PlanResult plan;  ///< closed loop: the run as it happened; else the discrete plan
+  physics::SimulationResult simulation;
+  bool closedLoop = false;
+};
+PhysicalRun runPhysical(const core::Problem& problem, const std::string& planner,
+                        const core::coord::DecentralizedOptions& decentralized,
+                        const physics::SimulationDef& def, bool openLoop);
 
 /// `lockstep map info FILE` and `lockstep map show FILE --out PNG`.
 int runMap(const std::vector<std::string>& args);

@@ -1,5 +1,6 @@
 #include "apps/commands.hpp"
 #include "core/baseline/centralized.hpp"
+#include "physics/closed_loop.hpp"
 
 namespace lockstep::apps {
 
@@ -19,6 +20,22 @@ core::PlanResult runPlanner(const core::Problem& problem, const std::string& pla
   if (planner == "centralized") return core::baseline::planCentralized(problem, search);
   if (planner == "selfish") return core::baseline::planSelfish(problem, search);
   return core::coord::planDecentralized(problem, decentralized);
+}
+
+PhysicalRun runPhysical(const core::Problem& problem, const std::string& planner,
+                        const core::coord::DecentralizedOptions& decentralized,
+                        const physics::SimulationDef& def, bool openLoop) {
+  PhysicalRun run;
+  run.closedLoop = planner == "decentralized" && !openLoop;
+  if (run.closedLoop) {
+    physics::ClosedLoopResult r = physics::runClosedLoop(problem, decentralized, def);
+    run.plan = std::move(r.plan);
+    run.simulation = std::move(r.simulation);
+  } else {
+    run.plan = runPlanner(problem, planner, core::search::defaultSearchOptions(), decentralized);
+    run.simulation = physics::simulatePlan(problem, run.plan.events, def);
+  }
+  return run;
 }
 
 }  // namespace lockstep::apps

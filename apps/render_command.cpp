@@ -14,8 +14,9 @@ namespace lockstep::apps {
 
 const char* const kRenderHelp = R"(usage: lockstep render SCENARIO --out DIR [options]
 
-Plans the scenario, carries the plan out with Box2D bodies (as `simulate` does) and renders
-the physical run like the thesis' figures, headless (Mesa software rendering): PNG frames in
+Runs the scenario with Box2D bodies (as `simulate` does: the decentralized agents in closed
+loop with the physics, other planners' plans carried out by dependencies) and renders the
+physical run like the thesis' figures, headless (Mesa software rendering): PNG frames in
 DIR/frames/, poses interpolated to the frame rate. With --discrete, the discrete run is drawn
 on a timeline instead (robots gliding from cell centre to cell centre).
 
@@ -29,6 +30,8 @@ options:
   --planner NAME     decentralized (default), centralized or selfish
   --strict-thesis    decentralized planner as in the thesis
   --discrete         draw the discrete run, without physics
+  --open-loop        decentralized: plan first, then carry the plan out by dependencies
+                     (default: the agents run in closed loop with the physics)
   --gl NAME          auto (default), osmesa or egl
   -h, --help         show this help
 
@@ -39,7 +42,7 @@ physical run stopped (what happened is rendered anyway), 2 bad input or a render
 int runRender(const std::vector<std::string>& args) {
   std::string scenario, planner = "decentralized";
   render::RenderDef def;
-  bool haveOut = false, strict = false, discrete = false;
+  bool haveOut = false, strict = false, discrete = false, openLoop = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> std::optional<std::string> {
@@ -55,6 +58,8 @@ int runRender(const std::vector<std::string>& args) {
       def.frames = false;
     } else if (a == "--strict-thesis") {
       strict = true;
+    } else if (a == "--open-loop") {
+      openLoop = true;
     } else if (a == "--discrete") {
       discrete = true;
     } else if (a == "--out" || a == "--video" || a == "--size" || a == "--fps" ||
@@ -113,8 +118,6 @@ int runRender(const std::vector<std::string>& args) {
       return usageError(why, kRenderHelp);
     core::coord::DecentralizedOptions dopt;
     dopt.strictThesis = strict;
-    const core::PlanResult plan =
-        runPlanner(problem, planner, core::search::defaultSearchOptions(), dopt);
     const bool bar = ::isatty(2) != 0;
     if (bar)
       def.progress = [](double f) {
@@ -125,11 +128,16 @@ int runRender(const std::vector<std::string>& args) {
       };
     std::string physicalFailure;
     render::RenderReport rep;
+    core::PlanResult plan;
     if (discrete) {
+      plan = runPlanner(problem, planner, core::search::defaultSearchOptions(), dopt);
       rep = render::renderRun(problem, plan.events, def);
     } else {
-      const physics::SimulationResult sim = physics::simulatePlan(problem, plan.events);
-      if (!sim.finished) physicalFailure = sim.reason;
+      const PhysicalRun run =
+          runPhysical(problem, planner, dopt, physics::defaultSimulationDef(), openLoop);
+      plan = run.plan;
+      const physics::SimulationResult& sim = run.simulation;
+      if (!sim.finished && plan.satisfied) physicalFailure = sim.reason;
       std::vector<render::SceneState> keys;
       for (const physics::Sample& smp : sim.samples) {
         render::SceneState k;

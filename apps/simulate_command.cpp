@@ -9,7 +9,6 @@
 #include "apps/commands.hpp"
 #include "apps/plan_output.hpp"
 #include "maps/scenario_loader.hpp"
-#include "physics/closed_loop.hpp"
 #include "physics/follower.hpp"
 #include "physics/record.hpp"
 
@@ -106,17 +105,10 @@ int runSimulate(const std::vector<std::string>& args) {
       return usageError(why, kSimulateHelp);
     core::coord::DecentralizedOptions dopt;
     dopt.strictThesis = strict;
-    const bool closedLoop = planner == "decentralized" && !openLoop;
-    core::PlanResult plan;
-    physics::SimulationResult sim;
-    if (closedLoop) {
-      physics::ClosedLoopResult run = physics::runClosedLoop(problem, dopt, def);
-      plan = std::move(run.plan);
-      sim = std::move(run.simulation);
-    } else {
-      plan = runPlanner(problem, planner, core::search::defaultSearchOptions(), dopt);
-      sim = physics::simulatePlan(problem, plan.events, def);
-    }
+    apps::PhysicalRun run = runPhysical(problem, planner, dopt, def, openLoop);
+    const bool closedLoop = run.closedLoop;
+    const core::PlanResult plan = std::move(run.plan);
+    const physics::SimulationResult sim = std::move(run.simulation);
     core::PlanResult physical;
     physical.planner = plan.planner;
     physical.events = sim.events;
