@@ -12,6 +12,7 @@
 #include "maps/generator.hpp"
 #include "maps/map_loader.hpp"
 #include "maps/scenario_loader.hpp"
+#include "physics/closed_loop.hpp"
 #include "physics/follower.hpp"
 
 namespace {
@@ -84,5 +85,28 @@ void BM_SimulateWarehouse(benchmark::State& state) {
       benchmark::Counter(r.wallSeconds / steps / static_cast<double>(n) * 1e6);
 }
 BENCHMARK(BM_SimulateWarehouse)->Arg(50)->Unit(benchmark::kSecond)->Iterations(1);
+
+// The agents in closed loop with Box2D on the same scenario: planning, execution (Alg. 4-5)
+// and physics together, as `lockstep simulate` runs it. Reports the wall time, the simulated
+// time, the team cost (including moves made to get out of the way) and those moves' count
+// over the discrete run's.
+void BM_ClosedLoopWarehouse(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const core::Problem p = warehouseScenario(n, n, 1);
+  physics::ClosedLoopResult r;
+  for (auto _ : state) {
+    r = physics::runClosedLoop(p, core::coord::defaultDecentralizedOptions());
+    const double simulated = r.simulation.simulatedSeconds;
+    benchmark::DoNotOptimize(simulated);
+  }
+  const core::PlanResult discrete = core::coord::planDecentralized(p);
+  state.counters["satisfied"] = r.plan.satisfied ? 1 : 0;
+  state.counters["simulated_s"] = benchmark::Counter(r.simulation.simulatedSeconds);
+  state.counters["team_cost"] = benchmark::Counter(r.plan.cost);
+  state.counters["discrete_cost"] = benchmark::Counter(discrete.cost);
+  state.counters["extra_events"] =
+      static_cast<double>(r.plan.events.size()) - static_cast<double>(discrete.events.size());
+}
+BENCHMARK(BM_ClosedLoopWarehouse)->Arg(20)->Arg(50)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace

@@ -28,6 +28,7 @@ struct RobotState {
   ProgressWatch watch;
   bool resolving = false;  // a standoff resolution was tried for the current stall
   // After stepping aside for robot `yieldTo`, wait while it is in or heading into `vacated`.
+  std::size_t gaveWay = 0;  // actions given up since the robot's last own action took effect
   std::optional<std::size_t> yieldTo;
   RegionId vacated;
   double yieldSince = 0.0;
@@ -35,6 +36,9 @@ struct RobotState {
 };
 
 }  // namespace
+
+// Actions a robot gives up for others before it is left to be reported blocked.
+constexpr std::size_t kMaxGiveWay = 3;
 
 struct PhysicalWorld::Impl {
   Impl(const core::Problem& problem, const SimulationDef& d, const TrafficDef& t)
@@ -211,9 +215,10 @@ struct PhysicalWorld::Impl {
     s.holdUntil = 0.0;
   }
 
-  void giveUp(std::size_t r, const std::string& why) {
+  void giveUp(std::size_t r, const std::string& why, RegionId avoid = RegionId()) {
     RobotState& s = robots[r];
-    if (s.task == Task::Action) aborts.push_back({RobotId::fromIndex(r), why});
+    ++s.gaveWay;
+    if (s.task == Task::Action) aborts.push_back({RobotId::fromIndex(r), why, avoid});
     s.task = Task::None;
     s.ready = false;
     s.holdUntil = world.time() + traffic.holdSeconds;
@@ -226,18 +231,34 @@ struct PhysicalWorld::Impl {
     RobotState& other = robots[*j];
     if (other.task == Task::Detour) return;  // already moving away
     if (other.task == Task::None) {
-      if (const auto c = asideCell(*j, r, mayDetour)) startDetour(*j, c->cell, r);
+      if (const auto c = asideCell(*j, r, mayDetour)) {
+        startDetour(*j, c->cell, r);
+      } else if (robots[r].gaveWay < kMaxGiveWay) {
+        // It cannot get out of the way: go around it.
+        giveUp(r, "goes around " + name(*j), state->robotAt[*j]);
+      }
       return;
     }
-    // Both are busy (head-on, or a cycle at a crossing): the one that can step beside the
-    // other's way gives its action up and does; if both or neither can, the robot of lower
-    // priority (higher index) does, stepping wherever it can.
+    // Both are busy (head-on, or a cycle at a crossing). The one that can step beside the
+    // other's way gives its action up and does (else the robot of lower priority, the higher
+    // index, gives way): first by looking for a way around the other, the next time by
+    // backing off wherever it can; then it waits for the other to pass.
     const auto forJ = asideCell(*j, r, mayDetour), forR = asideCell(r, *j, mayDetour);
     const bool besideJ = forJ && forJ->ahead <= 1e-9, besideR = forR && forR->ahead <= 1e-9;
     const std::size_t loser = besideJ != besideR ? (besideJ ? *j : r) : std::max(r, *j);
     const std::size_t winner = loser == r ? *j : r;
-    giveUp(loser, "gave way to " + name(winner));
-    if (const auto c = loser == r ? forR : forJ) startDetour(loser, c->cell, winner);
+    RobotState& l = robots[loser];
+    if (l.gaveWay >= kMaxGiveWay) return;  // given way often enough: reported if it stays stuck
+    const auto& aside = loser == r ? forR : forJ;
+    if (aside && aside->ahead <= 1e-9) {
+      giveUp(loser, "stepped aside for " + name(winner));
+      startDetour(loser, aside->cell, winner);
+    } else if (l.gaveWay == 0) {
+      giveUp(loser, "goes around " + name(winner), state->robotAt[winner]);
+    } else {
+      giveUp(loser, "backs off for " + name(winner));
+      if (aside) startDetour(loser, aside->cell, winner);
+    }
   }
 
   // Velocity command of robot r this step, with its speed reduced for robots in the way.
@@ -411,12 +432,13 @@ void PhysicalWorld::commit(const Event& e) {
     w.holder[e.object.index()] = -1;
   }
   RobotState& s = w.robots[r];
+  if (s.task == Task::Action && s.event == e) s.gaveWay = 0;
   if (s.task != Task::None && s.event == e) {
     const bool wasDetour = s.task == Task::Detour;
     s.task = Task::None;
     s.ready = false;
     if (wasDetour && s.queued) {
-      w.aborts.push_back({e.robot, "moved out of the way first"});
+      w.aborts.push_back({e.robot, "moved out of the way first", RegionId()});
       s.queued.reset();
     }
   }
@@ -430,7 +452,7 @@ void PhysicalWorld::reject(const Event& e) {
   RobotState& s = w.robots[e.robot.index()];
   if (s.task != Task::None && s.event == e) {
     if (s.task == Task::Detour && s.queued) {
-      w.aborts.push_back({e.robot, "moved out of the way first"});
+      w.aborts.push_back({e.robot, "moved out of the way first", RegionId()});
       s.queued.reset();
     }
     s.task = Task::None;

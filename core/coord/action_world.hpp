@@ -19,6 +19,7 @@ struct WorldProgress {
   struct Abort {
     RobotId robot;
     std::string why;
+    RegionId avoid;  ///< when valid: the robot should look for a way that keeps out of it
   };
   std::vector<Abort> aborted;
   /// Set when the world cannot go on (a robot blocked for good, the time limit): the run ends.

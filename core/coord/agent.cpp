@@ -584,6 +584,7 @@ RobotAgent::SearchOutcome RobotAgent::searchGoals(const std::vector<ltl::Atom>& 
   task.movable = movable;
   task.restrictObjects = true;
   task.distances = &dist_;
+  if (avoiding_.valid()) task.avoid.push_back({self_, avoiding_});
   search::SearchOptions opt = config_.search;
   if (maxStates != 0) opt.maxStates = std::min(opt.maxStates, maxStates);
   search::SearchResult r = search::searchRobot(problem_, store_, dfa, task, opt);
@@ -774,9 +775,19 @@ bool RobotAgent::execute(const std::vector<ltl::Atom>& goals, const ActFn& act) 
   if (!runValid_ || runPos_ >= run_.size()) {
     // The run also completes the own spec (thesis Section 5), which matters only when the spec
     // can still be violated: a spec of eventualities alone is never broken by the goals' run.
+    auto attempt = [&](RegionId avoid) {
+      avoiding_ = avoid;
+      SearchOutcome o;
+      if (canBeViolated(dfa_.formula(q_))) o = searchGoals(goals, true, config_.specSearchStates);
+      if (!o.found) o = searchGoals(goals, false);
+      avoiding_ = RegionId();
+      return o;
+    };
+    // After giving way, a way around the robot in the way first; else the usual run.
     SearchOutcome s;
-    if (canBeViolated(dfa_.formula(q_))) s = searchGoals(goals, true, config_.specSearchStates);
-    if (!s.found) s = searchGoals(goals, false);
+    if (avoidNext_.valid()) s = attempt(avoidNext_);
+    if (!s.found) s = attempt(RegionId());
+    avoidNext_ = RegionId();
     if (!s.found && !helpGoals_.empty()) {
       // The help can no longer be given (e.g. someone else took the object): say so, and go
       // on with the own action.
@@ -853,10 +864,11 @@ void RobotAgent::completed(const Event& e) {
          describe(problem_, e));
 }
 
-void RobotAgent::aborted(const std::string& why) {
+void RobotAgent::aborted(const std::string& why, RegionId avoid) {
   inFlight_.reset();
   runValid_ = false;
   waiting_ = why;
+  avoidNext_ = avoid;
 }
 
 bool RobotAgent::acceptsDetour(RegionId to) {

@@ -88,7 +88,9 @@ class RobotAgent final : public Endpoint {
   /// the team (a synchronized transition) and goes on from there.
   void completed(const Event& e);
   /// The action it started was given up (e.g. to resolve a standoff); it did not take effect.
-  void aborted(const std::string& why);
+  /// When `avoid` is valid, the robot's next run keeps out of that region if it can (a way
+  /// around the robot it gave way to).
+  void aborted(const std::string& why, RegionId avoid = RegionId());
   /// The event under way, if any.
   [[nodiscard]] const std::optional<Event>& inFlight() const { return inFlight_; }
   /// Whether a move to neighbouring region `to`, made only to get out of the way, keeps the
@@ -176,6 +178,8 @@ class RobotAgent final : public Endpoint {
   std::uint64_t runId_ = 0;         // changes whenever run_ is searched again
   std::optional<Event> inFlight_;   // started, not yet taken effect
   std::uint64_t inFlightRun_ = 0;   // runId_ when it started
+  RegionId avoidNext_;              // the next run keeps out of it if it can
+  RegionId avoiding_;               // what searchGoals keeps out of (during execute)
   std::uint32_t requestedFor_ = 0;  // action index help was asked for (0: none)
   std::vector<Message> offers_;
   enum class Helped : std::uint8_t { No, Delegated, Partial } helped_ = Helped::No;

@@ -102,7 +102,7 @@ class Executor {
       return a != nullptr && a->acceptsDetour(to);
     });
     for (const WorldProgress::Abort& ab : prog.aborted)
-      if (RobotAgent* a = agents_[ab.robot.index()].get()) a->aborted(ab.why);
+      if (RobotAgent* a = agents_[ab.robot.index()].get()) a->aborted(ab.why, ab.avoid);
     for (const Event& e : prog.ready) {
       RobotAgent* a = agents_[e.robot.index()].get();
       if (!a) {

@@ -263,6 +263,7 @@ class JointSearch {
       const std::size_t ts = static_cast<std::size_t>(t);
       // Moves. Only the mover's own `at` atoms change; the others' letters repeat (stuttering).
       for (RegionId nb : regions.neighbours(here)) {
+        if (!avoidOf_.empty() && avoidOf_[a][nb.index()]) continue;
         const bool changes =
             t >= 0 && (tracked_[ts].atRegion[here.index()] || tracked_[ts].atRegion[nb.index()]);
         std::uint64_t* key = beginSuccessor();
@@ -380,6 +381,13 @@ class JointSearch {
       return res;
     }
     res.stats.keyBits = totalBits_;
+    if (!task_.avoid.empty()) {
+      avoidOf_.assign(task_.active.size(),
+                      std::vector<std::uint8_t>(p_.workspace.regionCount(), 0));
+      for (const auto& [robot, region] : task_.avoid)
+        for (std::size_t a = 0; a < task_.active.size(); ++a)
+          if (task_.active[a] == robot) avoidOf_[a][region.index()] = 1;
+    }
     trackedSlot_.assign(p_.robots.size(), -1);
     for (std::size_t t = 0; t < task_.tracked.size(); ++t) {
       const RobotId r = task_.tracked[t];
@@ -502,6 +510,7 @@ class JointSearch {
   std::size_t words_ = 1;
   std::vector<TrackedInfo> tracked_;
   std::vector<int> trackedSlot_;
+  std::vector<std::vector<std::uint8_t>> avoidOf_;  // per active robot, per region: avoid it
   bool overflow_ = false;
 
   StateTable table_{1};

@@ -53,6 +53,9 @@ struct SearchTask {
   bool restrictObjects = false;
   /// Shared distance tables (must outlive the call); a private cache when null.
   DistanceCache* distances = nullptr;
+  /// Regions a robot may not enter in this search (e.g. where another robot stands in its
+  /// way); distances stay those of the whole map, so the heuristic stays admissible.
+  std::vector<std::pair<RobotId, RegionId>> avoid;
 };
 
 struct SearchResult {

@@ -115,6 +115,24 @@ robots:
   EXPECT_EQ(r.plan.cost, 10.0) << "8 planned moves and the two of the detour";
 }
 
+TEST(ClosedLoopPhysics, ARobotThatGivesWayGoesAroundWhenThereIsAnotherWay) {
+  // Head on in the top corridor, nowhere to step aside; the bottom corridor is a way around.
+  const auto p = testing::scenarioFromText(R"yaml(
+map: {grid: ".....\n.###.\n....."}
+physics: {robot_radius: 0.4}
+robots:
+  - {name: r1, start: p1, spec: "F at(p5)"}
+  - {name: r2, start: p5, spec: "F at(p1)"}
+)yaml");
+  const auto r = closedLoop(p);
+  expectValidClosedLoop(p, r);
+  const bool around = std::any_of(r.plan.events.begin(), r.plan.events.end(), [&](auto& e) {
+    return e.robot.index() == 1 && p.workspace.regionName(e.to) == "p13";
+  });
+  EXPECT_TRUE(around) << "r2, of lower priority, takes the bottom corridor";
+  EXPECT_EQ(movesOf(r.plan, "r1", p), 4u) << "r1 keeps its way";
+}
+
 TEST(ClosedLoopPhysics, AStandoffThatCannotBeResolvedEndsWithAReason) {
   // No pocket: neither robot can get out of the other's way.
   const auto p = testing::scenarioFromText(R"yaml(
