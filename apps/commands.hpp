@@ -9,6 +9,7 @@
 #include "core/model/plan_result.hpp"
 #include "core/model/problem.hpp"
 #include "core/search/joint_search.hpp"
+#include "physics/closed_loop.hpp"
 #include "physics/follower.hpp"
 
 namespace lockstep::apps {
@@ -24,15 +25,21 @@ core::PlanResult runPlanner(const core::Problem& problem, const std::string& pla
                             const core::coord::DecentralizedOptions& decentralized);
 
 /// A run on the Box2D world: the decentralized planner in closed loop with it (unless
-/// `openLoop`), other planners' plans carried out by dependencies.
+/// `openLoop`), other planners' plans carried out by dependencies. A closed loop that ends
+/// blocked or deadlocked is followed by the open-loop run of the discrete plan; the result is
+/// that one when it finishes (see fallbackFrom).
 struct PhysicalRun {
   core::PlanResult plan;  ///< closed loop: the run as it happened; else the discrete plan
   physics::SimulationResult simulation;
   bool closedLoop = false;
+  /// When the closed loop did not finish and the planned run carried out by dependencies did:
+  /// why the closed loop stopped (the run is then the open-loop one).
+  std::string fallbackFrom;
 };
 PhysicalRun runPhysical(const core::Problem& problem, const std::string& planner,
                         const core::coord::DecentralizedOptions& decentralized,
-                        const physics::SimulationDef& def, bool openLoop);
+                        const physics::SimulationDef& def, bool openLoop,
+                        const physics::TrafficDef& traffic = physics::defaultTrafficDef());
 
 /// `lockstep map info FILE` and `lockstep map show FILE --out PNG`.
 int runMap(const std::vector<std::string>& args);

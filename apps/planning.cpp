@@ -24,13 +24,26 @@ core::PlanResult runPlanner(const core::Problem& problem, const std::string& pla
 
 PhysicalRun runPhysical(const core::Problem& problem, const std::string& planner,
                         const core::coord::DecentralizedOptions& decentralized,
-                        const physics::SimulationDef& def, bool openLoop) {
+                        const physics::SimulationDef& def, bool openLoop,
+                        const physics::TrafficDef& traffic) {
   PhysicalRun run;
   run.closedLoop = planner == "decentralized" && !openLoop;
   if (run.closedLoop) {
-    physics::ClosedLoopResult r = physics::runClosedLoop(problem, decentralized, def);
+    physics::ClosedLoopResult r = physics::runClosedLoop(problem, decentralized, def, traffic);
     run.plan = std::move(r.plan);
     run.simulation = std::move(r.simulation);
+    if (!run.plan.satisfied) {
+      core::PlanResult plan = core::coord::planDecentralized(problem, decentralized);
+      if (plan.satisfied) {
+        physics::SimulationResult sim = physics::simulatePlan(problem, plan.events, def);
+        if (sim.finished) {
+          run.fallbackFrom = run.plan.reason;
+          run.plan = std::move(plan);
+          run.simulation = std::move(sim);
+          run.closedLoop = false;
+        }
+      }
+    }
   } else {
     run.plan = runPlanner(problem, planner, core::search::defaultSearchOptions(), decentralized);
     run.simulation = physics::simulatePlan(problem, run.plan.events, def);

@@ -23,7 +23,9 @@ physical world: an action starts a controller, and the team hears of it (a synch
 transition) when the robot's centre enters the next cell or the object is attached or
 released. Robots slow down for robots in their way; in a standoff the robot in the way moves
 aside (a real move: an event of the run, counted in the cost) or the one of lower priority
-gives its action up and backs off. Other planners plan first; their plan is then carried out
+gives its action up and backs off. Should the closed loop end blocked or deadlocked, the
+planned run is carried out by dependencies instead (and the summary says so). Other planners
+plan first; their plan is then carried out
 by dependencies (each robot in its own order, picks and drops in the plan's order). Writes DIR/events.json (the contract's JSON, each event with its time "t" in seconds, in
 the order the events took effect physically) and DIR/trajectory.csv (t,kind,name,x,y,holder
 every 0.1 s), and prints a summary.
@@ -33,6 +35,7 @@ options:
   --planner NAME     decentralized (default), centralized or selfish
   --strict-thesis    decentralized planner as in the thesis
   --open-loop        decentralized: plan first, then carry the plan out by dependencies
+  --traffic-log FILE closed loop: write one line per standoff and how it was resolved
   --max-time S       stop after S simulated seconds (default: 30 s + 3 s per planned event;
                      in closed loop 30 s + 3 s per region and 30 s per robot)
   --record FILE      store the run (events and poses) in FILE
@@ -49,7 +52,7 @@ not (blocked robot, time limit, an unsatisfied plan, or a difference), 2 bad inp
 
 int runSimulate(const std::vector<std::string>& args) {
   std::string scenario, planner = "decentralized";
-  std::filesystem::path out, record, compare;
+  std::filesystem::path out, record, compare, trafficLog;
   double tolerance = 0.001;
   bool strict = false, openLoop = false;
   physics::SimulationDef def;
@@ -63,12 +66,14 @@ int runSimulate(const std::vector<std::string>& args) {
     } else if (a == "--open-loop") {
       openLoop = true;
     } else if (a == "--out" || a == "--planner" || a == "--max-time" || a == "--record" ||
-               a == "--compare" || a == "--tolerance") {
+               a == "--compare" || a == "--tolerance" || a == "--traffic-log") {
       if (i + 1 >= args.size() || args[i + 1].empty())
         return usageError(a + " needs a value", kSimulateHelp);
       const std::string v = args[++i];
       if (a == "--out") {
         out = v;
+      } else if (a == "--traffic-log") {
+        trafficLog = v;
       } else if (a == "--record") {
         record = v;
       } else if (a == "--compare") {
@@ -105,8 +110,21 @@ int runSimulate(const std::vector<std::string>& args) {
       return usageError(why, kSimulateHelp);
     core::coord::DecentralizedOptions dopt;
     dopt.strictThesis = strict;
-    apps::PhysicalRun run = runPhysical(problem, planner, dopt, def, openLoop);
+    physics::TrafficDef traffic;
+    std::ofstream trafficOut;
+    if (!trafficLog.empty()) {
+      trafficOut.open(trafficLog);
+      if (!trafficOut) {
+        std::cerr << "lockstep: error: cannot write " << trafficLog.string() << "\n";
+        return 2;
+      }
+      traffic.log = [&trafficOut](const std::string& line) { trafficOut << line << "\n"; };
+    }
+    apps::PhysicalRun run = runPhysical(problem, planner, dopt, def, openLoop, traffic);
     const bool closedLoop = run.closedLoop;
+    if (!run.fallbackFrom.empty())
+      std::printf("closed loop stopped (%s); carried out the planned run instead\n",
+                  run.fallbackFrom.c_str());
     const core::PlanResult plan = std::move(run.plan);
     const physics::SimulationResult sim = std::move(run.simulation);
     core::PlanResult physical;

@@ -4,6 +4,7 @@
 #include <cassert>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "physics/controller.hpp"
@@ -36,6 +37,18 @@ struct RobotState {
 };
 
 }  // namespace
+
+// Whether a disc at `q` lies ahead on the way from `a` to `b`, closer than `clear` metres to
+// it.
+bool inPath(Vec q, Vec a, Vec b, double clear) {
+  const double dx = b.first - a.first, dy = b.second - a.second;
+  const double len2 = dx * dx + dy * dy;
+  if (len2 <= 0.0) return false;
+  const double t = ((q.first - a.first) * dx + (q.second - a.second) * dy) / len2;
+  if (t <= 0.0) return false;  // behind
+  const double u = std::min(t, 1.0);
+  return distance(q, {a.first + u * dx, a.second + u * dy}) < clear;
+}
 
 // Actions a robot gives up for others before it is left to be reported blocked.
 constexpr std::size_t kMaxGiveWay = 3;
@@ -193,6 +206,7 @@ struct PhysicalWorld::Impl {
       }
       if (taken || !mayDetour(RobotId::fromIndex(j), c)) continue;
       const Vec b = p.workspace.centre(c);
+      if (inPath(pos(r), pos(j), b, 2.0 * radius())) continue;  // through robot r
       const double ahead =
           ((b.first - a.first) * dir.first + (b.second - a.second) * dir.second) / cell();
       if (!best || ahead < best->ahead - 1e-9) best = Aside{c, ahead};
@@ -202,6 +216,7 @@ struct PhysicalWorld::Impl {
 
   // Robot j steps into `to` to let robot `forRobot` pass.
   void startDetour(std::size_t j, RegionId to, std::size_t forRobot) {
+    note(name(j) + " steps aside into " + p.workspace.regionName(to) + " for " + name(forRobot));
     RobotState& s = robots[j];
     s.yieldTo = forRobot;
     s.vacated = state->robotAt[j];
@@ -216,6 +231,7 @@ struct PhysicalWorld::Impl {
   }
 
   void giveUp(std::size_t r, const std::string& why, RegionId avoid = RegionId()) {
+    note(name(r) + " gives its action up: " + why);
     RobotState& s = robots[r];
     ++s.gaveWay;
     if (s.task == Task::Action) aborts.push_back({RobotId::fromIndex(r), why, avoid});
@@ -225,8 +241,31 @@ struct PhysicalWorld::Impl {
   }
 
   // Robot r has made no progress for a while: make room.
+  // "r1 in p3 (1.20, 0.40) moving p3->p4": for the resolution log.
+  [[nodiscard]] std::string describe(std::size_t k) const {
+    const RobotState& q = robots[k];
+    char at[64];
+    std::snprintf(at, sizeof at, " (%.2f, %.2f)", pos(k).first, pos(k).second);
+    std::string d = name(k) + " in " + p.workspace.regionName(state->robotAt[k]) + at;
+    if (q.task == Task::None) return d + " idle";
+    d += q.task == Task::Detour ? " stepping aside " : " ";
+    d += core::actionName(q.event.kind);
+    if (q.event.kind == ActionKind::Move)
+      d += " " + p.workspace.regionName(q.event.from) + "->" + p.workspace.regionName(q.event.to);
+    if (yielding(k)) d += ", waiting for " + name(*q.yieldTo);
+    return d;
+  }
+
+  void note(const std::string& what) {
+    if (!traffic.log) return;
+    char t[32];
+    std::snprintf(t, sizeof t, "%.3f ", world.time());
+    traffic.log(t + what);
+  }
+
   void resolve(std::size_t r, const core::coord::DetourCheck& mayDetour) {
     const auto j = inTheWay(r);
+    note("standoff: " + describe(r) + "; in the way: " + (j ? describe(*j) : "nobody"));
     if (!j) return;
     RobotState& other = robots[*j];
     if (other.task == Task::Detour) return;  // already moving away
@@ -249,6 +288,15 @@ struct PhysicalWorld::Impl {
     const std::size_t winner = loser == r ? *j : r;
     RobotState& l = robots[loser];
     if (l.gaveWay >= kMaxGiveWay) return;  // given way often enough: reported if it stays stuck
+    if (state->robotAt[loser] == state->robotAt[winner]) {
+      // In one cell: wait to one side until the other has left it.
+      giveUp(loser, "waits for " + name(winner) + " to leave " +
+                        p.workspace.regionName(state->robotAt[loser]));
+      l.yieldTo = winner;
+      l.vacated = state->robotAt[loser];
+      l.yieldSince = world.time();
+      return;
+    }
     const auto& aside = loser == r ? forR : forJ;
     if (aside && aside->ahead <= 1e-9) {
       giveUp(loser, "stepped aside for " + name(winner));
@@ -300,10 +348,12 @@ struct PhysicalWorld::Impl {
         const Vec f = p.workspace.centre(m.event.from), t = p.workspace.centre(m.event.to);
         const double dx = t.first - f.first, dy = t.second - f.second;
         const double len = std::hypot(dx, dy);
-        home = {home.first -
-                    sideOffset(p.workspace, radius(), traffic.makeRoomCells) * cell() * dy / len,
-                home.second +
-                    sideOffset(p.workspace, radius(), traffic.makeRoomCells) * cell() * dx / len};
+        // Its right (where it drives) is (dy, -dx); room on the other side of where it is.
+        const Vec pm = pos(j);
+        const double right = ((pm.first - f.first) * dy - (pm.second - f.second) * dx) / len;
+        const double side = right >= -0.05 * cell() ? -1.0 : 1.0;
+        const double off = sideOffset(p.workspace, radius(), traffic.makeRoomCells) * cell();
+        home = {home.first + side * off * dy / len, home.second - side * off * dx / len};
         break;
       }
       return distance(home, at) > 0.02 * cell() ? approach(at, home, p.physics) : Vec{0.0, 0.0};
@@ -315,14 +365,15 @@ struct PhysicalWorld::Impl {
     s.heading = dir;
     const double clear = 2.0 * radius() + 0.02 * cell();
     const double look = clear + traffic.lookaheadCells * cell();
-    double scale = 1.0;
+    double scale = 1.0, slide = 0.0;
     for (std::size_t j = 0; j < robots.size(); ++j) {
       if (j == r || !present[j]) continue;
       const Vec pj = pos(j);
       const double rx = pj.first - at.first, ry = pj.second - at.second;
       const double ahead = rx * dir.first + ry * dir.second;
       if (ahead <= 0.0 || ahead > look) continue;
-      if (std::abs(rx * dir.second - ry * dir.first) >= clear) continue;  // passes beside
+      const double lateral = rx * dir.second - ry * dir.first;  // > 0: right of the way
+      if (std::abs(lateral) >= clear) continue;                 // passes beside
       const bool sameWay =
           moving(j) &&
           robots[j].heading.first * dir.first + robots[j].heading.second * dir.second > 0.7;
@@ -332,12 +383,29 @@ struct PhysicalWorld::Impl {
       if (moving(j) && !sameWay && j > r && robots[j].task != Task::Detour) continue;
       if (s.task == Task::Detour && s.yieldTo == j) continue;
       // Near a pick or drop spot an idle robot makes room; contact settles the rest.
-      if (s.event.kind != ActionKind::Move && robots[j].task == Task::None) continue;
+      if (s.event.kind != ActionKind::Move && !moving(j)) continue;
       // Stops short of contact (rather than creeping toward it), so a standoff is noticed.
-      scale =
-          std::min(scale, std::clamp((ahead - clear - 0.05 * cell()) / (look - clear), 0.0, 1.0));
+      const double k = std::clamp((ahead - clear - 0.05 * cell()) / (look - clear), 0.0, 1.0);
+      if (k < scale) {
+        scale = k;
+        // Around it on the right (as the lanes pass), or on the left when it is on the right;
+        // a pick or drop goes to its spot.
+        slide = lateral > 0.25 * clear && !sameWay ? -1.0 : sameWay ? 0.0 : 1.0;
+        if (s.event.kind != ActionKind::Move) slide = 0.0;
+      }
     }
-    return {v.first * scale, v.second * scale};
+    // Slowed for a robot in the way: slide sideways around it, faster the closer it is, but
+    // not beyond the room beside the centre line of the move.
+    double sideways = slide * (1.0 - scale) * traffic.slideSpeedFraction * p.physics.maxSpeed;
+    if (sideways != 0.0 && s.event.kind == ActionKind::Move) {
+      const Vec f = p.workspace.centre(s.event.from), t = p.workspace.centre(s.event.to);
+      const double lx = (t.first - f.first) / cell(), ly = (t.second - f.second) / cell();
+      const double offset = (at.first - f.first) * ly - (at.second - f.second) * lx;  // right +
+      const double along = sideways * (dir.second * ly + dir.first * lx);  // slide toward right
+      const double room = sideOffset(p.workspace, radius(), 0.5) * cell();
+      if ((offset >= room && along > 0.0) || (offset <= -room && along < 0.0)) sideways = 0.0;
+    }
+    return {v.first * scale + sideways * dir.second, v.second * scale - sideways * dir.first};
   }
 
   WorldProgress advance(const core::TeamState& st, const core::coord::DetourCheck& mayDetour) {

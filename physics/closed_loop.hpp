@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -16,6 +17,9 @@ namespace lockstep::physics {
 struct TrafficDef {
   /// Slow down for a robot ahead (in the way of the own disc) closer than this.
   double lookaheadCells = 0.9;
+  /// A robot slowed down for one in its way slides around it (to the right of its way, or to
+  /// the left when the other is on its right) at up to this fraction of max_speed.
+  double slideSpeedFraction = 0.4;
   /// No progress for this long: resolve the standoff (the robot in the way yields, or the
   /// one of lower priority gives its action up and backs off).
   double yieldSeconds = 1.5;
@@ -27,6 +31,9 @@ struct TrafficDef {
   /// An idle robot in a cell where another robot picks or drops moves this far from the
   /// centre, toward the neighbouring cell farthest from that robot (staying in its own cell).
   double standAsideCells = 0.45;
+  /// Receives one line per standoff resolution (who waited, who was in the way, what was
+  /// decided), when set.
+  std::function<void(const std::string&)> log;
 };
 
 /// Default traffic rules.

@@ -864,6 +864,25 @@ void RobotAgent::completed(const Event& e) {
          describe(problem_, e));
 }
 
+void RobotAgent::dropCooperation() {
+  for (const Goal& g : helpGoals_) {
+    Message m;
+    m.kind = Message::Kind::HelpDone;
+    m.from = self_;
+    m.to = g.requester;
+    m.epoch = epoch_;
+    m.object = g.atom.object;
+    m.region = g.atom.region;
+    m.text = "abandoned";
+    bus_.publish(std::move(m));
+  }
+  helpGoals_.clear();
+  helped_ = Helped::No;
+  requestedFor_ = 0;
+  offers_.clear();
+  runValid_ = false;
+}
+
 void RobotAgent::aborted(const std::string& why, RegionId avoid) {
   inFlight_.reset();
   runValid_ = false;

@@ -91,6 +91,9 @@ class RobotAgent final : public Endpoint {
   /// When `avoid` is valid, the robot's next run keeps out of that region if it can (a way
   /// around the robot it gave way to).
   void aborted(const std::string& why, RegionId avoid = RegionId());
+  /// Gives up every help arrangement (help promised to others, help awaited from others) and
+  /// tells the robots concerned; used to break a standstill of the whole team.
+  void dropCooperation();
   /// The event under way, if any.
   [[nodiscard]] const std::optional<Event>& inFlight() const { return inFlight_; }
   /// Whether a move to neighbouring region `to`, made only to get out of the way, keeps the

@@ -228,6 +228,7 @@ class Executor {
       }
       if (physical_ && physical_->busy()) {
         if (auto why = await()) return *why;
+        stalls = 0;
         continue;
       }
       if (disturb()) {
@@ -242,8 +243,14 @@ class Executor {
       // will never happen.
       if (allDone()) return {};
       ++stalls;
-      if (stalls == 1) {
-        // Nobody can act: replan from the current state and order again.
+      if (stalls <= 2) {
+        // Nobody can act: replan from the current state and order again; the second time
+        // after giving up every help arrangement (a cycle of robots waiting for help).
+        if (stalls == 2) {
+          for (auto& a : agents_)
+            if (a) a->dropCooperation();
+          bus_.flush();
+        }
         for (auto& a : agents_)
           if (a && a->status() == RobotAgent::Status::Active) a->plan();
         bus_.flush();
