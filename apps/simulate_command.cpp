@@ -36,6 +36,7 @@ options:
   --strict-thesis    decentralized planner as in the thesis
   --open-loop        decentralized: plan first, then carry the plan out by dependencies
   --traffic-log FILE closed loop: write one line per standoff and how it was resolved
+  --trace FILE       decentralized: write every message between agents to FILE (JSON lines)
   --max-time S       stop after S simulated seconds (default: 30 s + 3 s per planned event;
                      in closed loop 30 s + 3 s per region and 30 s per robot)
   --record FILE      store the run (events and poses) in FILE
@@ -52,7 +53,7 @@ not (blocked robot, time limit, an unsatisfied plan, or a difference), 2 bad inp
 
 int runSimulate(const std::vector<std::string>& args) {
   std::string scenario, planner = "decentralized";
-  std::filesystem::path out, record, compare, trafficLog;
+  std::filesystem::path out, record, compare, trafficLog, tracePath;
   double tolerance = 0.001;
   bool strict = false, openLoop = false;
   physics::SimulationDef def;
@@ -66,7 +67,7 @@ int runSimulate(const std::vector<std::string>& args) {
     } else if (a == "--open-loop") {
       openLoop = true;
     } else if (a == "--out" || a == "--planner" || a == "--max-time" || a == "--record" ||
-               a == "--compare" || a == "--tolerance" || a == "--traffic-log") {
+               a == "--compare" || a == "--tolerance" || a == "--traffic-log" || a == "--trace") {
       if (i + 1 >= args.size() || args[i + 1].empty())
         return usageError(a + " needs a value", kSimulateHelp);
       const std::string v = args[++i];
@@ -74,6 +75,8 @@ int runSimulate(const std::vector<std::string>& args) {
         out = v;
       } else if (a == "--traffic-log") {
         trafficLog = v;
+      } else if (a == "--trace") {
+        tracePath = v;
       } else if (a == "--record") {
         record = v;
       } else if (a == "--compare") {
@@ -110,6 +113,15 @@ int runSimulate(const std::vector<std::string>& args) {
       return usageError(why, kSimulateHelp);
     core::coord::DecentralizedOptions dopt;
     dopt.strictThesis = strict;
+    std::ofstream traceFile;
+    if (!tracePath.empty()) {
+      traceFile.open(tracePath, std::ios::binary | std::ios::trunc);
+      if (!traceFile) {
+        std::cerr << "lockstep: error: cannot write " << tracePath.string() << "\n";
+        return 2;
+      }
+      dopt.trace = [&traceFile](const std::string& line) { traceFile << line << '\n'; };
+    }
     physics::TrafficDef traffic;
     std::ofstream trafficOut;
     if (!trafficLog.empty()) {

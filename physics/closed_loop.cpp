@@ -109,6 +109,7 @@ struct PhysicalWorld::Impl {
   }
 
   [[nodiscard]] bool busy() const {
+    if (!aborts.empty()) return true;  // still to be reported
     for (std::size_t r = 0; r < robots.size(); ++r)
       if (present[r] && robots[r].task != Task::None) return true;
     return false;
@@ -234,7 +235,8 @@ struct PhysicalWorld::Impl {
     note(name(r) + " gives its action up: " + why);
     RobotState& s = robots[r];
     ++s.gaveWay;
-    if (s.task == Task::Action) aborts.push_back({RobotId::fromIndex(r), why, avoid});
+    if (s.task == Task::Action || s.queued) aborts.push_back({RobotId::fromIndex(r), why, avoid});
+    s.queued.reset();
     s.task = Task::None;
     s.ready = false;
     s.holdUntil = world.time() + traffic.holdSeconds;

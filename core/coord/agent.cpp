@@ -881,6 +881,7 @@ void RobotAgent::dropCooperation() {
   requestedFor_ = 0;
   offers_.clear();
   runValid_ = false;
+  putDown_ = view_.carrying[self_.index()].valid();
 }
 
 void RobotAgent::aborted(const std::string& why, RegionId avoid) {
@@ -902,8 +903,24 @@ bool RobotAgent::acceptsDetour(RegionId to) {
 bool RobotAgent::step(const ActFn& act) {
   if (inFlight_) return false;
   waiting_.clear();
-  if (status_ == Status::Gone || status_ == Status::Failed || status_ == Status::ShutDown)
-    return false;
+  if (status_ == Status::Gone || status_ == Status::Failed) return false;
+  if (putDown_) {
+    putDown_ = false;
+    const ObjectId held = view_.carrying[self_.index()];
+    const RegionId here = view_.robotAt[self_.index()];
+    TeamState after = view_;
+    const Event drop{self_, ActionKind::Drop, here, here, held};
+    if (held.valid() && !applyEvent(problem_, after, drop) &&
+        !dfa_.dead(dfa_.step(q_, letterOf(store_, dfa_, self_, after)))) {
+      run_ = {drop};
+      runObjects_ = {held};
+      runPos_ = 0;
+      runValid_ = true;
+      ++runId_;
+      return execute({}, act);
+    }
+  }
+  if (status_ == Status::ShutDown) return false;
   // Help first when only helping is left, or when the own action is blocked.
   std::vector<ltl::Atom> help;
   for (const Goal& g : helpGoals_) help.push_back(g.atom);

@@ -91,8 +91,9 @@ class RobotAgent final : public Endpoint {
   /// When `avoid` is valid, the robot's next run keeps out of that region if it can (a way
   /// around the robot it gave way to).
   void aborted(const std::string& why, RegionId avoid = RegionId());
-  /// Gives up every help arrangement (help promised to others, help awaited from others) and
-  /// tells the robots concerned; used to break a standstill of the whole team.
+  /// Gives up every help arrangement (help promised to others, help awaited from others),
+  /// tells the robots concerned, and puts down what it carries at its next turn; used to break
+  /// a standstill of the whole team.
   void dropCooperation();
   /// The event under way, if any.
   [[nodiscard]] const std::optional<Event>& inFlight() const { return inFlight_; }
@@ -182,6 +183,7 @@ class RobotAgent final : public Endpoint {
   std::optional<Event> inFlight_;   // started, not yet taken effect
   std::uint64_t inFlightRun_ = 0;   // runId_ when it started
   RegionId avoidNext_;              // the next run keeps out of it if it can
+  bool putDown_ = false;            // put down what it carries before anything else
   RegionId avoiding_;               // what searchGoals keeps out of (during execute)
   std::uint32_t requestedFor_ = 0;  // action index help was asked for (0: none)
   std::vector<Message> offers_;

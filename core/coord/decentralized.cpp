@@ -261,8 +261,9 @@ class Executor {
       for (std::size_t r = 0; r < agents_.size(); ++r) {
         const RobotAgent* a = agents_[r].get();
         if (!a || a->satisfied()) continue;
-        why += " " + p_.robots[r].name + " " +
-               (a->waiting().empty() ? std::string("has nothing left to do") : a->waiting()) + ";";
+        std::string what = a->waiting().empty() ? "has nothing left to do" : a->waiting();
+        if (a->inFlight()) what = "is still carrying out " + describe(p_, *a->inFlight());
+        why += " " + p_.robots[r].name + " " + what + ";";
       }
       why.pop_back();
       return "deadlock: " + why;

@@ -1,8 +1,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 
 #include "core/coord/decentralized.hpp"
+#include "maps/generator.hpp"
+#include "maps/map_loader.hpp"
 #include "maps/scenario_loader.hpp"
 #include "physics/closed_loop.hpp"
 #include "tests/physics/physical_checks.hpp"
@@ -131,6 +134,24 @@ robots:
   });
   EXPECT_TRUE(around) << "r2, of lower priority, takes the bottom corridor";
   EXPECT_EQ(movesOf(r.plan, "r1", p), 4u) << "r1 keeps its way";
+}
+
+TEST(ClosedLoopPhysics, ThirtyRobotsOnAnOpenMapFinishAndNoStartedActionIsLost) {
+  // Regression: a robot given up while stepping aside lost the action its agent had started
+  // meanwhile; the agent waited for it forever and the team ended in a deadlock.
+  const auto file = testing::sharedDir() / "data" / "movingai" / "empty-32-32.map";
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << "no shared maps here";
+  const core::Workspace ws = maps::loadMap(file);
+  maps::GenerateOptions g;
+  g.robots = 30;
+  g.objects = 30;
+  g.mix = true;
+  g.seed = 1;
+  const auto p = maps::loadScenarioFromString(maps::generateScenario(ws, file.string(), g),
+                                              "crowd.yaml", file.parent_path());
+  const auto r = closedLoop(p);
+  expectValidClosedLoop(p, r);
+  EXPECT_LE(r.plan.cost, 1.01 * core::coord::planDecentralized(p).cost);
 }
 
 TEST(ClosedLoopPhysics, AStandoffThatCannotBeResolvedEndsWithAReason) {
