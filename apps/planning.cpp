@@ -33,7 +33,9 @@ PhysicalRun runPhysical(const core::Problem& problem, const std::string& planner
     run.plan = std::move(r.plan);
     run.simulation = std::move(r.simulation);
     if (!run.plan.satisfied) {
-      core::PlanResult plan = core::coord::planDecentralized(problem, decentralized);
+      core::coord::DecentralizedOptions untraced = decentralized;
+      untraced.trace = nullptr;  // the trace is the closed loop's
+      core::PlanResult plan = core::coord::planDecentralized(problem, untraced);
       if (plan.satisfied) {
         physics::SimulationResult sim = physics::simulatePlan(problem, plan.events, def);
         if (sim.finished) {
