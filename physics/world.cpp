@@ -56,6 +56,10 @@ World::World(const core::Problem& problem, const WorldDef& def) : impl_(std::mak
   b2BodyDef gd;
   w.ground = w.world.CreateBody(&gd);
   w.walls = w.world.CreateBody(&gd);
+  // Continuous collision only matters when a robot moves a fair part of its radius in a step;
+  // at warehouse speeds it never does, and it costs a time-of-impact pass every step.
+  w.world.SetContinuousPhysics(problem.physics.maxSpeed * def.timeStepSeconds >
+                               0.25 * problem.physics.robotRadius);
   // Walls: each row's runs of blocked cells become one box; the bounds are four thin boxes.
   const double s = ws.cellSize();
   const core::Box bounds = ws.bounds();
@@ -159,7 +163,11 @@ void World::drive(core::RobotId r, Vec v) {
     fx *= limit / f;
     fy *= limit / f;
   }
-  b->ApplyForceToCenter(b2Vec2(static_cast<float>(fx), static_cast<float>(fy)), true);
+  // A robot at rest asked to stay at rest is left alone, so that Box2D can put it to sleep
+  // (a sleeping body costs no solver work).
+  if (std::hypot(fx, fy) < 1e-4 * m && !b->IsAwake()) return;
+  b->ApplyForceToCenter(b2Vec2(static_cast<float>(fx), static_cast<float>(fy)),
+                        std::hypot(fx, fy) >= 1e-4 * m);
 }
 
 void World::attach(core::RobotId r, core::ObjectId o) {
