@@ -27,16 +27,14 @@ struct RobotState {
   std::optional<Event> queued;  // an action started while a detour was under way
   double holdUntil = 0.0;       // seconds; keeps still until then after giving an action up
   ProgressWatch watch;
-  bool resolving = false;  // a standoff resolution was tried for the current stall
-  // After stepping aside for robot `yieldTo`, wait while it is in or heading into `vacated`.
+  bool resolving = false;   // a standoff resolution was tried for the current stall
   std::size_t gaveWay = 0;  // actions given up since the robot's last own action took effect
+  // After stepping aside for robot `yieldTo`, wait while it is in or heading into `vacated`.
   std::optional<std::size_t> yieldTo;
   RegionId vacated;
   double yieldSince = 0.0;
   Vec heading{0.0, 0.0};  // unit direction of the last commanded velocity
 };
-
-}  // namespace
 
 // Whether a disc at `q` lies ahead on the way from `a` to `b`, closer than `clear` metres to
 // it.
@@ -52,6 +50,8 @@ bool inPath(Vec q, Vec a, Vec b, double clear) {
 
 // Actions a robot gives up for others before it is left to be reported blocked.
 constexpr std::size_t kMaxGiveWay = 3;
+
+}  // namespace
 
 struct PhysicalWorld::Impl {
   Impl(const core::Problem& problem, const SimulationDef& d, const TrafficDef& t)
@@ -242,8 +242,7 @@ struct PhysicalWorld::Impl {
     s.holdUntil = world.time() + traffic.holdSeconds;
   }
 
-  // Robot r has made no progress for a while: make room.
-  // "r1 in p3 (1.20, 0.40) moving p3->p4": for the resolution log.
+  // "r1 in p3 (1.20, 0.40) move p3->p4": for the resolution log.
   [[nodiscard]] std::string describe(std::size_t k) const {
     const RobotState& q = robots[k];
     char at[64];
@@ -265,6 +264,7 @@ struct PhysicalWorld::Impl {
     traffic.log(t + what);
   }
 
+  // Robot r has made no progress for a while: make room.
   void resolve(std::size_t r, const core::coord::DetourCheck& mayDetour) {
     const auto j = inTheWay(r);
     note("standoff: " + describe(r) + "; in the way: " + (j ? describe(*j) : "nobody"));
