@@ -111,6 +111,35 @@ TEST(Cli, SimulateWritesTimedEventsAndATrajectory) {
   EXPECT_NE(other.out.find("differs"), std::string::npos) << other.out;
 }
 
+TEST(Cli, SimulateInClosedLoopLogsStandoffsAndMessages) {
+  // Robots too wide to pass in the corridor: r1 steps into the pocket below p3.
+  const auto dir = std::filesystem::temp_directory_path() / "lockstep-cli-closed-loop";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto scenario = dir / "pocket.yaml";
+  std::ofstream(scenario) << "map: {grid: \".....\\n##.##\"}\n"
+                             "physics: {robot_radius: 0.4}\n"
+                             "robots:\n"
+                             "  - {name: r1, start: p1, spec: \"F at(p5)\"}\n"
+                             "  - {name: r2, start: p5, spec: \"F at(p1)\"}\n";
+  const auto log = dir / "traffic.txt", trace = dir / "trace.jsonl";
+  const CliRun r = run("simulate " + scenario.string() + " --out " + (dir / "out").string() +
+                       " --traffic-log " + log.string() + " --trace " + trace.string());
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("team cost 10"), std::string::npos) << "8 planned moves, 2 aside: " << r.out;
+  std::ifstream in(log);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(text.find("standoff"), std::string::npos) << text;
+  EXPECT_NE(text.find("steps aside into p8"), std::string::npos) << text;
+  std::ifstream tr(trace);
+  const std::string messages((std::istreambuf_iterator<char>(tr)), {});
+  EXPECT_NE(messages.find("\"type\":\"transition\""), std::string::npos);
+  const CliRun open =
+      run("simulate " + scenario.string() + " --out " + (dir / "open").string() + " --open-loop");
+  EXPECT_EQ(open.status, 1) << "the planned run alone cannot get past: " << open.out;
+  EXPECT_NE(open.out.find("blocked"), std::string::npos) << open.out;
+}
+
 TEST(Cli, EveryCommandHasHelp) {
   EXPECT_EQ(run("--help").status, 0);
   const CliRun r = run("plan --help");
