@@ -21,14 +21,15 @@ Runs the scenario with Box2D bodies: robots are discs driven by force-limited co
 decentralized planner (the default) the agents' executor runs in closed loop with the
 physical world: an action starts a controller, and the team hears of it (a synchronized
 transition) when the robot's centre enters the next cell or the object is attached or
-released. Robots slow down for robots in their way; in a standoff the robot in the way moves
-aside (a real move: an event of the run, counted in the cost) or the one of lower priority
-gives its action up and backs off. Should the closed loop end blocked or deadlocked, the
-planned run is carried out by dependencies instead (and the summary says so). Other planners
-plan first; their plan is then carried out
-by dependencies (each robot in its own order, picks and drops in the plan's order). Writes DIR/events.json (the contract's JSON, each event with its time "t" in seconds, in
-the order the events took effect physically) and DIR/trajectory.csv (t,kind,name,x,y,holder
-every 0.1 s), and prints a summary.
+released. Robots slow down for robots in their way and slide around them; idle robots make
+room in their cell; in a standoff the robot in the way steps aside (a real move: an event of
+the run, counted in the cost), or the one of lower priority gives its action up and goes
+around or backs off. Should the closed loop end blocked or deadlocked, the planned run is
+carried out by dependencies instead (and the summary says so). Other planners plan first;
+their plan is then carried out by dependencies (each robot in its own order, picks and drops
+in the plan's order). Writes DIR/events.json (the contract's JSON, each event with its time
+"t" in seconds, in the order the events took effect physically) and DIR/trajectory.csv
+(t,kind,name,x,y,holder every 0.1 s), and prints a summary.
 
 options:
   --out DIR          where events.json and trajectory.csv go (required)
