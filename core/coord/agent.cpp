@@ -791,19 +791,7 @@ bool RobotAgent::execute(const std::vector<ltl::Atom>& goals, const ActFn& act) 
     if (!s.found && !helpGoals_.empty()) {
       // The help can no longer be given (e.g. someone else took the object): say so, and go
       // on with the own action.
-      for (const Goal& g : helpGoals_) {
-        Message m;
-        m.kind = Message::Kind::HelpDone;
-        m.from = self_;
-        m.to = g.requester;
-        m.epoch = epoch_;
-        m.object = g.atom.object;
-        m.region = g.atom.region;
-        m.text = "abandoned";
-        bus_.publish(std::move(m));
-      }
-      helpGoals_.clear();
-      runValid_ = false;
+      abandonHelp();
       return false;
     }
     if (!s.found) {
@@ -864,7 +852,7 @@ void RobotAgent::completed(const Event& e) {
          describe(problem_, e));
 }
 
-void RobotAgent::dropCooperation() {
+void RobotAgent::abandonHelp() {
   for (const Goal& g : helpGoals_) {
     Message m;
     m.kind = Message::Kind::HelpDone;
@@ -877,6 +865,11 @@ void RobotAgent::dropCooperation() {
     bus_.publish(std::move(m));
   }
   helpGoals_.clear();
+  runValid_ = false;
+}
+
+void RobotAgent::dropCooperation() {
+  abandonHelp();
   helped_ = Helped::No;
   requestedFor_ = 0;
   offers_.clear();

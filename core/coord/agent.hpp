@@ -141,6 +141,7 @@ class RobotAgent final : public Endpoint {
   void answerHelp(const Message& m);
   bool execute(const std::vector<ltl::Atom>& goals, const ActFn& act);
   void took(const Event& e);  // an own event took effect
+  void abandonHelp();         // tells every requester its help is off, and drops it
   void fail(std::string why);
   [[nodiscard]] std::vector<ObjectId> currentLocks() const;
 
