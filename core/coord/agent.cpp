@@ -553,7 +553,8 @@ bool RobotAgent::canBeViolated(ltl::FormulaId f) const {
 }
 
 RobotAgent::SearchOutcome RobotAgent::searchGoals(const std::vector<ltl::Atom>& goals,
-                                                  bool withSpec, std::size_t maxStates) {
+                                                  bool withSpec, std::size_t maxStates,
+                                                  RegionId avoid) {
   SearchOutcome out;
   std::vector<ObjectId> movable;
   for (const ltl::Atom& g : goals)
@@ -584,7 +585,7 @@ RobotAgent::SearchOutcome RobotAgent::searchGoals(const std::vector<ltl::Atom>& 
   task.movable = movable;
   task.restrictObjects = true;
   task.distances = &dist_;
-  if (avoiding_.valid()) task.avoid.push_back({self_, avoiding_});
+  if (avoid.valid()) task.avoid.push_back({self_, avoid});
   search::SearchOptions opt = config_.search;
   if (maxStates != 0) opt.maxStates = std::min(opt.maxStates, maxStates);
   search::SearchResult r = search::searchRobot(problem_, store_, dfa, task, opt);
@@ -776,11 +777,10 @@ bool RobotAgent::execute(const std::vector<ltl::Atom>& goals, const ActFn& act) 
     // The run also completes the own spec (thesis Section 5), which matters only when the spec
     // can still be violated: a spec of eventualities alone is never broken by the goals' run.
     auto attempt = [&](RegionId avoid) {
-      avoiding_ = avoid;
       SearchOutcome o;
-      if (canBeViolated(dfa_.formula(q_))) o = searchGoals(goals, true, config_.specSearchStates);
-      if (!o.found) o = searchGoals(goals, false);
-      avoiding_ = RegionId();
+      if (canBeViolated(dfa_.formula(q_)))
+        o = searchGoals(goals, true, config_.specSearchStates, avoid);
+      if (!o.found) o = searchGoals(goals, false, 0, avoid);
       return o;
     };
     // After giving way, a way around the robot in the way first; else the usual run.

@@ -134,8 +134,9 @@ class RobotAgent final : public Endpoint {
   void publishLocks();
   bool mayStart(const plan::Action& a, bool ignoreHolder = false);
   ltl::Atom atomOf(const plan::Action& a) const;
+  // `avoid`, when valid: a region the run keeps out of.
   SearchOutcome searchGoals(const std::vector<ltl::Atom>& goals, bool withSpec,
-                            std::size_t maxStates = 0);
+                            std::size_t maxStates = 0, RegionId avoid = RegionId());
   bool canBeViolated(ltl::FormulaId f) const;
   double requestCost(const plan::Action& a);
   void answerHelp(const Message& m);
@@ -185,7 +186,6 @@ class RobotAgent final : public Endpoint {
   std::uint64_t inFlightRun_ = 0;   // runId_ when it started
   RegionId avoidNext_;              // the next run keeps out of it if it can
   bool putDown_ = false;            // put down what it carries before anything else
-  RegionId avoiding_;               // what searchGoals keeps out of (during execute)
   std::uint32_t requestedFor_ = 0;  // action index help was asked for (0: none)
   std::vector<Message> offers_;
   enum class Helped : std::uint8_t { No, Delegated, Partial } helped_ = Helped::No;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <string>
 
 #include "core/coord/decentralized.hpp"
 #include "maps/generator.hpp"
@@ -26,6 +27,19 @@ void expectValidClosedLoop(const core::Problem& p, const ClosedLoopResult& r) {
   EXPECT_TRUE(std::is_sorted(r.simulation.eventTimes.begin(), r.simulation.eventTimes.end()));
   testing::expectValidRun(p, r.plan);
   expectValidPhysicalRun(p, r.simulation);
+}
+
+// Robots too wide to pass each other side by side (0.4 m in 1 m cells), r1 from p1 to p5 and
+// r2 from p5 to p1, on the given grid.
+core::Problem headOn(const std::string& grid) {
+  std::string escaped;
+  for (char c : grid) escaped += c == '\n' ? std::string("\\n") : std::string(1, c);
+  return testing::scenarioFromText("map: {grid: \"" + escaped + "\"}\n" + R"yaml(
+physics: {robot_radius: 0.4}
+robots:
+  - {name: r1, start: p1, spec: "F at(p5)"}
+  - {name: r2, start: p5, spec: "F at(p1)"}
+)yaml");
 }
 
 std::size_t movesOf(const core::PlanResult& r, const char* robot, const core::Problem& p) {
@@ -101,13 +115,7 @@ TEST(ClosedLoopPhysics, AnIdleRobotInTheWayYieldsWithARealMove) {
 
 TEST(ClosedLoopPhysics, AHeadOnStandoffIsResolvedByTheRobotThatCanStepAside) {
   // Both robots drive toward each other and cannot pass; r1, beside the pocket, gives way.
-  const auto p = testing::scenarioFromText(R"yaml(
-map: {grid: ".....\n##.##"}
-physics: {robot_radius: 0.4}
-robots:
-  - {name: r1, start: p1, spec: "F at(p5)"}
-  - {name: r2, start: p5, spec: "F at(p1)"}
-)yaml");
+  const auto p = headOn(".....\n##.##");
   const auto r = closedLoop(p);
   expectValidClosedLoop(p, r);
   const bool pocket = std::any_of(r.plan.events.begin(), r.plan.events.end(), [&](auto& e) {
@@ -120,13 +128,7 @@ robots:
 
 TEST(ClosedLoopPhysics, ARobotThatGivesWayGoesAroundWhenThereIsAnotherWay) {
   // Head on in the top corridor, nowhere to step aside; the bottom corridor is a way around.
-  const auto p = testing::scenarioFromText(R"yaml(
-map: {grid: ".....\n.###.\n....."}
-physics: {robot_radius: 0.4}
-robots:
-  - {name: r1, start: p1, spec: "F at(p5)"}
-  - {name: r2, start: p5, spec: "F at(p1)"}
-)yaml");
+  const auto p = headOn(".....\n.###.\n.....");
   const auto r = closedLoop(p);
   expectValidClosedLoop(p, r);
   const bool around = std::any_of(r.plan.events.begin(), r.plan.events.end(), [&](auto& e) {
@@ -156,13 +158,7 @@ TEST(ClosedLoopPhysics, ThirtyRobotsOnAnOpenMapFinishAndNoStartedActionIsLost) {
 
 TEST(ClosedLoopPhysics, AStandoffThatCannotBeResolvedEndsWithAReason) {
   // No pocket: neither robot can get out of the other's way.
-  const auto p = testing::scenarioFromText(R"yaml(
-map: {grid: "....."}
-physics: {robot_radius: 0.4}
-robots:
-  - {name: r1, start: p1, spec: "F at(p5)"}
-  - {name: r2, start: p5, spec: "F at(p1)"}
-)yaml");
+  const auto p = headOn(".....");
   SimulationDef def;
   def.stuckSeconds = 4.0;
   const auto r = closedLoop(p, def);
