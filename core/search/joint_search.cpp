@@ -65,6 +65,16 @@ class JointSearch {
     std::vector<std::uint8_t> objectUse;  // per object: the spec mentions it
   };
 
+  // What expanding needs of one active robot, gathered once per search.
+  struct Mover {
+    std::size_t robot = 0;  // index in the problem
+    Field pos, carry;
+    int tracked = -1;                        // its slot in tracked_, or -1
+    const std::uint8_t* atRegion = nullptr;  // per region: its spec mentions at(region)
+    const std::uint8_t* avoid = nullptr;     // per region: it may not enter
+    double move = 0.0, pick = 0.0, drop = 0.0;
+  };
+
   // --- packing -------------------------------------------------------------------------------
 
   bool layout() {
@@ -198,46 +208,27 @@ class JointSearch {
     return !d.dead(next);
   }
 
-  // Successors are buffered per expansion and their hash slots prefetched before insertion:
-  // the table lookups are memory-bound, and issuing them together overlaps the misses.
-  // A successor starts as a copy of the expanded state's key; the caller changes its fields.
-  std::uint64_t* beginSuccessor() {
-    const std::size_t n = pending_.size();
-    if (pendingKeys_.size() < (n + 1) * words_) pendingKeys_.resize(2 * (n + 1) * words_);
-    std::uint64_t* key = pendingKeys_.data() + n * words_;
-    if (words_ == 1)
-      key[0] = base_[0];
-    else
-      std::copy(base_, base_ + words_, key);
-    return key;
-  }
-
-  void commitSuccessor(std::uint32_t parent, double g) {
-    ++stats_.generated;
-    const std::uint64_t* key = pendingKeys_.data() + pending_.size() * words_;
-    // Going straight back to the parent never improves it (costs are positive).
-    if (parentKey_ &&
-        (words_ == 1 ? key[0] == parentKey_[0] : std::equal(key, key + words_, parentKey_)))
-      return;
-    const std::uint64_t h = table_.hashOf(key);
-    table_.prefetch(h);
-    pending_.push_back({g, h, parent});
-  }
-
+  // Successors are buffered per batch of expansions and their hash slots prefetched before
+  // insertion (flush): the table lookups are memory-bound, and issuing them together overlaps
+  // the misses.
   void setDfaFields(std::uint64_t* key, std::size_t o) const {
     for (std::size_t t = 0; t < tracked_.size(); ++t)
       if (tracked_[t].objectUse[o]) set(key, dfaField_[t], q_[t]);
   }
 
   void flush() {
-    for (const Pending& e : pending_) table_.prefetchEntry(e.hash);
-    for (std::size_t k = 0; k < pending_.size(); ++k) {
+    for (std::size_t k = 0; k < pendingCount_; ++k) table_.prefetchEntry(pending_[k].hash);
+    for (std::size_t k = 0; k < pendingCount_; ++k) {
       const Pending& e = pending_[k];
       const std::uint64_t* key = pendingKeys_.data() + k * words_;
       auto [idx, inserted] = table_.insert(key, e.hash);
       if (!inserted && e.g >= table_.g(idx)) continue;
       table_.setPath(idx, e.g, e.parent);
-      if (inserted && opt_.useHeuristic) {  // new states start with h = 0
+      if (!opt_.useHeuristic) {
+        open_.push(e.g, idx);
+        continue;
+      }
+      if (inserted) {  // new states start with h = 0
         unpack(key, next_, nextQ_);
         table_.setH(idx, heuristic(next_, nextQ_));
       }
@@ -245,74 +236,123 @@ class JointSearch {
       if (std::isinf(h)) continue;
       open_.push(e.g + h, idx);
     }
-    pending_.clear();
+    pendingCount_ = 0;
   }
 
+  // The expanded state's team state and automaton states (cur_, q_), decoded on first use:
+  // most successors only change packed fields and never need them.
+  void ensureUnpacked() {
+    if (curValid_) return;
+    unpack(base_, cur_, q_);
+    curValid_ = true;
+  }
+
+  // Steps the mover's automaton for a move here -> to; false when it died.
+  bool moveAutomaton(const Mover& m, RegionId here, RegionId to, std::uint64_t* key) {
+    ensureUnpacked();
+    const auto ts = static_cast<std::size_t>(m.tracked);
+    cur_.robotAt[m.robot] = to;
+    const ltl::Dfa::State saved = q_[ts];
+    const bool alive = advance(ts, cur_, q_);
+    set(key, dfaField_[ts], q_[ts]);
+    q_[ts] = saved;
+    cur_.robotAt[m.robot] = here;
+    return alive;
+  }
+
+  // Steps the automata that mention object o for a pick (by m, here) or a drop; false when
+  // one of them died.
+  bool objectAutomata(const Mover& m, std::size_t o, bool pick, RegionId here, std::uint64_t* key) {
+    ensureUnpacked();
+    cur_.carrying[m.robot] = pick ? ObjectId::fromIndex(o) : ObjectId();
+    cur_.objectAt[o] = pick ? RegionId() : here;
+    const bool alive = advanceObject(o);
+    if (alive) setDfaFields(key, o);
+    restore();
+    cur_.carrying[m.robot] = pick ? ObjectId() : ObjectId::fromIndex(o);
+    cur_.objectAt[o] = pick ? here : RegionId();
+    return alive;
+  }
+
+  // Writes the successors of state idx (cost g) to the batch buffer. A successor starts as a
+  // copy of the state's key; only the acting robot's fields and the automata its action
+  // concerns change. Hot state lives in locals: stores through the key pointers could
+  // otherwise alias members and force reloads.
   void expand(std::uint32_t idx, double g) {
     const auto& regions = p_.workspace;
-    base_ = table_.key(idx);
-    parentKey_ =
-        table_.parent(idx) == StateTable::kNoParent ? nullptr : table_.key(table_.parent(idx));
-    const std::size_t R = regions.regionCount();
-    for (std::size_t a = 0; a < task_.active.size(); ++a) {
-      const RobotId r = task_.active[a];
-      const std::size_t ri = r.index();
-      const Costs& w = p_.robot(r).costs;
-      const RegionId here = cur_.robotAt[ri];
-      const int t = trackedSlot_[ri];
-      const std::size_t ts = static_cast<std::size_t>(t);
+    const std::size_t W = words_;
+    const std::uint64_t* base = table_.key(idx);
+    base_ = base;
+    curValid_ = false;
+    const std::uint32_t parent = table_.parent(idx);
+    const std::uint64_t* parentKey = parent == StateTable::kNoParent ? nullptr : table_.key(parent);
+    const StateTable::Prefetcher prefetcher = table_.prefetcher();
+    std::uint64_t* out = pendingKeys_.data() + pendingCount_ * W;
+    Pending* pend = pending_.data() + pendingCount_;
+    std::size_t generated = 0;
+    auto begin = [&] {
+      assert(pend < pending_.data() + pending_.size() && "successor buffer sized for a batch");
+      if (W == 1)
+        out[0] = base[0];
+      else
+        std::copy(base, base + W, out);
+      return out;
+    };
+    auto commit = [&](double cost) {
+      ++generated;
+      const std::uint64_t h = StateTable::hashOf(out, W);
+      prefetcher.prefetch(h);
+      *pend++ = {g + cost, h, idx};
+      out += W;
+    };
+    const auto none = static_cast<std::uint64_t>(regions.regionCount());
+    for (const Mover& m : movers_) {
+      const Field pos = m.pos, carry = m.carry;
+      const std::uint8_t* atRegion = m.atRegion;
+      const std::uint8_t* avoid = m.avoid;
+      const double move = m.move;
+      const auto hereValue = static_cast<RegionId::Rep>(get(base, pos));
+      const RegionId here(hereValue);
+      // Moving straight back to the parent never improves it (costs are positive).
+      std::uint64_t back = ~std::uint64_t{0};
+      if (parentKey && get(parentKey, pos) != hereValue) back = get(parentKey, pos);
       // Moves. Only the mover's own `at` atoms change; the others' letters repeat (stuttering).
       for (RegionId nb : regions.neighbours(here)) {
-        if (!avoidOf_.empty() && avoidOf_[a][nb.index()]) continue;
-        const bool changes =
-            t >= 0 && (tracked_[ts].atRegion[here.index()] || tracked_[ts].atRegion[nb.index()]);
-        std::uint64_t* key = beginSuccessor();
-        set(key, robotField_[a], nb.value);
-        if (changes) {
-          cur_.robotAt[ri] = nb;
-          const ltl::Dfa::State saved = q_[ts];
-          const bool alive = advance(ts, cur_, q_);
-          set(key, dfaField_[ts], q_[ts]);
-          q_[ts] = saved;
-          cur_.robotAt[ri] = here;
-          if (!alive) continue;
+        if (avoid && avoid[nb.index()]) continue;
+        std::uint64_t* key = begin();
+        key[pos.word] ^= static_cast<std::uint64_t>(hereValue ^ nb.value) << pos.shift;
+        if (atRegion && (atRegion[here.index()] | atRegion[nb.index()]) &&
+            !moveAutomaton(m, here, nb, key))
+          continue;
+        if (nb.value == back && std::equal(key, key + W, parentKey)) {
+          ++generated;
+          continue;
         }
-        commitSuccessor(idx, g + w.move);
+        commit(move);
       }
-      const ObjectId carried = cur_.carrying[ri];
-      if (!carried.valid()) {
-        for (std::size_t o : movable_) {
-          if (cur_.objectAt[o] != here) continue;
-          cur_.carrying[ri] = ObjectId::fromIndex(o);
-          cur_.objectAt[o] = RegionId();
-          if (advanceObject(o)) {
-            std::uint64_t* key = beginSuccessor();
-            set(key, carryField_[a], o + 1);
-            set(key, placeField_[static_cast<std::size_t>(slot_[o])], R);
-            setDfaFields(key, o);
-            commitSuccessor(idx, g + w.pick);
-          }
-          restore();
-          cur_.carrying[ri] = ObjectId();
-          cur_.objectAt[o] = here;
+      const std::uint64_t carried = get(base, carry);
+      if (carried == 0) {
+        for (std::size_t k = 0; k < movable_.size(); ++k) {
+          if (get(base, placeField_[k]) != hereValue) continue;
+          const std::size_t o = movable_[k];
+          std::uint64_t* key = begin();
+          set(key, carry, o + 1);
+          set(key, placeField_[k], none);
+          if (objectTracked_[o] && !objectAutomata(m, o, true, here, key)) continue;
+          commit(m.pick);
         }
       } else {
-        const std::size_t o = carried.index();
+        const std::size_t o = carried - 1;
         assert(slot_[o] >= 0 && "a carried object is movable");
-        cur_.carrying[ri] = ObjectId();
-        cur_.objectAt[o] = here;
-        if (advanceObject(o)) {
-          std::uint64_t* key = beginSuccessor();
-          set(key, carryField_[a], 0);
-          set(key, placeField_[static_cast<std::size_t>(slot_[o])], here.value);
-          setDfaFields(key, o);
-          commitSuccessor(idx, g + w.drop);
-        }
-        restore();
-        cur_.carrying[ri] = carried;
-        cur_.objectAt[o] = RegionId();
+        std::uint64_t* key = begin();
+        set(key, carry, 0);
+        set(key, placeField_[static_cast<std::size_t>(slot_[o])], hereValue);
+        if (objectTracked_[o] && !objectAutomata(m, o, false, here, key)) continue;
+        commit(m.drop);
       }
     }
+    pendingCount_ = static_cast<std::size_t>(pend - pending_.data());
+    stats_.generated += generated;
   }
 
   // Advances every tracked robot whose spec mentions object o; keeps a copy to restore.
@@ -326,9 +366,10 @@ class JointSearch {
   }
   void restore() { q_ = savedQ_; }
 
-  bool goal(const std::vector<ltl::Dfa::State>& q) const {
-    for (std::size_t t = 0; t < q.size(); ++t)
-      if (!dfa(tracked_[t].robot.index()).accepting(q[t])) return false;
+  bool goal(const std::uint64_t* key) const {
+    for (std::size_t t = 0; t < tracked_.size(); ++t)
+      if (!trackedDfa_[t]->accepting(static_cast<ltl::Dfa::State>(get(key, dfaField_[t]))))
+        return false;
     return true;
   }
 
@@ -404,7 +445,35 @@ class JointSearch {
           info.objectUse[atom.object.index()] = 1;
       }
       tracked_.push_back(std::move(info));
+      trackedDfa_.push_back(&dfa(r.index()));
     }
+    objectTracked_.assign(p_.objects.size(), 0);
+    for (const TrackedInfo& info : tracked_)
+      for (std::size_t o = 0; o < p_.objects.size(); ++o)
+        if (info.objectUse[o]) objectTracked_[o] = 1;
+    std::size_t maxDegree = 0;
+    for (std::size_t r = 0; r < p_.workspace.regionCount(); ++r)
+      maxDegree = std::max(maxDegree, p_.workspace.neighbours(RegionId::fromIndex(r)).size());
+    for (std::size_t a = 0; a < task_.active.size(); ++a) {
+      Mover m;
+      m.robot = task_.active[a].index();
+      m.pos = robotField_[a];
+      m.carry = carryField_[a];
+      m.tracked = trackedSlot_[m.robot];
+      if (m.tracked >= 0) {
+        const auto& at = tracked_[static_cast<std::size_t>(m.tracked)].atRegion;
+        if (std::find(at.begin(), at.end(), 1) != at.end()) m.atRegion = at.data();
+      }
+      if (!avoidOf_.empty()) m.avoid = avoidOf_[a].data();
+      const Costs& w = p_.robot(task_.active[a]).costs;
+      m.move = w.move;
+      m.pick = w.pick;
+      m.drop = w.drop;
+      movers_.push_back(m);
+    }
+    const std::size_t perExpansion = task_.active.size() * (maxDegree + movable_.size() + 1);
+    pending_.assign(kBatch * perExpansion, Pending{});
+    pendingKeys_.assign(kBatch * perExpansion * words_, 0);
     bool integral = true;
     for (RobotId r : task_.active) {
       const Costs& c = p_.robot(r).costs;
@@ -443,9 +512,8 @@ class JointSearch {
       while (n < kBatch && !open_.empty()) {
         const auto [f, idx] = open_.pop();
         const double g = table_.g(idx);
-        if (f > g + table_.h(idx) + 1e-9) continue;  // stale entry
-        unpack(table_.key(idx), cur_, q_);
-        if (goal(q_)) {
+        if (f > g + (opt_.useHeuristic ? table_.h(idx) : 0.0) + 1e-9) continue;  // stale entry
+        if (goal(table_.key(idx))) {
           if (n == 0) {
             res.status = SearchStatus::Found;
             res.cost = g;
@@ -461,7 +529,6 @@ class JointSearch {
       if (found) break;
       for (std::size_t k = 0; k < n; ++k) {
         const std::uint32_t idx = batch[k];
-        unpack(table_.key(idx), cur_, q_);
         ++stats_.expanded;
         expand(idx, table_.g(idx));
       }
@@ -509,6 +576,9 @@ class JointSearch {
   std::size_t totalBits_ = 0;
   std::size_t words_ = 1;
   std::vector<TrackedInfo> tracked_;
+  std::vector<ltl::Dfa*> trackedDfa_;        // per tracked robot
+  std::vector<Mover> movers_;                // per active robot
+  std::vector<std::uint8_t> objectTracked_;  // per object: some tracked spec mentions it
   std::vector<int> trackedSlot_;
   std::vector<std::vector<std::uint8_t>> avoidOf_;  // per active robot, per region: avoid it
   bool overflow_ = false;
@@ -518,14 +588,15 @@ class JointSearch {
   std::vector<std::uint64_t> scratch_;
   TeamState cur_;
   std::vector<ltl::Dfa::State> q_, savedQ_;
-  const std::uint64_t* base_ = nullptr;       // key of the state being expanded
-  const std::uint64_t* parentKey_ = nullptr;  // key of its parent, if any
+  const std::uint64_t* base_ = nullptr;  // key of the state being expanded
+  bool curValid_ = false;                // cur_ and q_ hold base_'s state
   struct Pending {
-    double g;
-    std::uint64_t hash;
-    std::uint32_t parent;
+    double g = 0.0;
+    std::uint64_t hash = 0;
+    std::uint32_t parent = 0;
   };
-  std::vector<Pending> pending_;
+  std::vector<Pending> pending_;  // the batch's successors (pendingCount_ of them)
+  std::size_t pendingCount_ = 0;
   std::vector<std::uint64_t> pendingKeys_;
   TeamState next_;
   std::vector<ltl::Dfa::State> nextQ_;

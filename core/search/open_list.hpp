@@ -18,7 +18,7 @@ class OpenList {
   void push(double f, std::uint32_t idx) {
     ++size_;
     if (integral_) {
-      const auto b = static_cast<std::size_t>(std::llround(f));
+      const auto b = static_cast<std::size_t>(f + 0.5);  // f is a whole number
       if (b >= buckets_.size()) buckets_.resize(b + 1);
       buckets_[b].push_back(idx);
       lowest_ = std::min(lowest_, b);

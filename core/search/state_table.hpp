@@ -1,6 +1,7 @@
 #pragma once
 
 #include <bit>
+#include <cassert>
 #include <cmath>
 #include <cstdint>
 #include <utility>
@@ -13,15 +14,16 @@ namespace lockstep::core::search {
 /// Stored joint states of one search: packed keys of a fixed number of 64-bit words, with
 /// their best cost (stored next to the key: a duplicate check touches one cache line),
 /// heuristic and parent link, indexed by an open-addressing hash table
-/// (linear probing, power-of-two capacity, load at most 0.7). Indices are dense and stable.
-/// The action leading to a state is not stored: it is the difference between the state's key
-/// and its parent's.
+/// (linear probing, power-of-two capacity, load at most 0.7, at most 2^32 slots). Indices are dense
+/// and stable. The action leading to a state is not stored: it is the difference between the
+/// state's key and its parent's.
 class StateTable {
  public:
   static constexpr std::uint32_t kNoParent = 0xffffffffu;
 
   explicit StateTable(std::size_t words) : words_(words), stride_(words + 1) {
-    slots_.assign(1024, 0);
+    slots_.assign(std::size_t{1} << kInitialBits, kEmpty);
+    setCapacityBits(kInitialBits);
   }
 
   /// Finds `key` (words() words) or adds it; returns its index and whether it was added.
@@ -30,43 +32,50 @@ class StateTable {
   }
 
   /// The same with `h == hashOf(key)` computed beforehand.
-  std::pair<std::uint32_t, bool> insert(const std::uint64_t* key, std::uint64_t h) {
-    if ((size() + 1) * 10 > slots_.size() * 7) grow();
-    const std::uint32_t tag = static_cast<std::uint32_t>(h >> 32) | 1u;
-    std::size_t i = static_cast<std::size_t>(h) & (slots_.size() - 1);
+  [[gnu::always_inline]] std::pair<std::uint32_t, bool> insert(const std::uint64_t* key,
+                                                               std::uint64_t h) {
+    if (count_ >= growAt_) [[unlikely]]
+      grow();
+    const auto tag = static_cast<std::uint32_t>(h >> 32);
+    const std::uint64_t* slots = slots_.data();
+    std::size_t i = tag >> shift_;
     while (true) {
-      const std::uint64_t slot = slots_[i];
-      if (slot == 0) break;
+      const std::uint64_t slot = slots[i];
+      if (slot == kEmpty) return {add(i, tag, key), true};
       if (static_cast<std::uint32_t>(slot >> 32) == tag) {
         const auto idx = static_cast<std::uint32_t>(slot);
         if (equal(this->key(idx), key)) return {idx, false};
       }
-      i = (i + 1) & (slots_.size() - 1);
+      i = (i + 1) & mask_;
     }
-    const auto idx = static_cast<std::uint32_t>(size());
-    slots_[i] = (static_cast<std::uint64_t>(tag) << 32) | idx;
-    if (parent_.size() == parent_.capacity()) reserve(parent_.size() + parent_.size() / 2 + 1024);
-    if (words_ == 1)
-      keys_.push_back(key[0]);
-    else
-      keys_.insert(keys_.end(), key, key + words_);
-    keys_.push_back(0);  // g = +0.0
-    h_.push_back(0.0f);
-    parent_.push_back(kNoParent);
-    return {idx, true};
   }
 
   /// Hash of a key; stable for the table's lifetime (independent of its capacity).
-  [[nodiscard]] std::uint64_t hashOf(const std::uint64_t* key) const { return hash(key); }
-  /// Hints the memory system that the slot of hash `h` is about to be read.
-  void prefetch(std::uint64_t h) const {
-    __builtin_prefetch(slots_.data() + (static_cast<std::size_t>(h) & (slots_.size() - 1)));
+  [[nodiscard]] std::uint64_t hashOf(const std::uint64_t* key) const { return hashOf(key, words_); }
+  /// The same for a key of `words` words (the table's words()).
+  static std::uint64_t hashOf(const std::uint64_t* key, std::size_t words) {
+    if (words == 1) return mix(key[0] ^ 0x243f6a8885a308d3ull);
+    std::uint64_t h = 0x243f6a8885a308d3ull;
+    for (std::size_t w = 0; w < words; ++w) h = mix(h ^ key[w]);
+    return h;
   }
+  /// Hints the memory system that the slot of hash `h` is about to be read.
+  void prefetch(std::uint64_t h) const { prefetcher().prefetch(h); }
+
+  /// A copy of what prefetch() reads, for tight loops; valid until the next insert.
+  struct Prefetcher {
+    const std::uint64_t* slots;
+    unsigned shift;
+    void prefetch(std::uint64_t h) const {
+      __builtin_prefetch(slots + (static_cast<std::uint32_t>(h >> 32) >> shift));
+    }
+  };
+  [[nodiscard]] Prefetcher prefetcher() const { return {slots_.data(), shift_}; }
 
   /// Second stage: once the slot of `h` is cached, prefetches the key and cost it points to.
   void prefetchEntry(std::uint64_t h) const {
-    const std::uint64_t slot = slots_[static_cast<std::size_t>(h) & (slots_.size() - 1)];
-    if (slot == 0) return;
+    const std::uint64_t slot = slots_[static_cast<std::uint32_t>(h >> 32) >> shift_];
+    if (slot == kEmpty) return;
     const auto idx = static_cast<std::uint32_t>(slot);
     __builtin_prefetch(keys_.data() + idx * stride_);
   }
@@ -77,7 +86,7 @@ class StateTable {
     __builtin_prefetch(h_.data() + i);
   }
 
-  [[nodiscard]] std::size_t size() const { return parent_.size(); }
+  [[nodiscard]] std::size_t size() const { return count_; }
   [[nodiscard]] std::size_t words() const { return words_; }
   [[nodiscard]] const std::uint64_t* key(std::uint32_t i) const {
     return keys_.data() + i * stride_;
@@ -106,6 +115,38 @@ class StateTable {
   }
 
  private:
+  // A slot is (tag << 32 | index) where the tag is the hash's upper half; its home position is
+  // the tag's top bits, so growing moves slots without rehashing keys and keeps their order.
+  static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
+  static constexpr unsigned kInitialBits = 10;
+
+  static std::uint64_t mix(std::uint64_t x) {
+    x ^= x >> 32;
+    x *= 0xd6e8feb86659fd93ull;
+    x ^= x >> 32;
+    x *= 0xd6e8feb86659fd93ull;
+    x ^= x >> 32;
+    return x;
+  }
+
+  void setCapacityBits(unsigned bits) {
+    shift_ = 32 - bits;
+    mask_ = (std::size_t{1} << bits) - 1;
+    growAt_ = (std::size_t{1} << bits) / 10 * 7;
+  }
+
+  // Appends a new state for `key` in free slot i.
+  [[gnu::noinline]] std::uint32_t add(std::size_t i, std::uint32_t tag, const std::uint64_t* key) {
+    const auto idx = static_cast<std::uint32_t>(count_++);
+    slots_[i] = (static_cast<std::uint64_t>(tag) << 32) | idx;
+    if (parent_.size() == parent_.capacity()) reserve(parent_.size() + parent_.size() / 2 + 1024);
+    keys_.insert(keys_.end(), key, key + words_);
+    keys_.push_back(0);  // g = +0.0
+    h_.push_back(0.0f);
+    parent_.push_back(kNoParent);
+    return idx;
+  }
+
   // Grows by half instead of doubling: less slack in the biggest arrays.
   void reserve(std::size_t states) {
     keys_.reserve(states * stride_);
@@ -113,17 +154,6 @@ class StateTable {
     parent_.reserve(states);
   }
 
-  [[nodiscard]] std::uint64_t hash(const std::uint64_t* key) const {
-    std::uint64_t h = 0x243f6a8885a308d3ull;
-    for (std::size_t w = 0; w < words_; ++w) {
-      h ^= key[w] + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
-      h *= 0xff51afd7ed558ccdull;
-      h ^= h >> 33;
-    }
-    h *= 0xc4ceb9fe1a85ec53ull;
-    h ^= h >> 29;
-    return h;
-  }
   [[nodiscard]] bool equal(const std::uint64_t* a, const std::uint64_t* b) const {
     if (words_ == 1) return a[0] == b[0];
     for (std::size_t w = 0; w < words_; ++w)
@@ -131,14 +161,15 @@ class StateTable {
     return true;
   }
   void grow() {
-    Array<std::uint64_t> old(slots_.size() * 2, 0);
+    const unsigned bits = 33 - shift_;
+    assert(bits <= 32 && "at most 2^32 slots");
+    Array<std::uint64_t> old(std::size_t{1} << bits, kEmpty);
     old.swap(slots_);
-    const std::size_t mask = slots_.size() - 1;
+    setCapacityBits(bits);
     for (std::uint64_t slot : old) {
-      if (slot == 0) continue;
-      const auto idx = static_cast<std::uint32_t>(slot);
-      std::size_t i = static_cast<std::size_t>(hash(key(idx))) & mask;
-      while (slots_[i] != 0) i = (i + 1) & mask;
+      if (slot == kEmpty) continue;
+      std::size_t i = static_cast<std::uint32_t>(slot >> 32) >> shift_;
+      while (slots_[i] != kEmpty) i = (i + 1) & mask_;
       slots_[i] = slot;
     }
   }
@@ -148,10 +179,14 @@ class StateTable {
 
   std::size_t words_;
   std::size_t stride_;  // words_ key words, then the cost g as bits
+  std::size_t count_ = 0;
+  std::size_t growAt_ = 0;
+  std::size_t mask_ = 0;
+  unsigned shift_ = 32;
   Array<std::uint64_t> keys_;
   Array<float> h_;
   Array<std::uint32_t> parent_;
-  Array<std::uint64_t> slots_;  // (tag << 32 | index), 0 = empty
+  Array<std::uint64_t> slots_;  // (tag << 32 | index), kEmpty = free
 };
 
 }  // namespace lockstep::core::search
