@@ -483,7 +483,7 @@ class JointSearch {
     open_ = OpenList(integral);
     objectNeed_.assign(p_.objects.size(), 0.0);
     objectsOf_.assign(task_.tracked.size(), {});
-    table_ = StateTable(words_);
+    table_ = StateTable(words_, opt_.useHeuristic);
     scratch_.assign(words_, 0);
     cur_ = task_.start;
     q_ = task_.dfaStart;
@@ -497,7 +497,7 @@ class JointSearch {
     auto [root, inserted] = table_.insert(scratch_.data());
     (void)inserted;
     table_.setPath(root, 0.0, StateTable::kNoParent);
-    table_.setH(root, heuristic(cur_, q_));
+    if (opt_.useHeuristic) table_.setH(root, heuristic(cur_, q_));
     const double h0 = table_.h(root);
     if (!std::isinf(h0)) open_.push(h0, root);
 

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/search/grow_array.hpp"
 #include "core/search/huge_page_allocator.hpp"
 
 namespace lockstep::core::search {
@@ -21,7 +22,10 @@ class StateTable {
  public:
   static constexpr std::uint32_t kNoParent = 0xffffffffu;
 
-  explicit StateTable(std::size_t words) : words_(words), stride_(words + 1) {
+  /// A table of keys of `words` words; without `withHeuristic` no heuristic is stored and
+  /// h() is 0.
+  explicit StateTable(std::size_t words, bool withHeuristic = true)
+      : words_(words), stride_(words + 1), withH_(withHeuristic) {
     slots_.assign(std::size_t{1} << kInitialBits, kEmpty);
     setCapacityBits(kInitialBits);
   }
@@ -83,7 +87,7 @@ class StateTable {
   /// Prefetches what popping state `i` reads: its key, cost and heuristic.
   void prefetchState(std::uint32_t i) const {
     __builtin_prefetch(keys_.data() + i * stride_);
-    __builtin_prefetch(h_.data() + i);
+    if (withH_) __builtin_prefetch(h_.data() + i);
   }
 
   [[nodiscard]] std::size_t size() const { return count_; }
@@ -94,7 +98,9 @@ class StateTable {
   [[nodiscard]] double g(std::uint32_t i) const {
     return std::bit_cast<double>(keys_[i * stride_ + words_]);
   }
-  [[nodiscard]] double h(std::uint32_t i) const { return static_cast<double>(h_[i]); }
+  [[nodiscard]] double h(std::uint32_t i) const {
+    return withH_ ? static_cast<double>(h_[i]) : 0.0;
+  }
   [[nodiscard]] std::uint32_t parent(std::uint32_t i) const { return parent_[i]; }
 
   void setPath(std::uint32_t i, double g, std::uint32_t parent) {
@@ -103,6 +109,7 @@ class StateTable {
   }
   /// Heuristics are stored as float, rounded down so that they stay admissible.
   void setH(std::uint32_t i, double h) {
+    assert(withH_ && "a table without heuristic");
     float f = static_cast<float>(h);
     if (static_cast<double>(f) > h) f = std::nextafter(f, 0.0f);
     h_[i] = f;
@@ -111,7 +118,7 @@ class StateTable {
   /// Bytes held (capacity, not just size).
   [[nodiscard]] std::size_t bytes() const {
     return keys_.capacity() * sizeof(std::uint64_t) + h_.capacity() * sizeof(float) +
-           parent_.capacity() * sizeof(std::uint32_t) + slots_.capacity() * sizeof(std::uint64_t);
+           parent_.capacity() * sizeof(std::uint32_t) + slots_.size() * sizeof(std::uint64_t);
   }
 
  private:
@@ -137,21 +144,24 @@ class StateTable {
 
   // Appends a new state for `key` in free slot i.
   [[gnu::noinline]] std::uint32_t add(std::size_t i, std::uint32_t tag, const std::uint64_t* key) {
-    const auto idx = static_cast<std::uint32_t>(count_++);
+    const std::size_t n = count_++;
+    const auto idx = static_cast<std::uint32_t>(n);
     slots_[i] = (static_cast<std::uint64_t>(tag) << 32) | idx;
-    if (parent_.size() == parent_.capacity()) reserve(parent_.size() + parent_.size() / 2 + 1024);
-    keys_.insert(keys_.end(), key, key + words_);
-    keys_.push_back(0);  // g = +0.0
-    h_.push_back(0.0f);
-    parent_.push_back(kNoParent);
+    // Grows by half instead of doubling: less slack in the biggest arrays.
+    if (n == capacity_) reserve(n + n / 2 + 1024, n);
+    std::uint64_t* record = keys_.data() + n * stride_;
+    std::copy(key, key + words_, record);
+    record[words_] = 0;  // g = +0.0
+    if (withH_) h_[n] = 0.0f;
+    parent_[n] = kNoParent;
     return idx;
   }
 
-  // Grows by half instead of doubling: less slack in the biggest arrays.
-  void reserve(std::size_t states) {
-    keys_.reserve(states * stride_);
-    h_.reserve(states);
-    parent_.reserve(states);
+  void reserve(std::size_t states, std::size_t used) {
+    keys_.reserve(states * stride_, used * stride_);
+    if (withH_) h_.reserve(states, used);
+    parent_.reserve(states, used);
+    capacity_ = states;
   }
 
   [[nodiscard]] bool equal(const std::uint64_t* a, const std::uint64_t* b) const {
@@ -179,13 +189,15 @@ class StateTable {
 
   std::size_t words_;
   std::size_t stride_;  // words_ key words, then the cost g as bits
+  bool withH_;
   std::size_t count_ = 0;
+  std::size_t capacity_ = 0;  // states the record arrays hold
   std::size_t growAt_ = 0;
   std::size_t mask_ = 0;
   unsigned shift_ = 32;
-  Array<std::uint64_t> keys_;
-  Array<float> h_;
-  Array<std::uint32_t> parent_;
+  GrowArray<std::uint64_t> keys_;
+  GrowArray<float> h_;
+  GrowArray<std::uint32_t> parent_;
   Array<std::uint64_t> slots_;  // (tag << 32 | index), kEmpty = free
 };
 
