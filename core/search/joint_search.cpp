@@ -217,18 +217,20 @@ class JointSearch {
   }
 
   void flush() {
-    for (std::size_t k = 0; k < pendingCount_; ++k) table_.prefetchEntry(pending_[k].hash);
+    if (table_.readsEntries())
+      for (std::size_t k = 0; k < pendingCount_; ++k) table_.prefetchEntry(pending_[k].hash);
     for (std::size_t k = 0; k < pendingCount_; ++k) {
       const Pending& e = pending_[k];
       const std::uint64_t* key = pendingKeys_.data() + k * words_;
-      auto [idx, inserted] = table_.insert(key, e.hash);
-      if (!inserted && e.g >= table_.g(idx)) continue;
-      table_.setPath(idx, e.g, e.parent);
+      const StateTable::Found found = table_.find(key, e.hash);
+      if (!found.inserted && table_.noBetter(found, e.g)) continue;
+      table_.setPath(found, e.g, e.parent);
+      const std::uint32_t idx = found.idx;
       if (!opt_.useHeuristic) {
         open_.push(e.g, idx);
         continue;
       }
-      if (inserted) {  // new states start with h = 0
+      if (found.inserted) {  // new states start with h = 0
         unpack(key, next_, nextQ_);
         table_.setH(idx, heuristic(next_, nextQ_));
       }
@@ -483,7 +485,10 @@ class JointSearch {
     open_ = OpenList(integral);
     objectNeed_.assign(p_.objects.size(), 0.0);
     objectsOf_.assign(task_.tracked.size(), {});
-    table_ = StateTable(words_, opt_.useHeuristic);
+    // The table may pass the limit by one batch before the search checks.
+    maxStates_ =
+        std::min<std::size_t>(opt_.maxStates, StateTable::kNoParent - 2 - pending_.size() - 1);
+    table_ = StateTable(words_, totalBits_, maxStates_ + pending_.size() + 1, opt_.useHeuristic);
     scratch_.assign(words_, 0);
     cur_ = task_.start;
     q_ = task_.dfaStart;
@@ -533,7 +538,7 @@ class JointSearch {
         expand(idx, table_.g(idx));
       }
       flush();
-      if (table_.size() > opt_.maxStates || overflow_) {
+      if (table_.size() > maxStates_ || overflow_) {
         res.status = SearchStatus::LimitReached;
         res.reason = overflow_ ? "an automaton grew beyond the packed state (65,536 states)"
                                : "the search stopped after storing " +
@@ -582,6 +587,7 @@ class JointSearch {
   std::vector<int> trackedSlot_;
   std::vector<std::vector<std::uint8_t>> avoidOf_;  // per active robot, per region: avoid it
   bool overflow_ = false;
+  std::size_t maxStates_ = 0;  // opt_.maxStates, within what 32-bit indices allow
 
   StateTable table_{1};
   OpenList open_{true};

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <bit>
 #include <cassert>
 #include <cmath>
@@ -13,45 +14,85 @@
 namespace lockstep::core::search {
 
 /// Stored joint states of one search: packed keys of a fixed number of 64-bit words, with
-/// their best cost (stored next to the key: a duplicate check touches one cache line),
-/// heuristic and parent link, indexed by an open-addressing hash table
-/// (linear probing, power-of-two capacity, load at most 0.7, at most 2^32 slots). Indices are dense
-/// and stable. The action leading to a state is not stored: it is the difference between the
-/// state's key and its parent's.
+/// their best cost g, heuristic and parent link, indexed by an open-addressing hash table of
+/// 8-byte slots (linear probing, power-of-two capacity, load at most 0.7, at most 2^32
+/// slots). Indices are dense and stable. The action leading to a state is not stored: it is
+/// the difference between the state's key and its parent's.
+///
+/// When a one-word key, the index and a few more bits fit in a slot, the slot holds the key
+/// itself and an upper bound of g (*inline* slots): most duplicate checks then read nothing
+/// but the slot. Otherwise a slot holds half the hash and the index, and a check also reads
+/// the key and g, which are stored side by side.
 class StateTable {
  public:
   static constexpr std::uint32_t kNoParent = 0xffffffffu;
 
-  /// A table of keys of `words` words; without `withHeuristic` no heuristic is stored and
-  /// h() is 0.
-  explicit StateTable(std::size_t words, bool withHeuristic = true)
-      : words_(words), stride_(words + 1), withH_(withHeuristic) {
+  /// A table of keys of `words` words that use `keyBits` bits in all, for at most
+  /// `maxStates` states; without `withHeuristic` no heuristic is stored and h() is 0.
+  StateTable(std::size_t words, std::size_t keyBits, std::size_t maxStates, bool withHeuristic)
+      : words_(words), stride_(words + 1), withH_(withHeuristic), maxStates_(maxStates) {
+    assert(keyBits <= 64 * words && maxStates < kNoParent && "indices fit 32 bits");
+    const auto indexBits = static_cast<unsigned>(std::bit_width(maxStates + 1));
+    if (words == 1 && keyBits + indexBits + kMinBoundBits <= 64) {
+      inline_ = true;
+      indexBits_ = indexBits;
+      keyShift_ = 64 - static_cast<unsigned>(keyBits);
+      boundMask_ = (std::uint64_t{1} << (keyShift_ - indexBits_)) - 1;
+    }
     slots_.assign(std::size_t{1} << kInitialBits, kEmpty);
     setCapacityBits(kInitialBits);
   }
+  /// A table for keys of `words` full words and up to 2^32 - 2 states, with heuristic.
+  explicit StateTable(std::size_t words) : StateTable(words, 64 * words, kNoParent - 1, true) {}
+
+  /// Where a key was found or added.
+  struct Found {
+    std::uint32_t idx;
+    bool inserted;
+    std::size_t slot;  // position in the hash index; valid until the next insert
+  };
 
   /// Finds `key` (words() words) or adds it; returns its index and whether it was added.
   std::pair<std::uint32_t, bool> insert(const std::uint64_t* key) {
-    return insert(key, hashOf(key));
+    const Found f = find(key, hashOf(key));
+    return {f.idx, f.inserted};
   }
 
-  /// The same with `h == hashOf(key)` computed beforehand.
-  [[gnu::always_inline]] std::pair<std::uint32_t, bool> insert(const std::uint64_t* key,
-                                                               std::uint64_t h) {
+  /// Finds `key` or adds it (with `h == hashOf(key)` computed beforehand).
+  [[gnu::always_inline]] Found find(const std::uint64_t* key, std::uint64_t h) {
     if (count_ >= growAt_) [[unlikely]]
       grow();
     const auto tag = static_cast<std::uint32_t>(h >> 32);
     const std::uint64_t* slots = slots_.data();
     std::size_t i = tag >> shift_;
+    if (inline_) {
+      const std::uint64_t want = key[0];
+      while (true) {
+        const std::uint64_t slot = slots[i];
+        if (slot == kEmpty) return {add(i, tag, key), true, i};
+        if ((slot >> keyShift_) == want) return {indexOf(slot), false, i};
+        i = (i + 1) & mask_;
+      }
+    }
     while (true) {
       const std::uint64_t slot = slots[i];
-      if (slot == kEmpty) return {add(i, tag, key), true};
+      if (slot == kEmpty) return {add(i, tag, key), true, i};
       if (static_cast<std::uint32_t>(slot >> 32) == tag) {
         const auto idx = static_cast<std::uint32_t>(slot);
-        if (equal(this->key(idx), key)) return {idx, false};
+        if (equal(this->key(idx), key)) return {idx, false, i};
       }
       i = (i + 1) & mask_;
     }
+  }
+
+  /// Whether a path of cost `g` to the state `f` found is no better than its stored one (for
+  /// states given a path with setPath; a new state has g = 0).
+  [[nodiscard]] bool noBetter(const Found& f, double g) const {
+    if (inline_) {
+      const std::uint64_t bound = (slots_[f.slot] >> indexBits_) & boundMask_;
+      if (bound != boundMask_ && g >= static_cast<double>(bound)) return true;
+    }
+    return g >= this->g(f.idx);
   }
 
   /// Hash of a key; stable for the table's lifetime (independent of its capacity).
@@ -76,12 +117,13 @@ class StateTable {
   };
   [[nodiscard]] Prefetcher prefetcher() const { return {slots_.data(), shift_}; }
 
+  /// Whether a duplicate check reads more than the slot (prefetchEntry() helps).
+  [[nodiscard]] bool readsEntries() const { return !inline_; }
   /// Second stage: once the slot of `h` is cached, prefetches the key and cost it points to.
   void prefetchEntry(std::uint64_t h) const {
     const std::uint64_t slot = slots_[static_cast<std::uint32_t>(h >> 32) >> shift_];
     if (slot == kEmpty) return;
-    const auto idx = static_cast<std::uint32_t>(slot);
-    __builtin_prefetch(keys_.data() + idx * stride_);
+    __builtin_prefetch(keys_.data() + indexOf(slot) * stride_);
   }
 
   /// Prefetches what popping state `i` reads: its key, cost and heuristic.
@@ -92,6 +134,7 @@ class StateTable {
 
   [[nodiscard]] std::size_t size() const { return count_; }
   [[nodiscard]] std::size_t words() const { return words_; }
+  [[nodiscard]] bool inlineSlots() const { return inline_; }
   [[nodiscard]] const std::uint64_t* key(std::uint32_t i) const {
     return keys_.data() + i * stride_;
   }
@@ -103,6 +146,19 @@ class StateTable {
   }
   [[nodiscard]] std::uint32_t parent(std::uint32_t i) const { return parent_[i]; }
 
+  /// Records a better path to the state `f` found: cost g, reached from `parent`.
+  void setPath(const Found& f, double g, std::uint32_t parent) {
+    setPath(f.idx, g, parent);
+    if (inline_) {
+      const double up = std::ceil(g);
+      const std::uint64_t bound =
+          up < static_cast<double>(boundMask_) ? static_cast<std::uint64_t>(up) : boundMask_;
+      std::uint64_t& slot = slots_[f.slot];
+      slot = (slot & ~(boundMask_ << indexBits_)) | (bound << indexBits_);
+    }
+  }
+  /// The same by index; an inline slot keeps its bound, which stays an upper bound only
+  /// because costs never grow.
   void setPath(std::uint32_t i, double g, std::uint32_t parent) {
     keys_[i * stride_ + words_] = std::bit_cast<std::uint64_t>(g);
     parent_[i] = parent;
@@ -122,10 +178,13 @@ class StateTable {
   }
 
  private:
-  // A slot is (tag << 32 | index) where the tag is the hash's upper half; its home position is
-  // the tag's top bits, so growing moves slots without rehashing keys and keeps their order.
+  // Tag slots: (tag << 32 | index), the tag being the hash's upper half. Inline slots:
+  // key << keyShift_ | bound << indexBits_ | index, the bound an upper bound of g rounded up
+  // to a whole number (all ones: unknown). A slot's home position is the top bits of the
+  // hash's upper half, so growing keeps the slots' order.
   static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
   static constexpr unsigned kInitialBits = 10;
+  static constexpr std::size_t kMinBoundBits = 8;
 
   static std::uint64_t mix(std::uint64_t x) {
     x ^= x >> 32;
@@ -134,6 +193,11 @@ class StateTable {
     x *= 0xd6e8feb86659fd93ull;
     x ^= x >> 32;
     return x;
+  }
+
+  [[nodiscard]] std::uint32_t indexOf(std::uint64_t slot) const {
+    return inline_ ? static_cast<std::uint32_t>(slot & ((std::uint64_t{1} << indexBits_) - 1))
+                   : static_cast<std::uint32_t>(slot);
   }
 
   void setCapacityBits(unsigned bits) {
@@ -145,8 +209,10 @@ class StateTable {
   // Appends a new state for `key` in free slot i.
   [[gnu::noinline]] std::uint32_t add(std::size_t i, std::uint32_t tag, const std::uint64_t* key) {
     const std::size_t n = count_++;
+    assert(n <= maxStates_ && "the table holds at most maxStates states");
     const auto idx = static_cast<std::uint32_t>(n);
-    slots_[i] = (static_cast<std::uint64_t>(tag) << 32) | idx;
+    slots_[i] = inline_ ? (key[0] << keyShift_) | (boundMask_ << indexBits_) | idx
+                        : (static_cast<std::uint64_t>(tag) << 32) | idx;
     // Grows by half instead of doubling: less slack in the biggest arrays.
     if (n == capacity_) reserve(n + n / 2 + 1024, n);
     std::uint64_t* record = keys_.data() + n * stride_;
@@ -158,6 +224,7 @@ class StateTable {
   }
 
   void reserve(std::size_t states, std::size_t used) {
+    states = std::min(states, maxStates_ + 1);
     keys_.reserve(states * stride_, used * stride_);
     if (withH_) h_.reserve(states, used);
     parent_.reserve(states, used);
@@ -178,7 +245,12 @@ class StateTable {
     setCapacityBits(bits);
     for (std::uint64_t slot : old) {
       if (slot == kEmpty) continue;
-      std::size_t i = static_cast<std::uint32_t>(slot >> 32) >> shift_;
+      std::uint32_t tag = static_cast<std::uint32_t>(slot >> 32);
+      if (inline_) {
+        const std::uint64_t key = slot >> keyShift_;
+        tag = static_cast<std::uint32_t>(hashOf(&key, 1) >> 32);
+      }
+      std::size_t i = tag >> shift_;
       while (slots_[i] != kEmpty) i = (i + 1) & mask_;
       slots_[i] = slot;
     }
@@ -190,6 +262,11 @@ class StateTable {
   std::size_t words_;
   std::size_t stride_;  // words_ key words, then the cost g as bits
   bool withH_;
+  std::size_t maxStates_;
+  bool inline_ = false;
+  unsigned indexBits_ = 32;
+  unsigned keyShift_ = 64;
+  std::uint64_t boundMask_ = 0;
   std::size_t count_ = 0;
   std::size_t capacity_ = 0;  // states the record arrays hold
   std::size_t growAt_ = 0;
@@ -198,7 +275,7 @@ class StateTable {
   GrowArray<std::uint64_t> keys_;
   GrowArray<float> h_;
   GrowArray<std::uint32_t> parent_;
-  Array<std::uint64_t> slots_;  // (tag << 32 | index), kEmpty = free
+  Array<std::uint64_t> slots_;  // kEmpty = free
 };
 
 }  // namespace lockstep::core::search
