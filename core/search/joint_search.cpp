@@ -279,10 +279,12 @@ class JointSearch {
   // Writes the successors of state idx (cost g) to the batch buffer. A successor starts as a
   // copy of the state's key; only the acting robot's fields and the automata its action
   // concerns change. Hot state lives in locals: stores through the key pointers could
-  // otherwise alias members and force reloads.
+  // otherwise alias members and force reloads. kWords is the key's word count when known at
+  // compile time (the common one-word key), else 0.
+  template <std::size_t kWords>
   void expand(std::uint32_t idx, double g) {
     const auto& regions = p_.workspace;
-    const std::size_t W = words_;
+    const std::size_t W = kWords != 0 ? kWords : words_;
     const std::uint64_t* base = table_.key(idx);
     base_ = base;
     curValid_ = false;
@@ -535,7 +537,10 @@ class JointSearch {
       for (std::size_t k = 0; k < n; ++k) {
         const std::uint32_t idx = batch[k];
         ++stats_.expanded;
-        expand(idx, table_.g(idx));
+        if (words_ == 1)
+          expand<1>(idx, table_.g(idx));
+        else
+          expand<0>(idx, table_.g(idx));
       }
       flush();
       if (table_.size() > maxStates_ || overflow_) {

@@ -15,7 +15,7 @@ namespace lockstep::core::search {
 
 /// Stored joint states of one search: packed keys of a fixed number of 64-bit words, with
 /// their best cost g, heuristic and parent link, indexed by an open-addressing hash table of
-/// 8-byte slots (linear probing, power-of-two capacity, load at most 0.7, at most 2^32
+/// 8-byte slots (linear probing, power-of-two capacity, load at most 0.5, at most 2^32
 /// slots). Indices are dense and stable. The action leading to a state is not stored: it is
 /// the difference between the state's key and its parent's.
 ///
@@ -203,7 +203,7 @@ class StateTable {
   void setCapacityBits(unsigned bits) {
     shift_ = 32 - bits;
     mask_ = (std::size_t{1} << bits) - 1;
-    growAt_ = (std::size_t{1} << bits) / 10 * 7;
+    growAt_ = (std::size_t{1} << bits) / 2;
   }
 
   // Appends a new state for `key` in free slot i.
