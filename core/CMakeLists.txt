@@ -7,6 +7,7 @@ add_library(lockstep_core
   model/problem.cpp
   model/run.cpp
   io/json_writer.cpp
+  search/huge_page_allocator.cpp
   search/joint_search.cpp
   baseline/centralized.cpp
   plan/robot_plan.cpp

@@ -10,6 +10,12 @@
 
 namespace lockstep::core::search {
 
+/// Reserves `bytes` of address space (rounded up to 2 MiB, aligned to 2 MiB, marked for huge
+/// pages) whose pages are backed only when first touched; null where that is not possible.
+void* reserveAddressSpace(std::size_t bytes) noexcept;
+/// Returns address space from reserveAddressSpace (with the same `bytes`).
+void releaseAddressSpace(void* p, std::size_t bytes) noexcept;
+
 /// Allocator for the search's large, randomly accessed arrays. Blocks of 2 MiB and more are
 /// aligned to 2 MiB and, on Linux, marked for transparent huge pages: hash-table probes then
 /// miss the TLB far less often and first touches fault once per 2 MiB instead of per 4 KiB.

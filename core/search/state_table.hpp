@@ -41,6 +41,9 @@ class StateTable {
     }
     slots_.assign(std::size_t{1} << kInitialBits, kEmpty);
     setCapacityBits(kInitialBits);
+    keys_.setLimit((maxStates + 1) * stride_);
+    h_.setLimit(withHeuristic ? maxStates + 1 : 0);
+    parent_.setLimit(maxStates + 1);
   }
   /// A table for keys of `words` full words and up to 2^32 - 2 states, with heuristic.
   explicit StateTable(std::size_t words) : StateTable(words, 64 * words, kNoParent - 1, true) {}
