@@ -91,4 +91,25 @@ TEST(GrowArray, KeepsTheUsedPrefixWhenGrowing) {
   EXPECT_EQ(a.capacity(), 0u);
 }
 
+TEST(GrowArray, WithALimitMovesOnceAndThenGrowsInPlace) {
+  GrowArray<std::uint64_t> a;
+  a.setLimit(4'000'000);
+  a.reserve(1000, 0);
+  for (std::uint64_t i = 0; i < 1000; ++i) a[i] = i * i;
+  a.reserve(300'000, 1000);  // beyond 2 MiB: into reserved address space
+  const std::uint64_t* moved = a.data();
+  for (std::uint64_t i = 0; i < 1000; ++i) ASSERT_EQ(a[i], i * i);
+  a[299'999] = 7;
+  a.reserve(4'000'000, 300'000);
+#if defined(__linux__)
+  EXPECT_EQ(a.data(), moved);  // no copy
+#else
+  (void)moved;
+#endif
+  EXPECT_EQ(a[299'999], 7u);
+  EXPECT_EQ(a[999], 999u * 999u);
+  a[3'999'999] = 9;
+  EXPECT_EQ(a.capacity(), 4'000'000u);
+}
+
 }  // namespace
