@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstring>
 #include <type_traits>
@@ -43,21 +44,28 @@ class GrowArray {
   /// The most elements this array will ever be asked to hold (0: unknown).
   void setLimit(std::size_t elements) { limit_ = elements; }
 
-  /// Makes room for `n` elements, keeping the first `used`.
+  /// Makes room for at least `n` elements, keeping the first `used`. On the heap the array
+  /// grows by at least half its size (less slack than doubling); in reserved address space,
+  /// by whole huge pages.
   void reserve(std::size_t n, std::size_t used) {
     if (n <= capacity_) return;
+    const std::size_t want = n;
+    if (reserved_ == 0) {
+      n = std::max(n, capacity_ + capacity_ / 2 + 1024 / sizeof(T));
+      if (limit_ != 0) n = std::min(n, std::max(want, limit_));
+    }
     if (reserved_ != 0 && n * sizeof(T) <= reserved_) {
-      capacity_ = n;
+      capacity_ = backed(n);
       return;
     }
-    if (reserved_ == 0 && limit_ >= n && n * sizeof(T) >= HugePageAllocator<T>::kHuge) {
+    if (reserved_ == 0 && limit_ >= want && n * sizeof(T) >= HugePageAllocator<T>::kHuge) {
       const std::size_t bytes = limit_ * sizeof(T);
       if (void* p = reserveAddressSpace(bytes)) {
         if (used) std::memcpy(p, data_, used * sizeof(T));
         release();
         data_ = static_cast<T*>(p);
         reserved_ = bytes;
-        capacity_ = n;
+        capacity_ = backed(n);
         return;
       }
     }
@@ -72,10 +80,18 @@ class GrowArray {
   [[nodiscard]] const T* data() const { return data_; }
   T& operator[](std::size_t i) { return data_[i]; }
   const T& operator[](std::size_t i) const { return data_[i]; }
-  /// Elements there is room for (reserved address space counts as far as it was asked for).
+  /// Elements there is room for (in reserved address space: as far as the huge pages that
+  /// hold the first `n` asked for reach).
   [[nodiscard]] std::size_t capacity() const { return capacity_; }
 
  private:
+  // Elements in whole huge pages covering n elements, within the reservation.
+  [[nodiscard]] std::size_t backed(std::size_t n) const {
+    constexpr std::size_t kPage = HugePageAllocator<T>::kHuge;
+    const std::size_t bytes = std::min((n * sizeof(T) + kPage - 1) / kPage * kPage, reserved_);
+    return std::max(n, bytes / sizeof(T));
+  }
+
   void release() {
     if (data_ && reserved_)
       releaseAddressSpace(data_, reserved_);

@@ -15,9 +15,9 @@ namespace lockstep::core::search {
 
 /// Stored joint states of one search: packed keys of a fixed number of 64-bit words, with
 /// their best cost g, heuristic and parent link, indexed by an open-addressing hash table of
-/// 8-byte slots (linear probing, power-of-two capacity, load at most 0.5, at most 2^32
-/// slots). Indices are dense and stable. The action leading to a state is not stored: it is
-/// the difference between the state's key and its parent's.
+/// 8-byte slots (linear probing, power-of-two capacity, load at most 0.7 up to 2^17 slots and 0.5
+/// beyond, at most 2^32 slots). Indices are dense and stable. The action leading to a state is not
+/// stored: it is the difference between the state's key and its parent's.
 ///
 /// When a one-word key, the index and a few more bits fit in a slot, the slot holds the key
 /// itself and an upper bound of g (*inline* slots): most duplicate checks then read nothing
@@ -187,6 +187,7 @@ class StateTable {
   // hash's upper half, so growing keeps the slots' order.
   static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
   static constexpr unsigned kInitialBits = 10;
+  static constexpr unsigned kDenseBits = 17;  // up to 1 MiB of slots
   static constexpr std::size_t kMinBoundBits = 8;
 
   static std::uint64_t mix(std::uint64_t x) {
@@ -206,7 +207,9 @@ class StateTable {
   void setCapacityBits(unsigned bits) {
     shift_ = 32 - bits;
     mask_ = (std::size_t{1} << bits) - 1;
-    growAt_ = (std::size_t{1} << bits) / 2;
+    // Small indexes stay in cache, where longer probes cost little: they fill up to 0.7.
+    // Larger ones grow at half load, which keeps probes short and well predicted.
+    growAt_ = bits <= kDenseBits ? (std::size_t{1} << bits) / 10 * 7 : (std::size_t{1} << bits) / 2;
   }
 
   // Appends a new state for `key` in free slot i.
@@ -216,8 +219,7 @@ class StateTable {
     const auto idx = static_cast<std::uint32_t>(n);
     slots_[i] = inline_ ? (key[0] << keyShift_) | (boundMask_ << indexBits_) | idx
                         : (static_cast<std::uint64_t>(tag) << 32) | idx;
-    // Grows by half instead of doubling: less slack in the biggest arrays.
-    if (n == capacity_) reserve(n + n / 2 + 1024, n);
+    if (n == capacity_) reserve(n + 1, n);
     std::uint64_t* record = keys_.data() + n * stride_;
     std::copy(key, key + words_, record);
     record[words_] = 0;  // g = +0.0
@@ -231,7 +233,8 @@ class StateTable {
     keys_.reserve(states * stride_, used * stride_);
     if (withH_) h_.reserve(states, used);
     parent_.reserve(states, used);
-    capacity_ = states;
+    capacity_ = std::min(keys_.capacity() / stride_, parent_.capacity());
+    if (withH_) capacity_ = std::min(capacity_, h_.capacity());
   }
 
   [[nodiscard]] bool equal(const std::uint64_t* a, const std::uint64_t* b) const {
