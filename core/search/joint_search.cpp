@@ -514,6 +514,7 @@ class JointSearch {
     // minimum of the open list, which keeps the result optimal.
     std::uint32_t batch[kBatch];
     while (!open_.empty()) {
+      open_.peek(kBatch, [this](std::uint32_t i) { table_.prefetchState(i); });
       std::size_t n = 0;
       bool found = false;
       while (n < kBatch && !open_.empty()) {

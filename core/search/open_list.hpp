@@ -30,6 +30,16 @@ class OpenList {
 
   [[nodiscard]] bool empty() const { return size_ == 0; }
 
+  /// Calls `f(index)` for up to `n` of the entries pop() returns next (those of the lowest
+  /// bucket; none for the heap), e.g. to prefetch what they point to.
+  template <class F>
+  void peek(std::size_t n, F&& f) {
+    if (!integral_ || size_ == 0) return;
+    while (buckets_[lowest_].empty()) ++lowest_;
+    const auto& b = buckets_[lowest_];
+    for (std::size_t k = 0; k < n && k < b.size(); ++k) f(b[b.size() - 1 - k]);
+  }
+
   /// Removes and returns the entry with the lowest priority: (priority, index).
   std::pair<double, std::uint32_t> pop() {
     --size_;

@@ -129,9 +129,11 @@ class StateTable {
     __builtin_prefetch(keys_.data() + indexOf(slot) * stride_);
   }
 
-  /// Prefetches what popping state `i` reads: its key, cost and heuristic.
+  /// Prefetches what popping and expanding state `i` reads: its key, cost, heuristic and
+  /// parent link.
   void prefetchState(std::uint32_t i) const {
     __builtin_prefetch(keys_.data() + i * stride_);
+    __builtin_prefetch(parent_.data() + i);
     if (withH_) __builtin_prefetch(h_.data() + i);
   }
 
