@@ -1,6 +1,8 @@
 #include "core/search/huge_page_allocator.hpp"
 
 #include <cstdint>
+#include <new>
+#include <vector>
 
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -15,7 +17,65 @@ std::size_t rounded(std::size_t bytes) {
   return (bytes + kHuge - 1) / kHuge * kHuge;
 }
 
+constexpr std::size_t kMaxKeptBlocks = 64;
+constexpr std::size_t kMaxKeptBytes = std::size_t{64} << 20;
+
+struct Block {
+  void* p;
+  std::size_t bytes;
+};
+
+// Set once the thread's kept blocks are destroyed; blocks freed later go straight back.
+thread_local bool keptGone = false;
+
+// The blocks a thread freed, oldest first.
+struct Kept {
+  std::vector<Block> blocks;
+  std::size_t bytes = 0;
+
+  Kept() { blocks.reserve(kMaxKeptBlocks); }
+  ~Kept() {
+    for (const Block& b : blocks) ::operator delete(b.p);
+    keptGone = true;
+  }
+};
+
+Kept& kept() {
+  thread_local Kept k;
+  return k;
+}
+
 }  // namespace
+
+void* allocateBlock(std::size_t bytes) {
+  if (!keptGone) {
+    Kept& k = kept();
+    for (std::size_t i = k.blocks.size(); i-- > 0;) {
+      if (k.blocks[i].bytes != bytes) continue;
+      void* p = k.blocks[i].p;
+      k.blocks.erase(k.blocks.begin() + static_cast<std::ptrdiff_t>(i));
+      k.bytes -= bytes;
+      return p;
+    }
+  }
+  return ::operator new(bytes);
+}
+
+void freeBlock(void* p, std::size_t bytes) noexcept {
+  if (keptGone || bytes > kMaxKeptBytes) {
+    ::operator delete(p);
+    return;
+  }
+  Kept& k = kept();
+  while (!k.blocks.empty() &&
+         (k.blocks.size() >= kMaxKeptBlocks || k.bytes + bytes > kMaxKeptBytes)) {
+    ::operator delete(k.blocks.front().p);
+    k.bytes -= k.blocks.front().bytes;
+    k.blocks.erase(k.blocks.begin());
+  }
+  k.blocks.push_back({p, bytes});  // within the reserved capacity: does not allocate
+  k.bytes += bytes;
+}
 
 void* reserveAddressSpace(std::size_t bytes) noexcept {
 #if defined(__linux__) && defined(MAP_NORESERVE)

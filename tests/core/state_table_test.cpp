@@ -1,5 +1,7 @@
 #include "core/search/state_table.hpp"
 
+#include "core/search/huge_page_allocator.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -9,6 +11,8 @@
 
 namespace {
 
+using lockstep::core::search::allocateBlock;
+using lockstep::core::search::freeBlock;
 using lockstep::core::search::GrowArray;
 using lockstep::core::search::StateTable;
 
@@ -110,6 +114,30 @@ TEST(GrowArray, WithALimitMovesOnceAndThenGrowsInPlace) {
   EXPECT_EQ(a[999], 999u * 999u);
   a[3'999'999] = 9;
   EXPECT_EQ(a.capacity(), 4'000'000u);
+}
+
+TEST(BlockCache, AFreedBlockIsHandedOutAgainForTheSameSize) {
+  void* a = allocateBlock(40'000);
+  void* b = allocateBlock(40'000);
+  freeBlock(a, 40'000);
+  void* other = allocateBlock(50'000);  // another size: a fresh block
+  EXPECT_NE(other, a);
+  EXPECT_EQ(allocateBlock(40'000), a);
+  freeBlock(a, 40'000);
+  freeBlock(b, 40'000);
+  freeBlock(other, 50'000);
+}
+
+TEST(BlockCache, KeepsAtMostSixtyFourBlocks) {
+  std::vector<void*> blocks;
+  for (int i = 0; i < 70; ++i) blocks.push_back(allocateBlock(8192));
+  for (void* p : blocks) freeBlock(p, 8192);
+  // The 64 freed last are kept (and come back most recent first); the 6 oldest went back.
+  std::vector<void*> again;
+  for (int i = 0; i < 64; ++i) again.push_back(allocateBlock(8192));
+  for (int i = 0; i < 64; ++i)
+    EXPECT_EQ(again[static_cast<std::size_t>(i)], blocks[69 - static_cast<std::size_t>(i)]);
+  for (void* p : again) freeBlock(p, 8192);
 }
 
 }  // namespace
