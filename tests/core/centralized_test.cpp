@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -185,6 +186,46 @@ TEST(Centralized, ReachesEveryTestVectorOptimum) {
     ++count;
   }
   EXPECT_EQ(count, 14);
+}
+
+// The index bits follow --max-states, so the same scenario is stored with inline slots (key,
+// index and cost bound in one slot) under one limit and with tag slots under another.
+TEST(Centralized, SlotLayoutDoesNotChangeTheRun) {
+  const auto dir = testing::sharedDir() / "testvectors";
+  if (!std::filesystem::exists(dir / "vector-00.yaml")) GTEST_SKIP() << "no shared test vectors";
+  for (int i = 0; i < 14; ++i) {
+    const std::string file =
+        "vector-" + std::string(i < 10 ? "0" : "") + std::to_string(i) + ".yaml";
+    SCOPED_TRACE(file);
+    const auto p = maps::loadScenario(dir / file);
+    core::search::SearchOptions few, many;
+    few.maxStates = 1'000'000;              // 20 index bits
+    many.maxStates = std::size_t{1} << 40;  // clamped: 32 index bits
+    for (bool heuristic : {true, false}) {
+      few.useHeuristic = many.useHeuristic = heuristic;
+      const auto a = planCentralized(p, few);
+      const auto b = planCentralized(p, many);
+      ASSERT_TRUE(a.satisfied && b.satisfied);
+      EXPECT_EQ(a.cost, b.cost);
+      EXPECT_EQ(a.statesStored, b.statesStored);
+      EXPECT_EQ(a.events, b.events);
+    }
+  }
+}
+
+// Twelve robots on 16 regions need more than one 64-bit word per joint state.
+TEST(Centralized, KeysOfSeveralWordsFindTheOptimum) {
+  std::string yaml = "name: wide\nmap: {grid: \"....\\n....\\n....\\n....\"}\nrobots:\n";
+  yaml += "  - {name: r1, start: p1, spec: \"F at(p16)\"}\n";
+  for (int r = 2; r <= 12; ++r)
+    yaml += "  - {name: r" + std::to_string(r) + ", start: p" + std::to_string(r) +
+            ", spec: \"true\"}\n";
+  yaml += "objects:\n  - {name: o1, start: p16}\n";
+  const auto p = scenarioFromText(yaml);
+  const auto r = planCentralized(p);
+  ASSERT_TRUE(r.satisfied) << r.reason;
+  EXPECT_EQ(r.cost, 6);
+  testing::expectValidRun(p, r);
 }
 
 }  // namespace
