@@ -28,7 +28,8 @@ RobotAgent::RobotAgent(const Problem& problem, RobotId robot, const AgentConfig&
       store_(problem.formulas),
       dfa_(store_, problem.robot(robot).spec),
       view_(world),
-      dist_(problem.workspace) {
+      ownDist_(config.distances ? nullptr : std::make_unique<DistanceCache>(problem.workspace)),
+      dist_(config.distances ? *config.distances : *ownDist_) {
   qBefore_ = ltl::Dfa::kInitial;
   q_ = dfa_.step(ltl::Dfa::kInitial, letterOf(store_, dfa_, self_, view_));
 }

@@ -2,6 +2,7 @@
 
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -37,6 +38,10 @@ struct AgentConfig {
   /// Bound of the search that also completes the own spec; beyond it the robot searches for
   /// its current goals alone (and keeps its spec by the automaton's dead states).
   std::size_t specSearchStates = 200'000;
+  /// Distance tables of the map shared by the team's agents (must outlive them); each agent
+  /// keeps its own when null. The map is the same for every robot, and so are its distances:
+  /// sharing them changes no plan, only how often the same breadth-first search runs.
+  DistanceCache* distances = nullptr;
 };
 
 /// What became of an event an agent handed to the world.
@@ -154,7 +159,8 @@ class RobotAgent final : public Endpoint {
   ltl::Dfa dfa_;
   ltl::Dfa::State q_ = ltl::Dfa::kInitial, qBefore_ = ltl::Dfa::kInitial;
   TeamState view_;
-  DistanceCache dist_;
+  std::unique_ptr<DistanceCache> ownDist_;  // when config_.distances is null
+  DistanceCache& dist_;
   Status status_ = Status::Active;
   std::string failure_, waiting_;
   bool wantsReorder_ = false;

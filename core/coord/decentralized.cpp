@@ -16,6 +16,7 @@ class Executor {
   Executor(const Problem& p, const DecentralizedOptions& opt, ActionWorld* world)
       : p_(p),
         opt_(opt),
+        dist_(p.workspace),
         physical_(world),
         world_(TeamState::initial(p)),
         agents_(p.robots.size()),
@@ -27,7 +28,9 @@ class Executor {
             opt.trace ? std::function<void(const Message&)>([this](const Message& m) {
               opt_.trace(toJson(p_, m, traced_++, events_.size()));
             })
-                      : std::function<void(const Message&)>()) {}
+                      : std::function<void(const Message&)>()) {
+    if (!opt_.distances) opt_.distances = &dist_;
+  }
 
   PlanResult run() {
     const auto t0 = std::chrono::steady_clock::now();
@@ -282,6 +285,7 @@ class Executor {
 
   const Problem& p_;
   DecentralizedOptions opt_;
+  DistanceCache dist_;     // shared by the agents unless the options bring their own
   ActionWorld* physical_;  // null: events take effect at once
   TeamState world_;
   std::vector<std::unique_ptr<RobotAgent>> agents_;

@@ -141,6 +141,22 @@ TEST(Decentralized, SameInputGivesTheSameRunAndTrace) {
   EXPECT_NE(t1.find("\"type\":\"transition\""), std::string::npos);
 }
 
+// The team shares one set of distance tables; what it already holds (here: every table of the
+// map, filled by an earlier run) changes no decision.
+TEST(Decentralized, SharedDistanceTablesChangeNoPlan) {
+  const auto p = maps::loadScenario(testing::libraryFile("warehouse-small.yaml"));
+  const auto fresh = planDecentralized(p);
+  core::DistanceCache full(p.workspace);
+  for (std::size_t r = 0; r < p.workspace.regionCount(); ++r)
+    (void)full.table(core::RegionId::fromIndex(r));
+  DecentralizedOptions o;
+  o.distances = &full;
+  const auto warm = planDecentralized(p, o);
+  ASSERT_TRUE(fresh.satisfied);
+  EXPECT_EQ(fresh.events, warm.events);
+  EXPECT_EQ(fresh.statesExpanded, warm.statesExpanded);
+}
+
 // r1 needs o2 kept out of p2 until o1 is in p5; r2 wants o2 in p2. Without r1's lock, r2 would
 // be free to break r1's spec.
 constexpr const char* kLockScenario = R"yaml(
