@@ -697,7 +697,7 @@ void RobotAgent::answerHelp(const Message& m) {
   const RegionId target = m.region.valid() ? m.region : view_.robotAt[m.from.index()];
   std::vector<RegionId> path;
   {
-    const auto& toTarget = dist_.table(target);
+    const DistanceCache::Row toTarget = dist_.table(target);
     RegionId cur = objAt;
     while (cur != target && toTarget[cur.index()] != Workspace::kUnreachable) {
       RegionId next;

@@ -138,8 +138,29 @@ std::vector<std::uint32_t> Workspace::components() const {
   return comp;
 }
 
-const std::vector<std::uint32_t>& DistanceCache::table(RegionId from) {
-  auto& t = tables_[from.index()];
+DistanceCache::Row DistanceCache::table(RegionId from) {
+  Row row;
+  if (narrow_)
+    row.narrow_ = narrowTable(from).data();
+  else
+    row.wide_ = wideTable(from).data();
+  return row;
+}
+
+const std::vector<std::uint16_t>& DistanceCache::narrowTable(RegionId from) {
+  auto& t = narrowTables_[from.index()];
+  if (t.empty()) {
+    const std::vector<std::uint32_t> d = ws_->bfs(from);
+    t.resize(d.size());
+    for (std::size_t r = 0; r < d.size(); ++r)
+      t[r] =
+          d[r] == Workspace::kUnreachable ? kNarrowUnreachable : static_cast<std::uint16_t>(d[r]);
+  }
+  return t;
+}
+
+const std::vector<std::uint32_t>& DistanceCache::wideTable(RegionId from) {
+  auto& t = wideTables_[from.index()];
   if (t.empty()) t = ws_->bfs(from);
   return t;
 }

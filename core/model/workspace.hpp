@@ -92,23 +92,55 @@ class Workspace {
 };
 
 /// Lazily computed, cached BFS distance tables (moves between regions), one per source.
-/// Not thread-safe. The workspace must outlive the cache.
+/// Maps of fewer than 65,535 regions keep 16-bit tables (a shortest path visits a region at
+/// most once, so every distance fits), larger ones 32-bit tables. Not thread-safe. The
+/// workspace must outlive the cache.
 class DistanceCache {
  public:
-  explicit DistanceCache(const Workspace& ws) : ws_(&ws), tables_(ws.regionCount()) {}
+  explicit DistanceCache(const Workspace& ws)
+      : ws_(&ws), narrow_(ws.regionCount() < kNarrowUnreachable) {
+    if (narrow_)
+      narrowTables_.resize(ws.regionCount());
+    else
+      wideTables_.resize(ws.regionCount());
+  }
   /// Moves from `from` to `to`, or Workspace::kUnreachable. Adjacency is symmetric, so a
   /// table of either end answers; when neither is cached, the table of `to` is computed:
   /// callers pass the more stable end (a target region, an object) second.
   std::uint32_t distance(RegionId from, RegionId to) {
-    if (!tables_[from.index()].empty()) return tables_[from.index()][to.index()];
-    return table(to)[from.index()];
+    if (narrow_) {
+      const auto& known = narrowTables_[from.index()];
+      return widen(known.empty() ? narrowTable(to)[from.index()] : known[to.index()]);
+    }
+    const auto& known = wideTables_[from.index()];
+    return known.empty() ? wideTable(to)[from.index()] : known[to.index()];
   }
-  /// All distances from `from` (the table stays valid as long as the cache lives).
-  const std::vector<std::uint32_t>& table(RegionId from);
+
+  /// Distances from one region: `row[r]` is the distance to region r (or kUnreachable).
+  class Row {
+   public:
+    std::uint32_t operator[](std::size_t r) const { return narrow_ ? widen(narrow_[r]) : wide_[r]; }
+
+   private:
+    friend class DistanceCache;
+    const std::uint16_t* narrow_ = nullptr;
+    const std::uint32_t* wide_ = nullptr;
+  };
+  /// All distances from `from` (valid as long as the cache lives).
+  Row table(RegionId from);
 
  private:
+  static constexpr std::uint16_t kNarrowUnreachable = 0xffff;
+  static std::uint32_t widen(std::uint16_t d) {
+    return d == kNarrowUnreachable ? Workspace::kUnreachable : d;
+  }
+  const std::vector<std::uint16_t>& narrowTable(RegionId from);
+  const std::vector<std::uint32_t>& wideTable(RegionId from);
+
   const Workspace* ws_;
-  std::vector<std::vector<std::uint32_t>> tables_;
+  bool narrow_;
+  std::vector<std::vector<std::uint16_t>> narrowTables_;
+  std::vector<std::vector<std::uint32_t>> wideTables_;
 };
 
 }  // namespace lockstep::core

@@ -69,4 +69,39 @@ TEST(Workspace, CountsComponents) {
 }
 
 }  // namespace
+// Both table widths answer what a breadth-first search answers, unreachable regions included.
+void expectCacheAgreesWithBfs(const Workspace& w) {
+  DistanceCache cache(w);
+  const std::size_t n = w.regionCount();
+  for (std::size_t a : {std::size_t{0}, n / 3, n - 1}) {
+    const RegionId from = RegionId::fromIndex(a);
+    const std::vector<std::uint32_t> bfs = w.bfs(from);
+    for (std::size_t b = 0; b < n; b += 1 + n / 97) {
+      const RegionId to = RegionId::fromIndex(b);
+      ASSERT_EQ(cache.distance(to, from), bfs[b]);  // computes from's table
+      ASSERT_EQ(cache.distance(from, to), bfs[b]);  // answered by it
+      ASSERT_EQ(cache.table(from)[b], bfs[b]);
+    }
+  }
+}
+
+TEST(DistanceCache, SixteenBitTablesAgreeWithBreadthFirstSearch) {
+  // Two rooms without a door: distances across are unreachable.
+  std::vector<std::vector<bool>> rows(20, std::vector<bool>(41, true));
+  for (auto& row : rows) row[20] = false;
+  const Workspace w("rooms", rows, 1.0, {});
+  ASSERT_LT(w.regionCount(), 65535u);
+  expectCacheAgreesWithBfs(w);
+  DistanceCache cache(w);
+  EXPECT_EQ(cache.distance(RegionId::fromIndex(0), RegionId::fromIndex(w.regionCount() - 1)),
+            Workspace::kUnreachable);
+}
+
+TEST(DistanceCache, MapsOfManyRegionsKeepThirtyTwoBitTables) {
+  const Workspace w("large", std::vector<std::vector<bool>>(256, std::vector<bool>(257, true)), 1.0,
+                    {});
+  ASSERT_GE(w.regionCount(), 65535u);
+  expectCacheAgreesWithBfs(w);
+}
+
 }  // namespace lockstep::core
