@@ -105,15 +105,12 @@ class DistanceCache {
       wideTables_.resize(ws.regionCount());
   }
   /// Moves from `from` to `to`, or Workspace::kUnreachable. Adjacency is symmetric, so a
-  /// table of either end answers; when neither is cached, the table of `to` is computed:
-  /// callers pass the more stable end (a target region, an object) second.
+  /// table of either end answers. Callers pass the more stable end (a target region, an
+  /// object) second: its table is preferred, and computed when neither end has one, so that
+  /// lookups keep hitting a few tables that stay in cache.
   std::uint32_t distance(RegionId from, RegionId to) {
-    if (narrow_) {
-      const auto& known = narrowTables_[from.index()];
-      return widen(known.empty() ? narrowTable(to)[from.index()] : known[to.index()]);
-    }
-    const auto& known = wideTables_[from.index()];
-    return known.empty() ? wideTable(to)[from.index()] : known[to.index()];
+    if (narrow_) return widen(lookup(narrowTables_, from, to));
+    return lookup(wideTables_, from, to);
   }
 
   /// Distances from one region: `row[r]` is the distance to region r (or kUnreachable).
@@ -133,6 +130,15 @@ class DistanceCache {
   static constexpr std::uint16_t kNarrowUnreachable = 0xffff;
   static std::uint32_t widen(std::uint16_t d) {
     return d == kNarrowUnreachable ? Workspace::kUnreachable : d;
+  }
+  template <class T>
+  T lookup(std::vector<std::vector<T>>& tables, RegionId from, RegionId to) {
+    if (const auto& t = tables[to.index()]; !t.empty()) return t[from.index()];
+    if (const auto& t = tables[from.index()]; !t.empty()) return t[to.index()];
+    if constexpr (sizeof(T) == 2)
+      return narrowTable(to)[from.index()];
+    else
+      return wideTable(to)[from.index()];
   }
   const std::vector<std::uint16_t>& narrowTable(RegionId from);
   const std::vector<std::uint32_t>& wideTable(RegionId from);
