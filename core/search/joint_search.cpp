@@ -155,24 +155,40 @@ class JointSearch {
     if (!opt_.useHeuristic) return 0.0;
     // Three admissible bounds: robots' own costs add up over robots, object-attributable costs
     // add up over objects, and any single spec needs its team bound.
+    // objectNeed_ is all zeros between calls; only the objects some spec mentions are
+    // touched, summed in index order and reset (teams carry many objects, specs mention few).
     double ownSum = 0.0, teamMax = 0.0;
-    std::fill(objectNeed_.begin(), objectNeed_.end(), 0.0);
-    for (std::size_t t = 0; t < q.size(); ++t) {
+    bool infinite = false;
+    for (std::size_t t = 0; t < q.size() && !infinite; ++t) {
       const ltl::Dfa& d = dfa(tracked_[t].robot.index());
       if (d.accepting(q[t])) continue;
       const ltl::FormulaId f = d.formula(q[t]);
       const Bound b = lowerBound(p_, store_, f, tracked_[t].robot, s, task_.active, dist_);
       ownSum += b.own;
       teamMax = std::max(teamMax, b.team);
-      if (std::isinf(teamMax) || std::isinf(ownSum)) return kInf;
+      if (std::isinf(teamMax) || std::isinf(ownSum)) {
+        infinite = true;
+        break;
+      }
       for (ObjectId o : objectsOf(t, q[t])) {
         const double need =
             objectLowerBound(p_, store_, f, tracked_[t].robot, s, task_.active, dist_, o);
+        if (!objectTouched_[o.index()]) {
+          objectTouched_[o.index()] = 1;
+          touched_.push_back(o.index());
+        }
         objectNeed_[o.index()] = std::max(objectNeed_[o.index()], need);
       }
     }
+    std::sort(touched_.begin(), touched_.end());
     double objectSum = 0.0;
-    for (double v : objectNeed_) objectSum += v;
+    for (std::size_t o : touched_) {
+      objectSum += objectNeed_[o];
+      objectNeed_[o] = 0.0;
+      objectTouched_[o] = 0;
+    }
+    touched_.clear();
+    if (infinite) return kInf;
     return std::max({ownSum, teamMax, objectSum});
   }
 
@@ -486,6 +502,7 @@ class JointSearch {
     }
     open_ = OpenList(integral);
     objectNeed_.assign(p_.objects.size(), 0.0);
+    objectTouched_.assign(p_.objects.size(), 0);
     objectsOf_.assign(task_.tracked.size(), {});
     // The table may pass the limit by one batch before the search checks.
     maxStates_ =
@@ -612,7 +629,9 @@ class JointSearch {
   std::vector<std::uint64_t> pendingKeys_;
   TeamState next_;
   std::vector<ltl::Dfa::State> nextQ_;
-  std::vector<double> objectNeed_;
+  std::vector<double> objectNeed_;           // per object, see heuristic()
+  std::vector<std::uint8_t> objectTouched_;  // per object: in touched_
+  std::vector<std::size_t> touched_;
   std::vector<std::vector<std::pair<bool, std::vector<ObjectId>>>> objectsOf_;
   SearchStats stats_;
 };
