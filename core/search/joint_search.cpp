@@ -224,14 +224,15 @@ class JointSearch {
     return !d.dead(next);
   }
 
-  // Successors are buffered per batch of expansions and their hash slots prefetched before
-  // insertion (flush): the table lookups are memory-bound, and issuing them together overlaps
-  // the misses.
+  // Writes the automaton states of the robots whose specs mention object o into a key.
   void setDfaFields(std::uint64_t* key, std::size_t o) const {
     for (std::size_t t = 0; t < tracked_.size(); ++t)
       if (tracked_[t].objectUse[o]) set(key, dfaField_[t], q_[t]);
   }
 
+  // Looks up the successors a batch of expansions buffered (their hash slots were prefetched
+  // as they were generated: the lookups are memory-bound, and issuing them together overlaps
+  // the misses), stores the new and improved ones and opens them.
   void flush() {
     if (table_.readsEntries())
       for (std::size_t k = 0; k < pendingCount_; ++k) table_.prefetchEntry(pending_[k].hash);
