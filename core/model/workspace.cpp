@@ -147,21 +147,34 @@ DistanceCache::Row DistanceCache::table(RegionId from) {
   return row;
 }
 
+template <class T>
+void DistanceCache::fill(RegionId from, std::vector<T>& t, T unreachable) {
+  // The breadth-first search of Workspace::bfs, written straight into the table's width with
+  // a queue kept between tables.
+  t.assign(ws_->regionCount(), unreachable);
+  queue_.clear();
+  queue_.push_back(from);
+  t[from.index()] = 0;
+  for (std::size_t head = 0; head < queue_.size(); ++head) {
+    const RegionId u = queue_[head];
+    const T next = static_cast<T>(t[u.index()] + 1);
+    for (RegionId v : ws_->neighbours(u)) {
+      if (t[v.index()] != unreachable) continue;
+      t[v.index()] = next;
+      queue_.push_back(v);
+    }
+  }
+}
+
 const std::vector<std::uint16_t>& DistanceCache::narrowTable(RegionId from) {
   auto& t = narrowTables_[from.index()];
-  if (t.empty()) {
-    const std::vector<std::uint32_t> d = ws_->bfs(from);
-    t.resize(d.size());
-    for (std::size_t r = 0; r < d.size(); ++r)
-      t[r] =
-          d[r] == Workspace::kUnreachable ? kNarrowUnreachable : static_cast<std::uint16_t>(d[r]);
-  }
+  if (t.empty()) fill<std::uint16_t>(from, t, kNarrowUnreachable);
   return t;
 }
 
 const std::vector<std::uint32_t>& DistanceCache::wideTable(RegionId from) {
   auto& t = wideTables_[from.index()];
-  if (t.empty()) t = ws_->bfs(from);
+  if (t.empty()) fill<std::uint32_t>(from, t, Workspace::kUnreachable);
   return t;
 }
 

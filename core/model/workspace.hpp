@@ -140,6 +140,8 @@ class DistanceCache {
     else
       return wideTable(to)[from.index()];
   }
+  template <class T>
+  void fill(RegionId from, std::vector<T>& t, T unreachable);
   const std::vector<std::uint16_t>& narrowTable(RegionId from);
   const std::vector<std::uint32_t>& wideTable(RegionId from);
 
@@ -147,6 +149,7 @@ class DistanceCache {
   bool narrow_;
   std::vector<std::vector<std::uint16_t>> narrowTables_;
   std::vector<std::vector<std::uint32_t>> wideTables_;
+  std::vector<RegionId> queue_;  // breadth-first search scratch
 };
 
 }  // namespace lockstep::core
