@@ -1,7 +1,8 @@
 # lockstep — top-level entry points. See README.md.
 #   make demo   install dependencies, build, run the thesis examples
 #   make test   install dependencies, build (warnings are errors), run every test,
-#               then the core and maps tests again under AddressSanitizer + UBSan
+#               then the core and maps tests again under AddressSanitizer + UBSan, then
+#               build the fuzz targets with clang and run each for 5 s
 #   make bench  build and run the Google Benchmark figures
 #   make fuzz   build the libFuzzer targets with clang and run each for FUZZ_SECONDS
 
@@ -27,6 +28,7 @@ demo: build
 test: build
 	@cd $(BUILD) && ctest --output-on-failure --no-tests=error -j $(JOBS)
 	@$(MAKE) --no-print-directory test-asan
+	@FUZZ_SEED=1 $(MAKE) --no-print-directory fuzz FUZZ_SECONDS=5
 
 test-asan: deps
 	@cmake -S . -B $(ASAN_BUILD) $(CMAKE_GEN) -DCMAKE_BUILD_TYPE=Debug -DLOCKSTEP_WERROR=ON \

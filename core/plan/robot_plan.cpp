@@ -192,7 +192,10 @@ RobotPlan planRobot(const Problem& problem, const ltl::FormulaStore& store, ltl:
   std::int32_t goal = -1;
   std::vector<std::uint8_t> closed;
   while (!open.empty()) {
-    const auto [g, ni] = open.top();
+    // Plain copies, not structured bindings: lambdas below capture them (C++20 does not let
+    // a lambda capture a structured binding, and clang rejects it).
+    const double g = open.top().first;
+    const std::int32_t ni = open.top().second;
     open.pop();
     const auto idx = static_cast<std::size_t>(ni);
     if (closed.size() <= idx) closed.resize(nodes.size(), 0);
