@@ -12,7 +12,7 @@ namespace lockstep::core::search {
 
 /// Uninitialized storage for trivially copyable elements that grows on request; its owner
 /// tracks how many elements are in use, and new elements are written once instead of zeroed
-/// first. Given a limit (setLimit), a array that outgrows 2 MiB moves once into reserved
+/// first. Given a limit (setLimit), an array that outgrows 2 MiB moves once into reserved
 /// address space for the limit and never copies again: pages are only backed when touched.
 /// Without a limit, or where address space cannot be reserved, growing copies the first
 /// `used` elements into a new block.
