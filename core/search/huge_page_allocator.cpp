@@ -62,7 +62,7 @@ void* allocateBlock(std::size_t bytes) {
 }
 
 void freeBlock(void* p, std::size_t bytes) noexcept {
-  if (keptGone || bytes > kMaxKeptBytes) {
+  if (keptGone) {
     ::operator delete(p);
     return;
   }

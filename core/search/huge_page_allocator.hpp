@@ -28,7 +28,8 @@ void freeBlock(void* p, std::size_t bytes) noexcept;
 /// Allocator for the search's large, randomly accessed arrays. Blocks of 2 MiB and more are
 /// aligned to 2 MiB and, on Linux, marked for transparent huge pages: hash-table probes then
 /// miss the TLB far less often and first touches fault once per 2 MiB instead of per 4 KiB.
-/// Elsewhere, or for small blocks, it behaves like std::allocator.
+/// Blocks from 4 KiB to 2 MiB come from allocateBlock (kept and reused per thread), smaller
+/// ones from operator new.
 template <class T>
 struct HugePageAllocator {
   using value_type = T;

@@ -107,10 +107,9 @@ class StateTable {
     for (std::size_t w = 0; w < words; ++w) h = mix(h ^ key[w]);
     return h;
   }
-  /// Hints the memory system that the slot of hash `h` is about to be read.
-  void prefetch(std::uint64_t h) const { prefetcher().prefetch(h); }
-
-  /// A copy of what prefetch() reads, for tight loops; valid until the next insert.
+  /// Hints the memory system that slots are about to be read: `prefetcher().prefetch(h)` for
+  /// the slot of hash `h`. A copy of what it needs, for tight loops; valid until the next
+  /// insert.
   struct Prefetcher {
     const std::uint64_t* slots;
     unsigned shift;
