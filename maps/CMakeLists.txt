@@ -7,6 +7,7 @@ add_library(lockstep_maps
   kiva.cpp
   generator.cpp
   scenario_loader.cpp
+  scenario_physics.cpp
 )
 add_library(lockstep::maps ALIAS lockstep_maps)
 target_include_directories(lockstep_maps PUBLIC ${PROJECT_SOURCE_DIR})

@@ -11,6 +11,7 @@
 #include "core/ltl/translate.hpp"
 #include "maps/map_loader.hpp"
 #include "maps/map_yaml.hpp"
+#include "maps/scenario_physics.hpp"
 #include "maps/yaml_source.hpp"
 
 namespace lockstep::maps {
@@ -193,13 +194,7 @@ core::Problem loadScenarioFromString(const std::string& text, const std::string&
         [](const core::Disturbance& a, const core::Disturbance& b) { return a.after < b.after; });
   }
 
-  if (auto ph = YamlSource::get(root, "physics"); ph.IsDefined()) {
-    src.checkMapping(ph, "physics", {"robot_radius", "object_radius", "max_speed", "max_accel"});
-    src.optionalPositive(ph, "robot_radius", "robot_radius", p.physics.robotRadius);
-    src.optionalPositive(ph, "object_radius", "object_radius", p.physics.objectRadius);
-    src.optionalPositive(ph, "max_speed", "max_speed", p.physics.maxSpeed);
-    src.optionalPositive(ph, "max_accel", "max_accel", p.physics.maxAccel);
-  }
+  p.physics = detail::readPhysics(src, root, mapNode, p.workspace.cellSize());
   return p;
 }
 

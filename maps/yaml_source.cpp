@@ -89,14 +89,17 @@ std::string YamlSource::scalar(const YAML::Node& node, std::string_view what) co
   return node.Scalar();
 }
 
-double YamlSource::number(const YAML::Node& node, std::string_view what) const {
+double YamlSource::anyNumber(const YAML::Node& node, std::string_view what) const {
   if (!node.IsScalar()) fail(node, "expected " + std::string(what) + ", a number");
-  double v = 0;
   try {
-    v = node.as<double>();
+    return node.as<double>();
   } catch (const YAML::Exception&) {
     fail(node, "expected " + std::string(what) + ", a number, not '" + node.Scalar() + "'");
   }
+}
+
+double YamlSource::number(const YAML::Node& node, std::string_view what) const {
+  const double v = anyNumber(node, what);
   if (!std::isfinite(v)) fail(node, std::string(what) + " must be a finite number");
   return v;
 }

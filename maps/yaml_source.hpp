@@ -41,6 +41,8 @@ class YamlSource {
 
   /// A scalar string; fails with "expected WHAT".
   std::string scalar(const YAML::Node& node, std::string_view what) const;
+  /// A number, possibly infinite or NaN (`.inf`, `-.inf`, `.nan`); fails with "expected WHAT".
+  double anyNumber(const YAML::Node& node, std::string_view what) const;
   /// A finite number; fails with "expected WHAT".
   double number(const YAML::Node& node, std::string_view what) const;
   /// A finite number > 0.

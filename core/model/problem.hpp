@@ -26,6 +26,12 @@ struct PhysicsParams {
   double maxAccel = 2.0;       ///< m/s^2
 };
 
+/// Room (a fraction of the cell size) the physics layer keeps between a robot's disc and the
+/// side of its cell when it picks a lane (physics::sideOffset, physics/controller.cpp: must stay
+/// equal to the 0.02 there). A disc of radius r fits a cell of s metres when
+/// r <= s * (0.5 - kCellMarginFraction); the scenario loader enforces it.
+inline constexpr double kCellMarginFraction = 0.02;
+
 /// A robot of the team: where it starts, what it must achieve, what its actions cost.
 struct RobotDef {
   std::string name;

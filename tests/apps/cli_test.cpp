@@ -244,4 +244,25 @@ TEST(Cli, RenderWritesFiguresAndNeedsAnOutputFolder) {
   EXPECT_EQ(run("render " + lib("example-1.yaml") + " --out x --size 9x9").status, 2);
 }
 
+// Physical validation at load: a robot wider than its cell is bad input, reported at the value
+// as the first line of the output; simulate refuses it the same way.
+TEST(Cli, PlanRejectsARobotThatDoesNotFitItsCellWithExitTwo) {
+  const auto f = std::filesystem::temp_directory_path() / "lockstep-cli-wide-robot.yaml";
+  std::ofstream(f) << "map: {grid: '.....'}\n"
+                      "robots: [{name: r1, start: p1, spec: \"F at(p5)\"}]\n"
+                      "physics:\n"
+                      "  robot_radius: 0.9\n";
+  const CliRun r = run("plan " + f.string());
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_EQ(r.out.substr(0, r.out.find('\n')),
+            f.string() +
+                ":4:17: error: robot_radius 0.9 m does not fit a 1 m cell: at most 0.48 m "
+                "(cell_size/2 - lane margin 0.02 m)");
+  const CliRun sim =
+      run("simulate " + f.string() + " --out " +
+          (std::filesystem::temp_directory_path() / "lockstep-cli-wide-robot").string());
+  EXPECT_EQ(sim.status, 2) << sim.out;
+  EXPECT_EQ(sim.out.rfind(f.string() + ":4:17: error: ", 0), 0u) << sim.out;
+}
+
 }  // namespace
