@@ -83,15 +83,15 @@ core::PhysicsParams readPhysics(const YamlSource& src, const YAML::Node& root,
   if (ph.IsDefined())
     src.checkMapping(ph, "physics", {"robot_radius", "object_radius", "max_speed", "max_accel"});
   for (const Rule& r : kRules) {
-    const YAML::Node v = ph.IsDefined() ? YamlSource::get(ph, r.key) : YAML::Node(YAML::NodeType::Undefined);
+    const YAML::Node v =
+        ph.IsDefined() ? YamlSource::get(ph, r.key) : YAML::Node(YAML::NodeType::Undefined);
     if (v.IsDefined()) {
       params.*r.field = checked(src, v, r, cellSizeM);
     } else if (r.radius && !fits(params.*r.field, cellSizeM)) {
-      src.fail(mapNode, "the default " + std::string(r.key) + " " +
-                            withUnit(params.*r.field, "m") + " does not fit a " +
-                            withUnit(cellSizeM, "m") + " cell of this map: " +
-                            fitReason(cellSizeM) + "; set a smaller physics: " +
-                            std::string(r.key));
+      src.fail(mapNode, "the default " + std::string(r.key) + " " + withUnit(params.*r.field, "m") +
+                            " does not fit a " + withUnit(cellSizeM, "m") +
+                            " cell of this map: " + fitReason(cellSizeM) +
+                            "; set a smaller physics: " + std::string(r.key));
     }
   }
   return params;

@@ -97,22 +97,26 @@ std::string allowed(const Range& r) {
   return "allowed " + std::string(r.min) + " to " + r.max + " " + r.unit;
 }
 
+// The error for `value`, under the lower limit (`low`) or over the upper one.
+std::string outOfRange(const Range& r, const std::string& value, bool low) {
+  return at(r) + r.key + " " + value + " " + r.unit + " is " +
+         (low ? "below the lower limit: at least " : "above the upper limit: at most ") +
+         (low ? r.min : r.max) + " " + r.unit + " (" + allowed(r) + ")";
+}
+
 TEST(PhysicsValidation, RejectsEachValueBelowItsLowerLimit) {
   for (const Range& r : kRanges) {
     SCOPED_TRACE(r.key);
-    EXPECT_EQ(errorOf(one(r, r.below)), at(r) + r.key + " " + r.below + " " + r.unit +
-                                            " is below the lower limit: at least " + r.min + " " +
-                                            r.unit + " (" + allowed(r) + ")");
-    EXPECT_NE(errorOf(one(r, "0")), "no error");
+    EXPECT_EQ(errorOf(one(r, r.below)), outOfRange(r, r.below, true));
+    EXPECT_EQ(errorOf(one(r, "0")), outOfRange(r, "0", true));
+    EXPECT_EQ(errorOf(one(r, "-1")), outOfRange(r, "-1", true));
   }
 }
 
 TEST(PhysicsValidation, RejectsEachValueAboveItsUpperLimit) {
   for (const Range& r : kRanges) {
     SCOPED_TRACE(r.key);
-    EXPECT_EQ(errorOf(one(r, r.above)), at(r) + r.key + " " + r.above + " " + r.unit +
-                                            " is above the upper limit: at most " + r.max + " " +
-                                            r.unit + " (" + allowed(r) + ")");
+    EXPECT_EQ(errorOf(one(r, r.above)), outOfRange(r, r.above, false));
   }
 }
 
@@ -129,8 +133,7 @@ TEST(PhysicsValidation, RejectsNanAndInfinityAtTheValue) {
 TEST(PhysicsValidation, RejectsValuesThatAreNotNumbers) {
   for (const Range& r : kRanges) {
     SCOPED_TRACE(r.key);
-    EXPECT_EQ(errorOf(one(r, "fast")),
-              at(r) + "expected " + r.key + ", a number, not 'fast'");
+    EXPECT_EQ(errorOf(one(r, "fast")), at(r) + "expected " + r.key + ", a number, not 'fast'");
     EXPECT_EQ(errorOf(one(r, "[1]")), at(r) + "expected " + r.key + ", a number");
   }
 }
@@ -149,18 +152,17 @@ TEST(PhysicsValidation, AcceptsTheLimitsThemselves) {
   EXPECT_EQ(lo.maxSpeed, 0.01);
   EXPECT_EQ(lo.maxAccel, 0.01);
   // The largest discs a 1 m and a 0.5 m cell take.
-  EXPECT_EQ(physicsOf(scenario("  robot_radius: 0.48\n  object_radius: 0.48\n")).robotRadius,
-            0.48);
-  EXPECT_EQ(physicsOf(scenario("  robot_radius: 0.24\n  object_radius: 0.24\n", "0.5"))
-                .objectRadius,
-            0.24);
+  EXPECT_EQ(physicsOf(scenario("  robot_radius: 0.48\n  object_radius: 0.48\n")).robotRadius, 0.48);
+  EXPECT_EQ(
+      physicsOf(scenario("  robot_radius: 0.24\n  object_radius: 0.24\n", "0.5")).objectRadius,
+      0.24);
 }
 
 TEST(PhysicsValidation, TheDefaultsPassWrittenOutOrLeftOut) {
   const core::PhysicsParams defaults;
   const core::PhysicsParams omitted = physicsOf(scenario(""));
-  const core::PhysicsParams written = physicsOf(scenario(
-      "  robot_radius: 0.2\n  object_radius: 0.12\n  max_speed: 1.0\n  max_accel: 2.0\n"));
+  const core::PhysicsParams written = physicsOf(
+      scenario("  robot_radius: 0.2\n  object_radius: 0.12\n  max_speed: 1.0\n  max_accel: 2.0\n"));
   for (const core::PhysicsParams& p : {omitted, written}) {
     EXPECT_EQ(p.robotRadius, defaults.robotRadius);
     EXPECT_EQ(p.objectRadius, defaults.objectRadius);
