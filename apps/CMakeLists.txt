@@ -1,10 +1,12 @@
 add_executable(lockstep
   main.cpp
+  options.cpp
+  planning.cpp
+  plan_command.cpp
   plan_output.cpp
   map_commands.cpp
   render_command.cpp
   simulate_command.cpp
-  planning.cpp
 )
 target_include_directories(lockstep PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(lockstep PRIVATE lockstep::core lockstep::maps lockstep::render lockstep::physics lockstep_warnings)

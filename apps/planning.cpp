@@ -1,54 +1,108 @@
-#include "apps/commands.hpp"
+#include "apps/planning.hpp"
+
+#include <array>
+#include <vector>
+
 #include "core/baseline/centralized.hpp"
 #include "physics/closed_loop.hpp"
 
 namespace lockstep::apps {
+namespace {
 
-bool isPlanner(const std::string& name) {
-  return name == "decentralized" || name == "centralized" || name == "selfish";
+core::PlanResult runDecentralized(const core::Problem& problem, const PlannerOptions& options) {
+  return core::coord::planDecentralized(problem, options.decentralized);
 }
 
-std::string plannerRefusal(const core::Problem& problem, const std::string& planner) {
-  if (planner != "decentralized" && !problem.disturbances.empty())
-    return "the scenario has disturbances; only --planner decentralized handles them";
-  return {};
+core::PlanResult runCentralized(const core::Problem& problem, const PlannerOptions& options) {
+  return core::baseline::planCentralized(problem, options.search);
 }
 
-core::PlanResult runPlanner(const core::Problem& problem, const std::string& planner,
-                            const core::search::SearchOptions& search,
-                            const core::coord::DecentralizedOptions& decentralized) {
-  if (planner == "centralized") return core::baseline::planCentralized(problem, search);
-  if (planner == "selfish") return core::baseline::planSelfish(problem, search);
-  return core::coord::planDecentralized(problem, decentralized);
+core::PlanResult runSelfish(const core::Problem& problem, const PlannerOptions& options) {
+  return core::baseline::planSelfish(problem, options.search);
 }
 
-PhysicalRun runPhysical(const core::Problem& problem, const std::string& planner,
+constexpr std::array<Planner, 3> kPlanners{{
+    {"decentralized", "the thesis pipeline, robots as agents", true, true, runDecentralized},
+    {"centralized", "exact optimum of the team, A* over joint states", false, false,
+     runCentralized},
+    {"selfish", "robots in file order, each alone, one after the other", false, false, runSelfish},
+}};
+
+// "a, b or c" (`names` not empty).
+std::string listed(const std::vector<std::string>& names) {
+  std::string s;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) s += i + 1 == names.size() ? " or " : ", ";
+    s += names[i];
+  }
+  return s;
+}
+
+}  // namespace
+
+std::span<const Planner> planners() {
+  return kPlanners;
+}
+
+const Planner& defaultPlanner() {
+  return kPlanners.front();
+}
+
+const Planner* findPlanner(std::string_view name) {
+  for (const Planner& p : kPlanners)
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
+std::string plannerNames() {
+  std::vector<std::string> names;
+  for (const Planner& p : kPlanners) names.emplace_back(p.name);
+  return listed(names);
+}
+
+Option plannerOption(const Planner*& target) {
+  return valueOption("--planner", [&target](const std::string& name) {
+    target = findPlanner(name);
+    if (!target) return "unknown planner '" + name + "' (expected " + plannerNames() + ")";
+    return std::string();
+  });
+}
+
+std::string plannerRefusal(const core::Problem& problem, const Planner& planner) {
+  if (planner.handlesDisturbances || problem.disturbances.empty()) return {};
+  std::vector<std::string> able;
+  for (const Planner& p : kPlanners)
+    if (p.handlesDisturbances) able.push_back("--planner " + std::string(p.name));
+  return "the scenario has disturbances; only " + listed(able) +
+         (able.size() == 1 ? " handles them" : " handle them");
+}
+
+PhysicalRun runPhysical(const core::Problem& problem, const Planner& planner,
                         const core::coord::DecentralizedOptions& decentralized,
                         const physics::SimulationDef& def, bool openLoop,
                         const physics::TrafficDef& traffic) {
   PhysicalRun run;
-  run.closedLoop = planner == "decentralized" && !openLoop;
-  if (run.closedLoop) {
-    physics::ClosedLoopResult r = physics::runClosedLoop(problem, decentralized, def, traffic);
-    run.plan = std::move(r.plan);
-    run.simulation = std::move(r.simulation);
-    if (!run.plan.satisfied) {
-      core::coord::DecentralizedOptions untraced = decentralized;
-      untraced.trace = nullptr;  // the trace is the closed loop's
-      core::PlanResult plan = core::coord::planDecentralized(problem, untraced);
-      if (plan.satisfied) {
-        physics::SimulationResult sim = physics::simulatePlan(problem, plan.events, def);
-        if (sim.finished) {
-          run.fallbackFrom = run.plan.reason;
-          run.plan = std::move(plan);
-          run.simulation = std::move(sim);
-          run.closedLoop = false;
-        }
-      }
-    }
-  } else {
-    run.plan = runPlanner(problem, planner, core::search::defaultSearchOptions(), decentralized);
+  run.closedLoop = planner.closedLoop && !openLoop;
+  PlannerOptions options;
+  options.decentralized = decentralized;
+  if (!run.closedLoop) {
+    run.plan = planner.run(problem, options);
     run.simulation = physics::simulatePlan(problem, run.plan.events, def);
+    return run;
+  }
+  physics::ClosedLoopResult r = physics::runClosedLoop(problem, decentralized, def, traffic);
+  run.plan = std::move(r.plan);
+  run.simulation = std::move(r.simulation);
+  if (run.plan.satisfied) return run;
+  options.decentralized.trace = nullptr;  // the trace is the closed loop's
+  core::PlanResult plan = planner.run(problem, options);
+  if (!plan.satisfied) return run;
+  physics::SimulationResult sim = physics::simulatePlan(problem, plan.events, def);
+  if (sim.finished) {
+    run.fallbackFrom = run.plan.reason;
+    run.plan = std::move(plan);
+    run.simulation = std::move(sim);
+    run.closedLoop = false;
   }
   return run;
 }

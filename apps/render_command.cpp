@@ -3,8 +3,12 @@
 
 #include <cstdio>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "apps/commands.hpp"
+#include "apps/options.hpp"
+#include "apps/planning.hpp"
 #include "maps/scenario_loader.hpp"
 #include "physics/follower.hpp"
 #include "render/render_run.hpp"
@@ -39,136 +43,144 @@ Exit status: 0 rendered and every spec satisfied, 1 the plan did not satisfy eve
 physical run stopped (what happened is rendered anyway), 2 bad input or a rendering error.
 )";
 
-int runRender(const std::vector<std::string>& args) {
-  std::string scenario, planner = "decentralized";
+namespace {
+
+struct RenderArgs {
+  std::string scenario;
+  const Planner* planner = &defaultPlanner();
   render::RenderDef def;
   bool haveOut = false, strict = false, discrete = false, openLoop = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> std::optional<std::string> {
-      if (i + 1 >= args.size()) return std::nullopt;
-      return args[++i];
-    };
-    if (a == "-h" || a == "--help") {
-      std::cout << kRenderHelp;
-      return 0;
-    } else if (a == "--figures") {
-      def.figures = true;
-    } else if (a == "--no-frames") {
-      def.frames = false;
-    } else if (a == "--strict-thesis") {
-      strict = true;
-    } else if (a == "--open-loop") {
-      openLoop = true;
-    } else if (a == "--discrete") {
-      discrete = true;
-    } else if (a == "--out" || a == "--video" || a == "--size" || a == "--fps" ||
-               a == "--planner" || a == "--gl") {
-      const auto v = value();
-      if (!v || v->empty()) return usageError(a + " needs a value", kRenderHelp);
-      if (a == "--out") {
-        def.outDir = *v;
-        haveOut = true;
-      } else if (a == "--video") {
-        def.video = std::filesystem::path(*v);
-      } else if (a == "--size") {
-        const auto x = v->find('x');
-        const auto w = x == std::string::npos ? std::nullopt : parseInt(v->substr(0, x));
-        const auto h = x == std::string::npos ? std::nullopt : parseInt(v->substr(x + 1));
-        if (!w || !h || *w < 16 || *h < 16 || *w > 8192 || *h > 8192)
-          return usageError("--size needs WxH between 16 and 8192 pixels, not '" + *v + "'",
-                            kRenderHelp);
-        def.width = static_cast<int>(*w);
-        def.height = static_cast<int>(*h);
-      } else if (a == "--fps") {
-        const auto n = parseInt(*v);
-        if (!n || *n < 1 || *n > 240)
-          return usageError("--fps needs 1 to 240, not '" + *v + "'", kRenderHelp);
-        def.fps = static_cast<int>(*n);
-      } else if (a == "--planner") {
-        planner = *v;
-        if (!isPlanner(planner))
-          return usageError("unknown planner '" + planner + "'", kRenderHelp);
-      } else {
-        if (*v == "auto")
-          def.backend = render::GlBackend::Auto;
-        else if (*v == "osmesa")
-          def.backend = render::GlBackend::OSMesa;
-        else if (*v == "egl")
-          def.backend = render::GlBackend::Egl;
-        else
-          return usageError("--gl is auto, osmesa or egl, not '" + *v + "'", kRenderHelp);
-      }
-    } else if (!a.empty() && a[0] == '-') {
-      return usageError("unknown option '" + a + "'", kRenderHelp);
-    } else if (scenario.empty()) {
-      scenario = a;
-    } else {
-      return usageError("more than one scenario given", kRenderHelp);
-    }
+};
+
+std::string parseSize(const std::string& v, render::RenderDef& def) {
+  const auto x = v.find('x');
+  const auto w = x == std::string::npos ? std::nullopt : parseInt(v.substr(0, x));
+  const auto h = x == std::string::npos ? std::nullopt : parseInt(v.substr(x + 1));
+  if (!w || !h || *w < 16 || *h < 16 || *w > 8192 || *h > 8192)
+    return "--size needs WxH between 16 and 8192 pixels, not '" + v + "'";
+  def.width = static_cast<int>(*w);
+  def.height = static_cast<int>(*h);
+  return {};
+}
+
+std::string parseBackend(const std::string& v, render::RenderDef& def) {
+  if (v == "auto")
+    def.backend = render::GlBackend::Auto;
+  else if (v == "osmesa")
+    def.backend = render::GlBackend::OSMesa;
+  else if (v == "egl")
+    def.backend = render::GlBackend::Egl;
+  else
+    return "--gl is auto, osmesa or egl, not '" + v + "'";
+  return {};
+}
+
+OptionParser renderParser(RenderArgs& a) {
+  return OptionParser(
+      kRenderHelp,
+      {
+          flagOption("--figures", a.def.figures),
+          flagOption("--no-frames", [&a] { a.def.frames = false; }),
+          flagOption("--strict-thesis", a.strict),
+          flagOption("--open-loop", a.openLoop),
+          flagOption("--discrete", a.discrete),
+          valueOption("--out",
+                      [&a](const std::string& v) {
+                        a.def.outDir = v;
+                        a.haveOut = true;
+                        return std::string();
+                      }),
+          textOption("--video", a.def.video),
+          valueOption("--size", [&a](const std::string& v) { return parseSize(v, a.def); }),
+          integerOption("--fps", 1, 240, "1 to 240", QuoteValue::Yes,
+                        [&a](long long n) { a.def.fps = static_cast<int>(n); }),
+          plannerOption(a.planner),
+          valueOption("--gl", [&a](const std::string& v) { return parseBackend(v, a.def); }),
+      },
+      [&a](const std::string& arg) -> std::string {
+        if (!a.scenario.empty()) return "more than one scenario given";
+        a.scenario = arg;
+        return {};
+      });
+}
+
+void showProgress(double f) {
+  const int done = static_cast<int>(f * 40);
+  std::fprintf(stderr, "\r[%-40.*s] %3d%%", done, "########################################",
+               static_cast<int>(f * 100));
+  if (f >= 1.0) std::fprintf(stderr, "\n");
+}
+
+// The physical run's samples as the renderer's key frames.
+render::SampledMotion sampledMotion(const core::Problem& problem,
+                                    const physics::SimulationResult& sim) {
+  std::vector<render::SceneState> keys;
+  for (const physics::Sample& smp : sim.samples) {
+    render::SceneState k;
+    k.time = smp.t;
+    k.robotAt = smp.robots;
+    k.robotPresent = smp.present;
+    k.objectAt = smp.objects;
+    k.holder = smp.holder;
+    keys.push_back(std::move(k));
   }
-  if (scenario.empty()) return usageError("render needs a SCENARIO file", kRenderHelp);
-  if (!haveOut) return usageError("render needs --out DIR", kRenderHelp);
-  if (!def.frames && !def.video && !def.figures)
+  return render::SampledMotion(problem, std::move(keys), sim.events, sim.eventTimes);
+}
+
+void printSummary(const RenderArgs& a, const render::RenderReport& rep,
+                  const core::PlanResult& plan, const std::string& physicalFailure) {
+  const render::RenderDef& def = a.def;
+  std::cout << "rendered " << rep.frames << " frames (" << def.width << "x" << def.height << ", "
+            << def.fps << " fps, " << rep.backend << ") in " << rep.seconds << " s";
+  if (def.frames) std::cout << " to " << (def.outDir / "frames").string();
+  if (def.video) std::cout << "; video " << def.video->string();
+  if (def.figures)
+    std::cout << "; " << rep.figures << " figures in " << (def.outDir / "figures").string();
+  std::cout << "\nplan: " << a.planner->name << ", team cost " << plan.cost
+            << (plan.satisfied ? "" : ", NOT satisfied: " + plan.reason)
+            << (physicalFailure.empty() ? "" : "; physical run stopped: " + physicalFailure)
+            << "\n";
+}
+
+ExitCode renderScenario(RenderArgs& a) {
+  const core::Problem problem = maps::loadScenario(a.scenario);
+  if (const std::string why = plannerRefusal(problem, *a.planner); !why.empty())
+    return usageError(why, kRenderHelp);
+  PlannerOptions options;
+  options.decentralized.strictThesis = a.strict;
+  if (::isatty(2) != 0) a.def.progress = showProgress;
+  std::string physicalFailure;
+  render::RenderReport rep;
+  core::PlanResult plan;
+  if (a.discrete) {
+    plan = a.planner->run(problem, options);
+    rep = render::renderRun(problem, plan.events, a.def);
+  } else {
+    const PhysicalRun run = runPhysical(problem, *a.planner, options.decentralized,
+                                        physics::defaultSimulationDef(), a.openLoop);
+    plan = run.plan;
+    if (!run.simulation.finished && plan.satisfied) physicalFailure = run.simulation.reason;
+    rep = render::renderRun(problem, sampledMotion(problem, run.simulation), a.def);
+  }
+  if (!rep.ok) return inputError(rep.error);
+  printSummary(a, rep, plan, physicalFailure);
+  return successIf(plan.satisfied && physicalFailure.empty());
+}
+
+}  // namespace
+
+ExitCode runRender(const std::vector<std::string>& args) {
+  RenderArgs a;
+  if (const auto stop = renderParser(a).parse(args)) return *stop;
+  if (a.scenario.empty()) return usageError("render needs a SCENARIO file", kRenderHelp);
+  if (!a.haveOut) return usageError("render needs --out DIR", kRenderHelp);
+  if (!a.def.frames && !a.def.video && !a.def.figures)
     return usageError("--no-frames leaves nothing to write (add --video or --figures)",
                       kRenderHelp);
   try {
-    const core::Problem problem = maps::loadScenario(scenario);
-    if (const std::string why = plannerRefusal(problem, planner); !why.empty())
-      return usageError(why, kRenderHelp);
-    core::coord::DecentralizedOptions dopt;
-    dopt.strictThesis = strict;
-    const bool bar = ::isatty(2) != 0;
-    if (bar)
-      def.progress = [](double f) {
-        const int done = static_cast<int>(f * 40);
-        std::fprintf(stderr, "\r[%-40.*s] %3d%%", done, "########################################",
-                     static_cast<int>(f * 100));
-        if (f >= 1.0) std::fprintf(stderr, "\n");
-      };
-    std::string physicalFailure;
-    render::RenderReport rep;
-    core::PlanResult plan;
-    if (discrete) {
-      plan = runPlanner(problem, planner, core::search::defaultSearchOptions(), dopt);
-      rep = render::renderRun(problem, plan.events, def);
-    } else {
-      const PhysicalRun run =
-          runPhysical(problem, planner, dopt, physics::defaultSimulationDef(), openLoop);
-      plan = run.plan;
-      const physics::SimulationResult& sim = run.simulation;
-      if (!sim.finished && plan.satisfied) physicalFailure = sim.reason;
-      std::vector<render::SceneState> keys;
-      for (const physics::Sample& smp : sim.samples) {
-        render::SceneState k;
-        k.time = smp.t;
-        k.robotAt = smp.robots;
-        k.robotPresent = smp.present;
-        k.objectAt = smp.objects;
-        k.holder = smp.holder;
-        keys.push_back(std::move(k));
-      }
-      const render::SampledMotion motion(problem, std::move(keys), sim.events, sim.eventTimes);
-      rep = render::renderRun(problem, motion, def);
-    }
-    if (!rep.ok) {
-      std::cerr << "lockstep: error: " << rep.error << "\n";
-      return 2;
-    }
-    std::cout << "rendered " << rep.frames << " frames (" << def.width << "x" << def.height << ", "
-              << def.fps << " fps, " << rep.backend << ") in " << rep.seconds << " s";
-    if (def.frames) std::cout << " to " << (def.outDir / "frames").string();
-    if (def.video) std::cout << "; video " << def.video->string();
-    if (def.figures)
-      std::cout << "; " << rep.figures << " figures in " << (def.outDir / "figures").string();
-    std::cout << "\nplan: " << planner << ", team cost " << plan.cost
-              << (plan.satisfied ? "" : ", NOT satisfied: " + plan.reason)
-              << (physicalFailure.empty() ? "" : "; physical run stopped: " + physicalFailure)
-              << "\n";
-    return plan.satisfied && physicalFailure.empty() ? 0 : 1;
+    return renderScenario(a);
   } catch (const maps::LoadError& e) {
-    std::cerr << e.diagnostic().str() << "\n";
-    return 2;
+    return loadFailure(e);
   }
 }
 

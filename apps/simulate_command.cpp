@@ -1,13 +1,17 @@
 // `lockstep simulate SCENARIO --out DIR [--planner ...]`
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <limits>
+#include <optional>
+#include <string>
 
 #include "apps/commands.hpp"
+#include "apps/options.hpp"
 #include "apps/plan_output.hpp"
+#include "apps/planning.hpp"
 #include "maps/scenario_loader.hpp"
 #include "physics/follower.hpp"
 #include "physics/record.hpp"
@@ -52,172 +56,171 @@ Exit status: 0 the physical run satisfies every spec (and matches, with --compar
 not (blocked robot, time limit, an unsatisfied plan, or a difference), 2 bad input.
 )";
 
-int runSimulate(const std::vector<std::string>& args) {
-  std::string scenario, planner = "decentralized";
-  std::filesystem::path out, record, compare, trafficLog, tracePath;
-  double tolerance = 0.001;
+namespace {
+
+struct SimulateArgs {
+  std::string scenario;
+  const Planner* planner = &defaultPlanner();
+  std::filesystem::path out, record, compare, trafficLog;
+  std::string tracePath;
+  double tolerance = 0.001;  // metres
   bool strict = false, openLoop = false;
   physics::SimulationDef def;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "-h" || a == "--help") {
-      std::cout << kSimulateHelp;
-      return 0;
-    } else if (a == "--strict-thesis") {
-      strict = true;
-    } else if (a == "--open-loop") {
-      openLoop = true;
-    } else if (a == "--out" || a == "--planner" || a == "--max-time" || a == "--record" ||
-               a == "--compare" || a == "--tolerance" || a == "--traffic-log" || a == "--trace") {
-      if (i + 1 >= args.size() || args[i + 1].empty())
-        return usageError(a + " needs a value", kSimulateHelp);
-      const std::string v = args[++i];
-      if (a == "--out") {
-        out = v;
-      } else if (a == "--traffic-log") {
-        trafficLog = v;
-      } else if (a == "--trace") {
-        tracePath = v;
-      } else if (a == "--record") {
-        record = v;
-      } else if (a == "--compare") {
-        compare = v;
-      } else if (a == "--tolerance") {
-        char* end = nullptr;
-        tolerance = std::strtod(v.c_str(), &end);
-        if (end == v.c_str() || *end != '\0' || !(tolerance >= 0))
-          return usageError("--tolerance needs metres, not '" + v + "'", kSimulateHelp);
-      } else if (a == "--planner") {
-        planner = v;
-        if (!isPlanner(planner))
-          return usageError("unknown planner '" + planner + "'", kSimulateHelp);
-      } else {
-        const auto n = parseInt(v);
-        if (!n || *n < 1)
-          return usageError("--max-time needs whole seconds, not '" + v + "'", kSimulateHelp);
-        def.maxTimeSeconds = static_cast<double>(*n);
-      }
-    } else if (!a.empty() && a[0] == '-') {
-      return usageError("unknown option '" + a + "'", kSimulateHelp);
-    } else if (scenario.empty()) {
-      scenario = a;
-    } else {
-      return usageError("more than one scenario given", kSimulateHelp);
+};
+
+OptionParser simulateParser(SimulateArgs& a) {
+  return OptionParser(
+      kSimulateHelp,
+      {
+          flagOption("--strict-thesis", a.strict),
+          flagOption("--open-loop", a.openLoop),
+          textOption("--out", a.out),
+          plannerOption(a.planner),
+          integerOption("--max-time", 1, std::numeric_limits<long long>::max(), "whole seconds",
+                        QuoteValue::Yes,
+                        [&a](long long n) { a.def.maxTimeSeconds = static_cast<double>(n); }),
+          textOption("--record", a.record),
+          textOption("--compare", a.compare),
+          numberOption("--tolerance", 0.0, "metres", [&a](double m) { a.tolerance = m; }),
+          textOption("--traffic-log", a.trafficLog),
+          textOption("--trace", a.tracePath),
+      },
+      [&a](const std::string& arg) -> std::string {
+        if (!a.scenario.empty()) return "more than one scenario given";
+        a.scenario = arg;
+        return {};
+      });
+}
+
+// The physical run scored as a plan: its events in effect order, satisfied only when the run
+// ended with every spec held (closed loop) or carried out a satisfying plan to the end.
+core::PlanResult scorePhysical(const core::Problem& problem, const PhysicalRun& run) {
+  const core::PlanResult& plan = run.plan;
+  const physics::SimulationResult& sim = run.simulation;
+  core::PlanResult physical;
+  physical.planner = plan.planner;
+  physical.events = sim.events;
+  core::scoreRun(problem, physical);
+  physical.seconds = sim.wallSeconds;
+  if (run.closedLoop) {
+    if (!plan.satisfied || !plan.reason.empty()) {
+      physical.satisfied = false;
+      physical.reason = plan.reason.empty() ? "the run ended before every spec held" : plan.reason;
+    }
+  } else if (!plan.satisfied) {
+    physical.satisfied = false;
+    physical.reason = "the plan does not satisfy every spec: " + plan.reason;
+  } else if (!sim.finished) {
+    physical.satisfied = false;
+    physical.reason = sim.reason;
+  }
+  return physical;
+}
+
+// --compare: nothing when the run matches the recorded one (or there is nothing to compare),
+// else the exit code to stop with.
+std::optional<ExitCode> compareWithRecord(const SimulateArgs& a, const core::Problem& problem,
+                                          const physics::SimulationResult& sim) {
+  if (a.compare.empty()) return std::nullopt;
+  std::ifstream in(a.compare, std::ios::binary);
+  if (!in) {
+    std::cerr << a.compare.string() << ":1:1: error: cannot read the recorded run\n";
+    return ExitCode::BadInput;
+  }
+  const std::string recorded((std::istreambuf_iterator<char>(in)), {});
+  if (auto diff = physics::compareRuns(recorded, physics::recordRun(problem, sim), a.tolerance)) {
+    std::printf("the run differs from %s: %s\n", a.compare.c_str(), diff->c_str());
+    return ExitCode::Failure;
+  }
+  std::printf("the run matches %s (poses within %g m)\n", a.compare.c_str(), a.tolerance);
+  return std::nullopt;
+}
+
+// t,kind,name,x,y,holder: one row per present robot and per object and sample.
+void writeTrajectory(std::ostream& tr, const core::Problem& problem,
+                     const physics::SimulationResult& sim) {
+  tr << "t,kind,name,x,y,holder\n";
+  char line[256];
+  for (const physics::Sample& smp : sim.samples) {
+    for (std::size_t r = 0; r < smp.robots.size(); ++r) {
+      if (!smp.present[r]) continue;
+      std::snprintf(line, sizeof line, "%.4f,robot,%s,%.5f,%.5f,\n", smp.t,
+                    problem.robots[r].name.c_str(), smp.robots[r].first, smp.robots[r].second);
+      tr << line;
+    }
+    for (std::size_t o = 0; o < smp.objects.size(); ++o) {
+      const int h = smp.holder[o];
+      std::snprintf(line, sizeof line, "%.4f,object,%s,%.5f,%.5f,%s\n", smp.t,
+                    problem.objects[o].name.c_str(), smp.objects[o].first, smp.objects[o].second,
+                    h >= 0 ? problem.robots[static_cast<std::size_t>(h)].name.c_str() : "");
+      tr << line;
     }
   }
-  if (scenario.empty()) return usageError("simulate needs a SCENARIO file", kSimulateHelp);
-  if (out.empty() && record.empty() && compare.empty())
+}
+
+// DIR/events.json and DIR/trajectory.csv, then the summary.
+ExitCode writeRun(const std::filesystem::path& out, const core::Problem& problem,
+                  const core::PlanResult& physical, const physics::SimulationResult& sim) {
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  std::ofstream ev(out / "events.json");
+  ev << planJson(problem, physical, &sim.eventTimes);
+  std::ofstream tr(out / "trajectory.csv");
+  writeTrajectory(tr, problem, sim);
+  if (!ev || !tr) return inputError("cannot write to " + out.string());
+  const double rtf = sim.wallSeconds > 0 ? sim.simulatedSeconds / sim.wallSeconds : 0.0;
+  std::printf(
+      "simulated %.1f s in %.3f s wall time (%.0fx real time); %zu events, team cost %g%s\n",
+      sim.simulatedSeconds, sim.wallSeconds, rtf, sim.events.size(), physical.cost,
+      physical.satisfied ? "" : ("; NOT satisfied: " + physical.reason).c_str());
+  std::printf("wrote %s and %s\n", (out / "events.json").c_str(), (out / "trajectory.csv").c_str());
+  return successIf(physical.satisfied);
+}
+
+ExitCode simulateScenario(const SimulateArgs& a) {
+  const core::Problem problem = maps::loadScenario(a.scenario);
+  if (const std::string why = plannerRefusal(problem, *a.planner); !why.empty())
+    return usageError(why, kSimulateHelp);
+  core::coord::DecentralizedOptions dopt;
+  dopt.strictThesis = a.strict;
+  std::ofstream traceFile;
+  if (!a.tracePath.empty() && !openTrace(a.tracePath, traceFile, dopt))
+    return inputError("cannot write " + a.tracePath);
+  physics::TrafficDef traffic;
+  std::ofstream trafficOut;
+  if (!a.trafficLog.empty()) {
+    trafficOut.open(a.trafficLog);
+    if (!trafficOut) return inputError("cannot write " + a.trafficLog.string());
+    traffic.log = [&trafficOut](const std::string& line) { trafficOut << line << "\n"; };
+  }
+  const PhysicalRun run = runPhysical(problem, *a.planner, dopt, a.def, a.openLoop, traffic);
+  if (!run.fallbackFrom.empty())
+    std::printf("closed loop stopped (%s); carried out the planned run instead\n",
+                run.fallbackFrom.c_str());
+  const core::PlanResult physical = scorePhysical(problem, run);
+  if (const auto stop = compareWithRecord(a, problem, run.simulation)) return *stop;
+  if (!a.record.empty()) {
+    std::ofstream rec(a.record, std::ios::binary);
+    rec << physics::recordRun(problem, run.simulation);
+    if (!rec) return inputError("cannot write " + a.record.string());
+    std::printf("recorded the run in %s\n", a.record.c_str());
+  }
+  if (a.out.empty()) return successIf(physical.satisfied);
+  return writeRun(a.out, problem, physical, run.simulation);
+}
+
+}  // namespace
+
+ExitCode runSimulate(const std::vector<std::string>& args) {
+  SimulateArgs a;
+  if (const auto stop = simulateParser(a).parse(args)) return *stop;
+  if (a.scenario.empty()) return usageError("simulate needs a SCENARIO file", kSimulateHelp);
+  if (a.out.empty() && a.record.empty() && a.compare.empty())
     return usageError("simulate needs --out DIR (or --record / --compare FILE)", kSimulateHelp);
   try {
-    const core::Problem problem = maps::loadScenario(scenario);
-    if (const std::string why = plannerRefusal(problem, planner); !why.empty())
-      return usageError(why, kSimulateHelp);
-    core::coord::DecentralizedOptions dopt;
-    dopt.strictThesis = strict;
-    std::ofstream traceFile;
-    if (!tracePath.empty()) {
-      traceFile.open(tracePath, std::ios::binary | std::ios::trunc);
-      if (!traceFile) {
-        std::cerr << "lockstep: error: cannot write " << tracePath.string() << "\n";
-        return 2;
-      }
-      dopt.trace = [&traceFile](const std::string& line) { traceFile << line << '\n'; };
-    }
-    physics::TrafficDef traffic;
-    std::ofstream trafficOut;
-    if (!trafficLog.empty()) {
-      trafficOut.open(trafficLog);
-      if (!trafficOut) {
-        std::cerr << "lockstep: error: cannot write " << trafficLog.string() << "\n";
-        return 2;
-      }
-      traffic.log = [&trafficOut](const std::string& line) { trafficOut << line << "\n"; };
-    }
-    apps::PhysicalRun run = runPhysical(problem, planner, dopt, def, openLoop, traffic);
-    const bool closedLoop = run.closedLoop;
-    if (!run.fallbackFrom.empty())
-      std::printf("closed loop stopped (%s); carried out the planned run instead\n",
-                  run.fallbackFrom.c_str());
-    const core::PlanResult plan = std::move(run.plan);
-    const physics::SimulationResult sim = std::move(run.simulation);
-    core::PlanResult physical;
-    physical.planner = plan.planner;
-    physical.events = sim.events;
-    core::scoreRun(problem, physical);
-    physical.seconds = sim.wallSeconds;
-    if (closedLoop) {
-      if (!plan.satisfied || !plan.reason.empty()) {
-        physical.satisfied = false;
-        physical.reason =
-            plan.reason.empty() ? "the run ended before every spec held" : plan.reason;
-      }
-    } else if (!plan.satisfied) {
-      physical.satisfied = false;
-      physical.reason = "the plan does not satisfy every spec: " + plan.reason;
-    } else if (!sim.finished) {
-      physical.satisfied = false;
-      physical.reason = sim.reason;
-    }
-    if (!compare.empty()) {
-      std::ifstream in(compare, std::ios::binary);
-      if (!in) {
-        std::cerr << compare.string() << ":1:1: error: cannot read the recorded run\n";
-        return 2;
-      }
-      const std::string recorded((std::istreambuf_iterator<char>(in)), {});
-      if (auto diff = physics::compareRuns(recorded, physics::recordRun(problem, sim), tolerance)) {
-        std::printf("the run differs from %s: %s\n", compare.c_str(), diff->c_str());
-        return 1;
-      }
-      std::printf("the run matches %s (poses within %g m)\n", compare.c_str(), tolerance);
-    }
-    if (!record.empty()) {
-      std::ofstream rec(record, std::ios::binary);
-      rec << physics::recordRun(problem, sim);
-      if (!rec) {
-        std::cerr << "lockstep: error: cannot write " << record.string() << "\n";
-        return 2;
-      }
-      std::printf("recorded the run in %s\n", record.c_str());
-    }
-    if (out.empty()) return physical.satisfied ? 0 : 1;
-    std::error_code ec;
-    std::filesystem::create_directories(out, ec);
-    std::ofstream ev(out / "events.json");
-    ev << planJson(problem, physical, &sim.eventTimes);
-    std::ofstream tr(out / "trajectory.csv");
-    tr << "t,kind,name,x,y,holder\n";
-    char line[256];
-    for (const physics::Sample& smp : sim.samples) {
-      for (std::size_t r = 0; r < smp.robots.size(); ++r) {
-        if (!smp.present[r]) continue;
-        std::snprintf(line, sizeof line, "%.4f,robot,%s,%.5f,%.5f,\n", smp.t,
-                      problem.robots[r].name.c_str(), smp.robots[r].first, smp.robots[r].second);
-        tr << line;
-      }
-      for (std::size_t o = 0; o < smp.objects.size(); ++o) {
-        const int h = smp.holder[o];
-        std::snprintf(line, sizeof line, "%.4f,object,%s,%.5f,%.5f,%s\n", smp.t,
-                      problem.objects[o].name.c_str(), smp.objects[o].first, smp.objects[o].second,
-                      h >= 0 ? problem.robots[static_cast<std::size_t>(h)].name.c_str() : "");
-        tr << line;
-      }
-    }
-    if (!ev || !tr) {
-      std::cerr << "lockstep: error: cannot write to " << out.string() << "\n";
-      return 2;
-    }
-    const double rtf = sim.wallSeconds > 0 ? sim.simulatedSeconds / sim.wallSeconds : 0.0;
-    std::printf(
-        "simulated %.1f s in %.3f s wall time (%.0fx real time); %zu events, team cost %g%s\n",
-        sim.simulatedSeconds, sim.wallSeconds, rtf, sim.events.size(), physical.cost,
-        physical.satisfied ? "" : ("; NOT satisfied: " + physical.reason).c_str());
-    std::printf("wrote %s and %s\n", (out / "events.json").c_str(),
-                (out / "trajectory.csv").c_str());
-    return physical.satisfied ? 0 : 1;
+    return simulateScenario(a);
   } catch (const maps::LoadError& e) {
-    std::cerr << e.diagnostic().str() << "\n";
-    return 2;
+    return loadFailure(e);
   }
 }
 

@@ -1,8 +1,6 @@
 #include "maps/yaml_source.hpp"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 namespace lockstep::maps::detail {
 namespace {
@@ -32,14 +30,6 @@ YamlSource::YamlSource(std::string displayName, std::string text, std::string_vi
   }
   if (!root_.IsDefined() || root_.IsNull()) failAt(1, 1, "empty " + std::string(what) + " file");
   if (!root_.IsMap()) fail(root_, "the " + std::string(what) + " file must be a YAML mapping");
-}
-
-YamlSource YamlSource::fromFile(const std::filesystem::path& file, std::string_view what) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw LoadError({file.string(), 1, 1, "cannot read " + std::string(what) + " file"});
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return YamlSource(file.string(), ss.str(), what);
 }
 
 void YamlSource::fail(const YAML::Node& at, const std::string& message) const {
@@ -76,12 +66,6 @@ YAML::Node YamlSource::get(const YAML::Node& map, std::string_view key) {
   for (auto it = map.begin(); it != map.end(); ++it)
     if (it->first.IsScalar() && it->first.Scalar() == key) return it->second;
   return YAML::Node(YAML::NodeType::Undefined);
-}
-
-YAML::Node YamlSource::keyNode(const YAML::Node& map, std::string_view key) {
-  for (auto it = map.begin(); it != map.end(); ++it)
-    if (it->first.IsScalar() && it->first.Scalar() == key) return it->first;
-  return map;
 }
 
 std::string YamlSource::scalar(const YAML::Node& node, std::string_view what) const {

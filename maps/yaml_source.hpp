@@ -19,9 +19,6 @@ class YamlSource {
   /// Parses `text`; throws LoadError for syntax errors and for an empty document.
   YamlSource(std::string displayName, std::string text, std::string_view what);
 
-  /// Reads and parses a file; throws LoadError if it cannot be read.
-  static YamlSource fromFile(const std::filesystem::path& file, std::string_view what);
-
   [[nodiscard]] const YAML::Node& root() const { return root_; }
   [[nodiscard]] const std::string& name() const { return name_; }
   [[nodiscard]] const std::string& text() const { return text_; }
@@ -36,8 +33,6 @@ class YamlSource {
                     std::initializer_list<std::string_view> allowed) const;
   /// The value of `key` in a mapping, or an undefined node.
   static YAML::Node get(const YAML::Node& map, std::string_view key);
-  /// The key node of `key`, for positions (the mapping itself when absent).
-  static YAML::Node keyNode(const YAML::Node& map, std::string_view key);
 
   /// A scalar string; fails with "expected WHAT".
   std::string scalar(const YAML::Node& node, std::string_view what) const;

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <string>
+#include <vector>
 
 #include "tests/support/paths.hpp"
 
@@ -242,6 +244,62 @@ TEST(Cli, RenderWritesFiguresAndNeedsAnOutputFolder) {
   EXPECT_TRUE(std::filesystem::exists(dir / "figures" / "contact-sheet.png"));
   EXPECT_EQ(run("render " + lib("example-1.yaml")).status, 2) << "--out is required";
   EXPECT_EQ(run("render " + lib("example-1.yaml") + " --out x --size 9x9").status, 2);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Cli, AnOptionWithoutItsValueSaysItNeedsOne) {
+  const std::string scenario = lib("example-1.yaml");
+  const std::string map = lib("corridor.yaml");
+  struct Case {
+    std::string args, option;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"map show " + map + " --out", "--out"},
+           {"map show " + map + " --cell", "--cell"},
+           {"plan " + scenario + " --trace", "--trace"},
+           {"plan " + scenario + " --seed", "--seed"},
+           {"generate --robots 2 --objects 1 --map", "--map"},
+           {"import-kiva a b --out", "--out"},
+           {"render " + scenario + " --out", "--out"},
+           {"simulate " + scenario + " --out", "--out"},
+           {"simulate " + scenario + " --planner=", "--planner"},
+       }) {
+    const CliRun r = run(c.args);
+    EXPECT_EQ(r.status, 2) << c.args;
+    EXPECT_NE(r.out.find("lockstep: error: option " + c.option + " needs a value\n"),
+              std::string::npos)
+        << c.args << ": " << r.out;
+    EXPECT_EQ(r.out.find("unknown"), std::string::npos) << c.args << ": " << r.out;
+  }
+}
+
+TEST(Cli, EveryCommandNamesAnUnknownOption) {
+  const std::string scenario = lib("example-1.yaml");
+  for (const std::string& args : std::vector<std::string>{
+           "plan " + scenario + " --bogus", "map info " + lib("corridor.yaml") + " --bogus",
+           "generate --bogus", "import-kiva a b --bogus", "render " + scenario + " --bogus",
+           "simulate " + scenario + " --bogus"}) {
+    const CliRun r = run(args);
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_NE(r.out.find("lockstep: error: unknown option '--bogus'\n"), std::string::npos)
+        << args << ": " << r.out;
+    EXPECT_NE(r.out.find("usage: lockstep"), std::string::npos) << "the help follows: " << r.out;
+  }
+}
+
+TEST(Cli, UnknownPlannerListsThePlanners) {
+  const std::string scenario = lib("example-1.yaml");
+  for (const char* command : {"plan", "simulate", "render"}) {
+    const CliRun r = run(std::string(command) + " " + scenario + " --planner bogus --out unused");
+    EXPECT_EQ(r.status, 2) << command;
+    EXPECT_NE(r.out.find("lockstep: error: unknown planner 'bogus' (expected decentralized, "
+                         "centralized or selfish)\n"),
+              std::string::npos)
+        << command << ": " << r.out;
+  }
 }
 
 }  // namespace

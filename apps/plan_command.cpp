@@ -1,0 +1,136 @@
+// `lockstep plan SCENARIO [options]`
+#include <algorithm>
+#include <fstream>
+#include <iostream>
+#include <limits>
+
+#include "apps/commands.hpp"
+#include "apps/options.hpp"
+#include "apps/plan_output.hpp"
+#include "apps/planning.hpp"
+#include "maps/scenario_loader.hpp"
+
+namespace lockstep::apps {
+
+namespace {
+
+constexpr const char* kPlanUsage = R"(usage: lockstep plan SCENARIO [options]
+
+Plans a synchronized run in which every robot's spec holds and prints it.
+
+options:
+)";
+
+constexpr const char* kPlanOptions =
+    R"(  --json             print the contract's JSON object instead of a table
+  --horizon N        decentralized: requests per object ordered at a time (default 4)
+  --seed N           decentralized: seed of the choice of locked objects (default 1)
+  --strict-thesis    decentralized: behave exactly as the thesis (a robot whose spec holds
+                     stops, also helping; initial states are not locked)
+  --no-help          decentralized: no cooperation (Alg. 5 off)
+  --trace FILE       decentralized: write every message between agents to FILE (JSON lines)
+  --max-states N     bound on the states one search may store (default 10000000 for
+                     centralized and selfish, 2000000 per search for decentralized)
+  --no-heuristic     search with Dijkstra instead of A* (same optimum, for comparison)
+  -h, --help         show this help
+
+Exit status: 0 every spec satisfied, 1 no satisfying run found (the JSON says why in
+"reason"), 2 bad input (one line FILE:LINE:COLUMN: error: ... on stderr).
+)";
+
+// "  --planner NAME     decentralized (default: ...)" and one line per other planner.
+std::string plannerLines() {
+  std::string s;
+  for (const Planner& p : planners()) {
+    std::string name(p.name);
+    name.resize(std::max<std::size_t>(name.size(), 13), ' ');
+    s += (s.empty() ? "  --planner NAME     " : "                     ") + name + " (" +
+         (&p == &defaultPlanner() ? "default: " : "") + std::string(p.description) + ")\n";
+  }
+  return s;
+}
+
+struct PlanArgs {
+  std::string scenario;
+  const Planner* planner = &defaultPlanner();
+  bool json = false;
+  std::string tracePath;
+  PlannerOptions options;
+};
+
+OptionParser planParser(PlanArgs& a) {
+  constexpr long long kMax = std::numeric_limits<long long>::max();
+  const std::string positive = "a positive integer";
+  return OptionParser(
+      planHelp(),
+      {
+          plannerOption(a.planner),
+          flagOption("--json", a.json),
+          flagOption("--no-heuristic",
+                     [&a] {
+                       a.options.search.useHeuristic = false;
+                       a.options.decentralized.search.useHeuristic = false;
+                     }),
+          flagOption("--strict-thesis", a.options.decentralized.strictThesis),
+          flagOption("--no-help", [&a] { a.options.decentralized.helping = false; }),
+          textOption("--trace", a.tracePath),
+          integerOption("--max-states", 1, kMax, positive, QuoteValue::Yes,
+                        [&a](long long n) {
+                          a.options.search.maxStates = static_cast<std::size_t>(n);
+                          a.options.decentralized.search.maxStates = a.options.search.maxStates;
+                        }),
+          integerOption(
+              "--horizon", 1, kMax, positive, QuoteValue::Yes,
+              [&a](long long n) { a.options.decentralized.horizon = static_cast<std::size_t>(n); }),
+          integerOption(
+              "--seed", 0, kMax, positive, QuoteValue::Yes,
+              [&a](long long n) { a.options.decentralized.seed = static_cast<std::uint64_t>(n); }),
+      },
+      [&a](const std::string& arg) -> std::string {
+        if (!a.scenario.empty())
+          return "more than one scenario given ('" + a.scenario + "' and '" + arg + "')";
+        a.scenario = arg;
+        return {};
+      });
+}
+
+}  // namespace
+
+const std::string& planHelp() {
+  static const std::string help = kPlanUsage + plannerLines() + kPlanOptions;
+  return help;
+}
+
+ExitCode runPlan(const std::vector<std::string>& args) {
+  PlanArgs a;
+  if (const auto stop = planParser(a).parse(args)) return *stop;
+  if (a.scenario.empty()) return usageError("plan needs a SCENARIO file", planHelp());
+  try {
+    const core::Problem problem = maps::loadScenario(a.scenario);
+    if (const std::string why = plannerRefusal(problem, *a.planner); !why.empty())
+      return usageError(why, planHelp());
+    std::ofstream traceFile;
+    if (!a.tracePath.empty() && !openTrace(a.tracePath, traceFile, a.options.decentralized))
+      return usageError("cannot write the trace file '" + a.tracePath + "'", planHelp());
+    const core::PlanResult result = a.planner->run(problem, a.options);
+    std::cout << (a.json ? planJson(problem, result) : planText(problem, result));
+    return successIf(result.satisfied);
+  } catch (const maps::LoadError& e) {
+    return loadFailure(e);
+  }
+}
+
+ExitCode loadFailure(const maps::LoadError& error) {
+  std::cerr << error.diagnostic().str() << "\n";
+  return ExitCode::BadInput;
+}
+
+bool openTrace(const std::string& path, std::ofstream& file,
+               core::coord::DecentralizedOptions& options) {
+  file.open(path, std::ios::binary | std::ios::trunc);
+  if (!file) return false;
+  options.trace = [&file](const std::string& line) { file << line << '\n'; };
+  return true;
+}
+
+}  // namespace lockstep::apps
