@@ -302,4 +302,22 @@ TEST(Cli, UnknownPlannerListsThePlanners) {
   }
 }
 
+TEST(Cli, AnOptionTakesItsValueAfterAnEqualsSign) {
+  const CliRun r = run("plan " + lib("example-1.yaml") + " --planner=centralized --json");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("\"planner\": \"centralized\""), std::string::npos) << r.out;
+  const CliRun flag = run("plan " + lib("example-1.yaml") + " --json=yes");
+  EXPECT_EQ(flag.status, 2) << flag.out;
+  EXPECT_NE(flag.out.find("lockstep: error: option --json takes no value\n"), std::string::npos)
+      << flag.out;
+}
+
+TEST(Cli, HelpNamesEveryCommand) {
+  for (const char* cmd : {"plan", "map", "generate", "import-kiva", "simulate", "render"}) {
+    const CliRun h = run(std::string("help ") + cmd);
+    EXPECT_EQ(h.status, 0) << cmd;
+    EXPECT_EQ(h.out, run(std::string(cmd) + " --help").out) << cmd;
+  }
+}
+
 }  // namespace
