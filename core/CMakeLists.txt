@@ -6,6 +6,7 @@ add_library(lockstep_core
   model/workspace.cpp
   model/problem.cpp
   model/run.cpp
+  model/run_replay.cpp
   io/json_writer.cpp
   search/huge_page_allocator.cpp
   search/joint_search.cpp

@@ -4,7 +4,7 @@
 #include <cassert>
 #include <limits>
 
-#include "core/ltl/dfa.hpp"
+#include "core/model/run_replay.hpp"
 
 namespace lockstep::render {
 
@@ -14,30 +14,19 @@ SampledMotion::SampledMotion(const core::Problem& problem, std::vector<SceneStat
   assert(!keys_.empty() && times_.size() == events_.size());
   const std::size_t nr = problem.robots.size();
   satisfiedAt_.assign(nr, std::numeric_limits<double>::infinity());
-  core::TeamState s = core::TeamState::initial(problem);
-  core::ltl::FormulaStore store = problem.formulas;
-  std::vector<core::ltl::Dfa> dfas;
-  for (const auto& r : problem.robots) dfas.emplace_back(store, r.spec);
-  std::vector<core::ltl::Dfa::State> q(nr, core::ltl::Dfa::kInitial);
-  std::size_t nextDisturbance = 0;
-  double cost = 0.0;
-  auto advance = [&](std::size_t done, double t) {
-    while (nextDisturbance < problem.disturbances.size() &&
-           problem.disturbances[nextDisturbance].after <= done)
-      core::applyDisturbance(s, problem.disturbances[nextDisturbance++]);
-    for (std::size_t r = 0; r < nr; ++r) {
-      if (s.present[r] == 0) continue;
-      q[r] = dfas[r].step(q[r], core::letterOf(store, dfas[r], core::RobotId::fromIndex(r), s));
-      if (dfas[r].accepting(q[r])) satisfiedAt_[r] = std::min(satisfiedAt_[r], t);
-    }
+  core::RunReplay run(problem);
+  // After a step of the replay at `t` (seconds): specs that now hold.
+  auto record = [&](double t) {
+    for (std::size_t r = 0; r < nr; ++r)
+      if (run.satisfied(core::RobotId::fromIndex(r))) satisfiedAt_[r] = std::min(satisfiedAt_[r], t);
   };
-  advance(0, 0.0);
+  run.settle();
+  record(0.0);
   for (std::size_t k = 0; k < events_.size(); ++k) {
-    [[maybe_unused]] auto err = core::applyEvent(problem, s, events_[k]);
+    [[maybe_unused]] auto err = run.step(events_[k]);
     assert(!err && "recorded runs are legal");
-    cost += core::actionCost(problem.robot(events_[k].robot).costs, events_[k].kind);
-    costAfter_.push_back(cost);
-    advance(k + 1, times_[k]);
+    costAfter_.push_back(run.cost());
+    record(times_[k]);
   }
 }
 

@@ -86,7 +86,7 @@ Scene::Scene(const core::Problem& problem, int width, int height, const SceneDef
   offsetX_ = kMargin + (aw - scale_ * (b.maxX - b.minX)) / 2.0;
   offsetY_ = headerPx_ + kMargin + (ah - scale_ * (b.maxY - b.minY)) / 2.0;
   target_.assign(problem.workspace.regionCount(), 0);
-  core::ltl::FormulaStore store = problem.formulas;  // atomsOf caches, so work on a copy
+  const core::ltl::FormulaStore& store = problem.formulas;
   for (const auto& r : problem.robots)
     for (core::ltl::AtomId a : store.atomsOf(r.spec)) {
       const core::ltl::Atom& atom = store.atomInfo(a);

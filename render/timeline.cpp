@@ -4,7 +4,7 @@
 #include <cassert>
 #include <limits>
 
-#include "core/ltl/dfa.hpp"
+#include "core/model/run_replay.hpp"
 
 namespace lockstep::render {
 namespace {
@@ -23,48 +23,41 @@ Timeline::Timeline(const core::Problem& problem, std::vector<core::Event> events
   std::vector<double> robotFree(nr, 0.0);
   double objectFree = 0.0;  // picks and drops keep their order
   double prefixEnd = 0.0;   // when the first k events have all ended
-  core::TeamState s = core::TeamState::initial(problem);
+  core::RunReplay run(problem);
+  const core::TeamState& s = run.state();
   moves_.assign(nr, {});
   presence_.assign(nr, {});
   objects_.assign(no, {});
   for (std::size_t r = 0; r < nr; ++r) presence_[r].push_back({0.0, s.present[r]});
   for (std::size_t o = 0; o < no; ++o) objects_[o].push_back({0.0, -1, ws.centre(s.objectAt[o])});
-
-  core::ltl::FormulaStore store = problem.formulas;
-  std::vector<core::ltl::Dfa> dfas;
-  for (const auto& r : problem.robots) dfas.emplace_back(store, r.spec);
-  std::vector<core::ltl::Dfa::State> q(nr, core::ltl::Dfa::kInitial);
   satisfiedAfter_.assign(nr, kNever);
   satisfiedAt_.assign(nr, kForever);
-  std::size_t nextDisturbance = 0;
-  // Disturbances due after `done` events, then every present robot's automaton.
-  auto advance = [&](std::size_t done) {
-    while (nextDisturbance < problem.disturbances.size() &&
-           problem.disturbances[nextDisturbance].after <= done) {
-      const core::Disturbance& d = problem.disturbances[nextDisturbance++];
-      core::applyDisturbance(s, d);
-      if (d.kind == core::Disturbance::Kind::Displace)
-        objects_[d.object.index()].push_back({prefixEnd, -1, ws.centre(d.to)});
-      for (std::size_t r = 0; r < nr; ++r)
-        if (presence_[r].back().second != s.present[r])
-          presence_[r].push_back({prefixEnd, s.present[r]});
-    }
+  // After a step of the replay: presence changes from `time` on; specs that now hold count as
+  // met once every event so far has ended.
+  auto record = [&](double time) {
+    for (std::size_t r = 0; r < nr; ++r)
+      if (presence_[r].back().second != s.present[r]) presence_[r].push_back({time, s.present[r]});
     for (std::size_t r = 0; r < nr; ++r) {
-      if (s.present[r] == 0) continue;
-      q[r] = dfas[r].step(q[r], core::letterOf(store, dfas[r], core::RobotId::fromIndex(r), s));
-      if (satisfiedAfter_[r] == kNever && dfas[r].accepting(q[r])) {
-        satisfiedAfter_[r] = done;
+      if (satisfiedAfter_[r] == kNever && run.satisfied(core::RobotId::fromIndex(r))) {
+        satisfiedAfter_[r] = run.eventsDone();
         satisfiedAt_[r] = prefixEnd;
       }
     }
   };
-  advance(0);
-  double cost = 0.0;
+  // Disturbances due after the events so far, seen once every event before them has ended.
+  auto settle = [&] {
+    if (!run.settle()) return;
+    for (const core::Disturbance& d : run.settled())
+      if (d.kind == core::Disturbance::Kind::Displace)
+        objects_[d.object.index()].push_back({prefixEnd, -1, ws.centre(d.to)});
+    record(prefixEnd);
+  };
+  settle();
   for (std::size_t k = 0; k < events_.size(); ++k) {
     const core::Event& e = events_[k];
     const std::size_t ri = e.robot.index();
     before_.push_back(s);
-    costBefore_.push_back(cost);
+    costBefore_.push_back(run.cost());
     const bool handles = e.kind != core::ActionKind::Move;
     double t0 = robotFree[ri];
     if (handles) t0 = std::max(t0, objectFree);
@@ -80,16 +73,14 @@ Timeline::Timeline(const core::Problem& problem, std::vector<core::Event> events
       objects_[e.object.index()].push_back({t1, static_cast<int>(ri), {}});
     else
       objects_[e.object.index()].push_back({t1, -1, ws.centre(e.from)});
-    [[maybe_unused]] auto err = core::applyEvent(problem, s, e);
+    [[maybe_unused]] auto err = run.apply(e);
     assert(!err && "timelines are built from legal runs");
-    cost += core::actionCost(problem.robot(e.robot).costs, e.kind);
     costAt_.push_back({t1, core::actionCost(problem.robot(e.robot).costs, e.kind)});
-    for (std::size_t r = 0; r < nr; ++r)
-      if (presence_[r].back().second != s.present[r]) presence_[r].push_back({t1, s.present[r]});
-    advance(k + 1);
+    record(t1);
+    settle();
   }
   before_.push_back(s);
-  costBefore_.push_back(cost);
+  costBefore_.push_back(run.cost());
   std::sort(costAt_.begin(), costAt_.end());
   double sum = 0.0;
   for (auto& [t, c] : costAt_) c = (sum += c);

@@ -42,6 +42,7 @@ gtest_discover_tests(maps_tests PROPERTIES LABELS maps DISCOVERY_TIMEOUT 60)
 add_executable(render_tests
   render/map_image_test.cpp
   render/scene_test.cpp
+  render/verdicts_test.cpp
 )
 target_link_libraries(render_tests PRIVATE lockstep::render lockstep_test_support GTest::gtest_main
                       lockstep_warnings)

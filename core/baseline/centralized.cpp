@@ -5,26 +5,12 @@
 #include <chrono>
 #include <cmath>
 
+#include "core/model/run_replay.hpp"
+
 namespace lockstep::core::baseline {
 namespace {
 
 using ltl::Dfa;
-
-struct Automata {
-  ltl::FormulaStore store;
-  std::vector<Dfa> dfas;
-  std::vector<Dfa::State> q;  // per robot, after the letter of the current state
-
-  explicit Automata(const Problem& p) : store(p.formulas) {
-    dfas.reserve(p.robots.size());
-    for (const auto& r : p.robots) dfas.emplace_back(store, r.spec);
-    q.assign(p.robots.size(), Dfa::kInitial);
-  }
-  void advance(const TeamState& s) {
-    for (std::size_t i = 0; i < dfas.size(); ++i)
-      q[i] = dfas[i].step(q[i], letterOf(store, dfas[i], RobotId::fromIndex(i), s));
-  }
-};
 
 std::vector<RobotId> allRobots(const Problem& p) {
   std::vector<RobotId> v;
@@ -34,10 +20,11 @@ std::vector<RobotId> allRobots(const Problem& p) {
 
 // Why a robot's spec cannot be met from `s` with `active` robots acting, if a cheap check can
 // tell: a contradictory spec, or a region or object nobody can reach.
-std::string quickInfeasibility(const Problem& p, Automata& a, RobotId r, const TeamState& s,
+std::string quickInfeasibility(const Problem& p, const RunReplay& a, RobotId r,
                                const std::vector<RobotId>& active, DistanceCache& dist) {
-  const Dfa& d = a.dfas[r.index()];
-  const Dfa::State q = a.q[r.index()];
+  const TeamState& s = a.state();
+  const Dfa& d = a.dfa(r);
+  const Dfa::State q = a.automaton(r);
   const std::string& name = p.robot(r).name;
   const std::string quoted = "\"" + p.robot(r).specText + "\"";
   if (d.dead(Dfa::kInitial))
@@ -48,20 +35,20 @@ std::string quickInfeasibility(const Problem& p, Automata& a, RobotId r, const T
     return "the spec of " + name + " can no longer be satisfied (" + quoted + " was violated)";
   }
   std::string why;
-  const search::Bound b = search::lowerBound(p, a.store, d.formula(q), r, s, active, dist, &why);
+  const search::Bound b = search::lowerBound(p, a.store(), d.formula(q), r, s, active, dist, &why);
   if (std::isinf(b.team) || std::isinf(b.own))
     return "the spec of " + name +
            " cannot be satisfied: " + (why.empty() ? "a target is unreachable" : why);
   return {};
 }
 
-search::SearchTask task(const TeamState& s, const Automata& a, std::vector<RobotId> active,
+search::SearchTask task(const RunReplay& a, std::vector<RobotId> active,
                         std::vector<RobotId> tracked) {
   search::SearchTask t;
-  t.start = s;
+  t.start = a.state();
   t.active = std::move(active);
   t.tracked = std::move(tracked);
-  for (RobotId r : t.tracked) t.dfaStart.push_back(a.q[r.index()]);
+  for (RobotId r : t.tracked) t.dfaStart.push_back(a.automaton(r));
   return t;
 }
 
@@ -85,20 +72,19 @@ PlanResult planCentralized(const Problem& p, const search::SearchOptions& option
   const auto t0 = std::chrono::steady_clock::now();
   PlanResult res;
   res.planner = "centralized";
-  Automata a(p);
-  const TeamState s = TeamState::initial(p);
-  a.advance(s);
+  RunReplay a(p);
+  a.settle();
   DistanceCache dist(p.workspace);
   const auto everyone = allRobots(p);
 
   auto fail = [&](std::string reason) { return failed(p, std::move(res), std::move(reason), t0); };
   for (RobotId r : everyone) {
-    if (std::string why = quickInfeasibility(p, a, r, s, everyone, dist); !why.empty())
+    if (std::string why = quickInfeasibility(p, a, r, everyone, dist); !why.empty())
       return fail(why);
   }
 
   search::SearchResult sr =
-      search::searchJoint(p, a.store, a.dfas, task(s, a, everyone, everyone), options);
+      search::searchJoint(p, a.store(), a.dfas(), task(a, everyone, everyone), options);
   res.statesExpanded = sr.stats.expanded;
   res.statesStored = sr.stats.stored;
   if (sr.status == search::SearchStatus::Found) {
@@ -115,7 +101,7 @@ PlanResult planCentralized(const Problem& p, const search::SearchOptions& option
     search::SearchOptions small = options;
     small.maxStates = std::min<std::size_t>(options.maxStates, 2'000'000);
     search::SearchResult one =
-        search::searchJoint(p, a.store, a.dfas, task(s, a, everyone, {r}), small);
+        search::searchJoint(p, a.store(), a.dfas(), task(a, everyone, {r}), small);
     if (one.status == search::SearchStatus::Exhausted) {
       return fail("the spec of " + p.robot(r).name +
                   " cannot be satisfied by any run of the team (" + one.reason + ")");
@@ -129,31 +115,31 @@ PlanResult planSelfish(const Problem& p, const search::SearchOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   PlanResult res;
   res.planner = "selfish";
-  Automata a(p);
-  TeamState s = TeamState::initial(p);
-  a.advance(s);
+  // Follows the run as it grows: each robot plans from where the earlier ones left the team.
+  RunReplay a(p);
+  a.settle();
   DistanceCache dist(p.workspace);
 
   auto fail = [&](std::string reason) { return failed(p, std::move(res), std::move(reason), t0); };
 
   for (std::size_t i = 0; i < p.robots.size(); ++i) {
     const RobotId r = RobotId::fromIndex(i);
-    if (a.dfas[i].accepting(a.q[i])) continue;
+    if (a.satisfied(r)) continue;
     const std::vector<RobotId> alone{r};
-    if (std::string why = quickInfeasibility(p, a, r, s, alone, dist); !why.empty())
+    if (std::string why = quickInfeasibility(p, a, r, alone, dist); !why.empty())
       return fail("selfish run: " + why +
                   (i > 0 ? " (after the earlier robots' runs, acting alone)" : " (acting alone)"));
     // Alone, a robot has no reason to touch objects its spec does not mention: only those are
     // part of its search (exact for the robot's own optimum, and small on big maps).
-    search::SearchTask t = task(s, a, alone, alone);
-    for (ltl::AtomId atom : a.dfas[i].atoms())
-      if (a.store.atomInfo(atom).kind != ltl::AtomKind::At)
-        t.movable.push_back(a.store.atomInfo(atom).object);
+    search::SearchTask t = task(a, alone, alone);
+    for (ltl::AtomId atom : a.dfa(r).atoms())
+      if (a.store().atomInfo(atom).kind != ltl::AtomKind::At)
+        t.movable.push_back(a.store().atomInfo(atom).object);
     std::sort(t.movable.begin(), t.movable.end());
     t.movable.erase(std::unique(t.movable.begin(), t.movable.end()), t.movable.end());
     t.restrictObjects = true;
     t.distances = &dist;
-    search::SearchResult sr = search::searchJoint(p, a.store, a.dfas, t, options);
+    search::SearchResult sr = search::searchJoint(p, a.store(), a.dfas(), t, options);
     res.statesExpanded += sr.stats.expanded;
     res.statesStored += sr.stats.stored;
     if (sr.status != search::SearchStatus::Found)
@@ -161,14 +147,18 @@ PlanResult planSelfish(const Problem& p, const search::SearchOptions& options) {
                   (sr.status == search::SearchStatus::Exhausted ? " (" + sr.reason + ")"
                                                                 : ": " + sr.reason));
     for (const Event& e : sr.events) {
-      [[maybe_unused]] auto err = applyEvent(p, s, e);
-      a.advance(s);
+      // Only a disturbance (which this baseline does not plan for) can make an event illegal.
+      if (auto err = a.step(e))
+        return fail("selfish run: a disturbance cut the run of " + p.robot(r).name + " (" + *err +
+                    ")");
       res.events.push_back(e);
     }
   }
   scoreRun(p, res);
-  // Every robot ran until its spec held, and a spec that holds stays satisfied.
-  assert(res.satisfied);
+  // Every robot ran until its spec held, and a spec that holds stays satisfied; only a
+  // disturbance during a robot's run can leave its spec unmet.
+  assert(res.satisfied || !p.disturbances.empty());
+  if (!res.satisfied) res.reason = "selfish run: a disturbance during the runs left a spec unmet";
   res.seconds = since(t0);
   return res;
 }

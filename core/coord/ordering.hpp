@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/model/ids.hpp"
+#include "core/base/ids.hpp"
 
 namespace lockstep::core::coord {
 

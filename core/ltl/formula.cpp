@@ -220,7 +220,7 @@ FormulaId FormulaStore::finally(FormulaId a) {
   return intern(Op::Finally, AtomId(), kids);
 }
 
-const std::vector<AtomId>& FormulaStore::atomsOf(FormulaId f) {
+const std::vector<AtomId>& FormulaStore::atomsOf(FormulaId f) const {
   auto it = atomsOf_.find(f.value);
   if (it != atomsOf_.end()) return it->second;
   std::vector<AtomId> out;

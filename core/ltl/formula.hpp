@@ -7,7 +7,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "core/model/ids.hpp"
+#include "core/base/ids.hpp"
 
 namespace lockstep::core::ltl {
 
@@ -42,7 +42,7 @@ enum class Op : std::uint8_t { False, True, Atom, NotAtom, And, Or, Until, Final
 /// id, deduplicated and constant-folded, `p & !p` is false, two mutually exclusive atoms in a
 /// conjunction are false (and dually for `|`), and simple absorptions apply
 /// (`x | (x & y) = x`, `x | F x = F x`, `x & (y U x) = x`, ...). Formulas live as long as the
-/// store. Not thread-safe.
+/// store. Not thread-safe, not even for const queries (atomsOf fills a cache).
 class FormulaStore {
  public:
   FormulaStore();
@@ -78,8 +78,9 @@ class FormulaStore {
   /// The id an atom would have (interning it if new).
   AtomId internAtom(const Atom& a);
 
-  /// Atoms the formula mentions, sorted by id, computed once per formula.
-  const std::vector<AtomId>& atomsOf(FormulaId f);
+  /// Atoms the formula mentions, sorted by id, computed once per formula (a cache that reading
+  /// fills; references stay valid as long as the store).
+  const std::vector<AtomId>& atomsOf(FormulaId f) const;
 
   /// One progression step: the formula that the rest of the word must satisfy after a letter
   /// in which exactly the atoms with `holds(atom) == true` are true.
@@ -122,7 +123,7 @@ class FormulaStore {
   std::unordered_map<Key, FormulaId, KeyHash> junctions_;  // sorted operand list -> result
   std::vector<Atom> atoms_;
   std::unordered_map<Atom, AtomId, AtomHash> atomTable_;
-  std::unordered_map<std::uint32_t, std::vector<AtomId>> atomsOf_;
+  mutable std::unordered_map<std::uint32_t, std::vector<AtomId>> atomsOf_;  // filled by atomsOf
   FormulaId false_, true_;
 };
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "core/ltl/formula.hpp"
-#include "core/model/ids.hpp"
+#include "core/base/ids.hpp"
 #include "core/model/workspace.hpp"
 
 namespace lockstep::core {

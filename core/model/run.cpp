@@ -1,7 +1,6 @@
 #include "core/model/run.hpp"
 
 #include <algorithm>
-#include <cassert>
 
 namespace lockstep::core {
 
@@ -134,58 +133,6 @@ bool RunReport::allSatisfied() const {
   return true;
 }
 
-RunReport replay(const Problem& p, const std::vector<Event>& events) {
-  ltl::FormulaStore store = p.formulas;
-  std::vector<ltl::Dfa> dfas;
-  dfas.reserve(p.robots.size());
-  for (const auto& r : p.robots) dfas.emplace_back(store, r.spec);
-  TeamState s = TeamState::initial(p);
-  std::vector<ltl::Dfa::State> q(p.robots.size());
-  std::vector<bool> started(p.robots.size(), false);  // the automaton has read a letter
-  auto advance = [&] {
-    for (std::size_t i = 0; i < dfas.size(); ++i) {
-      if (s.present[i] == 0) continue;
-      q[i] = dfas[i].step(q[i], letterOf(store, dfas[i], RobotId::fromIndex(i), s));
-      started[i] = true;
-    }
-  };
-  for (auto& v : q) v = ltl::Dfa::kInitial;
-  std::size_t nextDisturbance = 0;
-  auto disturb = [&](std::size_t done) {
-    bool any = false;
-    while (nextDisturbance < p.disturbances.size() &&
-           p.disturbances[nextDisturbance].after <= done) {
-      applyDisturbance(s, p.disturbances[nextDisturbance++]);
-      any = true;
-    }
-    return any;
-  };
-  disturb(0);
-  advance();
-  RunReport rep;
-  rep.robotCost.assign(p.robots.size(), 0.0);
-  for (std::size_t k = 0; k < events.size(); ++k) {
-    if (auto err = applyEvent(p, s, events[k])) {
-      rep.legal = false;
-      rep.error = *err;
-      rep.errorIndex = k;
-      break;
-    }
-    rep.robotCost[events[k].robot.index()] +=
-        actionCost(p.robot(events[k].robot).costs, events[k].kind);
-    advance();
-    if (disturb(k + 1)) advance();
-  }
-  rep.robotSatisfied.resize(p.robots.size());
-  rep.robotPresent.resize(p.robots.size());
-  for (std::size_t i = 0; i < dfas.size(); ++i) {
-    rep.robotSatisfied[i] = started[i] && dfas[i].accepting(q[i]);
-    rep.robotPresent[i] = s.present[i] != 0;
-  }
-  for (double c : rep.robotCost) rep.cost += c;
-  return rep;
-}
-
 std::string describe(const Problem& p, const Event& e) {
   const std::string& rn = p.robot(e.robot).name;
   switch (e.kind) {
@@ -201,18 +148,3 @@ std::string describe(const Problem& p, const Event& e) {
 
 }  // namespace lockstep::core
 
-#include "core/model/plan_result.hpp"
-
-namespace lockstep::core {
-
-void scoreRun(const Problem& p, PlanResult& result) {
-  const RunReport rep = replay(p, result.events);
-  assert(rep.legal && "planners produce legal runs");
-  result.cost = rep.cost;
-  result.robotCost = rep.robotCost;
-  result.robotSatisfied = rep.robotSatisfied;
-  result.robotPresent = rep.robotPresent;
-  result.satisfied = rep.allSatisfied();
-}
-
-}  // namespace lockstep::core

@@ -72,9 +72,10 @@ struct RunReport {
   [[nodiscard]] bool allSatisfied() const;
 };
 
-/// Replays `events` from the initial state and evaluates every spec by progression. The
-/// problem's disturbances are applied when their event counts are reached; a robot's spec is
-/// evaluated from the moment it joins, and only robots still present at the end must hold.
+/// Replays `events` from the initial state and evaluates every spec by progression (a
+/// RunReplay, see run_replay.hpp, up to the first illegal event). The problem's disturbances
+/// are applied when their event counts are reached; a robot's spec is evaluated from the moment
+/// it joins, and only robots still present at the end must hold.
 RunReport replay(const Problem& p, const std::vector<Event>& events);
 
 /// Short text of an event, e.g. "r1 move p5 -> p4".

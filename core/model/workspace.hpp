@@ -7,7 +7,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "core/model/ids.hpp"
+#include "core/base/ids.hpp"
 
 namespace lockstep::core {
 

@@ -1,0 +1,101 @@
+#include "core/model/run_replay.hpp"
+
+#include <cassert>
+
+#include "core/model/plan_result.hpp"
+
+namespace lockstep::core {
+
+RunReplay::RunReplay(const Problem& p)
+    : p_(&p), store_(p.formulas), state_(TeamState::initial(p)) {
+  dfas_.reserve(p.robots.size());
+  for (const auto& r : p.robots) dfas_.emplace_back(store_, r.spec);
+  q_.assign(p.robots.size(), ltl::Dfa::kInitial);
+  started_.assign(p.robots.size(), 0);
+  robotCost_.assign(p.robots.size(), 0.0);
+}
+
+void RunReplay::readLetter() {
+  for (std::size_t i = 0; i < dfas_.size(); ++i) {
+    if (state_.present[i] == 0) continue;
+    q_[i] = dfas_[i].step(q_[i], letterOf(store_, dfas_[i], RobotId::fromIndex(i), state_));
+    started_[i] = 1;
+  }
+}
+
+bool RunReplay::settle() {
+  const std::size_t first = nextDisturbance_;
+  while (nextDisturbance_ < p_->disturbances.size() &&
+         p_->disturbances[nextDisturbance_].after <= eventsDone_)
+    applyDisturbance(state_, p_->disturbances[nextDisturbance_++]);
+  settled_ = std::span<const Disturbance>(p_->disturbances).subspan(first, nextDisturbance_ - first);
+  if (settled_.empty() && initialRead_) return false;
+  initialRead_ = true;
+  readLetter();
+  return true;
+}
+
+std::optional<std::string> RunReplay::apply(const Event& e) {
+  assert(initialRead_ && "settle() reads the initial letter before the first event");
+  if (auto err = applyEvent(*p_, state_, e)) {
+    if (legal_) {
+      legal_ = false;
+      error_ = *err;
+      errorIndex_ = eventsDone_;
+    }
+    return err;
+  }
+  const double c = actionCost(p_->robot(e.robot).costs, e.kind);
+  robotCost_[e.robot.index()] += c;
+  cost_ += c;
+  ++eventsDone_;
+  settled_ = {};
+  readLetter();
+  return std::nullopt;
+}
+
+std::optional<std::string> RunReplay::step(const Event& e) {
+  auto err = apply(e);
+  if (!err) settle();
+  return err;
+}
+
+bool RunReplay::satisfied(RobotId r) const {
+  return started_[r.index()] != 0 && dfas_[r.index()].accepting(q_[r.index()]);
+}
+
+RunReport RunReplay::report() const {
+  RunReport rep;
+  rep.legal = legal_;
+  rep.error = error_;
+  rep.errorIndex = errorIndex_;
+  rep.robotCost = robotCost_;
+  rep.robotSatisfied.resize(dfas_.size());
+  rep.robotPresent.resize(dfas_.size());
+  for (std::size_t i = 0; i < dfas_.size(); ++i) {
+    rep.robotSatisfied[i] = satisfied(RobotId::fromIndex(i));
+    rep.robotPresent[i] = state_.present[i] != 0;
+  }
+  for (double c : rep.robotCost) rep.cost += c;
+  return rep;
+}
+
+RunReport replay(const Problem& p, const std::vector<Event>& events) {
+  RunReplay run(p);
+  run.settle();
+  for (const Event& e : events)
+    if (run.step(e)) break;
+  return run.report();
+}
+
+void scoreRun(const Problem& p, PlanResult& result) {
+  const RunReport rep = replay(p, result.events);
+  assert(rep.legal && "planners produce legal runs");
+  result.cost = rep.cost;
+  result.robotCost = rep.robotCost;
+  result.robotSatisfied = rep.robotSatisfied;
+  result.robotPresent = rep.robotPresent;
+  result.satisfied = rep.allSatisfied();
+}
+
+}  // namespace lockstep::core
