@@ -18,7 +18,8 @@ SampledMotion::SampledMotion(const core::Problem& problem, std::vector<SceneStat
   // After a step of the replay at `t` (seconds): specs that now hold.
   auto record = [&](double t) {
     for (std::size_t r = 0; r < nr; ++r)
-      if (run.satisfied(core::RobotId::fromIndex(r))) satisfiedAt_[r] = std::min(satisfiedAt_[r], t);
+      if (run.satisfied(core::RobotId::fromIndex(r)))
+        satisfiedAt_[r] = std::min(satisfiedAt_[r], t);
   };
   run.settle();
   record(0.0);

@@ -147,4 +147,3 @@ std::string describe(const Problem& p, const Event& e) {
 }
 
 }  // namespace lockstep::core
-

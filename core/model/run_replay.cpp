@@ -6,8 +6,7 @@
 
 namespace lockstep::core {
 
-RunReplay::RunReplay(const Problem& p)
-    : p_(&p), store_(p.formulas), state_(TeamState::initial(p)) {
+RunReplay::RunReplay(const Problem& p) : p_(&p), store_(p.formulas), state_(TeamState::initial(p)) {
   dfas_.reserve(p.robots.size());
   for (const auto& r : p.robots) dfas_.emplace_back(store_, r.spec);
   q_.assign(p.robots.size(), ltl::Dfa::kInitial);
@@ -28,7 +27,8 @@ bool RunReplay::settle() {
   while (nextDisturbance_ < p_->disturbances.size() &&
          p_->disturbances[nextDisturbance_].after <= eventsDone_)
     applyDisturbance(state_, p_->disturbances[nextDisturbance_++]);
-  settled_ = std::span<const Disturbance>(p_->disturbances).subspan(first, nextDisturbance_ - first);
+  settled_ =
+      std::span<const Disturbance>(p_->disturbances).subspan(first, nextDisturbance_ - first);
   if (settled_.empty() && initialRead_) return false;
   initialRead_ = true;
   readLetter();
