@@ -8,6 +8,7 @@
 #include "core/coord/ordering.hpp"
 #include "core/plan/robot_plan.hpp"
 #include "maps/scenario_loader.hpp"
+#include "tests/support/disturbance_scenarios.hpp"
 #include "tests/support/paths.hpp"
 #include "tests/support/replay_checker.hpp"
 
@@ -263,16 +264,7 @@ TEST(Deadlocks, LocksThatBlockEachOtherAreReported) {
 }
 
 TEST(Disturbances, ARobotLeavingWithAnObjectDropsItAndTheOthersFinish) {
-  const auto p = scenarioFromText(R"yaml(
-map: {grid: "......"}
-robots:
-  - {name: r1, start: p6, spec: "F in(o1, p1)"}
-  - {name: r2, start: p2, spec: "F at(p3)"}
-objects:
-  - {name: o1, start: p6}
-disturbances:
-  - {after: 2, leave: r1}
-)yaml");
+  const auto p = scenarioFromText(testing::kLeaveWhileCarrying);
   const auto r = planDecentralized(p);
   ASSERT_TRUE(r.satisfied) << r.reason;
   testing::expectValidRun(p, r);
@@ -285,15 +277,7 @@ disturbances:
 }
 
 TEST(Disturbances, AJoiningRobotIsPlannedForAndSatisfied) {
-  const auto p = scenarioFromText(R"yaml(
-map: {grid: "....."}
-robots:
-  - {name: r1, start: p1, spec: "F at(p5)"}
-objects:
-  - {name: o1, start: p3}
-disturbances:
-  - {after: 1, join: {name: r3, start: p5, spec: "F in(o1, p1)"}}
-)yaml");
+  const auto p = scenarioFromText(testing::kJoin);
   const auto r = planDecentralized(p);
   ASSERT_TRUE(r.satisfied) << r.reason;
   testing::expectValidRun(p, r);
@@ -302,15 +286,7 @@ disturbances:
 }
 
 TEST(Disturbances, ADisplacedObjectIsNoticedAndReplannedAround) {
-  const auto p = scenarioFromText(R"yaml(
-map: {grid: "......"}
-robots:
-  - {name: r1, start: p1, spec: "F in(o1, p6)"}
-objects:
-  - {name: o1, start: p2}
-disturbances:
-  - {after: 1, displace: {object: o1, to: p4}}
-)yaml");
+  const auto p = scenarioFromText(testing::kDisplace);
   const auto r = planDecentralized(p);
   ASSERT_TRUE(r.satisfied) << r.reason;
   testing::expectValidRun(p, r);

@@ -10,6 +10,7 @@
 #include "maps/scenario_loader.hpp"
 #include "physics/closed_loop.hpp"
 #include "tests/physics/physical_checks.hpp"
+#include "tests/support/disturbance_scenarios.hpp"
 #include "tests/support/paths.hpp"
 #include "tests/support/replay_checker.hpp"
 
@@ -78,20 +79,7 @@ TEST(ClosedLoopPhysics, GeneratedScenariosSatisfyEverySpec) {
 }
 
 TEST(ClosedLoopPhysics, DisturbancesAreHandledInTheLoop) {
-  const auto p = testing::scenarioFromText(R"yaml(
-map: {grid: "......\n.#..#.\n......"}
-robots:
-  - {name: r1, start: p1, spec: "F in(o1, p18)"}
-  - {name: r2, start: p6, spec: "F at(p13)"}
-  - {name: r3, start: p13, spec: "F in(o2, p1)"}
-objects:
-  - {name: o1, start: p3}
-  - {name: o2, start: p16}
-disturbances:
-  - {after: 2, leave: r3}
-  - {after: 3, join: {name: r4, start: p9, spec: "F in(o2, p7)"}}
-  - {after: 4, displace: {object: o1, to: p5}}
-)yaml");
+  const auto p = testing::scenarioFromText(testing::kLeaveJoinDisplace);
   expectValidClosedLoop(p, closedLoop(p));
 }
 

@@ -9,6 +9,7 @@
 #include "render/sampled_motion.hpp"
 #include "render/scene.hpp"
 #include "render/timeline.hpp"
+#include "tests/support/disturbance_scenarios.hpp"
 #include "tests/support/paths.hpp"
 
 // The render draws a robot as "done" exactly when the planners say its spec holds: after every
@@ -23,53 +24,15 @@ struct Case {
   const char* yaml;
 };
 
-// The scenarios with disturbances of tests/core/decentralized_test.cpp and
-// tests/physics/closed_loop_test.cpp, then disturbances that fall right after the event that
-// meets a spec (where reading the state before the disturbance decides the verdict).
+// The scenarios with disturbances of the planner and closed-loop tests, then disturbances that
+// fall right after the event that meets a spec (where reading the state before the disturbance
+// decides the verdict).
 const std::vector<Case>& cases() {
   static const std::vector<Case> all = {
-      {"leave while carrying", R"yaml(
-map: {grid: "......"}
-robots:
-  - {name: r1, start: p6, spec: "F in(o1, p1)"}
-  - {name: r2, start: p2, spec: "F at(p3)"}
-objects:
-  - {name: o1, start: p6}
-disturbances:
-  - {after: 2, leave: r1}
-)yaml"},
-      {"join", R"yaml(
-map: {grid: "....."}
-robots:
-  - {name: r1, start: p1, spec: "F at(p5)"}
-objects:
-  - {name: o1, start: p3}
-disturbances:
-  - {after: 1, join: {name: r3, start: p5, spec: "F in(o1, p1)"}}
-)yaml"},
-      {"displace", R"yaml(
-map: {grid: "......"}
-robots:
-  - {name: r1, start: p1, spec: "F in(o1, p6)"}
-objects:
-  - {name: o1, start: p2}
-disturbances:
-  - {after: 1, displace: {object: o1, to: p4}}
-)yaml"},
-      {"leave, join and displace", R"yaml(
-map: {grid: "......\n.#..#.\n......"}
-robots:
-  - {name: r1, start: p1, spec: "F in(o1, p18)"}
-  - {name: r2, start: p6, spec: "F at(p13)"}
-  - {name: r3, start: p13, spec: "F in(o2, p1)"}
-objects:
-  - {name: o1, start: p3}
-  - {name: o2, start: p16}
-disturbances:
-  - {after: 2, leave: r3}
-  - {after: 3, join: {name: r4, start: p9, spec: "F in(o2, p7)"}}
-  - {after: 4, displace: {object: o1, to: p5}}
-)yaml"},
+      {"leave while carrying", testing::kLeaveWhileCarrying},
+      {"join", testing::kJoin},
+      {"displace", testing::kDisplace},
+      {"leave, join and displace", testing::kLeaveJoinDisplace},
       {"displace right after the delivery", R"yaml(
 map: {grid: "....."}
 robots:
