@@ -13,8 +13,9 @@
 namespace lockstep::core {
 
 /// The one replay of a run: the team state, every robot's automaton, the specs' verdicts and
-/// the costs, step by step. Every user that follows a run (replay, scoreRun, the planners, the
-/// render) goes through this class, so they all agree on what a run satisfies.
+/// the costs, step by step. Whatever follows a run goes through this class (replay and scoreRun,
+/// which score every planner's run; the centralized and selfish baselines; the render's Timeline
+/// and SampledMotion), so they all agree on what a run satisfies and when.
 ///
 /// The semantics: the automata first read the state after the disturbances due before any
 /// event (`settle()` at the start), then one letter after each event (`apply`), then, when
