@@ -2,13 +2,14 @@
 
 #include <vector>
 
+#include "core/baseline/centralized.hpp"
 #include "core/model/run_replay.hpp"
 #include "tests/support/paths.hpp"
 
 namespace lockstep::core {
 namespace {
 
-// r1 takes o1 from p2 to p3 (four events); someone moves o1 to p5 right after the drop.
+// r1 takes o1 from p2 to p3 (four events); right after the drop o1 is moved to p5, then p4.
 constexpr const char* kDeliveredThenDisplaced = R"yaml(
 map: {grid: "....."}
 robots:
@@ -26,14 +27,12 @@ Problem deliveredThenDisplaced(const std::string& spec) {
   return testing::scenarioFromText(yaml);
 }
 
+// r1's optimal run for "F in(o1, p3)": move to p2, pick, move to p3, drop.
 std::vector<Event> delivery(const Problem& p) {
-  auto R = [&](const char* n) { return *p.workspace.findRegion(n); };
-  const RobotId r1 = RobotId::fromIndex(0);
-  const ObjectId o1 = ObjectId::fromIndex(0);
-  return {{r1, ActionKind::Move, R("p1"), R("p2"), {}},
-          {r1, ActionKind::Pick, R("p2"), R("p2"), o1},
-          {r1, ActionKind::Move, R("p2"), R("p3"), {}},
-          {r1, ActionKind::Drop, R("p3"), R("p3"), o1}};
+  std::vector<Event> events = baseline::planCentralized(p).events;
+  EXPECT_EQ(events.size(), 4u);
+  EXPECT_TRUE(!events.empty() && events.back().kind == ActionKind::Drop);
+  return events;
 }
 
 TEST(RunReplay, ASpecMetByAnEventStaysMetWhenADisturbanceRightAfterUndoesIt) {
@@ -52,7 +51,7 @@ TEST(RunReplay, TheStateBetweenAnEventAndTheDisturbancesAfterItIsReadByTheSpecs)
   const Problem p = deliveredThenDisplaced("!in(o1, p3) U in(o1, p4)");
   RunReplay run(p);
   run.settle();
-  for (const Event& e : delivery(p)) run.step(e);
+  for (const Event& e : delivery(deliveredThenDisplaced("F in(o1, p3)"))) EXPECT_FALSE(run.step(e));
   EXPECT_FALSE(run.satisfied(RobotId::fromIndex(0)));
   EXPECT_TRUE(run.dfa(RobotId::fromIndex(0)).dead(run.automaton(RobotId::fromIndex(0))));
 }
@@ -63,6 +62,7 @@ TEST(RunReplay, SettleReadsALetterOnlyAtTheStartAndWhenDisturbancesAreDue) {
   EXPECT_TRUE(run.settle());
   EXPECT_FALSE(run.settle()) << "nothing is due before the first event";
   const auto events = delivery(p);
+  ASSERT_EQ(events.size(), 4u);
   for (std::size_t k = 0; k < 3; ++k) {
     EXPECT_FALSE(run.apply(events[k]));
     EXPECT_FALSE(run.settle()) << "nothing is due after " << k + 1 << " events";
@@ -77,6 +77,7 @@ TEST(RunReplay, SettleReadsALetterOnlyAtTheStartAndWhenDisturbancesAreDue) {
 TEST(RunReplay, AnIllegalEventChangesNothingAndIsReported) {
   const Problem p = deliveredThenDisplaced("F in(o1, p3)");
   auto events = delivery(p);
+  ASSERT_EQ(events.size(), 4u);
   std::swap(events[0], events[1]);  // pick before reaching p2
   RunReplay run(p);
   run.settle();
