@@ -79,6 +79,25 @@ PlanResult failed(const Problem& p, PlanResult res, std::string reason,
   return res;
 }
 
+// Whether robot r, acting alone on the objects of `t`, could satisfy its spec from the
+// scenario's initial state (used to tell a spec the earlier robots' runs broke from one that
+// never held alone).
+bool couldAloneFromTheStart(const Problem& p, RobotId r, search::SearchTask t,
+                            const search::SearchOptions& options) {
+  Automata a(p);
+  t.start = TeamState::initial(p);
+  a.advance(t.start);
+  t.dfaStart = {a.q[r.index()]};
+  return search::searchJoint(p, a.store, a.dfas, t, options).status ==
+         search::SearchStatus::Found;
+}
+
+std::string namesBefore(const Problem& p, std::size_t i) {
+  std::string names;
+  for (std::size_t k = 0; k < i; ++k) names += (k ? ", " : "") + p.robots[k].name;
+  return names;
+}
+
 }  // namespace
 
 PlanResult planCentralized(const Problem& p, const search::SearchOptions& options) {
@@ -156,6 +175,13 @@ PlanResult planSelfish(const Problem& p, const search::SearchOptions& options) {
     search::SearchResult sr = search::searchJoint(p, a.store, a.dfas, t, options);
     res.statesExpanded += sr.stats.expanded;
     res.statesStored += sr.stats.stored;
+    if (sr.status == search::SearchStatus::Exhausted && i > 0 &&
+        couldAloneFromTheStart(p, r, t, options))
+      return fail("selfish run: the earlier robots' runs (" + namesBefore(p, i) + ") left " +
+                  p.robot(r).name +
+                  " no run that satisfies its spec alone, although it had one in the initial "
+                  "state (" +
+                  sr.reason + " after them)");
     if (sr.status != search::SearchStatus::Found)
       return fail("selfish run: " + p.robot(r).name + " cannot satisfy its spec alone" +
                   (sr.status == search::SearchStatus::Exhausted ? " (" + sr.reason + ")"

@@ -687,12 +687,31 @@ struct BoundContext {
             explain(rname(robot) + " must carry " + on + " but may not act");
             return {kInf, kInf};
           }
+          // The robot picks the object itself (after putting down what it holds). On the
+          // floor, the object and the robot must also meet: the robot walks to it, or other
+          // robots bring it part of the way (a first one walks to it, picks and drops it, and
+          // the distance left is covered at no less than the cheapest move of anyone). Only
+          // the pick and the drop are the robot's own for certain while others could help.
           const RegionId at = s.objectAt[a.object.index()];
-          double c = w.pick + (held.valid() ? w.drop : 0.0);
-          if (at.valid()) c += d(here, at) * w.move;
-          if (std::isinf(c))
+          const double fixed = w.pick + (held.valid() ? w.drop : 0.0);
+          double own = fixed, team = fixed;
+          if (at.valid()) {
+            const double walk = d(here, at) * w.move;
+            double firstCarrier = kInf, cheapestMove = w.move;
+            for (RobotId j : active) {
+              if (j == robot) continue;
+              const Costs& wj = p.robot(j).costs;
+              firstCarrier =
+                  std::min(firstCarrier, d(s.robotAt[j.index()], at) * wj.move + wj.pick + wj.drop);
+              cheapestMove = std::min(cheapestMove, wj.move);
+            }
+            const double helped = firstCarrier + d(here, at) * cheapestMove;
+            team += std::min(walk, helped);
+            if (std::isinf(helped)) own += walk;
+          }
+          if (std::isinf(team))
             explain(rname(robot) + " cannot reach object " + on + " from " + region(here));
-          return {c, c};
+          return {team, own};
         }
         if (held != a.object) return {0, 0};
         const double c = robotActive ? w.drop : kInf;
@@ -704,13 +723,21 @@ struct BoundContext {
         double best = kInf;
         if (positive) {
           if (at == a.region) return {0, 0};
+          // On the floor: a first robot walks to the object and picks it; the object then
+          // travels to the region, perhaps handed from robot to robot, so its moves cost at
+          // least the cheapest move each, and a last robot drops it.
+          double firstPick = kInf, cheapestMove = kInf, cheapestDrop = kInf;
           for (RobotId j : active) {
             const Costs& wj = p.robot(j).costs;
             const RegionId rj = s.robotAt[j.index()];
             double c;
             if (at.valid()) {
-              c = (d(rj, at) + d(at, a.region)) * wj.move + wj.pick + wj.drop;
-            } else if (s.carrying[j.index()] == a.object) {
+              firstPick = std::min(firstPick, d(rj, at) * wj.move + wj.pick);
+              cheapestMove = std::min(cheapestMove, wj.move);
+              cheapestDrop = std::min(cheapestDrop, wj.drop);
+              continue;
+            }
+            if (s.carrying[j.index()] == a.object) {
               c = d(rj, a.region) * wj.move + wj.drop;
             } else {
               // Carried by someone else: that robot drops it first, then someone brings it.
@@ -718,6 +745,7 @@ struct BoundContext {
             }
             best = std::min(best, c);
           }
+          if (at.valid()) best = firstPick + d(at, a.region) * cheapestMove + cheapestDrop;
           if (std::isinf(best))
             explain("no robot can bring " + on + " to region " + region(a.region));
           return {best, 0};
@@ -756,7 +784,11 @@ struct BoundContext {
     if (at.valid()) return pick + drop + d(at, a.region) * move;
     const RobotId h = s.holder(o);
     if (std::find(active.begin(), active.end(), h) == active.end()) return kInf;
-    return p.robot(h).costs.drop + d(s.robotAt[h.index()], a.region) * p.robot(h).costs.move;
+    // The holder carries it all the way, or hands it on (a pick and a drop more) to robots
+    // that move it no cheaper than the cheapest move.
+    const Costs& wh = p.robot(h).costs;
+    const double far = d(s.robotAt[h.index()], a.region);
+    return wh.drop + std::min(far * wh.move, pick + drop + far * move);
   }
 
   double objectEval(ltl::FormulaId f, ObjectId o) {

@@ -68,5 +68,41 @@ objects:
   EXPECT_NE(r.reason.find("no longer"), std::string::npos) << r.reason;
 }
 
+TEST(Selfish, SaysWhenTheEarlierRobotsRunsLeftALaterSpecNoRunAlone) {
+  // r2 could pick o1 in p5 at once; r1 takes it to p1 first. r2's automaton is not dead (o1
+  // could come back), but alone it cannot leave p5 without entering p4: the reason names the
+  // earlier runs instead of a bare count of explored states.
+  const auto p = scenarioFromText(R"yaml(
+map: {grid: "....."}
+robots:
+  - {name: r1, start: p4, spec: "F in(o1, p1)"}
+  - {name: r2, start: p5, spec: "!at(p4) U carry(o1)"}
+objects:
+  - {name: o1, start: p5}
+)yaml");
+  const auto r = planSelfish(p);
+  EXPECT_FALSE(r.satisfied);
+  EXPECT_EQ(r.reason.rfind("selfish run: the earlier robots' runs (r1) left r2 no run that "
+                           "satisfies its spec alone, although it had one in the initial state",
+                           0),
+            0u)
+      << r.reason;
+}
+
+TEST(Selfish, ASpecThatNeverHeldAloneIsStillReportedAsSuch) {
+  const auto p = scenarioFromText(R"yaml(
+map: {grid: "....."}
+robots:
+  - {name: r1, start: p2, spec: "F in(o1, p1)"}
+  - {name: r2, start: p5, spec: "!carry(o1) U in(o1, p4)"}
+objects:
+  - {name: o1, start: p2}
+)yaml");
+  const auto r = planSelfish(p);
+  EXPECT_FALSE(r.satisfied);
+  EXPECT_EQ(r.reason.rfind("selfish run: r2 cannot satisfy its spec alone (all ", 0), 0u)
+      << r.reason;
+}
+
 }  // namespace
 }  // namespace lockstep
