@@ -116,8 +116,9 @@ PlanResult planCentralized(const Problem& p, const search::SearchOptions& option
       return fail(why);
   }
 
-  search::SearchResult sr =
-      search::searchJoint(p, a.store, a.dfas, task(s, a, everyone, everyone), options);
+  search::SearchTask all = task(s, a, everyone, everyone);
+  all.distances = &dist;
+  search::SearchResult sr = search::searchJoint(p, a.store, a.dfas, all, options);
   res.statesExpanded = sr.stats.expanded;
   res.statesStored = sr.stats.stored;
   if (sr.status == search::SearchStatus::Found) {
@@ -133,8 +134,9 @@ PlanResult planCentralized(const Problem& p, const search::SearchOptions& option
   for (RobotId r : everyone) {
     search::SearchOptions small = options;
     small.maxStates = std::min<std::size_t>(options.maxStates, 2'000'000);
-    search::SearchResult one =
-        search::searchJoint(p, a.store, a.dfas, task(s, a, everyone, {r}), small);
+    search::SearchTask alone = task(s, a, everyone, {r});
+    alone.distances = &dist;
+    search::SearchResult one = search::searchJoint(p, a.store, a.dfas, alone, small);
     if (one.status == search::SearchStatus::Exhausted) {
       return fail("the spec of " + p.robot(r).name +
                   " cannot be satisfied by any run of the team (" + one.reason + ")");

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cstdlib>
+#include <tuple>
 #include <deque>
 
 namespace lockstep::core {
@@ -138,20 +140,55 @@ std::vector<std::uint32_t> Workspace::components() const {
   return comp;
 }
 
+DistanceCache::DistanceCache(const Workspace& ws, std::size_t maxTableBytes)
+    : ws_(&ws), narrow_(ws.regionCount() < kNarrowUnreachable), maxTableBytes_(maxTableBytes) {
+  if (narrow_)
+    narrowOf_.assign(ws.regionCount(), nullptr);
+  else
+    wideOf_.assign(ws.regionCount(), nullptr);
+}
+
 DistanceCache::Row DistanceCache::table(RegionId from) {
   Row row;
-  if (narrow_)
-    row.narrow_ = narrowTable(from).data();
-  else
-    row.wide_ = wideTable(from).data();
+  if (narrow_) {
+    row.narrow_ = narrowOf_[from.index()];
+    if (!row.narrow_) row.narrow_ = makeTable(from, narrowOf_, narrowTables_, kNarrowUnreachable);
+  } else {
+    row.wide_ = wideOf_[from.index()];
+    if (!row.wide_) row.wide_ = makeTable(from, wideOf_, wideTables_, Workspace::kUnreachable);
+  }
   return row;
 }
 
+std::uint32_t DistanceCache::missing(RegionId from, RegionId to) {
+  // A table costs a search of the whole map: on large maps it is made for a region that keeps
+  // being asked for, and the first questions are answered point to point.
+  const std::size_t n = ws_->regionCount();
+  const std::size_t bytes = n * (narrow_ ? 2 : 4);
+  const bool worthIt = n < kLargeMap || ++askedFor_[to.value] >= kTableAfterQuestions;
+  if (worthIt && tableBytes_ + bytes <= maxTableBytes_) {
+    if (narrow_) return widen(makeTable(to, narrowOf_, narrowTables_, kNarrowUnreachable)[from.index()]);
+    return makeTable(to, wideOf_, wideTables_, Workspace::kUnreachable)[from.index()];
+  }
+  if (from == to) return 0;
+  const std::uint64_t lo = std::min(from.value, to.value), hi = std::max(from.value, to.value);
+  const std::uint64_t key = (lo << 32) | hi;
+  if (auto it = pairs_.find(key); it != pairs_.end()) return it->second;
+  const std::uint32_t d = pointToPoint(from, to);
+  if (pairs_.size() >= (std::size_t{1} << 20)) pairs_.clear();
+  pairs_.emplace(key, d);
+  return d;
+}
+
 template <class T>
-void DistanceCache::fill(RegionId from, std::vector<T>& t, T unreachable) {
+const T* DistanceCache::makeTable(RegionId from, std::vector<const T*>& of,
+                                  std::vector<std::unique_ptr<T[]>>& owned, T unreachable) {
   // The breadth-first search of Workspace::bfs, written straight into the table's width with
   // a queue kept between tables.
-  t.assign(ws_->regionCount(), unreachable);
+  const std::size_t n = ws_->regionCount();
+  auto table = std::make_unique_for_overwrite<T[]>(n);
+  T* t = table.get();
+  std::fill(t, t + n, unreachable);
   queue_.clear();
   queue_.push_back(from);
   t[from.index()] = 0;
@@ -164,18 +201,56 @@ void DistanceCache::fill(RegionId from, std::vector<T>& t, T unreachable) {
       queue_.push_back(v);
     }
   }
-}
-
-const std::vector<std::uint16_t>& DistanceCache::narrowTable(RegionId from) {
-  auto& t = narrowTables_[from.index()];
-  if (t.empty()) fill<std::uint16_t>(from, t, kNarrowUnreachable);
+  of[from.index()] = t;
+  owned.push_back(std::move(table));
+  tableBytes_ += n * sizeof(T);
   return t;
 }
 
-const std::vector<std::uint32_t>& DistanceCache::wideTable(RegionId from) {
-  auto& t = wideTables_[from.index()];
-  if (t.empty()) fill<std::uint32_t>(from, t, Workspace::kUnreachable);
-  return t;
+std::uint32_t DistanceCache::pointToPoint(RegionId from, RegionId to) {
+  // A* over the 4-connected grid: the Manhattan distance between cells is a consistent bound
+  // on the moves left, so the first time `to` is taken from the queue its distance is exact.
+  const std::size_t n = ws_->regionCount();
+  if (seenBy_.empty()) {
+    seenBy_.assign(n, 0);
+    seenAt_.assign(n, 0);
+  }
+  if (++searchNo_ == 0) {  // wrapped: forget every mark
+    std::fill(seenBy_.begin(), seenBy_.end(), 0);
+    searchNo_ = 1;
+  }
+  const Cell goal = ws_->cellOf(to);
+  auto bound = [&](RegionId r) {
+    const Cell c = ws_->cellOf(r);
+    return static_cast<std::uint32_t>(std::abs(c.row - goal.row) + std::abs(c.col - goal.col));
+  };
+  // (f, g, region), smallest f first, then largest g (deepest first among equals).
+  using Entry = std::tuple<std::uint32_t, std::uint32_t, std::uint32_t>;
+  auto later = [](const Entry& a, const Entry& b) {
+    if (std::get<0>(a) != std::get<0>(b)) return std::get<0>(a) > std::get<0>(b);
+    return std::get<1>(a) < std::get<1>(b);
+  };
+  std::vector<Entry> open;
+  auto push = [&](RegionId r, std::uint32_t g) {
+    seenBy_[r.index()] = searchNo_;
+    seenAt_[r.index()] = g;
+    open.emplace_back(g + bound(r), g, r.value);
+    std::push_heap(open.begin(), open.end(), later);
+  };
+  push(from, 0);
+  while (!open.empty()) {
+    std::pop_heap(open.begin(), open.end(), later);
+    const auto [f, g, u] = open.back();
+    open.pop_back();
+    const RegionId ur(u);
+    if (seenAt_[ur.index()] != g) continue;  // superseded
+    if (ur == to) return g;
+    for (RegionId v : ws_->neighbours(ur)) {
+      if (seenBy_[v.index()] == searchNo_ && seenAt_[v.index()] <= g + 1) continue;
+      push(v, g + 1);
+    }
+  }
+  return Workspace::kUnreachable;
 }
 
 }  // namespace lockstep::core

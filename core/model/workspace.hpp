@@ -1,5 +1,8 @@
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -93,24 +96,34 @@ class Workspace {
 
 /// Lazily computed, cached BFS distance tables (moves between regions), one per source.
 /// Maps of fewer than 65,535 regions keep 16-bit tables (a shortest path visits a region at
-/// most once, so every distance fits), larger ones 32-bit tables. Not thread-safe. The
-/// workspace must outlive the cache.
+/// most once, so every distance fits), larger ones 32-bit tables. The tables' memory is
+/// bounded (`maxTableBytes`): once it is used up, a distance between two regions that have no
+/// table is found by a point-to-point A* search on the grid (Manhattan bound; exact, kept in a
+/// small pair cache), and on maps of 2^18 regions or more a table is made only for a region
+/// asked for again and again, so multi-million-region maps answer in time and memory
+/// proportional to what is asked. Every answer is the exact distance either way. Not thread-safe. The workspace must
+/// outlive the cache.
 class DistanceCache {
  public:
-  explicit DistanceCache(const Workspace& ws)
-      : ws_(&ws), narrow_(ws.regionCount() < kNarrowUnreachable) {
-    if (narrow_)
-      narrowTables_.resize(ws.regionCount());
-    else
-      wideTables_.resize(ws.regionCount());
-  }
+  /// Default bound of the tables' memory: 256 MiB (a 5,699-region warehouse never reaches it;
+  /// a 1,024 x 1,024 open grid keeps 64 tables of 4 MiB).
+  static constexpr std::size_t kDefaultTableBytes = std::size_t{256} << 20;
+
+  explicit DistanceCache(const Workspace& ws, std::size_t maxTableBytes = kDefaultTableBytes);
+
   /// Moves from `from` to `to`, or Workspace::kUnreachable. Adjacency is symmetric, so a
   /// table of either end answers. Callers pass the more stable end (a target region, an
-  /// object) second: its table is preferred, and computed when neither end has one, so that
-  /// lookups keep hitting a few tables that stay in cache.
+  /// object) second: its table is preferred, and computed when neither end has one (within the
+  /// memory bound), so that lookups keep hitting a few tables that stay in cache.
   std::uint32_t distance(RegionId from, RegionId to) {
-    if (narrow_) return widen(lookup(narrowTables_, from, to));
-    return lookup(wideTables_, from, to);
+    if (narrow_) {
+      if (const std::uint16_t* t = narrowOf_[to.index()]) return widen(t[from.index()]);
+      if (const std::uint16_t* t = narrowOf_[from.index()]) return widen(t[to.index()]);
+    } else {
+      if (const std::uint32_t* t = wideOf_[to.index()]) return t[from.index()];
+      if (const std::uint32_t* t = wideOf_[from.index()]) return t[to.index()];
+    }
+    return missing(from, to);
   }
 
   /// Distances from one region: `row[r]` is the distance to region r (or kUnreachable).
@@ -123,33 +136,42 @@ class DistanceCache {
     const std::uint16_t* narrow_ = nullptr;
     const std::uint32_t* wide_ = nullptr;
   };
-  /// All distances from `from` (valid as long as the cache lives).
+  /// All distances from `from` (valid as long as the cache lives). Always computes the table,
+  /// past the memory bound too.
   Row table(RegionId from);
+
+  /// Bytes held by distance tables.
+  [[nodiscard]] std::size_t tableBytes() const { return tableBytes_; }
 
  private:
   static constexpr std::uint16_t kNarrowUnreachable = 0xffff;
   static std::uint32_t widen(std::uint16_t d) {
     return d == kNarrowUnreachable ? Workspace::kUnreachable : d;
   }
+  std::uint32_t missing(RegionId from, RegionId to);
   template <class T>
-  T lookup(std::vector<std::vector<T>>& tables, RegionId from, RegionId to) {
-    if (const auto& t = tables[to.index()]; !t.empty()) return t[from.index()];
-    if (const auto& t = tables[from.index()]; !t.empty()) return t[to.index()];
-    if constexpr (sizeof(T) == 2)
-      return narrowTable(to)[from.index()];
-    else
-      return wideTable(to)[from.index()];
-  }
-  template <class T>
-  void fill(RegionId from, std::vector<T>& t, T unreachable);
-  const std::vector<std::uint16_t>& narrowTable(RegionId from);
-  const std::vector<std::uint32_t>& wideTable(RegionId from);
+  const T* makeTable(RegionId from, std::vector<const T*>& of,
+                     std::vector<std::unique_ptr<T[]>>& owned, T unreachable);
+  std::uint32_t pointToPoint(RegionId from, RegionId to);
 
   const Workspace* ws_;
   bool narrow_;
-  std::vector<std::vector<std::uint16_t>> narrowTables_;
-  std::vector<std::vector<std::uint32_t>> wideTables_;
+  std::size_t maxTableBytes_;
+  std::size_t tableBytes_ = 0;
+  std::vector<const std::uint16_t*> narrowOf_;  // per region: its table, or null
+  std::vector<const std::uint32_t*> wideOf_;
+  std::vector<std::unique_ptr<std::uint16_t[]>> narrowTables_;
+  std::vector<std::unique_ptr<std::uint32_t[]>> wideTables_;
   std::vector<RegionId> queue_;  // breadth-first search scratch
+  // Point-to-point search scratch, allocated on first use: per region the search that last
+  // reached it and its distance then.
+  std::vector<std::uint32_t> seenBy_, seenAt_;
+  std::uint32_t searchNo_ = 0;
+  std::unordered_map<std::uint64_t, std::uint32_t> pairs_;  // (min, max) region -> distance
+  // Maps from this many regions make a table only for a region asked for this many times.
+  static constexpr std::size_t kLargeMap = std::size_t{1} << 18;
+  static constexpr std::uint32_t kTableAfterQuestions = 32;
+  std::unordered_map<std::uint32_t, std::uint32_t> askedFor_;  // region -> questions, large maps
 };
 
 }  // namespace lockstep::core

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "core/search/open_list.hpp"
 #include "core/search/state_table.hpp"
@@ -28,8 +29,7 @@ class JointSearch {
         dfaOf_(std::move(dfaOf)),
         task_(task),
         opt_(opt),
-        ownDist_(p.workspace),
-        dist_(task.distances ? *task.distances : ownDist_) {
+        dist_(task.distances ? *task.distances : ownDist_.emplace(p.workspace)) {
     slot_.assign(p.objects.size(), -1);
     if (task.movable.empty() && !task.restrictObjects) {
       for (std::size_t o = 0; o < p.objects.size(); ++o) movable_.push_back(o);
@@ -432,14 +432,14 @@ class JointSearch {
 
   SearchResult search() {
     SearchResult res;
-    if (!layout() || task_.active.size() >= 1024 || p_.workspace.regionCount() >= (1u << 20) ||
-        p_.objects.size() >= (1u << 20)) {
+    if (!layout()) {
       res.status = SearchStatus::Unsupported;
       res.reason = "the joint state of " + std::to_string(task_.active.size()) + " robots and " +
-                   std::to_string(p_.objects.size()) + " objects on " +
+                   std::to_string(movable_.size()) + " movable objects on " +
                    std::to_string(p_.workspace.regionCount()) + " regions needs " +
-                   std::to_string(totalBits_) + " bits, more than the exact planner supports (" +
-                   std::to_string(kMaxWords * 64) + ")";
+                   std::to_string(totalBits_) + " bits in " + std::to_string(words_) +
+                   " words of 64 (a field does not straddle two words), more than the " +
+                   std::to_string(kMaxWords) + " words the exact planner packs a state into";
       return res;
     }
     res.stats.keyBits = totalBits_;
@@ -595,7 +595,7 @@ class JointSearch {
   std::vector<ltl::Dfa*> dfaOf_;  // per robot of the problem; null for untracked robots
   const SearchTask& task_;
   SearchOptions opt_;
-  DistanceCache ownDist_;
+  std::optional<DistanceCache> ownDist_;  // when the task brings no distance tables
   DistanceCache& dist_;
   std::vector<std::size_t> movable_;  // objects that may be picked, in index order
   std::vector<int> slot_;             // per object: its index in movable_, or -1

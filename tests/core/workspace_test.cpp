@@ -104,4 +104,37 @@ TEST(DistanceCache, MapsOfManyRegionsKeepThirtyTwoBitTables) {
   expectCacheAgreesWithBfs(w);
 }
 
+TEST(DistanceCache, PointToPointAnswersAgreeWithBreadthFirstSearch) {
+  // With no memory for tables every distance is found point to point: on a maze of walls
+  // (deterministic pattern) and across a wall with no door, it must be what BFS finds.
+  std::vector<std::vector<bool>> rows(23, std::vector<bool>(31, true));
+  for (std::size_t r = 0; r < rows.size(); ++r)
+    for (std::size_t c = 0; c < rows[r].size(); ++c)
+      if ((r % 4 == 1 && c % 7 != 3) || (c % 6 == 4 && r % 5 != 2) || c == 30) rows[r][c] = false;
+  rows[22][30] = true;  // a cell cut off from the rest
+  const Workspace w("maze", rows, 1.0, {});
+  DistanceCache cache(w, 0);
+  const std::size_t n = w.regionCount();
+  for (std::size_t a = 0; a < n; a += 5) {
+    const RegionId from = RegionId::fromIndex(a);
+    const std::vector<std::uint32_t> bfs = w.bfs(from);
+    for (std::size_t b = 0; b < n; b += 3) {
+      ASSERT_EQ(cache.distance(from, RegionId::fromIndex(b)), bfs[b]) << a << " -> " << b;
+      ASSERT_EQ(cache.distance(RegionId::fromIndex(b), from), bfs[b]) << b << " -> " << a;
+    }
+  }
+  EXPECT_EQ(cache.tableBytes(), 0u);
+}
+
+TEST(DistanceCache, TablesStayWithinTheirMemoryBound) {
+  const Workspace w("open", std::vector<std::vector<bool>>(40, std::vector<bool>(50, true)), 1.0,
+                    {});
+  const std::size_t perTable = w.regionCount() * 2;
+  DistanceCache cache(w, 3 * perTable);
+  const std::vector<std::uint32_t> bfs = w.bfs(RegionId::fromIndex(7));
+  for (std::size_t b = 0; b < w.regionCount(); ++b)
+    ASSERT_EQ(cache.distance(RegionId::fromIndex(7), RegionId::fromIndex(b)), bfs[b]);
+  EXPECT_EQ(cache.tableBytes(), 3 * perTable);
+}
+
 }  // namespace lockstep::core
