@@ -66,6 +66,25 @@ PlanResult failed(const Problem& p, PlanResult res, std::string reason,
   return res;
 }
 
+// Whether robot r, acting alone on the objects of `t`, could satisfy its spec from the
+// scenario's initial state (used to tell a spec the earlier robots' runs broke from one that
+// never held alone).
+bool couldAloneFromTheStart(const Problem& p, RobotId r, search::SearchTask t,
+                            const search::SearchOptions& options) {
+  RunReplay a(p);
+  a.settle();
+  t.start = a.state();
+  t.dfaStart = {a.automaton(r)};
+  return search::searchJoint(p, a.store(), a.dfas(), t, options).status ==
+         search::SearchStatus::Found;
+}
+
+std::string namesBefore(const Problem& p, std::size_t i) {
+  std::string names;
+  for (std::size_t k = 0; k < i; ++k) names += (k ? ", " : "") + p.robots[k].name;
+  return names;
+}
+
 }  // namespace
 
 PlanResult planCentralized(const Problem& p, const search::SearchOptions& options) {
@@ -83,8 +102,9 @@ PlanResult planCentralized(const Problem& p, const search::SearchOptions& option
       return fail(why);
   }
 
-  search::SearchResult sr =
-      search::searchJoint(p, a.store(), a.dfas(), task(a, everyone, everyone), options);
+  search::SearchTask all = task(a, everyone, everyone);
+  all.distances = &dist;
+  search::SearchResult sr = search::searchJoint(p, a.store(), a.dfas(), all, options);
   res.statesExpanded = sr.stats.expanded;
   res.statesStored = sr.stats.stored;
   if (sr.status == search::SearchStatus::Found) {
@@ -100,8 +120,9 @@ PlanResult planCentralized(const Problem& p, const search::SearchOptions& option
   for (RobotId r : everyone) {
     search::SearchOptions small = options;
     small.maxStates = std::min<std::size_t>(options.maxStates, 2'000'000);
-    search::SearchResult one =
-        search::searchJoint(p, a.store(), a.dfas(), task(a, everyone, {r}), small);
+    search::SearchTask alone = task(a, everyone, {r});
+    alone.distances = &dist;
+    search::SearchResult one = search::searchJoint(p, a.store(), a.dfas(), alone, small);
     if (one.status == search::SearchStatus::Exhausted) {
       return fail("the spec of " + p.robot(r).name +
                   " cannot be satisfied by any run of the team (" + one.reason + ")");
@@ -142,6 +163,13 @@ PlanResult planSelfish(const Problem& p, const search::SearchOptions& options) {
     search::SearchResult sr = search::searchJoint(p, a.store(), a.dfas(), t, options);
     res.statesExpanded += sr.stats.expanded;
     res.statesStored += sr.stats.stored;
+    if (sr.status == search::SearchStatus::Exhausted && i > 0 &&
+        couldAloneFromTheStart(p, r, t, options))
+      return fail("selfish run: the earlier robots' runs (" + namesBefore(p, i) + ") left " +
+                  p.robot(r).name +
+                  " no run that satisfies its spec alone, although it had one in the initial "
+                  "state (" +
+                  sr.reason + " after them)");
     if (sr.status != search::SearchStatus::Found)
       return fail("selfish run: " + p.robot(r).name + " cannot satisfy its spec alone" +
                   (sr.status == search::SearchStatus::Exhausted ? " (" + sr.reason + ")"

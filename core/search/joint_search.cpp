@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "core/search/open_list.hpp"
 #include "core/search/state_table.hpp"
@@ -28,8 +29,7 @@ class JointSearch {
         dfaOf_(std::move(dfaOf)),
         task_(task),
         opt_(opt),
-        ownDist_(p.workspace),
-        dist_(task.distances ? *task.distances : ownDist_) {
+        dist_(task.distances ? *task.distances : ownDist_.emplace(p.workspace)) {
     slot_.assign(p.objects.size(), -1);
     if (task.movable.empty() && !task.restrictObjects) {
       for (std::size_t o = 0; o < p.objects.size(); ++o) movable_.push_back(o);
@@ -432,14 +432,14 @@ class JointSearch {
 
   SearchResult search() {
     SearchResult res;
-    if (!layout() || task_.active.size() >= 1024 || p_.workspace.regionCount() >= (1u << 20) ||
-        p_.objects.size() >= (1u << 20)) {
+    if (!layout()) {
       res.status = SearchStatus::Unsupported;
       res.reason = "the joint state of " + std::to_string(task_.active.size()) + " robots and " +
-                   std::to_string(p_.objects.size()) + " objects on " +
+                   std::to_string(movable_.size()) + " movable objects on " +
                    std::to_string(p_.workspace.regionCount()) + " regions needs " +
-                   std::to_string(totalBits_) + " bits, more than the exact planner supports (" +
-                   std::to_string(kMaxWords * 64) + ")";
+                   std::to_string(totalBits_) + " bits in " + std::to_string(words_) +
+                   " words of 64 (a field does not straddle two words), more than the " +
+                   std::to_string(kMaxWords) + " words the exact planner packs a state into";
       return res;
     }
     res.stats.keyBits = totalBits_;
@@ -595,7 +595,7 @@ class JointSearch {
   std::vector<ltl::Dfa*> dfaOf_;  // per robot of the problem; null for untracked robots
   const SearchTask& task_;
   SearchOptions opt_;
-  DistanceCache ownDist_;
+  std::optional<DistanceCache> ownDist_;  // when the task brings no distance tables
   DistanceCache& dist_;
   std::vector<std::size_t> movable_;  // objects that may be picked, in index order
   std::vector<int> slot_;             // per object: its index in movable_, or -1
@@ -687,12 +687,31 @@ struct BoundContext {
             explain(rname(robot) + " must carry " + on + " but may not act");
             return {kInf, kInf};
           }
+          // The robot picks the object itself (after putting down what it holds). On the
+          // floor, the object and the robot must also meet: the robot walks to it, or other
+          // robots bring it part of the way (a first one walks to it, picks and drops it, and
+          // the distance left is covered at no less than the cheapest move of anyone). Only
+          // the pick and the drop are the robot's own for certain while others could help.
           const RegionId at = s.objectAt[a.object.index()];
-          double c = w.pick + (held.valid() ? w.drop : 0.0);
-          if (at.valid()) c += d(here, at) * w.move;
-          if (std::isinf(c))
+          const double fixed = w.pick + (held.valid() ? w.drop : 0.0);
+          double own = fixed, team = fixed;
+          if (at.valid()) {
+            const double walk = d(here, at) * w.move;
+            double firstCarrier = kInf, cheapestMove = w.move;
+            for (RobotId j : active) {
+              if (j == robot) continue;
+              const Costs& wj = p.robot(j).costs;
+              firstCarrier =
+                  std::min(firstCarrier, d(s.robotAt[j.index()], at) * wj.move + wj.pick + wj.drop);
+              cheapestMove = std::min(cheapestMove, wj.move);
+            }
+            const double helped = firstCarrier + d(here, at) * cheapestMove;
+            team += std::min(walk, helped);
+            if (std::isinf(helped)) own += walk;
+          }
+          if (std::isinf(team))
             explain(rname(robot) + " cannot reach object " + on + " from " + region(here));
-          return {c, c};
+          return {team, own};
         }
         if (held != a.object) return {0, 0};
         const double c = robotActive ? w.drop : kInf;
@@ -704,13 +723,21 @@ struct BoundContext {
         double best = kInf;
         if (positive) {
           if (at == a.region) return {0, 0};
+          // On the floor: a first robot walks to the object and picks it; the object then
+          // travels to the region, perhaps handed from robot to robot, so its moves cost at
+          // least the cheapest move each, and a last robot drops it.
+          double firstPick = kInf, cheapestMove = kInf, cheapestDrop = kInf;
           for (RobotId j : active) {
             const Costs& wj = p.robot(j).costs;
             const RegionId rj = s.robotAt[j.index()];
             double c;
             if (at.valid()) {
-              c = (d(rj, at) + d(at, a.region)) * wj.move + wj.pick + wj.drop;
-            } else if (s.carrying[j.index()] == a.object) {
+              firstPick = std::min(firstPick, d(rj, at) * wj.move + wj.pick);
+              cheapestMove = std::min(cheapestMove, wj.move);
+              cheapestDrop = std::min(cheapestDrop, wj.drop);
+              continue;
+            }
+            if (s.carrying[j.index()] == a.object) {
               c = d(rj, a.region) * wj.move + wj.drop;
             } else {
               // Carried by someone else: that robot drops it first, then someone brings it.
@@ -718,6 +745,7 @@ struct BoundContext {
             }
             best = std::min(best, c);
           }
+          if (at.valid()) best = firstPick + d(at, a.region) * cheapestMove + cheapestDrop;
           if (std::isinf(best))
             explain("no robot can bring " + on + " to region " + region(a.region));
           return {best, 0};
@@ -756,7 +784,11 @@ struct BoundContext {
     if (at.valid()) return pick + drop + d(at, a.region) * move;
     const RobotId h = s.holder(o);
     if (std::find(active.begin(), active.end(), h) == active.end()) return kInf;
-    return p.robot(h).costs.drop + d(s.robotAt[h.index()], a.region) * p.robot(h).costs.move;
+    // The holder carries it all the way, or hands it on (a pick and a drop more) to robots
+    // that move it no cheaper than the cheapest move.
+    const Costs& wh = p.robot(h).costs;
+    const double far = d(s.robotAt[h.index()], a.region);
+    return wh.drop + std::min(far * wh.move, pick + drop + far * move);
   }
 
   double objectEval(ltl::FormulaId f, ObjectId o) {
