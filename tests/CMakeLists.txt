@@ -4,6 +4,10 @@ add_library(lockstep_test_support STATIC
   support/trace_semantics.cpp
   support/replay_checker.cpp
   support/paths.cpp
+  support/expect_valid_run.cpp
+  support/reference_search.cpp
+  support/random_scenario.cpp
+  support/planner_checks.cpp
 )
 target_include_directories(lockstep_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lockstep_test_support PUBLIC lockstep::core lockstep::maps GTest::gtest
@@ -24,6 +28,7 @@ add_executable(core_tests
   core/decentralized_test.cpp
   core/closed_loop_test.cpp
   core/state_table_test.cpp
+  core/planner_fuzz_test.cpp
 )
 target_link_libraries(core_tests PRIVATE lockstep_test_support GTest::gtest_main lockstep_warnings)
 gtest_discover_tests(core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,190 @@
+#include "tests/support/planner_checks.hpp"
+
+#include <cmath>
+#include <optional>
+#include <sstream>
+
+#include "core/baseline/centralized.hpp"
+#include "core/coord/decentralized.hpp"
+#include "maps/diagnostic.hpp"
+#include "tests/support/replay_checker.hpp"
+
+namespace lockstep::testing {
+namespace {
+
+constexpr double kEps = 1e-9;
+
+std::string num(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+// The exact planner gave up (state limit, packed state too small) rather than decided.
+bool undecided(const core::PlanResult& r) {
+  if (r.satisfied) return false;
+  for (const char* mark : {"(--max-states)", "beyond the packed state", "more than the exact"})
+    if (r.reason.find(mark) != std::string::npos) return true;
+  return false;
+}
+
+}  // namespace
+
+std::vector<std::string> runProblems(const core::Problem& p, const core::PlanResult& r) {
+  std::vector<std::string> out;
+  const std::string who = r.planner + ": ";
+  const ReplayVerdict v = checkReplay(p, toNamed(p, r.events));
+  if (!v.legal) return {who + "illegal run: " + v.error};
+  if (std::abs(v.cost - r.cost) > kEps)
+    out.push_back(who + "claims cost " + num(r.cost) + ", the replay costs " + num(v.cost));
+  for (std::size_t i = 0; i < p.robots.size(); ++i) {
+    if (i < r.robotCost.size() && std::abs(v.robotCost[i] - r.robotCost[i]) > kEps)
+      out.push_back(who + p.robots[i].name + " claims cost " + num(r.robotCost[i]) +
+                    ", the replay costs " + num(v.robotCost[i]));
+    if (i < r.robotSatisfied.size() && r.robotSatisfied[i] && !v.satisfied[i])
+      out.push_back(who + "claims the spec of " + p.robots[i].name +
+                    " holds, the replay says it does not");
+  }
+  if (r.satisfied && !v.allSatisfied())
+    out.push_back(who + "claims every spec holds, the replay says not");
+  if (!r.satisfied && r.reason.empty()) out.push_back(who + "fails without a reason");
+  return out;
+}
+
+CheckReport checkScenario(const core::Problem& p, const CheckOptions& o) {
+  CheckReport rep;
+  auto add = [&](std::vector<std::string> v) {
+    rep.findings.insert(rep.findings.end(), v.begin(), v.end());
+  };
+  const bool disturbed = !p.disturbances.empty();
+  core::search::SearchOptions astar;
+  astar.maxStates = o.exactStates;
+  std::vector<core::PlanResult> exact;  // A*, then Dijkstra when compared with the reference
+  if (!disturbed) {
+    exact.push_back(core::baseline::planCentralized(p, astar));
+    add(runProblems(p, exact[0]));
+    rep.exactDecided = !undecided(exact[0]);
+  }
+  ReferenceResult ref;
+  if (!disturbed && o.reference) {
+    ref = referenceOptimum(p, ReferenceOptions{o.referenceStates});
+    if (ref.status == ReferenceStatus::Inconsistent)
+      add({"reference search: its own run fails the replay: " + ref.detail});
+    rep.referenceDecided =
+        ref.status == ReferenceStatus::Optimal || ref.status == ReferenceStatus::Infeasible;
+    core::search::SearchOptions dijkstra = astar;
+    dijkstra.useHeuristic = false;
+    exact.push_back(core::baseline::planCentralized(p, dijkstra));
+    add(runProblems(p, exact[1]));
+    for (std::size_t k = 0; k < exact.size() && rep.referenceDecided; ++k) {
+      const core::PlanResult& e = exact[k];
+      const std::string mode = k == 0 ? "centralized (A*)" : "centralized (Dijkstra)";
+      if (undecided(e)) continue;
+      const bool feasible = ref.status == ReferenceStatus::Optimal;
+      if (e.satisfied != feasible)
+        add({mode + (e.satisfied ? " finds a run, the reference says none exists"
+                                 : " finds no run (" + e.reason + "), the reference finds cost " +
+                                       num(ref.cost))});
+      else if (feasible && std::abs(e.cost - ref.cost) > kEps)
+        add({mode + " cost " + num(e.cost) + ", the reference optimum is " + num(ref.cost)});
+    }
+  }
+  if (!o.everyPlanner && !disturbed) return rep;
+
+  // The best known optimum: the reference's when it decided, else the exact planner's.
+  bool known = false, feasible = false;
+  double optimum = 0.0;
+  if (rep.referenceDecided) {
+    known = true;
+    feasible = ref.status == ReferenceStatus::Optimal;
+    optimum = ref.cost;
+  } else if (!exact.empty() && rep.exactDecided) {
+    known = true;
+    feasible = exact[0].satisfied;
+    optimum = exact[0].cost;
+  }
+  std::vector<core::PlanResult> others;
+  if (!disturbed) others.push_back(core::baseline::planSelfish(p, astar));
+  others.push_back(core::coord::planDecentralized(p));
+  for (const core::PlanResult& r : others) {
+    const std::vector<std::string> bad = runProblems(p, r);
+    add(bad);
+    if (!bad.empty() || !r.satisfied || !known || disturbed) continue;
+    if (!feasible)
+      add({r.planner + " satisfies every spec, the optimum says no run exists"});
+    else if (r.cost < optimum - kEps)
+      add({r.planner + " costs " + num(r.cost) + ", below the optimum " + num(optimum)});
+  }
+  return rep;
+}
+
+std::uint64_t scenarioSeed(std::uint64_t seed, std::size_t index) {
+  SeededChoices c(seed * 0x100000001b3ull + index);
+  return (static_cast<std::uint64_t>(c.below(1u << 31)) << 32) ^ c.below(1u << 31) ^ index;
+}
+
+std::filesystem::path campaignLibraryDir() {
+  return std::filesystem::path(LOCKSTEP_SOURCE_DIR) / "maps" / "library";
+}
+
+namespace {
+
+// Problems of a scenario as text: the loader's rejection or the failed checks.
+std::vector<std::string> problemsOf(const RandomScenario& s, const CheckOptions& o,
+                                    const std::filesystem::path& dir, CheckReport* report) {
+  std::optional<core::Problem> p;
+  try {
+    p.emplace(loadRandomScenario(s.yaml(), dir));
+  } catch (const maps::LoadError& e) {
+    return {std::string("the loader rejects a valid scenario: ") + e.what()};
+  }
+  CheckReport r = checkScenario(*p, o);
+  if (report) *report = r;
+  return r.findings;
+}
+
+}  // namespace
+
+bool checkGenerated(const RandomScenario& s, const CheckOptions& o,
+                    const std::filesystem::path& dir, std::uint64_t seed, CampaignStats& stats,
+                    const std::function<void(const Finding&)>& onFinding) {
+  ++stats.scenarios;
+  CheckReport report;
+  Finding f;
+  f.problems = problemsOf(s, o, dir, &report);
+  stats.referenceDecided += report.referenceDecided;
+  stats.exactDecided += report.exactDecided;
+  if (f.problems.empty()) return true;
+  const bool loader = f.problems[0].starts_with("the loader");
+  stats.invalid += loader;
+  ++stats.findings;
+  // Shrink: take any one-step-smaller scenario that still fails, until none does. Smaller
+  // variants of a scenario the loader rejects may be invalid themselves: those stay as they are.
+  RandomScenario small = s;
+  for (bool shrunk = !loader; shrunk;) {
+    shrunk = false;
+    for (const RandomScenario& t : shrinkCandidates(small)) {
+      std::vector<std::string> still = problemsOf(t, o, dir, nullptr);
+      if (still.empty() || still[0].starts_with("the loader")) continue;
+      small = t;
+      f.problems = std::move(still);
+      shrunk = true;
+      break;
+    }
+  }
+  f.seed = seed;
+  f.yaml = small.yaml();
+  f.original = s.yaml();
+  onFinding(f);
+  return false;
+}
+
+std::string describe(const Finding& f) {
+  std::string out = "finding (scenario seed " + std::to_string(f.seed) + "):\n";
+  for (const auto& p : f.problems) out += "  - " + p + "\n";
+  out += "shrunk scenario:\n" + f.yaml;
+  if (f.original != f.yaml) out += "as generated:\n" + f.original;
+  return out;
+}
+
+}  // namespace lockstep::testing
