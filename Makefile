@@ -4,7 +4,8 @@
 #               then the core and maps tests again under AddressSanitizer + UBSan, then
 #               build the fuzz targets with clang and run each for 5 s
 #   make bench  build and run the Google Benchmark figures
-#   make fuzz   build the libFuzzer targets with clang and run each for FUZZ_SECONDS
+#   make fuzz   build the libFuzzer targets with clang and run each for FUZZ_SECONDS, then the
+#               planner campaign (random scenarios against the planners) for FUZZ_SECONDS
 
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 BUILD ?= build
@@ -42,7 +43,8 @@ bench: build
 fuzz: deps
 	@CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) $(CMAKE_GEN) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DLOCKSTEP_FUZZ=ON -DLOCKSTEP_BUILD_TESTS=OFF -DLOCKSTEP_BUILD_BENCH=OFF >/dev/null
-	@cmake --build $(FUZZ_BUILD) -j $(JOBS) --target ltl_parser_fuzz scenario_loader_fuzz map_server_fuzz
+	@cmake --build $(FUZZ_BUILD) -j $(JOBS) --target ltl_parser_fuzz scenario_loader_fuzz map_server_fuzz \
+	  planner_fuzz planner_campaign
 	@bash scripts/fuzz $(FUZZ_BUILD) $(FUZZ_SECONDS)
 
 format:

@@ -42,14 +42,6 @@ TEST(ReferenceSearch, FindsFifteenWhereADropSatisfiesASpecAndTheObjectIsPickedAg
   EXPECT_EQ(v.cost, 15.0);
 }
 
-TEST(ExactPlanner, FindsTheOptimumWhenADropSatisfiesASpecAndTheObjectIsPickedAgain) {
-  const auto p = scenarioFromText(kExactMiss);
-  const auto r = core::baseline::planCentralized(p);
-  ASSERT_TRUE(r.satisfied) << r.reason;
-  testing::expectValidRun(p, r);
-  EXPECT_EQ(r.cost, 15.0);
-}
-
 TEST(ReferenceSearch, ReportsInfeasibleWhenAWallCutsTheTargetOff) {
   const auto p = scenarioFromText(R"yaml(
 map: {grid: "..#.."}

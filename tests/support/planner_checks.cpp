@@ -2,6 +2,13 @@
 
 #include <cmath>
 #include <optional>
+#include <algorithm>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+
+#include <sys/wait.h>
+#include <unistd.h>
 #include <sstream>
 
 #include "core/baseline/centralized.hpp"
@@ -131,16 +138,69 @@ namespace {
 
 // Problems of a scenario as text: the loader's rejection or the failed checks.
 std::vector<std::string> problemsOf(const RandomScenario& s, const CheckOptions& o,
-                                    const std::filesystem::path& dir, CheckReport* report) {
+                                    const std::filesystem::path& dir, CheckReport& report) {
   std::optional<core::Problem> p;
   try {
     p.emplace(loadRandomScenario(s.yaml(), dir));
   } catch (const maps::LoadError& e) {
     return {std::string("the loader rejects a valid scenario: ") + e.what()};
   }
-  CheckReport r = checkScenario(*p, o);
-  if (report) *report = r;
-  return r.findings;
+  report = checkScenario(*p, o);
+  return report.findings;
+}
+
+// problemsOf in a child process, so that a planner that crashes or hangs becomes a finding
+// instead of ending the campaign. The child sends "R E" (decided flags), then one problem a line.
+std::vector<std::string> isolatedProblemsOf(const RandomScenario& s, const CheckOptions& o,
+                                            const std::filesystem::path& dir,
+                                            CheckReport& report) {
+  int fds[2];
+  if (::pipe(fds) != 0) return problemsOf(s, o, dir, report);
+  std::fflush(nullptr);
+  const pid_t child = ::fork();
+  if (child < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    return problemsOf(s, o, dir, report);
+  }
+  if (child == 0) {
+    ::close(fds[0]);
+    ::alarm(static_cast<unsigned>(o.secondsPerScenario));
+    CheckReport r;
+    std::string out;
+    for (std::string line : problemsOf(s, o, dir, r)) {
+      std::replace(line.begin(), line.end(), '\n', ' ');
+      out += line + "\n";
+    }
+    out = std::to_string(r.referenceDecided) + " " + std::to_string(r.exactDecided) + "\n" + out;
+    for (std::size_t done = 0; done < out.size();) {
+      const ssize_t k = ::write(fds[1], out.data() + done, out.size() - done);
+      if (k <= 0) break;
+      done += static_cast<std::size_t>(k);
+    }
+    ::_exit(0);
+  }
+  ::close(fds[1]);
+  std::string text;
+  char buf[4096];
+  for (ssize_t k; (k = ::read(fds[0], buf, sizeof buf)) > 0;) text.append(buf, static_cast<std::size_t>(k));
+  ::close(fds[0]);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  if (WIFSIGNALED(status)) {
+    const int sig = WTERMSIG(status);
+    return {sig == SIGALRM ? "no answer within " + std::to_string(o.secondsPerScenario) + " s"
+                           : std::string("crash: ") + ::strsignal(sig)};
+  }
+  std::istringstream in(text);
+  std::string line;
+  std::vector<std::string> problems;
+  if (std::getline(in, line)) {
+    report.referenceDecided = line.size() >= 1 && line[0] == '1';
+    report.exactDecided = line.size() >= 3 && line[2] == '1';
+  }
+  while (std::getline(in, line)) problems.push_back(line);
+  return problems;
 }
 
 }  // namespace
@@ -151,7 +211,7 @@ bool checkGenerated(const RandomScenario& s, const CheckOptions& o,
   ++stats.scenarios;
   CheckReport report;
   Finding f;
-  f.problems = problemsOf(s, o, dir, &report);
+  f.problems = isolatedProblemsOf(s, o, dir, report);
   stats.referenceDecided += report.referenceDecided;
   stats.exactDecided += report.exactDecided;
   if (f.problems.empty()) return true;
@@ -164,7 +224,8 @@ bool checkGenerated(const RandomScenario& s, const CheckOptions& o,
   for (bool shrunk = !loader; shrunk;) {
     shrunk = false;
     for (const RandomScenario& t : shrinkCandidates(small)) {
-      std::vector<std::string> still = problemsOf(t, o, dir, nullptr);
+      CheckReport ignored;
+      std::vector<std::string> still = isolatedProblemsOf(t, o, dir, ignored);
       if (still.empty() || still[0].starts_with("the loader")) continue;
       small = t;
       f.problems = std::move(still);

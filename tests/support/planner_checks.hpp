@@ -22,6 +22,8 @@ struct CheckOptions {
   bool everyPlanner = false;
   std::size_t referenceStates = 200'000;  ///< ReferenceOptions::maxStates
   std::size_t exactStates = 400'000;      ///< SearchOptions::maxStates of the exact planner
+  /// A scenario whose checks take longer is a finding (checkGenerated runs each in a child).
+  std::size_t secondsPerScenario = 60;
 };
 
 /// What checkScenario found. Every entry of `findings` is one violated invariant.
@@ -58,8 +60,9 @@ struct Finding {
   std::vector<std::string> problems;
 };
 
-/// Checks one generated scenario; on a failure, shrinks it and reports it to `onFinding`.
-/// Returns whether the scenario passed. `seed` only labels the finding.
+/// Checks one generated scenario in a child process (a crash or a hang is a finding too); on a
+/// failure, shrinks it and reports it to `onFinding`. Returns whether the scenario passed.
+/// `seed` only labels the finding.
 bool checkGenerated(const RandomScenario& s, const CheckOptions& options,
                     const std::filesystem::path& libraryDir, std::uint64_t seed,
                     CampaignStats& stats, const std::function<void(const Finding&)>& onFinding);

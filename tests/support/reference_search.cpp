@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <queue>
 #include <tuple>
@@ -147,7 +148,13 @@ class Formulas {
 
   std::vector<Node> nodes_;
   std::map<std::tuple<Op, int, std::vector<int>>, int> ids_;
-  std::map<std::pair<int, std::uint64_t>, int> progressed_;
+  struct PairHash {
+    std::size_t operator()(const std::pair<int, std::uint64_t>& k) const {
+      return std::hash<std::uint64_t>()(k.second * 0x9e3779b97f4a7c15ull ^
+                                        static_cast<std::uint64_t>(k.first));
+    }
+  };
+  std::unordered_map<std::pair<int, std::uint64_t>, int, PairHash> progressed_;
 };
 
 // An atom of one robot's spec, resolved to indices; -1 for a name the problem does not have.
@@ -266,11 +273,19 @@ class Reference {
   }
 
  private:
+  // The event that led to a state: a move from `region` to `other`, or a pick or drop of
+  // object `other` in `region`.
+  struct Step {
+    enum Kind : std::uint8_t { Move, Pick, Drop };
+    int robot = 0;
+    Kind kind = Move;
+    int region = 0, other = 0;
+  };
   struct Record {
-    Key key;
+    const Key* key;  // owned by index_ (node-based: stable)
     double g;
     int parent;
-    NamedEvent event;
+    Step step;
   };
 
   ReferenceResult& unsupported(ReferenceResult& res) {
@@ -300,18 +315,18 @@ class Reference {
   ReferenceResult& search(Key start, ReferenceResult& res) {
     using Entry = std::pair<double, int>;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-    auto reach = [&](Key key, double g, int parent, NamedEvent e) {
+    reach_ = [&](Key key, double g, int parent, Step step) {
       auto [it, fresh] = index_.try_emplace(std::move(key), static_cast<int>(records_.size()));
-      if (fresh) {
-        records_.push_back({it->first, g, parent, std::move(e)});
-      } else if (g < records_[static_cast<std::size_t>(it->second)].g) {
-        records_[static_cast<std::size_t>(it->second)] = {it->first, g, parent, std::move(e)};
-      } else {
+      Record rec{&it->first, g, parent, step};
+      if (fresh)
+        records_.push_back(rec);
+      else if (g < records_[static_cast<std::size_t>(it->second)].g)
+        records_[static_cast<std::size_t>(it->second)] = rec;
+      else
         return;
-      }
       open.emplace(g, it->second);
     };
-    reach(std::move(start), 0.0, -1, {});
+    reach_(std::move(start), 0.0, -1, {});
     std::vector<bool> closed;
     while (!open.empty()) {
       const auto [g, idx] = open.top();
@@ -319,15 +334,17 @@ class Reference {
       if (closed.size() < records_.size()) closed.resize(records_.size(), false);
       if (closed[static_cast<std::size_t>(idx)]) continue;
       closed[static_cast<std::size_t>(idx)] = true;
-      const Key s = records_[static_cast<std::size_t>(idx)].key;
+      const Key& s = *records_[static_cast<std::size_t>(idx)].key;
       // Every robot reads this state's letter: its spec holds now, or its formula progresses.
       Key next = s;
-      bool done = true;
+      bool done = true, dead = false;
       for (std::size_t i = 0; i < n_; ++i) {
         const std::uint64_t a = letter(s, i);
         const int f = s[2 * n_ + m_ + i];
         done = done && fs_.holdsForever(f, a);
         next[2 * n_ + m_ + i] = fs_.progress(f, a);
+        // `false` holds on no word: nothing reached from here can satisfy this robot.
+        dead = dead || next[2 * n_ + m_ + i] == Formulas::kFalse;
       }
       if (done) return finish(idx, res);
       if (records_.size() > o_.maxStates) {
@@ -335,30 +352,27 @@ class Reference {
         res.states = records_.size();
         return res;
       }
-      for (std::size_t i = 0; i < n_; ++i) expand(next, g, idx, i, reach);
+      if (dead) continue;
+      for (std::size_t i = 0; i < n_; ++i) expand(next, g, idx, i);
     }
     res.status = ReferenceStatus::Infeasible;
     res.states = records_.size();
     return res;
   }
 
-  template <class Reach>
-  void expand(const Key& next, double g, int idx, std::size_t i, Reach& reach) {
+  void expand(const Key& next, double g, int idx, std::size_t i) {
     const core::Costs& c = p_.robots[i].costs;
-    const std::string& who = p_.robots[i].name;
-    const int at = next[i], held = next[n_ + i];
+    const int robot = static_cast<int>(i), at = next[i], held = next[n_ + i];
     for (int to : adjacent_[static_cast<std::size_t>(at)]) {
       Key k = next;
       k[i] = to;
-      reach(std::move(k), g + c.move, idx, NamedEvent{who, "move", regionName(at), regionName(to), "", ""});
+      reach_(std::move(k), g + c.move, idx, {robot, Step::Move, at, to});
     }
     if (held >= 0) {
       Key k = next;
       k[n_ + i] = -1;
       k[2 * n_ + static_cast<std::size_t>(held)] = at;
-      reach(std::move(k), g + c.drop, idx,
-            NamedEvent{who, "drop", "", "", p_.objects[static_cast<std::size_t>(held)].name,
-                       regionName(at)});
+      reach_(std::move(k), g + c.drop, idx, {robot, Step::Drop, at, held});
       return;
     }
     for (std::size_t o = 0; o < m_; ++o) {
@@ -366,9 +380,22 @@ class Reference {
       Key k = next;
       k[n_ + i] = static_cast<int>(o);
       k[2 * n_ + o] = -1;
-      reach(std::move(k), g + c.pick, idx,
-            NamedEvent{who, "pick", "", "", p_.objects[o].name, regionName(at)});
+      reach_(std::move(k), g + c.pick, idx, {robot, Step::Pick, at, static_cast<int>(o)});
     }
+  }
+
+  NamedEvent named(const Step& s) const {
+    NamedEvent e;
+    e.robot = p_.robots[static_cast<std::size_t>(s.robot)].name;
+    e.action = s.kind == Step::Move ? "move" : s.kind == Step::Pick ? "pick" : "drop";
+    if (s.kind == Step::Move) {
+      e.from = regionName(s.region);
+      e.to = regionName(s.other);
+    } else {
+      e.object = p_.objects[static_cast<std::size_t>(s.other)].name;
+      e.region = regionName(s.region);
+    }
+    return e;
   }
 
   ReferenceResult& finish(int idx, ReferenceResult& res) {
@@ -376,7 +403,7 @@ class Reference {
     res.states = records_.size();
     for (int k = idx; records_[static_cast<std::size_t>(k)].parent >= 0;
          k = records_[static_cast<std::size_t>(k)].parent)
-      res.events.insert(res.events.begin(), records_[static_cast<std::size_t>(k)].event);
+      res.events.insert(res.events.begin(), named(records_[static_cast<std::size_t>(k)].step));
     const ReplayVerdict v = checkReplay(p_, res.events);
     res.status = ReferenceStatus::Optimal;
     if (!v.legal || !v.allSatisfied() || std::abs(v.cost - res.cost) > 1e-9) {
@@ -396,6 +423,7 @@ class Reference {
   std::vector<RobotSpec> specs_;
   std::vector<Record> records_;
   std::unordered_map<Key, int, KeyHash> index_;
+  std::function<void(Key, double, int, Step)> reach_;
 };
 
 }  // namespace
