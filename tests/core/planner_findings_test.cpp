@@ -38,8 +38,7 @@ void expectOptimum(const std::string& yaml, double optimum) {
 // for a moment only: r2 goes p4 -> p5 -> p10, picks o1, goes back to p5, drops it (its spec now
 // holds), picks it again and carries it along p10, p15, p20, p19 to p18, where r1 stands; r1
 // picks it (1) and moves to p17 (2): 15. A* once returned 16 (Dijkstra found 15).
-TEST(ExactPlanner, FindsTheOptimumWhenADropSatisfiesASpecAndTheObjectIsPickedAgain) {
-  expectOptimum(R"yaml(
+constexpr const char* kExactMiss = R"yaml(
 name: exact-miss
 map: {grid: ".....\n.....\n.....\n.....\n.....\n"}
 robots:
@@ -47,8 +46,20 @@ robots:
   - {name: r2, start: p4, spec: "!at(p25) U in(o1, p5)"}
 objects:
   - {name: o1, start: p10}
-)yaml",
-                15.0);
+)yaml";
+
+TEST(ReferenceSearch, FindsFifteenWhereADropSatisfiesASpecAndTheObjectIsPickedAgain) {
+  const auto p = scenarioFromText(kExactMiss);
+  const auto ref = testing::referenceOptimum(p, {2'000'000});
+  ASSERT_EQ(ref.status, testing::ReferenceStatus::Optimal) << testing::statusName(ref.status);
+  EXPECT_EQ(ref.cost, 15.0);
+  const auto v = testing::checkReplay(p, ref.events);
+  EXPECT_TRUE(v.allSatisfied());
+  EXPECT_EQ(v.cost, 15.0);
+}
+
+TEST(ExactPlanner, FindsTheOptimumWhenADropSatisfiesASpecAndTheObjectIsPickedAgain) {
+  expectOptimum(kExactMiss, 15.0);
 }
 
 // r1 picks o1 (1), takes it to p3 (1) and drops it (1): its spec holds. It picks o1 again (1),

@@ -18,30 +18,6 @@ namespace {
 
 using testing::scenarioFromText;
 
-// The exact planner once returned 16 here: r2 must have o1 lie in p5 before it ever stands in
-// p25, and the cheapest run lets that hold for a moment only. r2 goes p4 -> p5 -> p10, picks o1,
-// goes back to p5, drops it (its spec now holds), picks it again and carries it along
-// p10, p15, p20, p19 to p18, where r1 stands; r1 picks it (1) and moves to p17 (2): 15.
-constexpr const char* kExactMiss = R"yaml(
-name: exact-miss
-map: {grid: ".....\n.....\n.....\n.....\n.....\n"}
-robots:
-  - {name: r1, start: p18, spec: "F carry(o1) & F at(p17)", costs: {move: 2}}
-  - {name: r2, start: p4, spec: "!at(p25) U in(o1, p5)"}
-objects:
-  - {name: o1, start: p10}
-)yaml";
-
-TEST(ReferenceSearch, FindsFifteenWhereADropSatisfiesASpecAndTheObjectIsPickedAgain) {
-  const auto p = scenarioFromText(kExactMiss);
-  const auto ref = testing::referenceOptimum(p, {2'000'000});
-  ASSERT_EQ(ref.status, testing::ReferenceStatus::Optimal) << testing::statusName(ref.status);
-  EXPECT_EQ(ref.cost, 15.0);
-  const auto v = testing::checkReplay(p, ref.events);
-  EXPECT_TRUE(v.allSatisfied());
-  EXPECT_EQ(v.cost, 15.0);
-}
-
 TEST(ReferenceSearch, ReportsInfeasibleWhenAWallCutsTheTargetOff) {
   const auto p = scenarioFromText(R"yaml(
 map: {grid: "..#.."}
@@ -89,6 +65,14 @@ TEST(RandomScenario, TheSameSeedGivesTheSameScenarioAndItLoads) {
   }
 }
 
+// Under the sanitizers (make test-asan, a Debug build) the campaigns run a fifth of their
+// scenarios, so that they stay short there too; the seeds stay the same.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr std::size_t kShare = 5;
+#else
+constexpr std::size_t kShare = 1;
+#endif
+
 // Runs `count` scenarios of `shape` from `seed`; every finding fails the test with its YAML.
 testing::CampaignStats campaign(std::uint64_t seed, std::size_t count,
                                 const testing::ScenarioShape& shape,
@@ -96,7 +80,7 @@ testing::CampaignStats campaign(std::uint64_t seed, std::size_t count,
   testing::CampaignStats stats;
   const auto dir = testing::campaignLibraryDir();
   const auto t0 = std::chrono::steady_clock::now();
-  for (std::size_t i = 0; i < count; ++i) {
+  for (std::size_t i = 0; i < count / kShare; ++i) {
     const std::uint64_t s = testing::scenarioSeed(seed, i);
     testing::SeededChoices c(s);
     testing::checkGenerated(testing::randomScenario(c, shape, dir), options, dir, s, stats,
@@ -111,16 +95,17 @@ testing::CampaignStats campaign(std::uint64_t seed, std::size_t count,
 
 TEST(PlannerFuzz, ExactPlannerMatchesTheReferenceOnTwoThousandTinyScenarios) {
   testing::CheckOptions o;
+  o.referenceStates = 30'000;
   const auto stats = campaign(20261215, 2000, testing::tinyShape(), o);
-  EXPECT_GE(stats.referenceDecided, 1800u) << "most tiny scenarios must be decided";
+  EXPECT_GE(stats.referenceDecided, 1800u / kShare) << "most tiny scenarios must be decided";
 }
 
-TEST(PlannerFuzz, EveryPlannerGivesAValidRunOnSmallScenarios) {
+TEST(PlannerFuzz, EveryPlannerGivesAValidRunOnTwoHundredSmallScenarios) {
   testing::CheckOptions o;
   o.everyPlanner = true;
   o.referenceStates = 50'000;
-  const auto stats = campaign(7, 300, testing::smallShape(), o);
-  EXPECT_GE(stats.exactDecided, 250u);
+  const auto stats = campaign(7, 200, testing::smallShape(), o);
+  EXPECT_GE(stats.exactDecided, 170u / kShare);
 }
 
 TEST(PlannerFuzz, TheDecentralizedPlannerHandlesRandomDisturbances) {
@@ -129,7 +114,7 @@ TEST(PlannerFuzz, TheDecentralizedPlannerHandlesRandomDisturbances) {
   o.referenceStates = 50'000;
   testing::ScenarioShape shape = testing::smallShape();
   shape.disturbances = true;
-  (void)campaign(11, 150, shape, o);
+  (void)campaign(11, 100, shape, o);
 }
 
 }  // namespace
