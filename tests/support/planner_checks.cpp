@@ -1,14 +1,14 @@
 #include "tests/support/planner_checks.hpp"
 
-#include <cmath>
-#include <optional>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
-
-#include <sys/wait.h>
-#include <unistd.h>
+#include <optional>
 #include <sstream>
 
 #include "core/baseline/centralized.hpp"
@@ -101,11 +101,13 @@ CheckReport checkScenario(const core::Problem& p, const CheckOptions& o) {
   // The best known optimum: the reference's when it decided, else the exact planner's.
   bool known = false, feasible = false;
   double optimum = 0.0;
+  std::string source = "the reference search's";
   if (rep.referenceDecided) {
     known = true;
     feasible = ref.status == ReferenceStatus::Optimal;
     optimum = ref.cost;
   } else if (!exact.empty() && rep.exactDecided) {
+    source = "the exact planner's";
     known = true;
     feasible = exact[0].satisfied;
     optimum = exact[0].cost;
@@ -118,9 +120,10 @@ CheckReport checkScenario(const core::Problem& p, const CheckOptions& o) {
     add(bad);
     if (!bad.empty() || !r.satisfied || !known || disturbed) continue;
     if (!feasible)
-      add({r.planner + " satisfies every spec, the optimum says no run exists"});
+      add({r.planner + " satisfies every spec, " + source + " optimum says no run exists"});
     else if (r.cost < optimum - kEps)
-      add({r.planner + " costs " + num(r.cost) + ", below the optimum " + num(optimum)});
+      add({r.planner + " costs " + num(r.cost) + ", below " + source + " optimum " +
+           num(optimum)});
   }
   return rep;
 }
