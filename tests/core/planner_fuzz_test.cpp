@@ -5,8 +5,9 @@
 
 #include <chrono>
 #include <cstdint>
+#include <cstdio>
+#include <optional>
 
-#include "core/baseline/centralized.hpp"
 #include "tests/support/paths.hpp"
 #include "tests/support/planner_checks.hpp"
 #include "tests/support/random_scenario.hpp"
@@ -53,6 +54,68 @@ robots:
   const auto full = testing::referenceOptimum(p);
   ASSERT_EQ(full.status, testing::ReferenceStatus::Optimal);
   EXPECT_EQ(full.cost, 14.0);
+}
+
+// The cheapest run of at most `depth` events that satisfies every spec, found by trying every
+// sequence of events and deciding each with checkReplay (holdsOnWord): no states, no formulas.
+std::optional<double> cheapestByEnumeration(const core::Problem& p, std::size_t depth) {
+  std::vector<testing::NamedEvent> alphabet;
+  for (const auto& r : p.robots)
+    for (std::size_t a = 0; a < p.workspace.regionCount(); ++a) {
+      const std::string here = p.workspace.regionName(core::RegionId::fromIndex(a));
+      for (core::RegionId b : p.workspace.neighbours(core::RegionId::fromIndex(a)))
+        alphabet.push_back({r.name, "move", here, p.workspace.regionName(b), "", ""});
+      for (const auto& o : p.objects) {
+        alphabet.push_back({r.name, "pick", "", "", o.name, here});
+        alphabet.push_back({r.name, "drop", "", "", o.name, here});
+      }
+    }
+  std::optional<double> best;
+  std::vector<testing::NamedEvent> run;
+  auto visit = [&](auto& self) -> void {
+    const testing::ReplayVerdict v = testing::checkReplay(p, run);
+    if (!v.legal || (best && v.cost >= *best)) return;
+    if (v.allSatisfied()) {
+      best = v.cost;
+      return;
+    }
+    if (run.size() == depth) return;
+    for (const auto& e : alphabet) {
+      run.push_back(e);
+      self(self);
+      run.pop_back();
+    }
+  };
+  visit(visit);
+  return best;
+}
+
+TEST(ReferenceSearch, AgreesWithEveryRunEnumeratedOnTinyScenarios) {
+  testing::ScenarioShape shape;
+  shape.maxRobots = 2;
+  shape.maxObjects = 1;
+  shape.maxCells = 4;
+  const auto dir = testing::campaignLibraryDir();
+  constexpr std::size_t kDepth = 5;
+  std::size_t withinDepth = 0;
+  for (std::uint64_t seed = 1; seed <= 150; ++seed) {
+    testing::SeededChoices c(seed);
+    testing::RandomScenario s = testing::randomScenario(c, shape, dir);
+    for (auto& r : s.robots) r.costs.clear();  // unit costs: a run's cost is its length
+    const auto p = testing::loadRandomScenario(s.yaml(), dir);
+    const auto ref = testing::referenceOptimum(p);
+    const auto brute = cheapestByEnumeration(p, kDepth);
+    ASSERT_NE(ref.status, testing::ReferenceStatus::TooLarge) << s.yaml();
+    if (ref.status == testing::ReferenceStatus::Optimal && ref.cost <= kDepth) {
+      EXPECT_EQ(brute, std::optional<double>(ref.cost)) << s.yaml();
+      ++withinDepth;
+    } else {
+      EXPECT_FALSE(brute.has_value()) << "enumeration finds " << *brute << ", the reference "
+                                      << testing::statusName(ref.status) << "\n" << s.yaml();
+    }
+  }
+  std::printf("%zu of 150 optima within %zu events\n", withinDepth, kDepth);
+  EXPECT_GE(withinDepth, 60u) << "enough scenarios are compared run by run";
 }
 
 TEST(RandomScenario, TheSameSeedGivesTheSameScenarioAndItLoads) {
