@@ -122,7 +122,9 @@ objects:
 }
 
 // r3 cannot reach p4 without passing p3 first, so its spec cannot hold; the decentralized
-// planner crashed here (a segmentation fault in RobotAgent::onMessage) instead of saying so.
+// planner crashed here instead of saying so (RobotAgent::onMessage, core/coord/agent.cpp:
+// the message for a spec violated by a transition names the event's object, which a move
+// does not have).
 // Run in a child process so that a crash fails this test only.
 TEST(Decentralized, SaysWhyWhenOneRobotsSpecCannotHoldInsteadOfCrashing) {
   const auto p = scenarioFromText(R"yaml(
@@ -139,6 +141,26 @@ robots:
         std::exit(ok ? 0 : 1);
       },
       ::testing::ExitedWithCode(0), "");
+}
+
+// r2 picks o1 and is told to leave; before it drops o1, someone outside the team takes o1 out of
+// its hands and puts it into p8. r2 then has nothing to drop and is gone: the decentralized
+// planner still made r2 drop o1, an illegal event (o1 lies in p8 and r2 is no longer in the
+// team).
+TEST(Disturbances, ALeavingRobotWhoseObjectIsDisplacedDoesNotDropItAfterwards) {
+  const auto p = scenarioFromText(R"yaml(
+map: {grid: "...\n#..\n...\n"}
+robots:
+  - {name: r2, start: p8, spec: "F (in(o1, p2) & F carry(o1))"}
+objects:
+  - {name: o1, start: p8}
+disturbances:
+  - {after: 1, leave: r2}
+  - {after: 1, displace: {object: o1, to: p8}}
+)yaml");
+  const auto r = core::coord::planDecentralized(p);
+  const std::vector<std::string> problems = testing::runProblems(p, r);
+  EXPECT_TRUE(problems.empty()) << problems.front();
 }
 
 }  // namespace
