@@ -14,6 +14,9 @@ add_library(lockstep_core
   coord/ordering.cpp
   coord/messages.cpp
   coord/bus.cpp
+  coord/ordering_rounds.cpp
+  coord/help_protocol.cpp
+  coord/run_execution.cpp
   coord/agent.cpp
   coord/decentralized.cpp
 )

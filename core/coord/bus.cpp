@@ -17,7 +17,6 @@ void InProcessBus::flush() {
   while (!queue_.empty()) {
     const Message m = std::move(queue_.front());
     queue_.pop_front();
-    ++delivered_;
     if (m.to.valid()) {
       if (Endpoint* e = endpoint_(m.to)) e->onMessage(m);
       continue;

@@ -38,9 +38,6 @@ class InProcessBus final : public MessageBus {
                std::function<void(const Message&)> trace = {});
   void publish(Message m) override;
   void flush() override;
-  /// Robots that receive messages (grows when robots join).
-  void setRobotCount(std::size_t n) { robots_ = n; }
-  [[nodiscard]] std::size_t delivered() const { return delivered_; }
 
  private:
   std::function<Endpoint*(RobotId)> endpoint_;
@@ -48,7 +45,6 @@ class InProcessBus final : public MessageBus {
   std::function<void(const Message&)> trace_;
   std::deque<Message> queue_;
   bool flushing_ = false;
-  std::size_t delivered_ = 0;
 };
 
 }  // namespace lockstep::core::coord

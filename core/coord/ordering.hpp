@@ -37,14 +37,15 @@ struct DeadlockResult {
   /// Per object: (robot, action position) in the order the actions can be carried out.
   std::vector<std::vector<std::pair<RobotId, std::size_t>>> sequences;
   std::size_t nodes = 0;  ///< search nodes visited
-  std::string reason;     ///< when !ok: the robots and objects of the deadlock
+  std::string reason;     ///< when !ok: why (no order exists, or the search gave up)
 };
 
 /// Alg. 3 (Remove deadlocks) as a memoised depth-first search over the robots' progress: finds
 /// an order in which every action can be done, where an action on an object waits until no
 /// other robot locks it and, preferably, until the actions before it in `sequences` are done;
-/// the sequences are permuted only when they would deadlock. `objectCount` objects;
-/// `names` name robots and objects in the reason.
+/// the sequences are permuted only when they would deadlock. In `sequences` (per object) and
+/// in the result, RobotId::fromIndex(k) stands for `robots[k]`. Gives up (not ok) after
+/// `maxNodes` search nodes.
 DeadlockResult removeDeadlocks(
     const std::vector<RobotSchedule>& robots,
     const std::vector<std::vector<std::pair<RobotId, std::size_t>>>& sequences,

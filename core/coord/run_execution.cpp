@@ -1,0 +1,124 @@
+#include "core/coord/run_execution.hpp"
+
+#include <algorithm>
+#include <utility>
+
+#include "core/ltl/dfa.hpp"
+
+namespace lockstep::core::coord {
+
+GoalRun searchRun(const Problem& problem, ltl::FormulaStore& store, RobotId self,
+                  const TeamState& view, DistanceCache& dist, const RunGoals& want,
+                  const search::SearchOptions& options, std::size_t& expanded) {
+  GoalRun out;
+  std::vector<ObjectId> movable;
+  for (const ltl::Atom& g : want.goals)
+    if (g.kind != ltl::AtomKind::At) movable.push_back(g.object);
+  const std::vector<ObjectId> goalObjects = movable;
+  for (ltl::AtomId a : store.atomsOf(want.spec))
+    if (store.atomInfo(a).kind != ltl::AtomKind::At) movable.push_back(store.atomInfo(a).object);
+  std::sort(movable.begin(), movable.end());
+  movable.erase(std::unique(movable.begin(), movable.end()), movable.end());
+  // Do not touch other objects until the goals hold (thesis: (AND !carry(o_k)) U goal).
+  std::vector<ltl::FormulaId> guard;
+  for (ObjectId o : movable)
+    if (std::find(goalObjects.begin(), goalObjects.end(), o) == goalObjects.end())
+      guard.push_back(store.notAtom({ltl::AtomKind::Carry, o, {}}));
+  const ltl::FormulaId g = store.andOf(guard);
+  std::vector<ltl::FormulaId> parts{want.spec};
+  for (const ltl::Atom& goal : want.goals) parts.push_back(store.until(g, store.atom(goal)));
+  const ltl::FormulaId f = store.andOf(parts);
+  if (f == store.falseF()) return out;
+  ltl::Dfa dfa(store, f);
+  search::SearchTask task;
+  task.start = view;
+  task.active = {self};
+  task.tracked = {self};
+  task.dfaStart = {dfa.step(ltl::Dfa::kInitial, letterOf(store, dfa, self, view))};
+  task.movable = movable;
+  task.restrictObjects = true;
+  task.distances = &dist;
+  if (want.avoid.valid()) task.avoid.push_back({self, want.avoid});
+  search::SearchResult r = search::searchRobot(problem, store, dfa, task, options);
+  expanded += r.stats.expanded;
+  if (r.status != search::SearchStatus::Found) return out;
+  out.found = true;
+  out.objects = movable;
+  out.cost = r.cost;
+  out.events = std::move(r.events);
+  return out;
+}
+
+bool canBeViolated(const ltl::FormulaStore& store, ltl::FormulaId f) {
+  const ltl::Op op = store.op(f);
+  if (op == ltl::Op::NotAtom || op == ltl::Op::Until) return true;
+  for (ltl::FormulaId k : store.kids(f))
+    if (canBeViolated(store, k)) return true;
+  return false;
+}
+
+RunExecution::Step RunExecution::step(const SearchFn& search, const ActFn& act) {
+  if (!following()) {
+    // After giving way, a way around the robot in the way first; else the usual run.
+    GoalRun s;
+    if (avoidNext_.valid()) s = search(avoidNext_);
+    if (!s.found) s = search(RegionId());
+    avoidNext_ = RegionId();
+    if (!s.found) return {Step::Kind::NoRun, {}, {}};
+    follow(std::move(s.events), std::move(s.objects));
+    if (run_.empty()) {
+      valid_ = false;
+      return {Step::Kind::Empty, {}, {}};
+    }
+  }
+  const Event e = run_[pos_];
+  ActResult r = act(e);
+  switch (r.kind) {
+    case ActResult::Kind::Refused:
+      valid_ = false;
+      return {Step::Kind::Refused, e, std::move(r.why)};
+    case ActResult::Kind::Started:
+      inFlight_ = e;
+      inFlightRun_ = id_;
+      return {Step::Kind::Started, e, {}};
+    case ActResult::Kind::Done:
+      break;
+  }
+  ++pos_;
+  return {Step::Kind::Done, e, {}};
+}
+
+void RunExecution::follow(std::vector<Event> events, std::vector<ObjectId> objects) {
+  run_ = std::move(events);
+  objects_ = std::move(objects);
+  pos_ = 0;
+  valid_ = true;
+  ++id_;
+}
+
+void RunExecution::othersEvent(const Event& e) {
+  if (e.kind != ActionKind::Move && std::binary_search(objects_.begin(), objects_.end(), e.object))
+    valid_ = false;
+}
+
+void RunExecution::completed(const Event& e) {
+  const bool planned = inFlight_ && *inFlight_ == e;
+  if (planned && valid_ && inFlightRun_ == id_ && pos_ < run_.size() && run_[pos_] == e)
+    ++pos_;
+  else
+    valid_ = false;  // a detour, or the run changed meanwhile: search again from here
+  if (planned) inFlight_.reset();
+}
+
+void RunExecution::aborted(RegionId avoid) {
+  inFlight_.reset();
+  valid_ = false;
+  avoidNext_ = avoid;
+}
+
+std::vector<Event> RunExecution::remaining() const {
+  if (!following()) return {};
+  return {run_.begin() + static_cast<std::ptrdiff_t>(pos_), run_.end()};
+}
+
+}  // namespace lockstep::core::coord
