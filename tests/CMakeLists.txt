@@ -22,6 +22,9 @@ add_executable(core_tests
   core/selfish_test.cpp
   core/heuristic_test.cpp
   core/decentralized_test.cpp
+  core/ordering_rounds_test.cpp
+  core/help_protocol_test.cpp
+  core/run_execution_test.cpp
   core/closed_loop_test.cpp
   core/state_table_test.cpp
 )

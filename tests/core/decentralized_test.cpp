@@ -5,7 +5,6 @@
 
 #include "core/baseline/centralized.hpp"
 #include "core/coord/decentralized.hpp"
-#include "core/coord/ordering.hpp"
 #include "core/plan/robot_plan.hpp"
 #include "maps/scenario_loader.hpp"
 #include "tests/support/paths.hpp"
@@ -17,77 +16,6 @@ namespace {
 using core::coord::DecentralizedOptions;
 using core::coord::planDecentralized;
 using testing::scenarioFromText;
-
-DecentralizedOptions strict() {
-  DecentralizedOptions o;
-  o.strictThesis = true;
-  return o;
-}
-
-TEST(Decentralized, ThesisExample1CostsSixBothWays) {
-  const auto p = maps::loadScenario(testing::libraryFile("example-1.yaml"));
-  for (const auto& opt : {DecentralizedOptions{}, strict()}) {
-    const auto r = planDecentralized(p, opt);
-    ASSERT_TRUE(r.satisfied) << r.reason;
-    EXPECT_EQ(r.cost, 6.0) << "r1 brings the vacuum cleaner on its way (Section 6)";
-    testing::expectValidRun(p, r);
-  }
-}
-
-TEST(Decentralized, ThesisExample2StrictGivesNineDefaultReachesEight) {
-  const auto p = maps::loadScenario(testing::libraryFile("example-2.yaml"));
-  const auto s = planDecentralized(p, strict());
-  ASSERT_TRUE(s.satisfied) << s.reason;
-  EXPECT_EQ(s.cost, 9.0) << "the thesis' robot 2 stops helping once its spec holds";
-  testing::expectValidRun(p, s);
-  const auto d = planDecentralized(p);
-  ASSERT_TRUE(d.satisfied) << d.reason;
-  EXPECT_EQ(d.cost, 8.0) << "a satisfied robot that keeps helping reaches the optimum";
-  testing::expectValidRun(p, d);
-}
-
-TEST(Decentralized, HelpOfferLowersTheCost) {
-  const auto p = maps::loadScenario(testing::libraryFile("example-1.yaml"));
-  DecentralizedOptions alone;
-  alone.helping = false;
-  const auto a = planDecentralized(p, alone);
-  const auto h = planDecentralized(p);
-  ASSERT_TRUE(a.satisfied && h.satisfied);
-  EXPECT_EQ(a.cost, 11.0) << "r2 fetches the object itself";
-  EXPECT_LT(h.cost, a.cost);
-}
-
-TEST(Decentralized, RobotsExchangeDeliveriesWhenThatIsCheaper) {
-  // Each robot's object lies next to the other robot.
-  const auto p = scenarioFromText(R"yaml(
-map: {grid: "......."}
-robots:
-  - {name: r1, start: p1, spec: "F in(o1, p5)"}
-  - {name: r2, start: p7, spec: "F in(o2, p3)"}
-objects:
-  - {name: o1, start: p6}
-  - {name: o2, start: p2}
-)yaml");
-  DecentralizedOptions alone;
-  alone.helping = false;
-  EXPECT_EQ(planDecentralized(p, alone).cost, 16.0);
-  const auto r = planDecentralized(p);
-  ASSERT_TRUE(r.satisfied) << r.reason;
-  EXPECT_EQ(r.cost, 8.0) << "r1 takes o2 and r2 takes o1";
-  testing::expectValidRun(p, r);
-}
-
-TEST(Decentralized, ABusyRobotTakesOnAnotherDeliveryAfterItsOwn) {
-  // In the small warehouse r1 can fetch tote_2 after its own delivery; r2 need not leave its
-  // dock, where its spec wants it in the end.
-  const auto p = maps::loadScenario(testing::libraryFile("warehouse-small.yaml"));
-  const auto r = planDecentralized(p);
-  ASSERT_TRUE(r.satisfied) << r.reason;
-  EXPECT_EQ(r.cost, 29.0) << "the optimum";
-  EXPECT_EQ(r.robotCost[1], 0.0);
-  testing::expectValidRun(p, r);
-  EXPECT_EQ(planDecentralized(p, strict()).cost, 43.0) << "thesis helpers only help when free";
-}
 
 TEST(Decentralized, EveryTestVectorRunIsValidAndCloseToTheOptimum) {
   const auto dir = testing::sharedDir() / "testvectors";
@@ -193,73 +121,6 @@ TEST(Locks, TheLockMakesTheOtherRobotWait) {
   const auto r = planDecentralized(p);
   ASSERT_TRUE(r.satisfied) << r.reason;
   testing::expectValidRun(p, r);
-}
-
-TEST(Ordering, BranchAndBoundFindsTheCheaperOrder) {
-  // Example 2 in numbers: act1 = 6 then act2 = 7, or act2 = 5 then act1 = 4.
-  core::coord::ObjectRequests req;
-  req.who = {{core::RobotId::fromIndex(0), 1}, {core::RobotId::fromIndex(1), 1}};
-  req.cost0 = {6, 5};
-  req.after = {{0, 7}, {4, 0}};
-  double cost = 0;
-  const auto order = core::coord::orderRequests(req, 4, &cost);
-  EXPECT_EQ(order, (std::vector<std::size_t>{1, 0}));
-  EXPECT_EQ(cost, 9.0);
-}
-
-TEST(Ordering, AShortHorizonCommitsGreedilyWindowByWindow) {
-  core::coord::ObjectRequests req;
-  req.who = {{core::RobotId::fromIndex(0), 1},
-             {core::RobotId::fromIndex(1), 1},
-             {core::RobotId::fromIndex(2), 1}};
-  req.cost0 = {2, 1, 9};
-  req.after = {{0, 1, 1}, {5, 0, 5}, {9, 1, 0}};
-  double cost = 0;
-  EXPECT_EQ(core::coord::orderRequests(req, 3, &cost), (std::vector<std::size_t>{0, 2, 1}));
-  EXPECT_EQ(cost, 4.0);
-  EXPECT_EQ(core::coord::orderRequests(req, 1, &cost), (std::vector<std::size_t>{1, 0, 2}));
-  EXPECT_EQ(cost, 7.0) << "each window continues from the request committed before it";
-}
-
-TEST(Ordering, KeepsEachRobotsOwnOrder) {
-  core::coord::ObjectRequests req;
-  const auto r0 = core::RobotId::fromIndex(0);
-  req.who = {{r0, 1}, {r0, 2}};
-  req.cost0 = {5, 1};
-  req.after = {{0, 1}, {1, 0}};
-  EXPECT_EQ(core::coord::orderRequests(req, 4), (std::vector<std::size_t>{0, 1}));
-}
-
-TEST(Deadlocks, ASequenceThatWouldDeadlockIsPermuted) {
-  // r0: one action on o1, locking o2 until it is done. r1: an action on o2, then one on o1.
-  // Alg. 2 put r1 first on o1, which waits for r1's o2 action, which waits for r0's lock.
-  const core::ObjectId o1 = core::ObjectId::fromIndex(0), o2 = core::ObjectId::fromIndex(1);
-  const auto r0 = core::RobotId::fromIndex(0), r1 = core::RobotId::fromIndex(1);
-  std::vector<core::coord::RobotSchedule> robots(2);
-  robots[0].object = {o1};
-  robots[0].locks = {{o2}, {}};
-  robots[1].object = {o2, o1};
-  robots[1].locks = {{}, {}, {}};
-  const std::vector<std::vector<std::pair<core::RobotId, std::size_t>>> seqs = {{{r1, 1}, {r0, 0}},
-                                                                                {{r1, 0}}};
-  const auto res = core::coord::removeDeadlocks(robots, seqs);
-  ASSERT_TRUE(res.ok) << res.reason;
-  EXPECT_EQ(res.sequences[0],
-            (std::vector<std::pair<core::RobotId, std::size_t>>{{r0, 0}, {r1, 1}}));
-  EXPECT_EQ(res.sequences[1], (std::vector<std::pair<core::RobotId, std::size_t>>{{r1, 0}}));
-}
-
-TEST(Deadlocks, LocksThatBlockEachOtherAreReported) {
-  const core::ObjectId o1 = core::ObjectId::fromIndex(0), o2 = core::ObjectId::fromIndex(1);
-  const auto r0 = core::RobotId::fromIndex(0), r1 = core::RobotId::fromIndex(1);
-  std::vector<core::coord::RobotSchedule> robots(2);
-  robots[0].object = {o1};
-  robots[0].locks = {{o2}, {}};
-  robots[1].object = {o2};
-  robots[1].locks = {{o1}, {}};
-  const auto res = core::coord::removeDeadlocks(robots, {{{r0, 0}}, {{r1, 0}}});
-  EXPECT_FALSE(res.ok);
-  EXPECT_FALSE(res.reason.empty());
 }
 
 TEST(Disturbances, ARobotLeavingWithAnObjectDropsItAndTheOthersFinish) {
