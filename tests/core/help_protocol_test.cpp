@@ -108,14 +108,22 @@ const ObjectId kO1 = ObjectId::fromIndex(0), kO2 = ObjectId::fromIndex(1);
 const RobotId kR1 = RobotId::fromIndex(0), kR2 = RobotId::fromIndex(1),
               kR3 = RobotId::fromIndex(2);
 
-Message helpRequest(RobotId from, core::RegionId to, double cost) {
+// A message of kind `k` from `from` to `to` (invalid: broadcast) about `o` and region `at`.
+Message said(Message::Kind k, RobotId from, RobotId to, ObjectId o = ObjectId(),
+             core::RegionId at = core::RegionId(), double cost = 0.0) {
   Message m;
-  m.kind = Message::Kind::HelpRequest;
+  m.kind = k;
   m.from = from;
-  m.object = kO1;
-  m.region = to;
+  m.to = to;
+  m.object = o;
+  m.region = at;
   m.cost = cost;
   return m;
+}
+
+// `from` asks everyone to help bring o1 to `to` at `cost`.
+Message helpRequest(RobotId from, core::RegionId to, double cost) {
+  return said(Message::Kind::HelpRequest, from, RobotId(), kO1, to, cost);
 }
 
 OwnActions freeRobot() {
@@ -187,13 +195,7 @@ TEST(HelpProtocol, AThesisHelperBusyWithAnObjectOffersNothing) {
 }
 
 Message accept(RobotId from, RobotId to, ObjectId o, core::RegionId at) {
-  Message m;
-  m.kind = Message::Kind::HelpAccept;
-  m.from = from;
-  m.to = to;
-  m.object = o;
-  m.region = at;
-  return m;
+  return said(Message::Kind::HelpAccept, from, to, o, at);
 }
 
 TEST(HelpProtocol, AcceptedHelpIsReportedDoneOnceItsGoalHolds) {
@@ -218,13 +220,9 @@ TEST(HelpProtocol, ARequesterLeavingTakesItsHelpGoalsAlong) {
   PartFixture f(kFreeHelper);
   HelpProtocol help(f.ctx);
   help.hear(accept(kR2, kR1, kO1, f.region("p1")));
-  Message accepted = accept(kR2, kR2, kO1, f.region("p2"));
-  help.hear(accepted);  // addressed to someone else
+  help.hear(accept(kR2, kR2, kO1, f.region("p2")));  // addressed to someone else
   ASSERT_EQ(help.goals().size(), 1u);
-  Message left;
-  left.kind = Message::Kind::Left;
-  left.from = kR2;
-  help.hear(left);
+  help.hear(said(Message::Kind::Left, kR2, RobotId()));
   EXPECT_TRUE(help.goals().empty());
 }
 
@@ -237,11 +235,7 @@ TEST(HelpProtocol, AnAcceptedExchangeDelegatesTheOwnAction) {
   help.hear(m);
   EXPECT_EQ(help.helped(), HelpProtocol::Helped::Delegated);
   EXPECT_EQ(help.helper(), kR2);
-  Message done;
-  done.kind = Message::Kind::HelpDone;
-  done.from = kR2;
-  done.to = kR1;
-  EXPECT_TRUE(help.hear(done));
+  EXPECT_TRUE(help.hear(said(Message::Kind::HelpDone, kR2, kR1)));
   EXPECT_EQ(help.helped(), HelpProtocol::Helped::No);
 }
 
@@ -257,14 +251,7 @@ objects:
 )yaml";
 
 Message offer(RobotId from, RobotId to, core::RegionId at, double cost) {
-  Message m;
-  m.kind = Message::Kind::HelpOffer;
-  m.from = from;
-  m.to = to;
-  m.object = kO1;
-  m.region = at;
-  m.cost = cost;
-  return m;
+  return said(Message::Kind::HelpOffer, from, to, kO1, at, cost);
 }
 
 TEST(HelpProtocol, TheRequesterAcceptsTheCheapestOfferThatLowersTheCost) {
