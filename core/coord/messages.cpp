@@ -63,30 +63,103 @@ const char* kindName(Message::Kind k) {
   return "?";
 }
 
-std::string toJson(const Problem& p, const Message& m, std::size_t seq, std::size_t step) {
-  auto robot = [&](RobotId r) { return r.valid() ? quote(p.robot(r).name) : std::string("null"); };
-  auto object = [&](ObjectId o) {
+namespace {
+
+// Names of a problem's robots, objects and regions as JSON values (null when invalid).
+struct JsonNames {
+  const Problem& p;
+
+  [[nodiscard]] std::string robot(RobotId r) const {
+    return r.valid() ? quote(p.robot(r).name) : std::string("null");
+  }
+  [[nodiscard]] std::string object(ObjectId o) const {
     return o.valid() ? quote(p.object(o).name) : std::string("null");
-  };
-  auto region = [&](RegionId r) {
+  }
+  [[nodiscard]] std::string region(RegionId r) const {
     return r.valid() ? quote(p.workspace.regionName(r)) : std::string("null");
-  };
-  auto objects = [&](const std::vector<ObjectId>& v) {
+  }
+  [[nodiscard]] std::string objects(const std::vector<ObjectId>& v) const {
     std::string s = "[";
     for (std::size_t i = 0; i < v.size(); ++i) s += (i ? "," : "") + object(v[i]);
     return s + "]";
-  };
-  auto order = [&](const std::vector<std::pair<RobotId, std::uint32_t>>& v) {
+  }
+  [[nodiscard]] std::string order(const std::vector<std::pair<RobotId, std::uint32_t>>& v) const {
     std::string s = "[";
     for (std::size_t i = 0; i < v.size(); ++i)
       s += std::string(i ? "," : "") + "{\"robot\":" + robot(v[i].first) +
            ",\"index\":" + std::to_string(v[i].second) + "}";
     return s + "]";
-  };
+  }
+};
+
+// The fields of the ordering round messages: Requests, PairCosts, Sequence, Order.
+std::string roundFields(const JsonNames& n, const Message& m) {
+  using K = Message::Kind;
+  std::string s;
+  switch (m.kind) {
+    case K::Requests: {
+      s += ",\"requests\":[";
+      for (std::size_t i = 0; i < m.requests.size(); ++i) {
+        const RequestInfo& r = m.requests[i];
+        s += std::string(i ? "," : "") + "{\"index\":" + std::to_string(r.action.index) +
+             ",\"kind\":\"" + stepKind(r.action.kind) +
+             "\",\"object\":" + n.object(r.action.object) +
+             ",\"region\":" + n.region(r.action.region) + ",\"cost0\":" + number(r.cost0) +
+             ",\"locks_after\":" + n.objects(r.locksAfter) + "}";
+      }
+      s += "],\"locks\":" + n.objects(m.objects);
+      break;
+    }
+    case K::PairCosts: {
+      s += ",\"object\":" + n.object(m.object) + ",\"costs\":[";
+      for (std::size_t i = 0; i < m.costs.size(); ++i) {
+        const auto& c = m.costs[i];
+        s += std::string(i ? "," : "") + "{\"after\":" + n.robot(c.before) +
+             ",\"after_index\":" + std::to_string(c.beforeIndex) +
+             ",\"index\":" + std::to_string(c.index) + ",\"cost\":" + number(c.cost) + "}";
+      }
+      s += "]";
+      break;
+    }
+    case K::Sequence:
+      s += ",\"object\":" + n.object(m.object) + ",\"order\":" + n.order(m.order) +
+           ",\"cost\":" + number(m.cost);
+      break;
+    case K::Order: {
+      s += ",\"orders\":[";
+      for (std::size_t i = 0; i < m.orders.size(); ++i)
+        s += std::string(i ? "," : "") + "{\"object\":" + n.object(m.orders[i].first) +
+             ",\"order\":" + n.order(m.orders[i].second) + "}";
+      s += "]";
+      break;
+    }
+    default:
+      break;
+  }
+  return s;
+}
+
+// The fields of HelpRequest, HelpOffer, HelpAccept and HelpDone.
+std::string helpFields(const JsonNames& n, const Message& m) {
+  using K = Message::Kind;
+  std::string s = ",\"object\":" + n.object(m.object) + ",\"region\":" + n.region(m.region);
+  if (m.kind == K::HelpRequest || m.kind == K::HelpOffer) s += ",\"cost\":" + number(m.cost);
+  if (m.kind == K::HelpOffer) s += ",\"extra\":" + number(m.extra);
+  if (m.kind == K::HelpRequest) s += ",\"gain\":" + number(m.extra);
+  if (m.afterOwn) s += ",\"after_own\":true";
+  if (m.swapObject.valid())
+    s += ",\"swap_object\":" + n.object(m.swapObject) + ",\"swap_region\":" + n.region(m.swapRegion);
+  return s;
+}
+
+}  // namespace
+
+std::string toJson(const Problem& p, const Message& m, std::size_t seq, std::size_t step) {
+  const JsonNames n{p};
   std::string s = "{\"seq\":" + std::to_string(seq) + ",\"step\":" + std::to_string(step) +
                   ",\"type\":\"" + kindName(m.kind) +
-                  "\",\"from\":" + (m.from.valid() ? robot(m.from) : std::string("\"world\"")) +
-                  ",\"to\":" + (m.to.valid() ? robot(m.to) : std::string("\"*\"")) +
+                  "\",\"from\":" + (m.from.valid() ? n.robot(m.from) : std::string("\"world\"")) +
+                  ",\"to\":" + (m.to.valid() ? n.robot(m.to) : std::string("\"*\"")) +
                   ",\"epoch\":" + std::to_string(m.epoch);
   using K = Message::Kind;
   switch (m.kind) {
@@ -97,75 +170,39 @@ std::string toJson(const Problem& p, const Message& m, std::size_t seq, std::siz
                                                    : "drop";
       s += std::string(",\"action\":\"") + a + "\"";
       if (e.kind == ActionKind::Move)
-        s += ",\"from_region\":" + region(e.from) + ",\"to_region\":" + region(e.to);
+        s += ",\"from_region\":" + n.region(e.from) + ",\"to_region\":" + n.region(e.to);
       else
-        s += ",\"object\":" + object(e.object) + ",\"region\":" + region(e.from);
+        s += ",\"object\":" + n.object(e.object) + ",\"region\":" + n.region(e.from);
       break;
     }
-    case K::Requests: {
-      s += ",\"requests\":[";
-      for (std::size_t i = 0; i < m.requests.size(); ++i) {
-        const RequestInfo& r = m.requests[i];
-        s += std::string(i ? "," : "") + "{\"index\":" + std::to_string(r.action.index) +
-             ",\"kind\":\"" + stepKind(r.action.kind) + "\",\"object\":" + object(r.action.object) +
-             ",\"region\":" + region(r.action.region) + ",\"cost0\":" + number(r.cost0) +
-             ",\"locks_after\":" + objects(r.locksAfter) + "}";
-      }
-      s += "],\"locks\":" + objects(m.objects);
-      break;
-    }
-    case K::PairCosts: {
-      s += ",\"object\":" + object(m.object) + ",\"costs\":[";
-      for (std::size_t i = 0; i < m.costs.size(); ++i) {
-        const auto& c = m.costs[i];
-        s += std::string(i ? "," : "") + "{\"after\":" + robot(c.before) +
-             ",\"after_index\":" + std::to_string(c.beforeIndex) +
-             ",\"index\":" + std::to_string(c.index) + ",\"cost\":" + number(c.cost) + "}";
-      }
-      s += "]";
-      break;
-    }
+    case K::Requests:
+    case K::PairCosts:
     case K::Sequence:
-      s += ",\"object\":" + object(m.object) + ",\"order\":" + order(m.order) +
-           ",\"cost\":" + number(m.cost);
+    case K::Order:
+      s += roundFields(n, m);
       break;
-    case K::Order: {
-      s += ",\"orders\":[";
-      for (std::size_t i = 0; i < m.orders.size(); ++i)
-        s += std::string(i ? "," : "") + "{\"object\":" + object(m.orders[i].first) +
-             ",\"order\":" + order(m.orders[i].second) + "}";
-      s += "]";
-      break;
-    }
     case K::Deadlock:
       s += ",\"reason\":" + quote(m.text);
       break;
     case K::Locks:
-      s += ",\"objects\":" + objects(m.objects);
+      s += ",\"objects\":" + n.objects(m.objects);
       break;
     case K::ActionDone:
-      s += ",\"object\":" + object(m.object) + ",\"index\":" + std::to_string(m.index);
+      s += ",\"object\":" + n.object(m.object) + ",\"index\":" + std::to_string(m.index);
       break;
     case K::HelpRequest:
     case K::HelpOffer:
     case K::HelpAccept:
     case K::HelpDone:
-      s += ",\"object\":" + object(m.object) + ",\"region\":" + region(m.region);
-      if (m.kind == K::HelpRequest || m.kind == K::HelpOffer) s += ",\"cost\":" + number(m.cost);
-      if (m.kind == K::HelpOffer) s += ",\"extra\":" + number(m.extra);
-      if (m.kind == K::HelpRequest) s += ",\"gain\":" + number(m.extra);
-      if (m.afterOwn) s += ",\"after_own\":true";
-      if (m.swapObject.valid())
-        s +=
-            ",\"swap_object\":" + object(m.swapObject) + ",\"swap_region\":" + region(m.swapRegion);
+      s += helpFields(n, m);
       break;
     case K::Joined:
-      s += ",\"region\":" + region(m.region);
+      s += ",\"region\":" + n.region(m.region);
       break;
     case K::Left:
       break;
     case K::Displaced:
-      s += ",\"object\":" + object(m.object) + ",\"region\":" + region(m.region);
+      s += ",\"object\":" + n.object(m.object) + ",\"region\":" + n.region(m.region);
       break;
   }
   return s + "}";
