@@ -318,21 +318,22 @@ void RobotAgent::progress() {
 bool RobotAgent::execute(const std::vector<ltl::Atom>& goals, const ActFn& act) {
   // The run also completes the own spec (thesis Section 5), which matters only when the spec
   // can still be violated: a spec of eventualities alone is never broken by the goals' run.
-  search::SearchOptions withSpec = config_.search;
-  if (config_.specSearchStates != 0)
-    withSpec.maxStates = std::min(withSpec.maxStates, config_.specSearchStates);
-  auto search = [&](RegionId avoid) {
+  auto findRun = [this, &goals](RegionId avoid) {
     GoalRun o;
     const ltl::FormulaId spec = dfa_.formula(q_);
-    if (canBeViolated(store_, spec))
+    if (canBeViolated(store_, spec)) {
+      search::SearchOptions withSpec = config_.search;
+      if (config_.specSearchStates != 0)
+        withSpec.maxStates = std::min(withSpec.maxStates, config_.specSearchStates);
       o = searchRun(problem_, store_, self_, view_, dist_, {goals, spec, avoid}, withSpec,
                     expanded_);
+    }
     if (!o.found)
       o = searchRun(problem_, store_, self_, view_, dist_, {goals, store_.trueF(), avoid},
                     config_.search, expanded_);
     return o;
   };
-  const RunExecution::Step s = run_.step(search, act);
+  const RunExecution::Step s = run_.step(findRun, act);
   switch (s.kind) {
     case RunExecution::Step::Kind::NoRun: {
       if (!help_.goals().empty()) {
