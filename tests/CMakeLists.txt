@@ -27,6 +27,8 @@ add_executable(core_tests
   core/run_execution_test.cpp
   core/closed_loop_test.cpp
   core/state_table_test.cpp
+  core/run_replay_test.cpp
+  core/big_map_test.cpp
 )
 target_link_libraries(core_tests PRIVATE lockstep_test_support GTest::gtest_main lockstep_warnings)
 gtest_discover_tests(core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
@@ -38,6 +40,7 @@ add_executable(maps_tests
   maps/map_server_test.cpp
   maps/kiva_test.cpp
   maps/generator_test.cpp
+  maps/physics_validation_test.cpp
 )
 target_link_libraries(maps_tests PRIVATE lockstep_test_support GTest::gtest_main PkgConfig::STB lockstep_warnings)
 gtest_discover_tests(maps_tests PROPERTIES LABELS maps DISCOVERY_TIMEOUT 60)
@@ -45,6 +48,7 @@ gtest_discover_tests(maps_tests PROPERTIES LABELS maps DISCOVERY_TIMEOUT 60)
 add_executable(render_tests
   render/map_image_test.cpp
   render/scene_test.cpp
+  render/verdicts_test.cpp
 )
 target_link_libraries(render_tests PRIVATE lockstep::render lockstep_test_support GTest::gtest_main
                       lockstep_warnings)

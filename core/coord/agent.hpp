@@ -14,7 +14,7 @@
 #include "core/coord/ordering_rounds.hpp"
 #include "core/coord/run_execution.hpp"
 #include "core/ltl/dfa.hpp"
-#include "core/model/ids.hpp"
+#include "core/base/ids.hpp"
 #include "core/model/problem.hpp"
 #include "core/model/run.hpp"
 #include "core/plan/robot_plan.hpp"

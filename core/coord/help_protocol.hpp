@@ -7,7 +7,7 @@
 #include "core/coord/agent_context.hpp"
 #include "core/coord/messages.hpp"
 #include "core/ltl/formula.hpp"
-#include "core/model/ids.hpp"
+#include "core/base/ids.hpp"
 #include "core/plan/robot_plan.hpp"
 
 namespace lockstep::core::coord {

@@ -9,7 +9,7 @@
 
 #include "core/coord/agent_config.hpp"
 #include "core/ltl/formula.hpp"
-#include "core/model/ids.hpp"
+#include "core/base/ids.hpp"
 #include "core/model/problem.hpp"
 #include "core/model/run.hpp"
 #include "core/search/joint_search.hpp"

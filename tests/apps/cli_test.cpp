@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <string>
+#include <vector>
 
 #include "tests/support/paths.hpp"
 
@@ -242,6 +244,101 @@ TEST(Cli, RenderWritesFiguresAndNeedsAnOutputFolder) {
   EXPECT_TRUE(std::filesystem::exists(dir / "figures" / "contact-sheet.png"));
   EXPECT_EQ(run("render " + lib("example-1.yaml")).status, 2) << "--out is required";
   EXPECT_EQ(run("render " + lib("example-1.yaml") + " --out x --size 9x9").status, 2);
+}
+
+// Physical validation at load: a robot wider than its cell is bad input, reported at the value
+// as the first line of the output; simulate refuses it the same way.
+TEST(Cli, PlanRejectsARobotThatDoesNotFitItsCellWithExitTwo) {
+  const auto f = std::filesystem::temp_directory_path() / "lockstep-cli-wide-robot.yaml";
+  std::ofstream(f) << "map: {grid: '.....'}\n"
+                      "robots: [{name: r1, start: p1, spec: \"F at(p5)\"}]\n"
+                      "physics:\n"
+                      "  robot_radius: 0.9\n";
+  const CliRun r = run("plan " + f.string());
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_EQ(r.out.substr(0, r.out.find('\n')),
+            f.string() +
+                ":4:17: error: robot_radius 0.9 m does not fit a 1 m cell: at most 0.48 m "
+                "(cell_size/2 - lane margin 0.02 m)");
+  const CliRun sim =
+      run("simulate " + f.string() + " --out " +
+          (std::filesystem::temp_directory_path() / "lockstep-cli-wide-robot").string());
+  EXPECT_EQ(sim.status, 2) << sim.out;
+  EXPECT_EQ(sim.out.rfind(f.string() + ":4:17: error: ", 0), 0u) << sim.out;
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Cli, AnOptionWithoutItsValueSaysItNeedsOne) {
+  const std::string scenario = lib("example-1.yaml");
+  const std::string map = lib("corridor.yaml");
+  struct Case {
+    std::string args, option;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"map show " + map + " --out", "--out"},
+           {"map show " + map + " --cell", "--cell"},
+           {"plan " + scenario + " --trace", "--trace"},
+           {"plan " + scenario + " --seed", "--seed"},
+           {"generate --robots 2 --objects 1 --map", "--map"},
+           {"import-kiva a b --out", "--out"},
+           {"render " + scenario + " --out", "--out"},
+           {"simulate " + scenario + " --out", "--out"},
+           {"simulate " + scenario + " --planner=", "--planner"},
+       }) {
+    const CliRun r = run(c.args);
+    EXPECT_EQ(r.status, 2) << c.args;
+    EXPECT_NE(r.out.find("lockstep: error: option " + c.option + " needs a value\n"),
+              std::string::npos)
+        << c.args << ": " << r.out;
+    EXPECT_EQ(r.out.find("unknown"), std::string::npos) << c.args << ": " << r.out;
+  }
+}
+
+TEST(Cli, EveryCommandNamesAnUnknownOption) {
+  const std::string scenario = lib("example-1.yaml");
+  for (const std::string& args : std::vector<std::string>{
+           "plan " + scenario + " --bogus", "map info " + lib("corridor.yaml") + " --bogus",
+           "generate --bogus", "import-kiva a b --bogus", "render " + scenario + " --bogus",
+           "simulate " + scenario + " --bogus"}) {
+    const CliRun r = run(args);
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_NE(r.out.find("lockstep: error: unknown option '--bogus'\n"), std::string::npos)
+        << args << ": " << r.out;
+    EXPECT_NE(r.out.find("usage: lockstep"), std::string::npos) << "the help follows: " << r.out;
+  }
+}
+
+TEST(Cli, UnknownPlannerListsThePlanners) {
+  const std::string scenario = lib("example-1.yaml");
+  for (const char* command : {"plan", "simulate", "render"}) {
+    const CliRun r = run(std::string(command) + " " + scenario + " --planner bogus --out unused");
+    EXPECT_EQ(r.status, 2) << command;
+    EXPECT_NE(r.out.find("lockstep: error: unknown planner 'bogus' (expected decentralized, "
+                         "centralized or selfish)\n"),
+              std::string::npos)
+        << command << ": " << r.out;
+  }
+}
+
+TEST(Cli, AnOptionTakesItsValueAfterAnEqualsSign) {
+  const CliRun r = run("plan " + lib("example-1.yaml") + " --planner=centralized --json");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("\"planner\": \"centralized\""), std::string::npos) << r.out;
+  const CliRun flag = run("plan " + lib("example-1.yaml") + " --json=yes");
+  EXPECT_EQ(flag.status, 2) << flag.out;
+  EXPECT_NE(flag.out.find("lockstep: error: option --json takes no value\n"), std::string::npos)
+      << flag.out;
+}
+
+TEST(Cli, HelpNamesEveryCommand) {
+  for (const char* cmd : {"plan", "map", "generate", "import-kiva", "simulate", "render"}) {
+    const CliRun h = run(std::string("help ") + cmd);
+    EXPECT_EQ(h.status, 0) << cmd;
+    EXPECT_EQ(h.out, run(std::string(cmd) + " --help").out) << cmd;
+  }
 }
 
 }  // namespace
