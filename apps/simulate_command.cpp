@@ -192,13 +192,13 @@ int runSimulate(const std::vector<std::string>& args) {
       for (std::size_t r = 0; r < smp.robots.size(); ++r) {
         if (!smp.present[r]) continue;
         std::snprintf(line, sizeof line, "%.4f,robot,%s,%.5f,%.5f,\n", smp.t,
-                      problem.robots[r].name.c_str(), smp.robots[r].first, smp.robots[r].second);
+                      problem.robots[r].name.c_str(), smp.robots[r].x(), smp.robots[r].y());
         tr << line;
       }
       for (std::size_t o = 0; o < smp.objects.size(); ++o) {
         const int h = smp.holder[o];
         std::snprintf(line, sizeof line, "%.4f,object,%s,%.5f,%.5f,%s\n", smp.t,
-                      problem.objects[o].name.c_str(), smp.objects[o].first, smp.objects[o].second,
+                      problem.objects[o].name.c_str(), smp.objects[o].x(), smp.objects[o].y(),
                       h >= 0 ? problem.robots[static_cast<std::size_t>(h)].name.c_str() : "");
         tr << line;
       }

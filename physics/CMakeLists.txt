@@ -8,7 +8,9 @@ endif()
 add_library(lockstep_physics
   world.cpp
   controller.cpp
+  actuation.cpp
   follower.cpp
+  traffic.cpp
   closed_loop.cpp
   record.cpp
 )

@@ -10,36 +10,9 @@
 #include "core/coord/decentralized.hpp"
 #include "core/model/plan_result.hpp"
 #include "physics/follower.hpp"
+#include "physics/traffic.hpp"
 
 namespace lockstep::physics {
-
-/// How robots share the floor in closed loop. Distances in cells, times in seconds.
-struct TrafficDef {
-  /// Slow down for a robot ahead (in the way of the own disc) closer than this.
-  double lookaheadCells = 0.9;
-  /// A robot slowed down for one in its way slides around it (to the right of its way, or to
-  /// the left when the other is on its right) at up to this fraction of max_speed.
-  double slideSpeedFraction = 0.4;
-  /// No progress for this long: resolve the standoff (the robot in the way yields, or the
-  /// one of lower priority gives its action up and backs off).
-  double yieldSeconds = 1.5;
-  /// After giving an action up, a robot waits this long before it starts again.
-  double holdSeconds = 1.0;
-  /// An idle robot in a cell another robot drives into or out of moves this far left of that
-  /// robot's centre line, so that it passes (it drives right of it).
-  double makeRoomCells = 0.25;
-  /// An idle robot in a cell where another robot picks or drops moves this far from the
-  /// centre, toward the neighbouring cell farthest from that robot (staying in its own cell).
-  double standAsideCells = 0.45;
-  /// Receives one line per standoff resolution (who waited, who was in the way, what was
-  /// decided), when set.
-  std::function<void(const std::string&)> log;
-};
-
-/// Default traffic rules.
-inline TrafficDef defaultTrafficDef() {
-  return {};
-}
 
 /// The Box2D world as an ActionWorld for the decentralized executor: an action starts a
 /// low-level controller (moves along lanes, picks, drops); a move is ready when the robot's

@@ -5,23 +5,22 @@
 
 namespace lockstep::physics {
 
-std::optional<core::RegionId> cellAt(const core::Workspace& ws, Vec at) {
+std::optional<core::RegionId> cellAt(const core::Workspace& ws, const Vec& at) {
   const core::Box bounds = ws.bounds();
   const double s = ws.cellSize();
-  const int col = static_cast<int>(std::floor((at.first - bounds.minX) / s));
-  const int row = static_cast<int>(std::floor((bounds.maxY - at.second) / s));
+  const int col = static_cast<int>(std::floor((at.x() - bounds.minX) / s));
+  const int row = static_cast<int>(std::floor((bounds.maxY - at.y()) / s));
   return ws.regionAt({row, col});
 }
 
 Vec laneTarget(const core::Workspace& ws, core::RegionId from, core::RegionId to,
                double laneOffset) {
   const Vec a = ws.centre(from), b = ws.centre(to);
-  const double dx = b.first - a.first, dy = b.second - a.second;
-  const double len = std::hypot(dx, dy);
+  const Vec d = b - a;
+  const double len = std::hypot(d.x(), d.y());
   if (len <= 0.0) return b;
   const double off = laneOffset * ws.cellSize();
-  // Right of the direction of travel: (dy, -dx).
-  return {b.first + off * dy / len, b.second - off * dx / len};
+  return b + off * rightOf(d) / len;
 }
 
 double sideOffset(const core::Workspace& ws, double radius, double wanted) {
@@ -29,16 +28,17 @@ double sideOffset(const core::Workspace& ws, double radius, double wanted) {
   return std::max(0.0, std::min(wanted, room));
 }
 
-Vec approach(Vec at, Vec target, const core::PhysicsParams& physics) {
-  const double dx = target.first - at.first, dy = target.second - at.second;
-  const double dist = std::hypot(dx, dy);
-  if (dist <= 1e-6) return {0.0, 0.0};
+Vec approach(const Vec& at, const Vec& target, const core::PhysicsParams& physics) {
+  const Vec d = target - at;
+  const double dist = std::hypot(d.x(), d.y());
+  if (dist <= 1e-6) return Vec::Zero();
   const double speed = std::min(physics.maxSpeed, std::sqrt(2.0 * physics.maxAccel * dist));
-  return {dx / dist * speed, dy / dist * speed};
+  return d / dist * speed;
 }
 
-double distance(Vec a, Vec b) {
-  return std::hypot(a.first - b.first, a.second - b.second);
+double distance(const Vec& a, const Vec& b) {
+  const Vec d = a - b;
+  return std::hypot(d.x(), d.y());
 }
 
 }  // namespace lockstep::physics

@@ -30,13 +30,13 @@ std::string recordRun(const core::Problem& p, const SimulationResult& run) {
     for (std::size_t r = 0; r < s.robots.size(); ++r) {
       if (!s.present[r]) continue;
       std::snprintf(line, sizeof line, "pose %.6f robot %s %.6f %.6f -\n", s.t,
-                    p.robots[r].name.c_str(), s.robots[r].first, s.robots[r].second);
+                    p.robots[r].name.c_str(), s.robots[r].x(), s.robots[r].y());
       os << line;
     }
     for (std::size_t o = 0; o < s.objects.size(); ++o) {
       const int h = s.holder[o];
       std::snprintf(line, sizeof line, "pose %.6f object %s %.6f %.6f %s\n", s.t,
-                    p.objects[o].name.c_str(), s.objects[o].first, s.objects[o].second,
+                    p.objects[o].name.c_str(), s.objects[o].x(), s.objects[o].y(),
                     h >= 0 ? p.robots[static_cast<std::size_t>(h)].name.c_str() : "-");
       os << line;
     }

@@ -7,6 +7,17 @@
 #include <vector>
 
 namespace lockstep::physics {
+namespace {
+
+// Box2D works in single precision; these are the only conversions.
+Vec toVec(const b2Vec2& v) {
+  return {v.x, v.y};
+}
+b2Vec2 toB2(const Vec& v) {
+  return b2Vec2(static_cast<float>(v.x()), static_cast<float>(v.y()));
+}
+
+}  // namespace
 
 struct World::Impl {
   const core::Problem* problem;
@@ -19,11 +30,11 @@ struct World::Impl {
   std::vector<int> carried;     // per robot: object index or -1
   std::uint64_t steps = 0;
 
-  b2Body* disc(Vec at, double radius, double mass, std::uint16_t category, std::uint16_t mask,
+  b2Body* disc(const Vec& at, double radius, double mass, std::uint16_t category, std::uint16_t mask,
                double friction) {
     b2BodyDef bd;
     bd.type = b2_dynamicBody;
-    bd.position.Set(static_cast<float>(at.first), static_cast<float>(at.second));
+    bd.position = toB2(at);
     bd.fixedRotation = true;
     b2Body* b = world.CreateBody(&bd);
     b2CircleShape shape;
@@ -120,18 +131,15 @@ double World::timeStep() const {
 }
 
 Vec World::robotPosition(core::RobotId r) const {
-  const b2Vec2 p = impl_->robots[r.index()]->GetPosition();
-  return {p.x, p.y};
+  return toVec(impl_->robots[r.index()]->GetPosition());
 }
 
 Vec World::robotVelocity(core::RobotId r) const {
-  const b2Vec2 v = impl_->robots[r.index()]->GetLinearVelocity();
-  return {v.x, v.y};
+  return toVec(impl_->robots[r.index()]->GetLinearVelocity());
 }
 
 Vec World::objectPosition(core::ObjectId o) const {
-  const b2Vec2 p = impl_->objects[o.index()]->GetPosition();
-  return {p.x, p.y};
+  return toVec(impl_->objects[o.index()]->GetPosition());
 }
 
 double World::robotMass(core::RobotId r) const {
@@ -142,32 +150,25 @@ double World::robotMass(core::RobotId r) const {
   return m;
 }
 
-void World::drive(core::RobotId r, Vec v) {
+void World::drive(core::RobotId r, const Vec& v) {
   Impl& w = *impl_;
   b2Body* b = w.robots[r.index()];
   const core::PhysicsParams& ph = w.problem->physics;
-  double vx = v.first, vy = v.second;
-  const double speed = std::hypot(vx, vy);
-  if (speed > ph.maxSpeed) {
-    vx *= ph.maxSpeed / speed;
-    vy *= ph.maxSpeed / speed;
-  }
-  const b2Vec2 cur = b->GetLinearVelocity();
+  Vec vel = v;
+  const double speed = std::hypot(vel.x(), vel.y());
+  if (speed > ph.maxSpeed) vel *= ph.maxSpeed / speed;
   const double m = robotMass(r);
   const double dt = w.def.timeStepSeconds;
-  double fx = m * (vx - cur.x) / dt, fy = m * (vy - cur.y) / dt;
+  Vec force = m * (vel - toVec(b->GetLinearVelocity())) / dt;
   // The floor's rolling resistance is compensated on top of the acceleration limit.
   const double limit = m * (ph.maxAccel + w.def.robotRollingResistance * 9.81);
-  const double f = std::hypot(fx, fy);
-  if (f > limit) {
-    fx *= limit / f;
-    fy *= limit / f;
-  }
+  const double f = std::hypot(force.x(), force.y());
+  if (f > limit) force *= limit / f;
   // A robot at rest asked to stay at rest is left alone, so that Box2D can put it to sleep
   // (a sleeping body costs no solver work).
-  if (std::hypot(fx, fy) < 1e-4 * m && !b->IsAwake()) return;
-  b->ApplyForceToCenter(b2Vec2(static_cast<float>(fx), static_cast<float>(fy)),
-                        std::hypot(fx, fy) >= 1e-4 * m);
+  const double push = std::hypot(force.x(), force.y());
+  if (push < 1e-4 * m && !b->IsAwake()) return;
+  b->ApplyForceToCenter(toB2(force), push >= 1e-4 * m);
 }
 
 void World::attach(core::RobotId r, core::ObjectId o) {
@@ -207,12 +208,12 @@ void World::setActive(core::RobotId r, bool active) {
   impl_->robots[r.index()]->SetEnabled(active);
 }
 
-void World::place(core::ObjectId o, Vec at) {
+void World::place(core::ObjectId o, const Vec& at) {
   Impl& w = *impl_;
   for (std::size_t r = 0; r < w.carried.size(); ++r)
     if (w.carried[r] == static_cast<int>(o.index())) release(core::RobotId::fromIndex(r));
   b2Body* b = w.objects[o.index()];
-  b->SetTransform(b2Vec2(static_cast<float>(at.first), static_cast<float>(at.second)), 0.0f);
+  b->SetTransform(toB2(at), 0.0f);
   b->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
 }
 

@@ -1,7 +1,6 @@
 #pragma once
 
 #include <memory>
-#include <utility>
 
 #include "core/model/problem.hpp"
 
@@ -23,8 +22,9 @@ inline WorldDef defaultWorldDef() {
   return {};
 }
 
-/// A position or velocity in world coordinates (metres, or metres per second).
-using Vec = std::pair<double, double>;
+/// A position or velocity in world coordinates (metres, or metres per second); see
+/// core/model/workspace.hpp for why a plain Eigen::Vector2d is safe in containers.
+using Vec = Eigen::Vector2d;
 
 /// A Box2D world built from a problem: static walls (runs of wall cells merged into boxes,
 /// plus the map's bounds), robots and objects as dynamic discs with top-down friction joints
@@ -53,7 +53,7 @@ class World {
 
   /// The robot's controller this step: a force toward velocity `v` (m/s), limited by the
   /// scenario's max_speed and max_accel.
-  void drive(core::RobotId r, Vec v);
+  void drive(core::RobotId r, const Vec& v);
   /// Welds object `o` to robot `r` at the robot's centre (the object is moved onto it).
   void attach(core::RobotId r, core::ObjectId o);
   /// Releases what `r` carries where it is.
@@ -61,7 +61,7 @@ class World {
   /// Takes a robot out of the world (it left the team) or puts it back.
   void setActive(core::RobotId r, bool active);
   /// Puts object `o` at `at` (someone outside the team moved it).
-  void place(core::ObjectId o, Vec at);
+  void place(core::ObjectId o, const Vec& at);
 
  private:
   struct Impl;

@@ -128,7 +128,8 @@ void Scene::drawBackground() const {
   rect(px(b.minX), py(b.maxY), px(b.maxX), py(b.minY));
   const double line = cell >= 6 ? 1.0 : 0.0;  // grid lines where cells are big enough
   for (std::size_t i = 0; i < ws.regionCount(); ++i) {
-    const auto [cx, cy] = ws.centre(core::RegionId::fromIndex(i));
+    const Eigen::Vector2d centre = ws.centre(core::RegionId::fromIndex(i));
+    const double cx = centre.x(), cy = centre.y();
     const double x0 = px(cx) - cell / 2, y0 = py(cy) - cell / 2;
     if (target_[i])
       rgb(255, 236, 170);
@@ -148,7 +149,8 @@ void Scene::drawBackground() const {
       const std::string name = ws.regionName(r);
       const double scale = cell >= 48 ? 2.0 : 1.0;
       if (textWidth(name) * scale + 3 > cell || kGlyphH * scale + 3 > cell / 2) continue;
-      const auto [cx, cy] = ws.centre(r);
+      const Eigen::Vector2d centre = ws.centre(r);
+      const double cx = centre.x(), cy = centre.y();
       drawText(px(cx) - cell / 2 + 2, py(cy) - cell / 2 + 2, scale, name);
     }
   }
@@ -182,7 +184,7 @@ void Scene::drawBodies(const SceneState& s, std::vector<PixelRect>* covered) con
   const bool names = cell >= 20;
   for (std::size_t r = 0; r < s.robotAt.size(); ++r) {
     if (!s.robotPresent[r]) continue;
-    const auto [x, y] = pixelOf(s.robotAt[r].first, s.robotAt[r].second);
+    const auto [x, y] = pixelOf(s.robotAt[r].x(), s.robotAt[r].y());
     const double cx = x + 0.5, cy = y + 0.5;
     cover(cx - side / 2 - 1, cy - side / 2 - 1, cx + side / 2 + 1, cy + side / 2 + 1);
     rgb(40, 40, 40);
@@ -202,14 +204,14 @@ void Scene::drawBodies(const SceneState& s, std::vector<PixelRect>* covered) con
   rgb(30, 70, 230);
   for (std::size_t o = 0; o < s.objectAt.size(); ++o) {
     if (s.holder[o] >= 0) continue;
-    const auto [x, y] = pixelOf(s.objectAt[o].first, s.objectAt[o].second);
+    const auto [x, y] = pixelOf(s.objectAt[o].x(), s.objectAt[o].y());
     disc(x + 0.5, y + 0.5, objR);
     cover(x + 0.5 - objR, y + 0.5 - objR, x + 0.5 + objR, y + 0.5 + objR);
   }
   rgb(220, 30, 30);
   for (std::size_t o = 0; o < s.objectAt.size(); ++o) {
     if (s.holder[o] < 0) continue;
-    const auto [x, y] = pixelOf(s.objectAt[o].first, s.objectAt[o].second);
+    const auto [x, y] = pixelOf(s.objectAt[o].x(), s.objectAt[o].y());
     disc(x + 0.5, y + 0.5, objR);
     cover(x + 0.5 - objR, y + 0.5 - objR, x + 0.5 + objR, y + 0.5 + objR);
   }

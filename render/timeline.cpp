@@ -77,7 +77,7 @@ Timeline::Timeline(const core::Problem& problem, std::vector<core::Event> events
     if (e.kind == core::ActionKind::Move)
       moves_[ri].push_back({t0, t1, ws.centre(e.from), ws.centre(e.to)});
     else if (e.kind == core::ActionKind::Pick)
-      objects_[e.object.index()].push_back({t1, static_cast<int>(ri), {}});
+      objects_[e.object.index()].push_back({t1, static_cast<int>(ri), Eigen::Vector2d::Zero()});
     else
       objects_[e.object.index()].push_back({t1, -1, ws.centre(e.from)});
     [[maybe_unused]] auto err = core::applyEvent(problem, s, e);
@@ -129,15 +129,14 @@ SceneState Timeline::at(double t) const {
   out.cost = c == costAt_.begin() ? 0.0 : std::prev(c)->second;
   const std::size_t nr = moves_.size();
   for (std::size_t r = 0; r < nr; ++r) {
-    std::pair<double, double> p = problem_->workspace.centre(problem_->robots[r].start);
+    Eigen::Vector2d p = problem_->workspace.centre(problem_->robots[r].start);
     for (const Move& m : moves_[r]) {
       if (m.t0 >= t) break;
       if (m.t1 <= t) {
         p = m.to;
       } else {
         const double f = (t - m.t0) / (m.t1 - m.t0);
-        p = {m.from.first + (m.to.first - m.from.first) * f,
-             m.from.second + (m.to.second - m.from.second) * f};
+        p = m.from + (m.to - m.from) * f;
       }
     }
     out.robotAt.push_back(p);

@@ -43,12 +43,12 @@ class Timeline final : public Motion {
 
   struct Move {
     double t0, t1;
-    std::pair<double, double> from, to;
+    Eigen::Vector2d from, to;
   };
   struct Change {  // from `time` on: carried by `holder`, or lying at `at`
     double time;
     int holder;
-    std::pair<double, double> at;
+    Eigen::Vector2d at;
   };
 
   const core::Problem* problem_;

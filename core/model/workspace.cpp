@@ -8,7 +8,7 @@ namespace lockstep::core {
 
 Workspace::Workspace(std::string name, std::vector<std::vector<bool>> rows, double cellSize,
                      const std::vector<std::pair<std::string, Cell>>& aliases,
-                     std::pair<double, double> origin)
+                     Eigen::Vector2d origin)
     : name_(std::move(name)),
       rows_(static_cast<int>(rows.size())),
       cellSize_(cellSize),
@@ -87,15 +87,15 @@ std::string Workspace::defaultName(Cell c) const {
   return "p" + std::to_string(static_cast<long long>(c.row) * cols_ + c.col + 1);
 }
 
-std::pair<double, double> Workspace::centre(RegionId r) const {
+Eigen::Vector2d Workspace::centre(RegionId r) const {
   const Cell c = cellOf(r);
-  return {origin_.first + (c.col + 0.5) * cellSize_,
-          origin_.second + (rows_ - 1 - c.row + 0.5) * cellSize_};
+  return {origin_.x() + (c.col + 0.5) * cellSize_,
+          origin_.y() + (rows_ - 1 - c.row + 0.5) * cellSize_};
 }
 
 Box Workspace::bounds() const {
-  return {origin_.first, origin_.second, origin_.first + cols_ * cellSize_,
-          origin_.second + rows_ * cellSize_};
+  return {origin_.x(), origin_.y(), origin_.x() + cols_ * cellSize_,
+          origin_.y() + rows_ * cellSize_};
 }
 
 std::vector<std::uint32_t> Workspace::bfs(RegionId from) const {

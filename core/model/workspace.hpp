@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <span>
 #include <string>
@@ -7,9 +8,19 @@
 #include <unordered_map>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "core/model/ids.hpp"
 
 namespace lockstep::core {
+
+// World coordinates, velocities and the controllers' vector arithmetic use Eigen::Vector2d, a
+// fixed-size value type. With SSE2 Eigen aligns it to EIGEN_MAX_STATIC_ALIGN_BYTES = 16, which
+// is no more than alignof(std::max_align_t): operator new, std::vector and std::make_unique
+// give enough alignment, so plain Eigen::Vector2d is used in containers and structs (no
+// aligned_allocator, no Eigen::DontAlign). The assertion keeps that true on other targets.
+static_assert(alignof(Eigen::Vector2d) <= alignof(std::max_align_t),
+              "Eigen::Vector2d in std containers needs an aligned allocator here");
 
 /// A grid cell position, 0-based, row 0 at the top.
 struct Cell {
@@ -34,7 +45,7 @@ class Workspace {
   /// `origin` is the world position (metres) of the grid's lower-left corner.
   Workspace(std::string name, std::vector<std::vector<bool>> rows, double cellSize,
             const std::vector<std::pair<std::string, Cell>>& aliases = {},
-            std::pair<double, double> origin = {0.0, 0.0});
+            Eigen::Vector2d origin = {0.0, 0.0});
 
   [[nodiscard]] const std::string& name() const { return name_; }
   [[nodiscard]] int rows() const { return rows_; }
@@ -62,9 +73,9 @@ class Workspace {
   }
 
   /// World position (metres) of the grid's lower-left corner; (0, 0) unless a map sets it.
-  [[nodiscard]] std::pair<double, double> origin() const { return origin_; }
+  [[nodiscard]] Eigen::Vector2d origin() const { return origin_; }
   /// Centre of a region in world coordinates (metres).
-  [[nodiscard]] std::pair<double, double> centre(RegionId r) const;
+  [[nodiscard]] Eigen::Vector2d centre(RegionId r) const;
   /// World-coordinate extent of the whole grid (metres).
   [[nodiscard]] Box bounds() const;
 
@@ -81,7 +92,7 @@ class Workspace {
   int rows_ = 0;
   int cols_ = 0;
   double cellSize_ = 1.0;
-  std::pair<double, double> origin_{0.0, 0.0};
+  Eigen::Vector2d origin_{0.0, 0.0};
   std::vector<std::int32_t> cellToRegion_;  // rows_*cols_, -1 for walls
   std::vector<Cell> cells_;
   std::unordered_map<std::uint32_t, std::string> aliasOf_;  // region -> alias

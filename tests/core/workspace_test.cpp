@@ -55,9 +55,9 @@ TEST(Workspace, IsFourConnected) {
 
 TEST(Workspace, MapsCellsToWorldCoordinatesWithYUp) {
   const Workspace w = sample();
-  const auto [x, y] = w.centre(*w.findRegion("p1"));
-  EXPECT_DOUBLE_EQ(x, 0.25);
-  EXPECT_DOUBLE_EQ(y, 1.25);
+  const Eigen::Vector2d c = w.centre(*w.findRegion("p1"));
+  EXPECT_DOUBLE_EQ(c.x(), 0.25);
+  EXPECT_DOUBLE_EQ(c.y(), 1.25);
   EXPECT_DOUBLE_EQ(w.bounds().maxX, 1.5);
 }
 

@@ -80,9 +80,9 @@ TEST_F(MapServer, OriginPlacesTheLowerLeftCornerInTheWorld) {
   EXPECT_EQ(ws.rows(), 1);
   EXPECT_DOUBLE_EQ(ws.bounds().minX, -2.0);
   EXPECT_DOUBLE_EQ(ws.bounds().minY, 3.5);
-  const auto [x, y] = ws.centre(*ws.regionAt({0, 1}));
-  EXPECT_DOUBLE_EQ(x, -1.25);
-  EXPECT_DOUBLE_EQ(y, 3.75);
+  const Eigen::Vector2d c = ws.centre(*ws.regionAt({0, 1}));
+  EXPECT_DOUBLE_EQ(c.x(), -1.25);
+  EXPECT_DOUBLE_EQ(c.y(), 3.75);
 }
 
 TEST_F(MapServer, CutsCellsFromTheLowerLeftCorner) {

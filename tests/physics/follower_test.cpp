@@ -78,7 +78,7 @@ TEST(Physics, ARobotDrivenIntoAWallStopsAtIt) {
     w.drive(r1, {0.0, 1.0});
     w.step();
   }
-  const double top = w.robotPosition(r1).second + p.physics.robotRadius;
+  const double top = w.robotPosition(r1).y() + p.physics.robotRadius;
   EXPECT_LT(top, p.workspace.bounds().maxY + 0.01) << "the disc stays inside the map";
   EXPECT_GT(top, p.workspace.bounds().maxY - 0.01) << "it got there";
 }
@@ -128,12 +128,12 @@ std::string goldenText(const core::Problem& p, const SimulationResult& r) {
     next = smp.t + 0.5;
     for (std::size_t i = 0; i < smp.robots.size(); ++i) {
       std::snprintf(line, sizeof line, "%.3f %s %.4f %.4f\n", smp.t, p.robots[i].name.c_str(),
-                    smp.robots[i].first, smp.robots[i].second);
+                    smp.robots[i].x(), smp.robots[i].y());
       os << line;
     }
     for (std::size_t o = 0; o < smp.objects.size(); ++o) {
       std::snprintf(line, sizeof line, "%.3f %s %.4f %.4f\n", smp.t, p.objects[o].name.c_str(),
-                    smp.objects[o].first, smp.objects[o].second);
+                    smp.objects[o].x(), smp.objects[o].y());
       os << line;
     }
   }

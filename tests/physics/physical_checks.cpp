@@ -18,8 +18,8 @@ std::uint64_t hashOf(const SimulationResult& r) {
   };
   for (const Sample& s : r.samples) {
     mix(s.t);
-    for (const Vec& v : s.robots) mix(v.first), mix(v.second);
-    for (const Vec& v : s.objects) mix(v.first), mix(v.second);
+    for (const Vec& v : s.robots) mix(v.x()), mix(v.y());
+    for (const Vec& v : s.objects) mix(v.x()), mix(v.y());
   }
   return h;
 }
@@ -34,13 +34,13 @@ void expectValidPhysicalRun(const core::Problem& p, const SimulationResult& r) {
   for (const Sample& smp : r.samples) {
     for (std::size_t i = 0; i < smp.robots.size(); ++i) {
       if (!smp.present[i]) continue;  // out of the world
-      const auto [x, y] = smp.robots[i];
+      const double x = smp.robots[i].x(), y = smp.robots[i].y();
       const core::Cell c{static_cast<int>(std::floor((b.maxY - y) / s)),
                          static_cast<int>(std::floor((x - b.minX) / s))};
       EXPECT_TRUE(p.workspace.isFree(c)) << "robot " << i << " centre in a wall at t " << smp.t;
       for (std::size_t j = i + 1; j < smp.robots.size(); ++j) {
         if (!smp.present[j]) continue;
-        const double d = std::hypot(x - smp.robots[j].first, y - smp.robots[j].second);
+        const double d = std::hypot(x - smp.robots[j].x(), y - smp.robots[j].y());
         EXPECT_GE(d, 0.9 * 2 * p.physics.robotRadius)
             << "robots " << i << ", " << j << " at t " << smp.t;
       }
@@ -48,7 +48,7 @@ void expectValidPhysicalRun(const core::Problem& p, const SimulationResult& r) {
     for (std::size_t o = 0; o < smp.objects.size(); ++o) {
       if (smp.holder[o] < 0) continue;
       const Vec h = smp.robots[static_cast<std::size_t>(smp.holder[o])];
-      EXPECT_LT(std::hypot(h.first - smp.objects[o].first, h.second - smp.objects[o].second), 0.01)
+      EXPECT_LT(std::hypot(h.x() - smp.objects[o].x(), h.y() - smp.objects[o].y()), 0.01)
           << "a carried object stays with its holder";
     }
   }

@@ -69,8 +69,8 @@ Image draw(const core::Problem& p, const SceneState& s, int w, int h,
 }
 
 std::pair<int, int> centreOf(const core::Problem& p, const Scene& scene, const char* region) {
-  const auto [x, y] = p.workspace.centre(*p.workspace.findRegion(region));
-  return scene.pixelOf(x, y);
+  const Eigen::Vector2d c = p.workspace.centre(*p.workspace.findRegion(region));
+  return scene.pixelOf(c.x(), c.y());
 }
 
 TEST(Scene, PixelProbesShowRobotsObjectsAndWalls) {
@@ -131,11 +131,11 @@ TEST(Timeline, RobotsGlideAndPicksKeepTheirOrder) {
   const Timeline t(p, run(p), def);
   EXPECT_DOUBLE_EQ(t.duration(), 3.0);  // move 1 + pick 0.5 + move 1 + drop 0.5
   const SceneState mid = t.at(0.5);
-  EXPECT_DOUBLE_EQ(mid.robotAt[0].first, 1.0) << "halfway from p1 (x 0.5) to p2 (x 1.5)";
+  EXPECT_DOUBLE_EQ(mid.robotAt[0].x(), 1.0) << "halfway from p1 (x 0.5) to p2 (x 1.5)";
   EXPECT_EQ(mid.holder[0], -1);
   const SceneState holding = t.at(2.0);
   EXPECT_EQ(holding.holder[0], 0);
-  EXPECT_DOUBLE_EQ(holding.objectAt[0].first, holding.robotAt[0].first) << "carried along";
+  EXPECT_DOUBLE_EQ(holding.objectAt[0].x(), holding.robotAt[0].x()) << "carried along";
   const SceneState end = t.at(10.0);
   EXPECT_EQ(end.holder[0], -1);
   EXPECT_EQ(end.robotSatisfied[0], 1);
@@ -155,7 +155,7 @@ TEST(SampledMotion, InterpolatesRecordedPosesAndFollowsTheEventsTimes) {
   c.holder[0] = 0;  // and holds o1
   c.objectAt[0] = {1.5, 1.5};
   const SampledMotion m(p, {a, b, c}, events, {1.0, 2.0, 3.0, 3.5});
-  EXPECT_DOUBLE_EQ(m.at(0.5).robotAt[0].first, 1.0) << "halfway between the two keyframes";
+  EXPECT_DOUBLE_EQ(m.at(0.5).robotAt[0].x(), 1.0) << "halfway between the two keyframes";
   EXPECT_EQ(m.at(1.5).holder[0], -1) << "holders change at keyframes, not in between";
   EXPECT_EQ(m.at(2.0).holder[0], 0);
   EXPECT_EQ(m.at(2.5).cost, 2.0) << "a move and a pick done";
