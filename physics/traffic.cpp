@@ -10,7 +10,6 @@ namespace lockstep::physics {
 namespace {
 
 using core::ActionKind;
-using core::Event;
 using core::RegionId;
 using core::RobotId;
 
@@ -127,7 +126,8 @@ void Traffic::startDetour(std::size_t j, RegionId to, std::size_t forRobot) {
   s.vacated = state->robotAt[j];
   s.yieldSince = act_.world().time();
   s.task = Task::Detour;
-  s.event = Event{RobotId::fromIndex(j), ActionKind::Move, state->robotAt[j], to, core::ObjectId()};
+  s.event =
+      core::Event{RobotId::fromIndex(j), ActionKind::Move, state->robotAt[j], to, core::ObjectId()};
   s.ready = false;
   s.watch = ProgressWatch{};
   s.resolving = false;

@@ -50,6 +50,7 @@ gtest_discover_tests(render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)
 
 add_executable(physics_tests
   physics/physical_checks.cpp
+  physics/actuation_test.cpp
   physics/follower_test.cpp
   physics/closed_loop_test.cpp
 )
