@@ -19,4 +19,7 @@ add_library(lockstep_core
 )
 add_library(lockstep::core ALIAS lockstep_core)
 target_include_directories(lockstep_core PUBLIC ${PROJECT_SOURCE_DIR})
+# PUBLIC: core/model/workspace.hpp includes <Eigen/Core> (world coordinates are
+# Eigen::Vector2d), so every module linking lockstep::core gets Eigen; the top-level
+# CMakeLists.txt finds it (find_package(Eigen3 REQUIRED NO_MODULE)).
 target_link_libraries(lockstep_core PUBLIC Eigen3::Eigen PRIVATE lockstep_warnings)

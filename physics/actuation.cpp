@@ -106,8 +106,7 @@ void Actuator::step(const std::vector<std::uint8_t>& present) {
 void Actuator::close(SimulationResult& r, const std::vector<std::uint8_t>& present) const {
   r.samples.push_back(snapshot(present));
   r.simulatedSeconds = world_.time();
-  r.wallSeconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0_).count();
+  r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0_).count();
 }
 
 SimulationResult Actuator::result(const std::vector<std::uint8_t>& present) const {

@@ -20,7 +20,11 @@ struct Cursor {
 class Follower {
  public:
   Follower(const core::Problem& p, const std::vector<core::Event>& plan, const SimulationDef& def)
-      : p_(p), plan_(plan), act_(p, def), cursor_(p.robots.size()), emitted_(plan.size(), 0),
+      : p_(p),
+        plan_(plan),
+        act_(p, def),
+        cursor_(p.robots.size()),
+        emitted_(plan.size(), 0),
         state_(core::TeamState::initial(p)) {
     for (std::size_t k = 0; k < plan.size(); ++k)
       cursor_[plan[k].robot.index()].events.push_back(k);

@@ -31,7 +31,10 @@ constexpr std::size_t kMaxGiveWay = 3;
 }  // namespace
 
 Traffic::Traffic(const core::Problem& problem, const TrafficDef& def, Actuator& act)
-    : robots(problem.robots.size()), present(problem.robots.size()), p_(problem), def_(def),
+    : robots(problem.robots.size()),
+      present(problem.robots.size()),
+      p_(problem),
+      def_(def),
       act_(act) {}
 
 Vec Traffic::pos(std::size_t r) const {
@@ -51,8 +54,7 @@ double Traffic::radius() const {
 }
 
 bool Traffic::moving(std::size_t r) const {
-  return robots[r].task != Task::None && act_.world().time() >= robots[r].holdUntil &&
-         !yielding(r);
+  return robots[r].task != Task::None && act_.world().time() >= robots[r].holdUntil && !yielding(r);
 }
 
 bool Traffic::yielding(std::size_t r) const {

@@ -51,7 +51,7 @@ struct RobotTask {
   core::Event event;
   bool ready = false;                 ///< reported ready, waiting for commit or reject
   std::optional<core::Event> queued;  ///< an action started while a detour was under way
-  double holdUntil = 0.0;  ///< seconds; keeps still until then after giving an action up
+  double holdUntil = 0.0;             ///< seconds; keeps still until then after giving an action up
   ProgressWatch watch;
   bool resolving = false;   ///< a standoff resolution was tried for the current stall
   std::size_t gaveWay = 0;  ///< actions given up since the robot's last own action took effect

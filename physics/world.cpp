@@ -30,8 +30,8 @@ struct World::Impl {
   std::vector<int> carried;     // per robot: object index or -1
   std::uint64_t steps = 0;
 
-  b2Body* disc(const Vec& at, double radius, double mass, std::uint16_t category, std::uint16_t mask,
-               double friction) {
+  b2Body* disc(const Vec& at, double radius, double mass, std::uint16_t category,
+               std::uint16_t mask, double friction) {
     b2BodyDef bd;
     bd.type = b2_dynamicBody;
     bd.position = toB2(at);
