@@ -211,9 +211,7 @@ void RobotAgent::heardTransition(const Message& m) {
   if (status_ == Status::Active || status_ == Status::Idle) progress();
   if (status_ == Status::Active && dfa_.dead(q_))
     fail("the spec of " + problem_.robot(self_).name + " was violated by " +
-         problem_.robot(m.event.robot).name + "'s " +
-         (m.event.kind == ActionKind::Pick ? "pick" : "drop") + " of " +
-         problem_.object(m.event.object).name);
+         problem_.robot(m.event.robot).name + "'s " + describe(problem_, m.event));
 }
 
 void RobotAgent::heardDisplaced(const Message& m) {
@@ -328,9 +326,15 @@ bool RobotAgent::execute(const std::vector<ltl::Atom>& goals, const ActFn& act) 
       o = searchRun(problem_, store_, self_, view_, dist_, {goals, spec, avoid}, withSpec,
                     expanded_);
     }
-    if (!o.found)
+    if (!o.found) {
+      // A run for the goals alone, when the spec needs others too: never one that breaks it.
       o = searchRun(problem_, store_, self_, view_, dist_, {goals, store_.trueF(), avoid},
                     config_.search, expanded_);
+      if (o.found && breaksSpec(o.events)) {
+        o = GoalRun{};
+        breaksSpec_ = true;
+      }
+    }
     return o;
   };
   const RunExecution::Step s = run_.step(findRun, act);
@@ -344,7 +348,9 @@ bool RobotAgent::execute(const std::vector<ltl::Atom>& goals, const ActFn& act) 
       }
       std::string what;
       for (const ltl::Atom& g : goals) what += (what.empty() ? "" : " and ") + problem_.atomText(g);
-      fail(problem_.robot(self_).name + " cannot make " + what + " true from where it is");
+      fail(problem_.robot(self_).name + " cannot make " + what +
+           (breaksSpec_ ? " true alone without breaking its spec, and no one helps"
+                        : " true from where it is"));
       return false;
     }
     case RunExecution::Step::Kind::Empty:
@@ -366,6 +372,11 @@ void RobotAgent::took(const Event& e) {
   m.event = e;
   see(e);
   ctx_.bus.publish(std::move(m));
+  if (status_ == Status::Active && dfa_.dead(q_)) {
+    fail("the spec of " + problem_.robot(self_).name + " was violated by its own " +
+         describe(problem_, e));
+    return;
+  }
   progress();
 }
 
@@ -373,9 +384,17 @@ void RobotAgent::completed(const Event& e) {
   assert(e.robot == self_ && "an agent hears of its own events");
   run_.completed(e);
   took(e);
-  if (status_ == Status::Active && dfa_.dead(q_))
-    fail("the spec of " + problem_.robot(self_).name + " was violated by its own " +
-         describe(problem_, e));
+}
+
+bool RobotAgent::breaksSpec(const std::vector<Event>& run) {
+  TeamState s = view_;
+  ltl::Dfa::State q = q_;
+  for (const Event& e : run) {
+    if (applyEvent(problem_, s, e)) return true;
+    q = dfa_.step(q, letterOf(store_, dfa_, self_, s));
+    if (dfa_.dead(q)) return true;
+  }
+  return false;
 }
 
 void RobotAgent::abandonHelp() {

@@ -103,6 +103,8 @@ class RobotAgent final : public Endpoint {
   bool execute(const std::vector<ltl::Atom>& goals, const ActFn& act);
   bool putDown(const ActFn& act);  // puts down what it carries, when its spec allows
   void took(const Event& e);       // an own event took effect
+  // Whether carrying out `run` (own events) from the current view kills the automaton.
+  bool breaksSpec(const std::vector<Event>& run);
   void abandonHelp();              // tells every requester its help is off, and drops it
   void fail(std::string why);
   [[nodiscard]] std::vector<ObjectId> currentLocks() const;
@@ -112,6 +114,7 @@ class RobotAgent final : public Endpoint {
   AgentConfig config_;
   ltl::FormulaStore store_;
   ltl::Dfa dfa_;
+  bool breaksSpec_ = false;  // the last run for the goals alone was refused: it broke the spec
   ltl::Dfa::State q_ = ltl::Dfa::kInitial, qBefore_ = ltl::Dfa::kInitial;
   TeamState view_;
   std::unique_ptr<DistanceCache> ownDist_;  // when config_.distances is null
