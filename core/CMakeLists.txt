@@ -9,6 +9,7 @@ add_library(lockstep_core
   io/json_writer.cpp
   search/huge_page_allocator.cpp
   search/joint_search.cpp
+  search/lower_bound.cpp
   baseline/centralized.cpp
   plan/robot_plan.cpp
   coord/ordering.cpp

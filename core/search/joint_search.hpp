@@ -7,6 +7,7 @@
 #include "core/ltl/dfa.hpp"
 #include "core/model/problem.hpp"
 #include "core/model/run.hpp"
+#include "core/search/lower_bound.hpp"
 
 namespace lockstep::core::search {
 
@@ -79,25 +80,5 @@ SearchResult searchJoint(const Problem& problem, ltl::FormulaStore& store,
 SearchResult searchRobot(const Problem& problem, ltl::FormulaStore& store, ltl::Dfa& dfa,
                          const SearchTask& task,
                          const SearchOptions& options = defaultSearchOptions());
-
-/// Lower bounds on the cost still needed to satisfy a robot's progressed formula.
-struct Bound {
-  double team = 0.0;  ///< by anyone in the team
-  double own = 0.0;   ///< by the robot itself (moves to `at` targets, its own picks and drops)
-};
-
-/// Admissible lower bound of formula `f` for robot `robot` in `state`, where only `active`
-/// robots may act. Infinite when no run can satisfy it (e.g. an unreachable region).
-/// `why`, when given, receives a sentence naming the first atom that cannot be reached.
-Bound lowerBound(const Problem& problem, const ltl::FormulaStore& store, ltl::FormulaId f,
-                 RobotId robot, const TeamState& state, const std::vector<RobotId>& active,
-                 DistanceCache& distances, std::string* why = nullptr);
-
-/// Admissible lower bound of the cost attributable to `object` (its picks, drops and the
-/// moves of whoever carries it) that satisfying `f` requires. Costs attributable to distinct
-/// objects are disjoint, so these bounds add up over objects.
-double objectLowerBound(const Problem& problem, const ltl::FormulaStore& store, ltl::FormulaId f,
-                        RobotId robot, const TeamState& state, const std::vector<RobotId>& active,
-                        DistanceCache& distances, ObjectId object);
 
 }  // namespace lockstep::core::search

@@ -1,0 +1,69 @@
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/ltl/dfa.hpp"
+#include "core/model/problem.hpp"
+#include "core/model/run.hpp"
+
+namespace lockstep::core::search {
+
+/// Lower bounds on the cost still needed to satisfy a robot's progressed formula.
+struct Bound {
+  double team = 0.0;  ///< by anyone in the team
+  double own = 0.0;   ///< by the robot itself (moves to `at` targets, its own picks and drops)
+};
+
+/// Admissible lower bound of formula `f` for robot `robot` in `state`, where only `active`
+/// robots may act. Infinite when no run can satisfy it (e.g. an unreachable region).
+/// `why`, when given and empty, receives a sentence naming the first atom found that cannot be
+/// reached; it is cleared again when the bound is finite.
+Bound lowerBound(const Problem& problem, const ltl::FormulaStore& store, ltl::FormulaId f,
+                 RobotId robot, const TeamState& state, const std::vector<RobotId>& active,
+                 DistanceCache& distances, std::string* why = nullptr);
+
+/// Admissible lower bound of the cost attributable to `object` (its picks, drops and the
+/// moves of whoever carries it) that satisfying `f` requires. Costs attributable to distinct
+/// objects are disjoint, so these bounds add up over objects.
+double objectLowerBound(const Problem& problem, const ltl::FormulaStore& store, ltl::FormulaId f,
+                        RobotId robot, const TeamState& state, const std::vector<RobotId>& active,
+                        DistanceCache& distances, ObjectId object);
+
+/// The A* heuristic of a joint search: the largest of three admissible bounds on the cost
+/// left, robots' own costs summed over robots (lowerBound's `own`), object-attributable costs
+/// summed over objects (objectLowerBound) and the largest team bound of a single spec. Every
+/// reference given to the constructor must outlive the object.
+class JointHeuristic {
+ public:
+  /// `dfas[t]` is the automaton (over `store`) of tracked robot `tracked[t]`; the automata may
+  /// grow between calls.
+  JointHeuristic(const Problem& problem, ltl::FormulaStore& store,
+                 const std::vector<RobotId>& active, DistanceCache& distances,
+                 std::vector<RobotId> tracked, std::vector<const ltl::Dfa*> dfas);
+
+  /// The bound in team state `s` with tracked robot t's automaton in state `q[t]`; infinite
+  /// when some spec can no longer be satisfied.
+  double operator()(const TeamState& s, const std::vector<ltl::Dfa::State>& q);
+
+ private:
+  const std::vector<ObjectId>& objectsOf(std::size_t t, ltl::Dfa::State q);
+
+  const Problem& p_;
+  ltl::FormulaStore& store_;
+  const std::vector<RobotId>& active_;
+  DistanceCache& dist_;
+  std::vector<RobotId> tracked_;
+  std::vector<const ltl::Dfa*> dfas_;  // per tracked robot
+  // Per object: the largest bound of any spec, all zeros between calls; only the objects
+  // some spec mentions are touched, summed in index order and reset (teams carry many
+  // objects, specs mention few).
+  std::vector<double> objectNeed_;
+  std::vector<std::uint8_t> objectTouched_;  // per object: in touched_
+  std::vector<std::size_t> touched_;
+  // Per tracked robot and automaton state: (computed, the objects its formula mentions).
+  std::vector<std::vector<std::pair<bool, std::vector<ObjectId>>>> objectsOf_;
+};
+
+}  // namespace lockstep::core::search
