@@ -4,11 +4,11 @@
 #include <cassert>
 #include <chrono>
 #include <cmath>
-#include <limits>
 
 #include "core/search/key_layout.hpp"
 #include "core/search/open_list.hpp"
 #include "core/search/state_table.hpp"
+#include "core/search/task_tables.hpp"
 
 namespace lockstep::core::search {
 namespace {
@@ -36,18 +36,9 @@ class JointSearch {
         ownDist_(p.workspace),
         dist_(task.distances ? *task.distances : ownDist_),
         trackedDfa_(automataOf(dfaOf_, task.tracked)),
-        heuristic_(p, store, task.active, dist_, task.tracked, trackedDfa_) {
+        heuristic_(p, store, task.active, dist_, task.tracked, trackedDfa_),
+        movable_(movableObjects(p, task)) {
     slot_.assign(p.objects.size(), -1);
-    if (task.movable.empty() && !task.restrictObjects) {
-      for (std::size_t o = 0; o < p.objects.size(); ++o) movable_.push_back(o);
-    } else {
-      for (ObjectId o : task.movable) movable_.push_back(o.index());
-      for (RobotId r : task.active)
-        if (task.start.carrying[r.index()].valid())
-          movable_.push_back(task.start.carrying[r.index()].index());
-      std::sort(movable_.begin(), movable_.end());
-      movable_.erase(std::unique(movable_.begin(), movable_.end()), movable_.end());
-    }
     for (std::size_t k = 0; k < movable_.size(); ++k) slot_[movable_[k]] = static_cast<int>(k);
   }
 
@@ -59,31 +50,14 @@ class JointSearch {
     return res;
   }
 
-
  private:
-  struct TrackedInfo {
-    RobotId robot;
-    std::vector<std::uint8_t> atRegion;   // per region: the spec mentions at(region)
-    std::vector<std::uint8_t> objectUse;  // per object: the spec mentions it
-  };
+  using Mover = TaskTables::Mover;
 
-  // What expanding needs of one active robot, gathered once per search.
-  struct Mover {
-    std::size_t robot = 0;  // index in the problem
-    Field pos, carry;
-    int tracked = -1;                        // its slot in tracked_, or -1
-    const std::uint8_t* atRegion = nullptr;  // per region: its spec mentions at(region)
-    const std::uint8_t* avoid = nullptr;     // per region: it may not enter
-    double move = 0.0, pick = 0.0, drop = 0.0;
-  };
-
-
-  // --- successors ----------------------------------------------------------------------------
-
-  // Advances tracked robot t on the current state; false when its automaton died.
+  // Steps tracked robot t's automaton state q[t] on its letter in s; false when the automaton
+  // died or outgrew its field (overflow_).
   bool advance(std::size_t t, const TeamState& s, std::vector<ltl::Dfa::State>& q) {
-    ltl::Dfa& d = dfa(tracked_[t].robot.index());
-    const ltl::Dfa::State next = d.step(q[t], letterOf(store_, d, tracked_[t].robot, s));
+    ltl::Dfa& d = dfa(tables_.tracked[t].robot.index());
+    const ltl::Dfa::State next = d.step(q[t], letterOf(store_, d, tables_.tracked[t].robot, s));
     if (next >= dfaLimit_[t]) {
       overflow_ = true;
       return false;
@@ -94,8 +68,8 @@ class JointSearch {
 
   // Writes the automaton states of the robots whose specs mention object o into a key.
   void setDfaFields(std::uint64_t* key, std::size_t o) const {
-    for (std::size_t t = 0; t < tracked_.size(); ++t)
-      if (tracked_[t].objectUse[o]) set(key, layout_.automaton(t), q_[t]);
+    for (std::size_t t = 0; t < tables_.tracked.size(); ++t)
+      if (tables_.tracked[t].objectUse[o]) set(key, layout_.automaton(t), q_[t]);
   }
 
   // Looks up the successors a batch of expansions buffered (their hash slots were prefetched
@@ -115,7 +89,7 @@ class JointSearch {
         open_.push(e.g, idx);
         continue;
       }
-      if (found.inserted) {  // new states start with h = 0
+      if (found.inserted) {  // its bound is not known yet
         layout_.unpack(key, next_, nextQ_);
         table_.setH(idx, heuristic_(next_, nextQ_));
       }
@@ -195,7 +169,7 @@ class JointSearch {
       out += W;
     };
     const auto none = static_cast<std::uint64_t>(regions.regionCount());
-    for (const Mover& m : movers_) {
+    for (const Mover& m : tables_.movers) {
       const Field pos = m.pos, carry = m.carry;
       const std::uint8_t* atRegion = m.atRegion;
       const std::uint8_t* avoid = m.avoid;
@@ -227,7 +201,7 @@ class JointSearch {
           std::uint64_t* key = begin();
           set(key, carry, o + 1);
           set(key, layout_.place(k), none);
-          if (objectTracked_[o] && !objectAutomata(m, o, true, here, key)) continue;
+          if (tables_.objectTracked[o] && !objectAutomata(m, o, true, here, key)) continue;
           commit(m.pick);
         }
       } else {
@@ -236,7 +210,7 @@ class JointSearch {
         std::uint64_t* key = begin();
         set(key, carry, 0);
         set(key, layout_.place(static_cast<std::size_t>(slot_[o])), hereValue);
-        if (objectTracked_[o] && !objectAutomata(m, o, false, here, key)) continue;
+        if (tables_.objectTracked[o] && !objectAutomata(m, o, false, here, key)) continue;
         commit(m.drop);
       }
     }
@@ -247,8 +221,8 @@ class JointSearch {
   // Advances every tracked robot whose spec mentions object o; keeps a copy to restore.
   bool advanceObject(std::size_t o) {
     savedQ_ = q_;
-    for (std::size_t t = 0; t < tracked_.size(); ++t) {
-      if (!tracked_[t].objectUse[o]) continue;
+    for (std::size_t t = 0; t < tables_.tracked.size(); ++t) {
+      if (!tables_.tracked[t].objectUse[o]) continue;
       if (!advance(t, cur_, q_)) return false;
     }
     return true;
@@ -256,7 +230,7 @@ class JointSearch {
   void restore() { q_ = savedQ_; }
 
   bool goal(const std::uint64_t* key) const {
-    for (std::size_t t = 0; t < tracked_.size(); ++t)
+    for (std::size_t t = 0; t < tables_.tracked.size(); ++t)
       if (!trackedDfa_[t]->accepting(static_cast<ltl::Dfa::State>(get(key, layout_.automaton(t)))))
         return false;
     return true;
@@ -292,8 +266,7 @@ class JointSearch {
                    std::to_string(KeyLayout::kMaxWords * 64) + ")";
       return res;
     }
-    trackRobots();
-    gatherMovers();
+    tables_ = TaskTables(p_, store_, task_, trackedDfa_, layout_);
     allocate();
     openRoot();
     explore(res);
@@ -320,59 +293,6 @@ class JointSearch {
     layout_ = KeyLayout(p_, task_.active, movable_, automatonBits);
     return layout_.fits() && task_.active.size() < 1024 &&
            p_.workspace.regionCount() < (1u << 20) && p_.objects.size() < (1u << 20);
-  }
-
-  // What the tracked robots' specs mention, and which objects some spec mentions.
-  void trackRobots() {
-    trackedSlot_.assign(p_.robots.size(), -1);
-    for (std::size_t t = 0; t < task_.tracked.size(); ++t) {
-      const RobotId r = task_.tracked[t];
-      trackedSlot_[r.index()] = static_cast<int>(t);
-      TrackedInfo info;
-      info.robot = r;
-      info.atRegion.assign(p_.workspace.regionCount(), 0);
-      info.objectUse.assign(p_.objects.size(), 0);
-      for (ltl::AtomId a : trackedDfa_[t]->atoms()) {
-        const ltl::Atom& atom = store_.atomInfo(a);
-        if (atom.kind == ltl::AtomKind::At)
-          info.atRegion[atom.region.index()] = 1;
-        else
-          info.objectUse[atom.object.index()] = 1;
-      }
-      tracked_.push_back(std::move(info));
-    }
-    objectTracked_.assign(p_.objects.size(), 0);
-    for (const TrackedInfo& info : tracked_)
-      for (std::size_t o = 0; o < p_.objects.size(); ++o)
-        if (info.objectUse[o]) objectTracked_[o] = 1;
-  }
-
-  // One Mover per active robot, with the regions it must avoid.
-  void gatherMovers() {
-    if (!task_.avoid.empty()) {
-      avoidOf_.assign(task_.active.size(),
-                      std::vector<std::uint8_t>(p_.workspace.regionCount(), 0));
-      for (const auto& [robot, region] : task_.avoid)
-        for (std::size_t a = 0; a < task_.active.size(); ++a)
-          if (task_.active[a] == robot) avoidOf_[a][region.index()] = 1;
-    }
-    for (std::size_t a = 0; a < task_.active.size(); ++a) {
-      Mover m;
-      m.robot = task_.active[a].index();
-      m.pos = layout_.robot(a);
-      m.carry = layout_.carry(a);
-      m.tracked = trackedSlot_[m.robot];
-      if (m.tracked >= 0) {
-        const auto& at = tracked_[static_cast<std::size_t>(m.tracked)].atRegion;
-        if (std::find(at.begin(), at.end(), 1) != at.end()) m.atRegion = at.data();
-      }
-      if (!avoidOf_.empty()) m.avoid = avoidOf_[a].data();
-      const Costs& w = p_.robot(task_.active[a]).costs;
-      m.move = w.move;
-      m.pick = w.pick;
-      m.drop = w.drop;
-      movers_.push_back(m);
-    }
   }
 
   // Sizes the batch buffers, the open list (a bucket queue for whole-number costs) and the
@@ -486,11 +406,7 @@ class JointSearch {
 
   KeyLayout layout_;
   std::vector<std::size_t> dfaLimit_;  // per tracked robot: automaton states its field holds
-  std::vector<TrackedInfo> tracked_;
-  std::vector<Mover> movers_;                // per active robot
-  std::vector<std::uint8_t> objectTracked_;  // per object: some tracked spec mentions it
-  std::vector<int> trackedSlot_;             // per robot: its index in tracked_, or -1
-  std::vector<std::vector<std::uint8_t>> avoidOf_;  // per active robot, per region: avoid it
+  TaskTables tables_;
   bool overflow_ = false;
   std::size_t maxStates_ = 0;  // opt_.maxStates, within what 32-bit indices allow
 
