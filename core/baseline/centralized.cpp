@@ -5,6 +5,8 @@
 #include <chrono>
 #include <cmath>
 
+#include "core/search/lower_bound.hpp"
+
 namespace lockstep::core::baseline {
 namespace {
 

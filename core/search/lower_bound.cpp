@@ -82,108 +82,123 @@ struct BoundContext {
   const std::string& rname(RobotId r) const { return p.robot(r).name; }
   std::string region(RegionId r) const { return p.workspace.regionName(r); }
 
+  // The bounds of atom `a` (or of its negation).
   Bound atom(const ltl::Atom& a, bool positive) {
-    const std::size_t ri = robot.index();
-    const Costs& w = p.robot(robot).costs;
-    const RegionId here = s.robotAt[ri];
     switch (a.kind) {
-      case ltl::AtomKind::At: {
-        if (positive) {
-          if (here == a.region) return {0, 0};
-          const double c = robotActive ? d(here, a.region) * w.move : kInf;
-          if (std::isinf(c))
-            explain(rname(robot) + " cannot reach region " + region(a.region) + " from " +
-                    region(here));
-          return {c, c};
-        }
-        if (here != a.region) return {0, 0};
-        const double c = robotActive && !p.workspace.neighbours(here).empty() ? w.move : kInf;
-        if (std::isinf(c)) explain(rname(robot) + " cannot leave region " + region(here));
-        return {c, c};
-      }
-      case ltl::AtomKind::Carry: {
-        const ObjectId held = s.carrying[ri];
-        const std::string& on = p.object(a.object).name;
-        if (positive) {
-          if (held == a.object) return {0, 0};
-          if (!robotActive) {
-            explain(rname(robot) + " must carry " + on + " but may not act");
-            return {kInf, kInf};
-          }
-          // The robot picks the object itself (after putting down what it holds). On the
-          // floor, the object and the robot must also meet: the robot walks to it, or other
-          // robots bring it part of the way (a first one walks to it, picks and drops it, and
-          // the distance left is covered at no less than the cheapest move of anyone). Only
-          // the pick and the drop are the robot's own for certain while others could help.
-          const RegionId at = s.objectAt[a.object.index()];
-          const double fixed = w.pick + (held.valid() ? w.drop : 0.0);
-          double own = fixed, team = fixed;
-          if (at.valid()) {
-            const double walk = d(here, at) * w.move;
-            double firstCarrier = kInf, cheapestMove = w.move;
-            for (RobotId j : active) {
-              if (j == robot) continue;
-              const Costs& wj = p.robot(j).costs;
-              firstCarrier =
-                  std::min(firstCarrier, d(s.robotAt[j.index()], at) * wj.move + wj.pick + wj.drop);
-              cheapestMove = std::min(cheapestMove, wj.move);
-            }
-            const double helped = firstCarrier + d(here, at) * cheapestMove;
-            team += std::min(walk, helped);
-            if (std::isinf(helped)) own += walk;
-          }
-          if (std::isinf(team))
-            explain(rname(robot) + " cannot reach object " + on + " from " + region(here));
-          return {team, own};
-        }
-        if (held != a.object) return {0, 0};
-        const double c = robotActive ? w.drop : kInf;
-        return {c, c};
-      }
-      case ltl::AtomKind::In: {
-        const RegionId at = s.objectAt[a.object.index()];
-        const std::string& on = p.object(a.object).name;
-        double best = kInf;
-        if (positive) {
-          if (at == a.region) return {0, 0};
-          // On the floor: a first robot walks to the object and picks it; the object then
-          // travels to the region, perhaps handed from robot to robot, so its moves cost at
-          // least the cheapest move each, and a last robot drops it.
-          double firstPick = kInf, cheapestMove = kInf, cheapestDrop = kInf;
-          for (RobotId j : active) {
-            const Costs& wj = p.robot(j).costs;
-            const RegionId rj = s.robotAt[j.index()];
-            double c;
-            if (at.valid()) {
-              firstPick = std::min(firstPick, d(rj, at) * wj.move + wj.pick);
-              cheapestMove = std::min(cheapestMove, wj.move);
-              cheapestDrop = std::min(cheapestDrop, wj.drop);
-              continue;
-            }
-            if (s.carrying[j.index()] == a.object) {
-              c = d(rj, a.region) * wj.move + wj.drop;
-            } else {
-              // Carried by someone else: that robot drops it first, then someone brings it.
-              c = wj.pick + wj.drop;
-            }
-            best = std::min(best, c);
-          }
-          if (at.valid()) best = firstPick + d(at, a.region) * cheapestMove + cheapestDrop;
-          if (std::isinf(best))
-            explain("no robot can bring " + on + " to region " + region(a.region));
-          return {best, 0};
-        }
-        if (at != a.region) return {0, 0};
-        for (RobotId j : active) {
-          const Costs& wj = p.robot(j).costs;
-          best = std::min(best, d(s.robotAt[j.index()], at) * wj.move + wj.pick);
-        }
-        if (std::isinf(best))
-          explain("no robot can take " + on + " out of region " + region(a.region));
-        return {best, 0};
-      }
+      case ltl::AtomKind::At:
+        return atAtom(a, positive);
+      case ltl::AtomKind::Carry:
+        return carryAtom(a, positive);
+      case ltl::AtomKind::In:
+        return inAtom(a, positive);
     }
     return {0, 0};
+  }
+
+  // at(r): the robot walks there; !at(r): it steps away.
+  Bound atAtom(const ltl::Atom& a, bool positive) {
+    const Costs& w = p.robot(robot).costs;
+    const RegionId here = s.robotAt[robot.index()];
+    if (positive) {
+      if (here == a.region) return {0, 0};
+      const double c = robotActive ? d(here, a.region) * w.move : kInf;
+      if (std::isinf(c))
+        explain(rname(robot) + " cannot reach region " + region(a.region) + " from " +
+                region(here));
+      return {c, c};
+    }
+    if (here != a.region) return {0, 0};
+    const double c = robotActive && !p.workspace.neighbours(here).empty() ? w.move : kInf;
+    if (std::isinf(c)) explain(rname(robot) + " cannot leave region " + region(here));
+    return {c, c};
+  }
+
+  // carry(o): the robot picks o up; !carry(o): it puts o down.
+  Bound carryAtom(const ltl::Atom& a, bool positive) {
+    const Costs& w = p.robot(robot).costs;
+    const RegionId here = s.robotAt[robot.index()];
+    const ObjectId held = s.carrying[robot.index()];
+    const std::string& on = p.object(a.object).name;
+    if (positive) {
+      if (held == a.object) return {0, 0};
+      if (!robotActive) {
+        explain(rname(robot) + " must carry " + on + " but may not act");
+        return {kInf, kInf};
+      }
+      // The robot picks the object itself (after putting down what it holds). On the
+      // floor, the object and the robot must also meet: the robot walks to it, or other
+      // robots bring it part of the way (a first one walks to it, picks and drops it, and
+      // the distance left is covered at no less than the cheapest move of anyone). Only
+      // the pick and the drop are the robot's own for certain while others could help.
+      const RegionId at = s.objectAt[a.object.index()];
+      const double fixed = w.pick + (held.valid() ? w.drop : 0.0);
+      double own = fixed, team = fixed;
+      if (at.valid()) {
+        const double walk = d(here, at) * w.move;
+        double firstCarrier = kInf, cheapestMove = w.move;
+        for (RobotId j : active) {
+          if (j == robot) continue;
+          const Costs& wj = p.robot(j).costs;
+          firstCarrier =
+              std::min(firstCarrier, d(s.robotAt[j.index()], at) * wj.move + wj.pick + wj.drop);
+          cheapestMove = std::min(cheapestMove, wj.move);
+        }
+        const double helped = firstCarrier + d(here, at) * cheapestMove;
+        team += std::min(walk, helped);
+        if (std::isinf(helped)) own += walk;
+      }
+      if (std::isinf(team))
+        explain(rname(robot) + " cannot reach object " + on + " from " + region(here));
+      return {team, own};
+    }
+    if (held != a.object) return {0, 0};
+    const double c = robotActive ? w.drop : kInf;
+    return {c, c};
+  }
+
+  // in(o, r): someone brings o to r; !in(o, r): someone takes it away. None of it is the
+  // robot's own for certain.
+  Bound inAtom(const ltl::Atom& a, bool positive) {
+    const RegionId at = s.objectAt[a.object.index()];
+    const std::string& on = p.object(a.object).name;
+    double best = kInf;
+    if (positive) {
+      if (at == a.region) return {0, 0};
+      // On the floor: a first robot walks to the object and picks it; the object then
+      // travels to the region, perhaps handed from robot to robot, so its moves cost at
+      // least the cheapest move each, and a last robot drops it.
+      double firstPick = kInf, cheapestMove = kInf, cheapestDrop = kInf;
+      for (RobotId j : active) {
+        const Costs& wj = p.robot(j).costs;
+        const RegionId rj = s.robotAt[j.index()];
+        double c;
+        if (at.valid()) {
+          firstPick = std::min(firstPick, d(rj, at) * wj.move + wj.pick);
+          cheapestMove = std::min(cheapestMove, wj.move);
+          cheapestDrop = std::min(cheapestDrop, wj.drop);
+          continue;
+        }
+        if (s.carrying[j.index()] == a.object) {
+          c = d(rj, a.region) * wj.move + wj.drop;
+        } else {
+          // Carried by someone else: that robot drops it first, then someone brings it.
+          c = wj.pick + wj.drop;
+        }
+        best = std::min(best, c);
+      }
+      if (at.valid()) best = firstPick + d(at, a.region) * cheapestMove + cheapestDrop;
+      if (std::isinf(best))
+        explain("no robot can bring " + on + " to region " + region(a.region));
+      return {best, 0};
+    }
+    if (at != a.region) return {0, 0};
+    for (RobotId j : active) {
+      const Costs& wj = p.robot(j).costs;
+      best = std::min(best, d(s.robotAt[j.index()], at) * wj.move + wj.pick);
+    }
+    if (std::isinf(best))
+      explain("no robot can take " + on + " out of region " + region(a.region));
+    return {best, 0};
   }
 
   // Cost attributable to object `o` that making atom `a` (or its negation) true requires.
@@ -248,11 +263,12 @@ struct ObjectCost : CostFold {
   double atom(const ltl::Atom& a, bool positive) const { return c.objectAtom(a, positive, object); }
 };
 
-// `F (a & F g)`: once the anchor atom `a` first becomes true the robot stands in a known
-// region L, and g must hold from then on, so the costs before and after add up:
-// bound(a) + bound(g from L). Used when g only mentions the robot's own `at` atoms and L is
-// certain: `at(L)`, or `in(o, L)` / `carry(o)` when this robot is the only one acting (it
-// must make the drop or the pick itself).
+// The bound of `F f` or `h U f` given f's bound b: b, or more when f is a conjunction
+// `a & F g & ...` with an atom a. Once a first becomes true the robot stands in a known region
+// L, and g must hold from then on, so the costs before and after add up: bound(a) + bound(g
+// from L). Used when g only mentions the robot's own `at` atoms and L is certain: `at(L)`, or
+// `in(o, L)` / `carry(o)` when this robot is the only one acting (it must make the drop or the
+// pick itself).
 Bound BoundContext::eventually(ltl::FormulaId f, Bound b) {
   if (store.op(f) != ltl::Op::And || !robotActive) return b;
   const bool alone = active.size() == 1;

@@ -4,6 +4,7 @@
 
 #include "core/baseline/centralized.hpp"
 #include "core/search/joint_search.hpp"
+#include "core/search/lower_bound.hpp"
 #include "maps/generator.hpp"
 #include "maps/map_loader.hpp"
 #include "maps/scenario_loader.hpp"
