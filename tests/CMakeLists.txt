@@ -24,6 +24,7 @@ add_executable(core_tests
   core/decentralized_test.cpp
   core/closed_loop_test.cpp
   core/state_table_test.cpp
+  core/key_layout_test.cpp
 )
 target_link_libraries(core_tests PRIVATE lockstep_test_support GTest::gtest_main lockstep_warnings)
 gtest_discover_tests(core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
