@@ -262,7 +262,8 @@ class JointSearch {
       res.reason = "the joint state of " + std::to_string(task_.active.size()) + " robots and " +
                    std::to_string(p_.objects.size()) + " objects on " +
                    std::to_string(p_.workspace.regionCount()) + " regions needs " +
-                   std::to_string(layout_.bits()) + " bits, more than the exact planner supports (" +
+                   std::to_string(layout_.bits()) +
+                   " bits, more than the exact planner supports (" +
                    std::to_string(KeyLayout::kMaxWords * 64) + ")";
       return res;
     }

@@ -74,7 +74,8 @@ class KeyLayout {
       robot_.push_back(field(regionBits));
       carry_.push_back(field(bitsFor(problem.objects.size() + 1)));
     }
-    for (std::size_t k = 0; k < movable_.size(); ++k) place_.push_back(field(bitsFor(regions_ + 1)));
+    for (std::size_t k = 0; k < movable_.size(); ++k)
+      place_.push_back(field(bitsFor(regions_ + 1)));
     for (unsigned bits : automatonBits) automaton_.push_back(field(bits));
     words_ = word + 1;
   }
@@ -121,7 +122,8 @@ class KeyLayout {
     }
     for (std::size_t k = 0; k < movable_.size(); ++k) {
       const auto v = get(key, place_[k]);
-      s.objectAt[movable_[k]] = v == regions_ ? RegionId() : RegionId(static_cast<RegionId::Rep>(v));
+      s.objectAt[movable_[k]] =
+          v == regions_ ? RegionId() : RegionId(static_cast<RegionId::Rep>(v));
     }
     for (std::size_t t = 0; t < q.size(); ++t)
       q[t] = static_cast<ltl::Dfa::State>(get(key, automaton_[t]));

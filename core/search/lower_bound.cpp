@@ -187,8 +187,7 @@ struct BoundContext {
         best = std::min(best, c);
       }
       if (at.valid()) best = firstPick + d(at, a.region) * cheapestMove + cheapestDrop;
-      if (std::isinf(best))
-        explain("no robot can bring " + on + " to region " + region(a.region));
+      if (std::isinf(best)) explain("no robot can bring " + on + " to region " + region(a.region));
       return {best, 0};
     }
     if (at != a.region) return {0, 0};
@@ -196,8 +195,7 @@ struct BoundContext {
       const Costs& wj = p.robot(j).costs;
       best = std::min(best, d(s.robotAt[j.index()], at) * wj.move + wj.pick);
     }
-    if (std::isinf(best))
-      explain("no robot can take " + on + " out of region " + region(a.region));
+    if (std::isinf(best)) explain("no robot can take " + on + " out of region " + region(a.region));
     return {best, 0};
   }
 

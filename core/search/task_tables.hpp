@@ -32,7 +32,7 @@ struct TaskTables {
     int tracked = -1;       ///< its index in `tracked`, or -1
     /// Per region: its spec mentions at(region); null when it mentions no region.
     const std::uint8_t* atRegion = nullptr;
-    const std::uint8_t* avoid = nullptr;  ///< per region: it may not enter; null: none
+    const std::uint8_t* avoid = nullptr;        ///< per region: it may not enter; null: none
     double move = 0.0, pick = 0.0, drop = 0.0;  ///< its action costs
   };
 

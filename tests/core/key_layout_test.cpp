@@ -86,11 +86,11 @@ TEST(KeyLayout, StepReadsTheActionBetweenTwoKeys) {
   core::TeamState s = core::TeamState::initial(p);
   const core::Event events[] = {
       {robot(0), core::ActionKind::Move, s.robotAt[0], core::RegionId::fromIndex(1), {}},
-      {robot(0), core::ActionKind::Pick, core::RegionId::fromIndex(1),
-       core::RegionId::fromIndex(1), core::ObjectId::fromIndex(0)},
+      {robot(0), core::ActionKind::Pick, core::RegionId::fromIndex(1), core::RegionId::fromIndex(1),
+       core::ObjectId::fromIndex(0)},
       {robot(2), core::ActionKind::Move, s.robotAt[2], core::RegionId::fromIndex(13), {}},
-      {robot(0), core::ActionKind::Drop, core::RegionId::fromIndex(1),
-       core::RegionId::fromIndex(1), core::ObjectId::fromIndex(0)},
+      {robot(0), core::ActionKind::Drop, core::RegionId::fromIndex(1), core::RegionId::fromIndex(1),
+       core::ObjectId::fromIndex(0)},
   };
   std::vector<std::uint64_t> before(layout.words()), after(layout.words());
   for (const core::Event& e : events) {
