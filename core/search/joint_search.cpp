@@ -4,6 +4,7 @@
 #include <cassert>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "core/search/key_layout.hpp"
 #include "core/search/open_list.hpp"
@@ -33,8 +34,7 @@ class JointSearch {
         dfaOf_(std::move(dfaOf)),
         task_(task),
         opt_(opt),
-        ownDist_(p.workspace),
-        dist_(task.distances ? *task.distances : ownDist_),
+        dist_(task.distances ? *task.distances : ownDist_.emplace(p.workspace)),
         trackedDfa_(automataOf(dfaOf_, task.tracked)),
         heuristic_(p, store, task.active, dist_, task.tracked, trackedDfa_),
         movable_(movableObjects(p, task)) {
@@ -260,11 +260,12 @@ class JointSearch {
     if (!planLayout()) {
       res.status = SearchStatus::Unsupported;
       res.reason = "the joint state of " + std::to_string(task_.active.size()) + " robots and " +
-                   std::to_string(p_.objects.size()) + " objects on " +
+                   std::to_string(movable_.size()) + " movable objects on " +
                    std::to_string(p_.workspace.regionCount()) + " regions needs " +
-                   std::to_string(layout_.bits()) +
-                   " bits, more than the exact planner supports (" +
-                   std::to_string(KeyLayout::kMaxWords * 64) + ")";
+                   std::to_string(layout_.bits()) + " bits in " + std::to_string(layout_.words()) +
+                   " words of 64 (a field does not straddle two words), more than the " +
+                   std::to_string(KeyLayout::kMaxWords) +
+                   " words the exact planner packs a state into";
       return res;
     }
     tables_ = TaskTables(p_, store_, task_, trackedDfa_, layout_);
@@ -283,7 +284,7 @@ class JointSearch {
     return res;
   }
 
-  // Lays out the packed key; false when the joint state does not fit it (or the indices).
+  // Lays out the packed key; false when the joint state does not fit it.
   bool planLayout() {
     std::vector<unsigned> automatonBits;
     for (const ltl::Dfa* d : trackedDfa_) {
@@ -292,8 +293,7 @@ class JointSearch {
       automatonBits.push_back(bits);
     }
     layout_ = KeyLayout(p_, task_.active, movable_, automatonBits);
-    return layout_.fits() && task_.active.size() < 1024 &&
-           p_.workspace.regionCount() < (1u << 20) && p_.objects.size() < (1u << 20);
+    return layout_.fits();
   }
 
   // Sizes the batch buffers, the open list (a bucket queue for whole-number costs) and the
@@ -398,7 +398,7 @@ class JointSearch {
   std::vector<ltl::Dfa*> dfaOf_;  // per robot of the problem; null for those without one
   const SearchTask& task_;
   SearchOptions opt_;
-  DistanceCache ownDist_;
+  std::optional<DistanceCache> ownDist_;  // when the task brings no distance tables
   DistanceCache& dist_;
   std::vector<const ltl::Dfa*> trackedDfa_;  // per tracked robot
   JointHeuristic heuristic_;
