@@ -244,7 +244,7 @@ class StateTable {
       if (a[w] != b[w]) return false;
     return true;
   }
-  void grow() {
+  [[gnu::noinline]] void grow() {
     const unsigned bits = 33 - shift_;
     assert(bits <= 32 && "at most 2^32 slots");
     Array<std::uint64_t> old(std::size_t{1} << bits, kEmpty);
