@@ -10,6 +10,8 @@ add_library(lockstep_core
   io/json_writer.cpp
   search/huge_page_allocator.cpp
   search/joint_search.cpp
+  search/lower_bound.cpp
+  search/task_tables.cpp
   baseline/centralized.cpp
   plan/robot_plan.cpp
   coord/ordering.cpp

@@ -32,6 +32,7 @@ add_executable(core_tests
   core/closed_loop_test.cpp
   core/state_table_test.cpp
   core/run_replay_test.cpp
+  core/key_layout_test.cpp
   core/big_map_test.cpp
   core/planner_fuzz_test.cpp
   core/planner_findings_test.cpp

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/model/run_replay.hpp"
+#include "core/search/lower_bound.hpp"
 
 namespace lockstep::core::baseline {
 namespace {
