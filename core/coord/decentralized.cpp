@@ -129,62 +129,73 @@ class Executor {
   }
 
   // Applies the disturbances due after the events so far; true when the team must reorder.
+  // The disturbances due at one count happen together (as the run's replay has it): robots
+  // that leave put down what they still carry after all of them, as their last events.
   bool disturb() {
     bool changed = false;
     while (nextDisturbance_ < p_.disturbances.size() &&
            p_.disturbances[nextDisturbance_].after <= events_.size()) {
-      const Disturbance& d = p_.disturbances[nextDisturbance_++];
-      applyDisturbance(world_, d);
-      if (physical_) physical_->disturbed(d, world_);
-      changed = true;
-      switch (d.kind) {
-        case Disturbance::Kind::Leave: {
-          RobotAgent* a = agents_[d.robot.index()].get();
-          const ObjectId held = world_.carrying[d.robot.index()];
-          if (held.valid()) {
-            // The leaving robot puts down what it carries, in its region.
-            const RegionId here = world_.robotAt[d.robot.index()];
-            Event drop{d.robot, ActionKind::Drop, here, here, held};
-            [[maybe_unused]] auto err = applyEvent(p_, world_, drop);
-            assert(!err && "a robot can always put down what it carries");
-            events_.push_back(drop);
-            Message m;
-            m.kind = Message::Kind::Transition;
-            m.from = d.robot;
-            m.event = drop;
-            bus_.publish(std::move(m));
-          }
-          world_.present[d.robot.index()] = 0;
-          if (a) a->leave();
-          bus_.flush();
-          if (a) retiredExpanded_ += a->statesExpanded();
-          agents_[d.robot.index()].reset();
-          break;
-        }
-        case Disturbance::Kind::Join: {
-          addAgent(d.robot);
-          Message m;
-          m.kind = Message::Kind::Joined;
-          m.from = d.robot;
-          m.region = world_.robotAt[d.robot.index()];
-          bus_.publish(std::move(m));
-          bus_.flush();
-          agents_[d.robot.index()]->plan();
-          break;
-        }
-        case Disturbance::Kind::Displace: {
-          Message m;
-          m.kind = Message::Kind::Displaced;
-          m.object = d.object;
-          m.region = d.to;
-          bus_.publish(std::move(m));
-          bus_.flush();
-          break;
-        }
+      std::vector<RobotId> leaving;
+      const std::size_t due = events_.size();
+      while (nextDisturbance_ < p_.disturbances.size() &&
+             p_.disturbances[nextDisturbance_].after <= due) {
+        const Disturbance& d = p_.disturbances[nextDisturbance_++];
+        applyDisturbance(world_, d);
+        if (physical_) physical_->disturbed(d, world_);
+        changed = true;
+        if (d.kind == Disturbance::Kind::Leave)
+          leaving.push_back(d.robot);
+        else
+          announce(d);
+        bus_.flush();
       }
-      bus_.flush();
+      for (RobotId r : leaving) leave(r);
     }
     return changed;
+  }
+
+  // A robot leaves: it puts down what it carries in its region, and its agent is gone.
+  void leave(RobotId robot) {
+    RobotAgent* a = agents_[robot.index()].get();
+    const ObjectId held = world_.carrying[robot.index()];
+    if (held.valid()) {
+      const RegionId here = world_.robotAt[robot.index()];
+      Event drop{robot, ActionKind::Drop, here, here, held};
+      [[maybe_unused]] auto err = applyEvent(p_, world_, drop);
+      assert(!err && "a robot can always put down what it carries");
+      events_.push_back(drop);
+      Message m;
+      m.kind = Message::Kind::Transition;
+      m.from = robot;
+      m.event = drop;
+      bus_.publish(std::move(m));
+    }
+    world_.present[robot.index()] = 0;
+    if (a) a->leave();
+    bus_.flush();
+    if (a) retiredExpanded_ += a->statesExpanded();
+    agents_[robot.index()].reset();
+    bus_.flush();
+  }
+
+  // Tells the team of a robot that joined or an object displaced.
+  void announce(const Disturbance& d) {
+    Message m;
+    if (d.kind == Disturbance::Kind::Join) {
+      addAgent(d.robot);
+      m.kind = Message::Kind::Joined;
+      m.from = d.robot;
+      m.region = world_.robotAt[d.robot.index()];
+      bus_.publish(std::move(m));
+      bus_.flush();
+      agents_[d.robot.index()]->plan();
+      return;
+    }
+    m.kind = Message::Kind::Displaced;
+    m.object = d.object;
+    m.region = d.to;
+    bus_.publish(std::move(m));
+    bus_.flush();
   }
 
   bool allDone() const {
