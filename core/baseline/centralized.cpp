@@ -43,10 +43,12 @@ std::string quickInfeasibility(const Problem& p, const RunReplay& a, RobotId r,
   return {};
 }
 
+// A search from the replay's state; `dist` is shared by the searches of one plan.
 search::SearchTask task(const RunReplay& a, std::vector<RobotId> active,
-                        std::vector<RobotId> tracked) {
+                        std::vector<RobotId> tracked, DistanceCache& dist) {
   search::SearchTask t;
   t.start = a.state();
+  t.distances = &dist;
   t.active = std::move(active);
   t.tracked = std::move(tracked);
   for (RobotId r : t.tracked) t.dfaStart.push_back(a.automaton(r));
@@ -103,9 +105,8 @@ PlanResult planCentralized(const Problem& p, const search::SearchOptions& option
       return fail(why);
   }
 
-  search::SearchTask all = task(a, everyone, everyone);
-  all.distances = &dist;
-  search::SearchResult sr = search::searchJoint(p, a.store(), a.dfas(), all, options);
+  search::SearchResult sr =
+      search::searchJoint(p, a.store(), a.dfas(), task(a, everyone, everyone, dist), options);
   res.statesExpanded = sr.stats.expanded;
   res.statesStored = sr.stats.stored;
   if (sr.status == search::SearchStatus::Found) {
@@ -121,9 +122,8 @@ PlanResult planCentralized(const Problem& p, const search::SearchOptions& option
   for (RobotId r : everyone) {
     search::SearchOptions small = options;
     small.maxStates = std::min<std::size_t>(options.maxStates, 2'000'000);
-    search::SearchTask alone = task(a, everyone, {r});
-    alone.distances = &dist;
-    search::SearchResult one = search::searchJoint(p, a.store(), a.dfas(), alone, small);
+    search::SearchResult one =
+        search::searchJoint(p, a.store(), a.dfas(), task(a, everyone, {r}, dist), small);
     if (one.status == search::SearchStatus::Exhausted) {
       return fail("the spec of " + p.robot(r).name +
                   " cannot be satisfied by any run of the team (" + one.reason + ")");
@@ -153,14 +153,13 @@ PlanResult planSelfish(const Problem& p, const search::SearchOptions& options) {
                   (i > 0 ? " (after the earlier robots' runs, acting alone)" : " (acting alone)"));
     // Alone, a robot has no reason to touch objects its spec does not mention: only those are
     // part of its search (exact for the robot's own optimum, and small on big maps).
-    search::SearchTask t = task(a, alone, alone);
+    search::SearchTask t = task(a, alone, alone, dist);
     for (ltl::AtomId atom : a.dfa(r).atoms())
       if (a.store().atomInfo(atom).kind != ltl::AtomKind::At)
         t.movable.push_back(a.store().atomInfo(atom).object);
     std::sort(t.movable.begin(), t.movable.end());
     t.movable.erase(std::unique(t.movable.begin(), t.movable.end()), t.movable.end());
     t.restrictObjects = true;
-    t.distances = &dist;
     search::SearchResult sr = search::searchJoint(p, a.store(), a.dfas(), t, options);
     res.statesExpanded += sr.stats.expanded;
     res.statesStored += sr.stats.stored;
