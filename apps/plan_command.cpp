@@ -1,5 +1,7 @@
 // `lockstep plan SCENARIO [options]`
 #include <algorithm>
+#include <chrono>
+#include <cstdint>
 #include <fstream>
 #include <iostream>
 #include <limits>
@@ -32,6 +34,10 @@ constexpr const char* kPlanOptions =
   --max-states N     bound on the states one search may store (default 10000000 for
                      centralized and selfish, 2000000 per search for decentralized)
   --no-heuristic     search with Dijkstra instead of A* (same optimum, for comparison)
+  --time-limit S     stop planning after S seconds of wall time: the reason says so, the run
+                     found so far is printed, exit status 1
+  --memory-limit MB  stop a search that holds more than MB MiB of joint states (each
+                     search of the decentralized agents on its own), same outcome
   -h, --help         show this help
 
 Exit status: 0 every spec satisfied, 1 no satisfying run found (the JSON says why in
@@ -56,6 +62,7 @@ struct PlanArgs {
   bool json = false;
   std::string tracePath;
   PlannerOptions options;
+  double timeLimitSeconds = 0.0;  // 0: none
 };
 
 OptionParser planParser(PlanArgs& a) {
@@ -78,6 +85,14 @@ OptionParser planParser(PlanArgs& a) {
                         [&a](long long n) {
                           a.options.search.maxStates = static_cast<std::size_t>(n);
                           a.options.decentralized.search.maxStates = a.options.search.maxStates;
+                        }),
+          numberOption("--time-limit", 0.001, "seconds (at least 0.001)",
+                       [&a](double s) { a.timeLimitSeconds = s; }),
+          integerOption("--memory-limit", 1, std::int64_t{1} << 40 >> 20, "whole MiB",
+                        QuoteValue::Yes,
+                        [&a](long long mb) {
+                          a.options.search.maxBytes = static_cast<std::size_t>(mb) << 20;
+                          a.options.decentralized.search.maxBytes = a.options.search.maxBytes;
                         }),
           integerOption(
               "--horizon", 1, kMax, positive, QuoteValue::Yes,
@@ -112,6 +127,12 @@ ExitCode runPlan(const std::vector<std::string>& args) {
     std::ofstream traceFile;
     if (!a.tracePath.empty() && !openTrace(a.tracePath, traceFile, a.options.decentralized))
       return usageError("cannot write the trace file '" + a.tracePath + "'", planHelp());
+    if (a.timeLimitSeconds > 0.0) {
+      const auto deadline = std::chrono::steady_clock::now() +
+                            std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                std::chrono::duration<double>(a.timeLimitSeconds));
+      a.options.search.deadline = a.options.decentralized.search.deadline = deadline;
+    }
     const core::PlanResult result = a.planner->run(problem, a.options);
     std::cout << (a.json ? planJson(problem, result) : planText(problem, result));
     return successIf(result.satisfied);

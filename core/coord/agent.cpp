@@ -330,6 +330,7 @@ bool RobotAgent::execute(const std::vector<ltl::Atom>& goals, const ActFn& act) 
       // A run for the goals alone, when the spec needs others too: never one that breaks it.
       o = searchRun(problem_, store_, self_, view_, dist_, {goals, store_.trueF(), avoid},
                     config_.search, expanded_);
+      limit_ = o.limit;
       if (o.found && breaksSpec(o.events)) {
         o = GoalRun{};
         breaksSpec_ = true;
@@ -349,8 +350,9 @@ bool RobotAgent::execute(const std::vector<ltl::Atom>& goals, const ActFn& act) 
       std::string what;
       for (const ltl::Atom& g : goals) what += (what.empty() ? "" : " and ") + problem_.atomText(g);
       fail(problem_.robot(self_).name + " cannot make " + what +
-           (breaksSpec_ ? " true alone without breaking its spec, and no one helps"
-                        : " true from where it is"));
+           (breaksSpec_    ? " true alone without breaking its spec, and no one helps"
+            : limit_.empty() ? " true from where it is"
+                             : " true: " + limit_));
       return false;
     }
     case RunExecution::Step::Kind::Empty:

@@ -115,6 +115,7 @@ class RobotAgent final : public Endpoint {
   ltl::FormulaStore store_;
   ltl::Dfa dfa_;
   bool breaksSpec_ = false;  // the last run for the goals alone was refused: it broke the spec
+  std::string limit_;        // the limit that stopped the last search for the goals alone, or ""
   ltl::Dfa::State q_ = ltl::Dfa::kInitial, qBefore_ = ltl::Dfa::kInitial;
   TeamState view_;
   std::unique_ptr<DistanceCache> ownDist_;  // when config_.distances is null

@@ -221,6 +221,9 @@ class Executor {
     if (physical_ && opt_.maxRounds == 0) maxRounds *= p_.robots.size() + 1;
     std::size_t stalls = 0;
     for (std::size_t round = 0; round < maxRounds; ++round) {
+      if (std::chrono::steady_clock::now() >= opt_.search.deadline)
+        return "the time limit was reached after " + std::to_string(events_.size()) +
+               " events (--time-limit)";
       if (auto why = failure()) return *why;
       const bool moving = physical_ && physical_->busy();
       if (allDone() && !moving && nextDisturbance_ >= p_.disturbances.size()) return {};

@@ -41,6 +41,7 @@ GoalRun searchRun(const Problem& problem, ltl::FormulaStore& store, RobotId self
   if (want.avoid.valid()) task.avoid.push_back({self, want.avoid});
   search::SearchResult r = search::searchRobot(problem, store, dfa, task, options);
   expanded += r.stats.expanded;
+  if (r.status == search::SearchStatus::LimitReached) out.limit = r.reason;
   if (r.status != search::SearchStatus::Found) return out;
   out.found = true;
   out.objects = movable;

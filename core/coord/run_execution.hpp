@@ -22,6 +22,7 @@ struct GoalRun {
   double cost = 0.0;
   std::vector<Event> events;
   std::vector<ObjectId> objects;  ///< the objects the run may touch (sorted)
+  std::string limit;              ///< when not found: the search's limit that stopped it, or ""
 };
 
 /// What a robot's run must achieve.

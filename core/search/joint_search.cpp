@@ -343,8 +343,22 @@ class JointSearch {
   // slightly out of order is safe (a state whose cost improves later is reopened); a goal is
   // accepted only when it is the first of its batch, i.e. the minimum of the open list, which
   // keeps the result optimal.
+  // Why the search must stop at the options' memory or time bound, or "".
+  std::string overLimits() const {
+    const std::size_t bytes = table_.bytes() + open_.bytes();
+    if (opt_.maxBytes != 0 && bytes > opt_.maxBytes)
+      return "the search stopped at the memory limit: " + std::to_string(bytes >> 20) +
+             " MiB held by " + std::to_string(table_.size()) +
+             " joint states (--memory-limit " + std::to_string(opt_.maxBytes >> 20) + ")";
+    if (std::chrono::steady_clock::now() >= opt_.deadline)
+      return "the search stopped at the time limit after storing " +
+             std::to_string(table_.size()) + " joint states (--time-limit)";
+    return {};
+  }
+
   void explore(SearchResult& res) {
     std::uint32_t batch[kBatch];
+    std::size_t batches = 0;
     while (!open_.empty()) {
       open_.peek(kBatch, [this](std::uint32_t i) { table_.prefetchState(i); });
       std::size_t n = 0;
@@ -382,6 +396,13 @@ class JointSearch {
                                : "the search stopped after storing " +
                                      std::to_string(table_.size()) + " joint states (--max-states)";
         break;
+      }
+      if (++batches % 32 == 0) {
+        if (const std::string why = overLimits(); !why.empty()) {
+          res.status = SearchStatus::LimitReached;
+          res.reason = why;
+          break;
+        }
       }
     }
   }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <chrono>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -17,6 +18,11 @@ struct SearchOptions {
   std::size_t maxStates = 10'000'000;
   /// A* with the admissible heuristic (true) or plain Dijkstra (false); both are exact.
   bool useHeuristic = true;
+  /// Stop (status LimitReached) once the search holds more than this many bytes (state table,
+  /// hash index and open list); 0: no bound.
+  std::size_t maxBytes = 0;
+  /// Stop (status LimitReached) at this time; the default never comes.
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
 };
 
 /// Default options: 10 million states, heuristic on.

@@ -341,4 +341,39 @@ TEST(Cli, HelpNamesEveryCommand) {
   }
 }
 
+// Three robots and one object on 24 cells: a plain Dijkstra search stores about three million
+// joint states before it finds the optimum (29), far past a millisecond and a MiB.
+void writeHardScenario(const std::filesystem::path& f) {
+  std::ofstream(f) << R"yaml(map: {grid: "..#..\n.....\n.....\n.....\n....."}
+robots:
+  - {name: r1, start: p12, spec: "(F at(p11) | F at(p4)) & F (in(o1, p4) & F at(p18))", costs: {move: 3}}
+  - {name: r2, start: p17, spec: "F (in(o1, p9) & F at(p23))", costs: {pick: 2}}
+  - {name: r3, start: p25, spec: "F carry(o1) & !carry(o1) U carry(o1)", costs: {drop: 2}}
+objects:
+  - {name: o1, start: p22}
+)yaml";
+}
+
+TEST(Cli, PlanStopsAtItsTimeLimitWithAReasonAndExitOne) {
+  const auto f = std::filesystem::temp_directory_path() / "lockstep-cli-hard.yaml";
+  writeHardScenario(f);
+  const std::string common = "plan " + f.string() + " --planner centralized --no-heuristic " +
+                             "--max-states 100000000 --json";
+  const CliRun r = run(common + " --time-limit 0.001");
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("\"satisfied\": false"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("the search stopped at the time limit after storing"), std::string::npos)
+      << r.out;
+  const CliRun m = run(common + " --memory-limit 1");
+  EXPECT_EQ(m.status, 1) << m.out;
+  EXPECT_NE(m.out.find("the search stopped at the memory limit: 1 MiB held by"),
+            std::string::npos)
+      << m.out;
+  const CliRun zero = run(common + " --time-limit 0");
+  EXPECT_EQ(zero.status, 2);
+  EXPECT_NE(zero.out.find("lockstep: error: --time-limit needs seconds (at least 0.001), not '0'"),
+            std::string::npos)
+      << zero.out;
+}
+
 }  // namespace

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <chrono>
+
 #include <algorithm>
 #include <filesystem>
 
@@ -164,6 +166,15 @@ objects:
   const auto r = planDecentralized(p);
   EXPECT_FALSE(r.satisfied);
   EXPECT_NE(r.reason.find("r1"), std::string::npos) << r.reason;
+}
+
+TEST(Decentralized, StopsAtItsDeadlineWithAReason) {
+  const auto p = maps::loadScenario(testing::libraryFile("example-2.yaml"));
+  core::coord::DecentralizedOptions opt = core::coord::defaultDecentralizedOptions();
+  opt.search.deadline = std::chrono::steady_clock::now();
+  const auto r = planDecentralized(p, opt);
+  EXPECT_FALSE(r.satisfied);
+  EXPECT_EQ(r.reason, "the time limit was reached after 0 events (--time-limit)");
 }
 
 }  // namespace
