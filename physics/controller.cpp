@@ -24,7 +24,7 @@ Vec laneTarget(const core::Workspace& ws, core::RegionId from, core::RegionId to
 }
 
 double sideOffset(const core::Workspace& ws, double radius, double wanted) {
-  const double room = 0.5 - radius / ws.cellSize() - 0.02;
+  const double room = 0.5 - radius / ws.cellSize() - core::kCellMarginFraction;
   return std::max(0.0, std::min(wanted, room));
 }
 

@@ -27,8 +27,8 @@ struct PhysicsParams {
 };
 
 /// Room (a fraction of the cell size) the physics layer keeps between a robot's disc and the
-/// side of its cell when it picks a lane (physics::sideOffset, physics/controller.cpp: must stay
-/// equal to the 0.02 there). A disc of radius r fits a cell of s metres when
+/// side of its cell when it picks a lane (physics::sideOffset uses it). A disc of radius r fits a
+/// cell of s metres when
 /// r <= s * (0.5 - kCellMarginFraction); the scenario loader enforces it.
 inline constexpr double kCellMarginFraction = 0.02;
 
