@@ -45,9 +45,7 @@ SceneState SampledMotion::at(double t) const {
   if (i + 1 < keys_.size() && keys_[i + 1].time > keys_[i].time) {
     const SceneState& b = keys_[i + 1];
     const double f = std::clamp((t - keys_[i].time) / (b.time - keys_[i].time), 0.0, 1.0);
-    auto lerp = [&](Eigen::Vector2d& a, const Eigen::Vector2d& c) {
-      a = a + (c - a) * f;
-    };
+    auto lerp = [&](Eigen::Vector2d& a, const Eigen::Vector2d& c) { a = a + (c - a) * f; };
     for (std::size_t r = 0; r < out.robotAt.size(); ++r) lerp(out.robotAt[r], b.robotAt[r]);
     for (std::size_t o = 0; o < out.objectAt.size(); ++o)
       if (out.holder[o] == b.holder[o]) lerp(out.objectAt[o], b.objectAt[o]);

@@ -11,13 +11,13 @@ namespace lockstep::render {
 
 /// What one frame shows, in world coordinates (metres, x right, y up).
 struct SceneState {
-  double time = 0.0;                                ///< seconds, for the header
-  double cost = 0.0;                                ///< team cost so far
-  std::vector<Eigen::Vector2d> robotAt;             ///< per robot of the problem
-  std::vector<std::uint8_t> robotPresent;           ///< per robot: drawn when non-zero
-  std::vector<std::uint8_t> robotSatisfied;         ///< per robot: its spec holds
-  std::vector<Eigen::Vector2d> objectAt;            ///< per object
-  std::vector<int> holder;                          ///< per object: robot index, or -1
+  double time = 0.0;                         ///< seconds, for the header
+  double cost = 0.0;                         ///< team cost so far
+  std::vector<Eigen::Vector2d> robotAt;      ///< per robot of the problem
+  std::vector<std::uint8_t> robotPresent;    ///< per robot: drawn when non-zero
+  std::vector<std::uint8_t> robotSatisfied;  ///< per robot: its spec holds
+  std::vector<Eigen::Vector2d> objectAt;     ///< per object
+  std::vector<int> holder;                   ///< per object: robot index, or -1
 };
 
 /// How a scene is laid out.

@@ -137,8 +137,8 @@ bool RobotAgent::mayStart(const plan::Action& a, bool ignoreHolder) {
   }
   const RobotId h = view_.holder(a.object);
   if (h.valid() && h != self_ && !ignoreHolder) {
-    waiting_ = "waits for " + problem_.robot(h).name + " to put down " +
-               problem_.object(a.object).name;
+    waiting_ =
+        "waits for " + problem_.robot(h).name + " to put down " + problem_.object(a.object).name;
     return false;
   }
   return true;
@@ -350,7 +350,7 @@ bool RobotAgent::execute(const std::vector<ltl::Atom>& goals, const ActFn& act) 
       std::string what;
       for (const ltl::Atom& g : goals) what += (what.empty() ? "" : " and ") + problem_.atomText(g);
       fail(problem_.robot(self_).name + " cannot make " + what +
-           (breaksSpec_    ? " true alone without breaking its spec, and no one helps"
+           (breaksSpec_      ? " true alone without breaking its spec, and no one helps"
             : limit_.empty() ? " true from where it is"
                              : " true: " + limit_));
       return false;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/base/ids.hpp"
 #include "core/coord/agent_config.hpp"
 #include "core/coord/agent_context.hpp"
 #include "core/coord/bus.hpp"
@@ -14,7 +15,6 @@
 #include "core/coord/ordering_rounds.hpp"
 #include "core/coord/run_execution.hpp"
 #include "core/ltl/dfa.hpp"
-#include "core/base/ids.hpp"
 #include "core/model/problem.hpp"
 #include "core/model/run.hpp"
 #include "core/plan/robot_plan.hpp"
@@ -105,7 +105,7 @@ class RobotAgent final : public Endpoint {
   void took(const Event& e);       // an own event took effect
   // Whether carrying out `run` (own events) from the current view kills the automaton.
   bool breaksSpec(const std::vector<Event>& run);
-  void abandonHelp();              // tells every requester its help is off, and drops it
+  void abandonHelp();  // tells every requester its help is off, and drops it
   void fail(std::string why);
   [[nodiscard]] std::vector<ObjectId> currentLocks() const;
 

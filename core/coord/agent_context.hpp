@@ -2,10 +2,10 @@
 
 #include <cstdint>
 
+#include "core/base/ids.hpp"
 #include "core/coord/agent_config.hpp"
 #include "core/coord/bus.hpp"
 #include "core/coord/messages.hpp"
-#include "core/base/ids.hpp"
 #include "core/model/problem.hpp"
 #include "core/model/run.hpp"
 #include "core/model/workspace.hpp"

@@ -148,9 +148,9 @@ void HelpProtocol::offerBesidesOwn(const Message& m, const plan::Action& mine,
     const double myOwn = ctx_.actionCost(mine);
     const double iDoTheirs = ctx_.actionCost(theirs);
     const RegionId myObjAt = view.objectAt[mine.object.index()];
-    const double theyDoMine = plan::actionCost(ctx_.problem.robot(m.from).costs, ctx_.dist,
-                                               view.robotAt[m.from.index()],
-                                               view.carrying[m.from.index()], myObjAt, mine);
+    const double theyDoMine =
+        plan::actionCost(ctx_.problem.robot(m.from).costs, ctx_.dist, view.robotAt[m.from.index()],
+                         view.carrying[m.from.index()], myObjAt, mine);
     // (The requester adds what ending in my target instead of its own costs it.)
     const double swapCost = iDoTheirs + theyDoMine - myOwn + nextMoveDelta(m.region);
     if (swapCost < offer.cost - kEps) {

@@ -4,10 +4,10 @@
 #include <functional>
 #include <vector>
 
+#include "core/base/ids.hpp"
 #include "core/coord/agent_context.hpp"
 #include "core/coord/messages.hpp"
 #include "core/ltl/formula.hpp"
-#include "core/base/ids.hpp"
 #include "core/plan/robot_plan.hpp"
 
 namespace lockstep::core::coord {
@@ -21,9 +21,9 @@ struct HelpGoal {
 
 /// What a robot is doing when it hears a request for help.
 struct OwnActions {
-  bool idle = false;                       ///< its spec holds: it only helps
-  const plan::Action* current = nullptr;   ///< its current own action, if any
-  const plan::Action* next = nullptr;      ///< the action after it, if any
+  bool idle = false;                      ///< its spec holds: it only helps
+  const plan::Action* current = nullptr;  ///< its current own action, if any
+  const plan::Action* next = nullptr;     ///< the action after it, if any
   /// Whether an own action may start now (order, locks, holders); asked only when needed.
   std::function<bool(const plan::Action&)> mayStart;
 };

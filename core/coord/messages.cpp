@@ -148,7 +148,8 @@ std::string helpFields(const JsonNames& n, const Message& m) {
   if (m.kind == K::HelpRequest) s += ",\"gain\":" + number(m.extra);
   if (m.afterOwn) s += ",\"after_own\":true";
   if (m.swapObject.valid())
-    s += ",\"swap_object\":" + n.object(m.swapObject) + ",\"swap_region\":" + n.region(m.swapRegion);
+    s +=
+        ",\"swap_object\":" + n.object(m.swapObject) + ",\"swap_region\":" + n.region(m.swapRegion);
   return s;
 }
 

@@ -8,9 +8,9 @@
 #include <utility>
 #include <vector>
 
+#include "core/base/ids.hpp"
 #include "core/coord/agent_context.hpp"
 #include "core/coord/messages.hpp"
-#include "core/base/ids.hpp"
 #include "core/plan/robot_plan.hpp"
 
 namespace lockstep::core::coord {
@@ -56,8 +56,7 @@ class OrderingRounds {
 
  private:
   [[nodiscard]] RobotId leaderOf(ObjectId o) const;
-  [[nodiscard]] double pairCost(const RequestInfo& j, RobotId before,
-                                const RequestInfo& i) const;
+  [[nodiscard]] double pairCost(const RequestInfo& j, RobotId before, const RequestInfo& i) const;
 
   const AgentContext& ctx_;
   std::vector<RobotId> members_;
@@ -66,7 +65,7 @@ class OrderingRounds {
   std::map<ObjectId, Message> sequences_;  // object -> its leader's Sequence
   std::map<ObjectId, std::vector<std::pair<RobotId, std::uint32_t>>> order_;
   bool ordered_ = false;
-  std::set<std::pair<RobotId, std::uint32_t>> done_;  // (robot, action index) done
+  std::set<std::pair<RobotId, std::uint32_t>> done_;   // (robot, action index) done
   std::map<RobotId, std::vector<ObjectId>> lockedBy_;  // robot -> its locks
 };
 

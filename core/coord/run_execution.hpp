@@ -7,9 +7,9 @@
 #include <utility>
 #include <vector>
 
+#include "core/base/ids.hpp"
 #include "core/coord/agent_config.hpp"
 #include "core/ltl/formula.hpp"
-#include "core/base/ids.hpp"
 #include "core/model/problem.hpp"
 #include "core/model/run.hpp"
 #include "core/search/joint_search.hpp"
@@ -99,7 +99,7 @@ class RunExecution {
   std::vector<ObjectId> objects_;  // what run_ may touch (sorted)
   std::size_t pos_ = 0;            // events of run_ done
   bool valid_ = false;
-  std::uint64_t id_ = 0;          // changes whenever run_ changes
+  std::uint64_t id_ = 0;           // changes whenever run_ changes
   std::optional<Event> inFlight_;  // started, not yet taken effect
   std::uint64_t inFlightRun_ = 0;  // id_ when it started
   RegionId avoidNext_;             // the next run keeps out of it if it can

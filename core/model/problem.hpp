@@ -5,8 +5,8 @@
 #include <string_view>
 #include <vector>
 
-#include "core/ltl/formula.hpp"
 #include "core/base/ids.hpp"
+#include "core/ltl/formula.hpp"
 #include "core/model/workspace.hpp"
 
 namespace lockstep::core {

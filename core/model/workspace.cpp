@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cassert>
 #include <cstdlib>
-#include <tuple>
 #include <deque>
+#include <tuple>
 
 namespace lockstep::core {
 
@@ -167,7 +167,8 @@ std::uint32_t DistanceCache::missing(RegionId from, RegionId to) {
   const std::size_t bytes = n * (narrow_ ? 2 : 4);
   const bool worthIt = n < kLargeMap || ++askedFor_[to.value] >= kTableAfterQuestions;
   if (worthIt && tableBytes_ + bytes <= maxTableBytes_) {
-    if (narrow_) return widen(makeTable(to, narrowOf_, narrowTables_, kNarrowUnreachable)[from.index()]);
+    if (narrow_)
+      return widen(makeTable(to, narrowOf_, narrowTables_, kNarrowUnreachable)[from.index()]);
     return makeTable(to, wideOf_, wideTables_, Workspace::kUnreachable)[from.index()];
   }
   if (from == to) return 0;

@@ -111,8 +111,8 @@ class Workspace {
 /// table is found by a point-to-point A* search on the grid (Manhattan bound; exact, kept in a
 /// small pair cache), and on maps of 2^18 regions or more a table is made only for a region
 /// asked for again and again, so multi-million-region maps answer in time and memory
-/// proportional to what is asked. Every answer is the exact distance either way. Not thread-safe. The workspace must
-/// outlive the cache.
+/// proportional to what is asked. Every answer is the exact distance either way. Not thread-safe.
+/// The workspace must outlive the cache.
 class DistanceCache {
  public:
   /// Default bound of the tables' memory: 256 MiB (a 5,699-region warehouse never reaches it;

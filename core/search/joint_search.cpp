@@ -348,11 +348,11 @@ class JointSearch {
     const std::size_t bytes = table_.bytes() + open_.bytes();
     if (opt_.maxBytes != 0 && bytes > opt_.maxBytes)
       return "the search stopped at the memory limit: " + std::to_string(bytes >> 20) +
-             " MiB held by " + std::to_string(table_.size()) +
-             " joint states (--memory-limit " + std::to_string(opt_.maxBytes >> 20) + ")";
+             " MiB held by " + std::to_string(table_.size()) + " joint states (--memory-limit " +
+             std::to_string(opt_.maxBytes >> 20) + ")";
     if (std::chrono::steady_clock::now() >= opt_.deadline)
-      return "the search stopped at the time limit after storing " +
-             std::to_string(table_.size()) + " joint states (--time-limit)";
+      return "the search stopped at the time limit after storing " + std::to_string(table_.size()) +
+             " joint states (--time-limit)";
     return {};
   }
 

@@ -366,8 +366,7 @@ TEST(Cli, PlanStopsAtItsTimeLimitWithAReasonAndExitOne) {
       << r.out;
   const CliRun m = run(common + " --memory-limit 1");
   EXPECT_EQ(m.status, 1) << m.out;
-  EXPECT_NE(m.out.find("the search stopped at the memory limit: 1 MiB held by"),
-            std::string::npos)
+  EXPECT_NE(m.out.find("the search stopped at the memory limit: 1 MiB held by"), std::string::npos)
       << m.out;
   const CliRun zero = run(common + " --time-limit 0");
   EXPECT_EQ(zero.status, 2);

@@ -17,8 +17,9 @@ namespace {
 core::Problem onOpenGrid(const std::string& robotsAndObjects, int side) {
   core::Problem p = testing::scenarioFromText("map: {grid: \".....\"}\n" + robotsAndObjects);
   p.workspace = core::Workspace(
-      "open", std::vector<std::vector<bool>>(static_cast<std::size_t>(side),
-                                             std::vector<bool>(static_cast<std::size_t>(side), true)),
+      "open",
+      std::vector<std::vector<bool>>(static_cast<std::size_t>(side),
+                                     std::vector<bool>(static_cast<std::size_t>(side), true)),
       1.0, {});
   return p;
 }

@@ -105,8 +105,7 @@ objects:
 )yaml";
 
 const ObjectId kO1 = ObjectId::fromIndex(0), kO2 = ObjectId::fromIndex(1);
-const RobotId kR1 = RobotId::fromIndex(0), kR2 = RobotId::fromIndex(1),
-              kR3 = RobotId::fromIndex(2);
+const RobotId kR1 = RobotId::fromIndex(0), kR2 = RobotId::fromIndex(1), kR3 = RobotId::fromIndex(2);
 
 // A message of kind `k` from `from` to `to` (invalid: broadcast) about `o` and region `at`.
 Message said(Message::Kind k, RobotId from, RobotId to, ObjectId o = ObjectId(),
@@ -155,8 +154,7 @@ TEST(HelpProtocol, ABusyHelperOffersAnExchangeOrHelpAfterItsOwnAction) {
   PartFixture f(kCrossed);
   const core::plan::Action mine{kR1, StepKind::Deliver, kO1, f.region("p5"), 1};
   bool mayStart = true;
-  const OwnActions own{false, &mine, nullptr,
-                       [&](const core::plan::Action&) { return mayStart; }};
+  const OwnActions own{false, &mine, nullptr, [&](const core::plan::Action&) { return mayStart; }};
   Message req = helpRequest(kR2, f.region("p3"), 8.0);
   req.object = kO2;
   {

@@ -111,7 +111,8 @@ TEST(ReferenceSearch, AgreesWithEveryRunEnumeratedOnTinyScenarios) {
       ++withinDepth;
     } else {
       EXPECT_FALSE(brute.has_value()) << "enumeration finds " << *brute << ", the reference "
-                                      << testing::statusName(ref.status) << "\n" << s.yaml();
+                                      << testing::statusName(ref.status) << "\n"
+                                      << s.yaml();
     }
   }
   std::printf("%zu of 150 optima within %zu events\n", withinDepth, kDepth);
@@ -149,8 +150,7 @@ testing::CampaignStats campaign(std::uint64_t seed, std::size_t count,
     testing::checkGenerated(testing::randomScenario(c, shape, dir), options, dir, s, stats,
                             [](const testing::Finding& f) { ADD_FAILURE() << describe(f); });
   }
-  const double secs =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("%zu scenarios in %.1f s: reference decided %zu, exact decided %zu, findings %zu\n",
               stats.scenarios, secs, stats.referenceDecided, stats.exactDecided, stats.findings);
   return stats;

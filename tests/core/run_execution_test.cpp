@@ -45,8 +45,12 @@ struct FakeSearch {
   }
 };
 
-ActResult done(const Event&) { return {}; }
-ActResult started(const Event&) { return {ActResult::Kind::Started, {}}; }
+ActResult done(const Event&) {
+  return {};
+}
+ActResult started(const Event&) {
+  return {ActResult::Kind::Started, {}};
+}
 
 TEST(RunExecution, FollowsOneSearchedRunEventByEvent) {
   RunExecution run;
@@ -174,9 +178,8 @@ TEST(RunExecution, TheSearchedRunMakesTheGoalTrueAndKeepsOutOfTheAvoidedRegion) 
   const core::ltl::Atom goal{core::ltl::AtomKind::In, kO1, p4};
   std::size_t expanded = 0;
   core::search::SearchOptions opt;
-  const GoalRun r =
-      core::coord::searchRun(p, store, kR1, s, dist, {{goal}, store.trueF(), RegionId()}, opt,
-                             expanded);
+  const GoalRun r = core::coord::searchRun(p, store, kR1, s, dist,
+                                           {{goal}, store.trueF(), RegionId()}, opt, expanded);
   ASSERT_TRUE(r.found);
   EXPECT_EQ(r.cost, 5.0) << "a move to o1, pick, two moves, drop";
   EXPECT_EQ(r.objects, (std::vector<ObjectId>{kO1}));

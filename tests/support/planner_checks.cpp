@@ -122,8 +122,7 @@ CheckReport checkScenario(const core::Problem& p, const CheckOptions& o) {
     if (!feasible)
       add({r.planner + " satisfies every spec, " + source + " optimum says no run exists"});
     else if (r.cost < optimum - kEps)
-      add({r.planner + " costs " + num(r.cost) + ", below " + source + " optimum " +
-           num(optimum)});
+      add({r.planner + " costs " + num(r.cost) + ", below " + source + " optimum " + num(optimum)});
   }
   return rep;
 }
@@ -155,8 +154,7 @@ std::vector<std::string> problemsOf(const RandomScenario& s, const CheckOptions&
 // problemsOf in a child process, so that a planner that crashes or hangs becomes a finding
 // instead of ending the campaign. The child sends "R E" (decided flags), then one problem a line.
 std::vector<std::string> isolatedProblemsOf(const RandomScenario& s, const CheckOptions& o,
-                                            const std::filesystem::path& dir,
-                                            CheckReport& report) {
+                                            const std::filesystem::path& dir, CheckReport& report) {
   int fds[2];
   if (::pipe(fds) != 0) return problemsOf(s, o, dir, report);
   std::fflush(nullptr);
@@ -186,7 +184,8 @@ std::vector<std::string> isolatedProblemsOf(const RandomScenario& s, const Check
   ::close(fds[1]);
   std::string text;
   char buf[4096];
-  for (ssize_t k; (k = ::read(fds[0], buf, sizeof buf)) > 0;) text.append(buf, static_cast<std::size_t>(k));
+  for (ssize_t k; (k = ::read(fds[0], buf, sizeof buf)) > 0;)
+    text.append(buf, static_cast<std::size_t>(k));
   ::close(fds[0]);
   int status = 0;
   ::waitpid(child, &status, 0);

@@ -45,10 +45,10 @@ CheckReport checkScenario(const core::Problem& problem, const CheckOptions& opti
 
 /// Counters of a campaign.
 struct CampaignStats {
-  std::size_t scenarios = 0;       ///< scenarios generated and checked
+  std::size_t scenarios = 0;  ///< scenarios generated and checked
   std::size_t referenceDecided = 0;
   std::size_t exactDecided = 0;
-  std::size_t invalid = 0;         ///< generated scenarios the loader rejected (each a finding)
+  std::size_t invalid = 0;  ///< generated scenarios the loader rejected (each a finding)
   std::size_t findings = 0;
 };
 

@@ -246,8 +246,7 @@ RandomScenario randomScenario(Choices& c, const ScenarioShape& shape,
   } else {
     s.map = randomGrid(c, shape.maxCells, regions);
   }
-  const std::size_t robots =
-      shape.minRobots + c.below(shape.maxRobots - shape.minRobots + 1);
+  const std::size_t robots = shape.minRobots + c.below(shape.maxRobots - shape.minRobots + 1);
   const std::size_t objects = c.below(shape.maxObjects + 1);
   std::vector<std::string> objectNames;
   for (std::size_t j = 0; j < objects; ++j) {
@@ -272,10 +271,9 @@ RandomScenario randomScenario(Choices& c, const ScenarioShape& shape,
         s.disturbances.push_back(at + "leave: " + s.robots[who].name + "}");
       } else if (kind == 1 || objects == 0) {
         const std::string costs = randomCosts(c);
-        s.disturbances.push_back(at + "join: {name: late" + std::to_string(k + 1) +
-                                 ", start: " + regions[c.below(regions.size())] + ", spec: \"" +
-                                 specs.spec() + "\"" + (costs.empty() ? "" : ", costs: " + costs) +
-                                 "}}");
+        s.disturbances.push_back(at + "join: {name: late" + std::to_string(k + 1) + ", start: " +
+                                 regions[c.below(regions.size())] + ", spec: \"" + specs.spec() +
+                                 "\"" + (costs.empty() ? "" : ", costs: " + costs) + "}}");
       } else {
         s.disturbances.push_back(at + "displace: {object: " + objectNames[c.below(objects)] +
                                  ", to: " + regions[c.below(regions.size())] + "}}");

@@ -90,7 +90,8 @@ class Formulas {
         break;
       }
       case Op::Until:  // a U b == b | (a & X(a U b))
-        out = junction(false, {progress(k[1], letter), junction(true, {progress(k[0], letter), f})});
+        out =
+            junction(false, {progress(k[1], letter), junction(true, {progress(k[0], letter), f})});
         break;
       case Op::Finally:  // F a == a | X F a
         out = junction(false, {progress(k[0], letter), f});
@@ -408,9 +409,9 @@ class Reference {
     res.status = ReferenceStatus::Optimal;
     if (!v.legal || !v.allSatisfied() || std::abs(v.cost - res.cost) > 1e-9) {
       res.status = ReferenceStatus::Inconsistent;
-      res.detail = v.legal ? "the witness does not satisfy every spec or costs " +
-                                 std::to_string(v.cost)
-                           : v.error;
+      res.detail =
+          v.legal ? "the witness does not satisfy every spec or costs " + std::to_string(v.cost)
+                  : v.error;
     }
     return res;
   }

@@ -11,11 +11,11 @@ namespace lockstep::testing {
 
 /// Outcome of the reference search.
 enum class ReferenceStatus {
-  Optimal,      ///< `cost` is the optimal team cost, `events` a run that reaches it
-  Infeasible,   ///< every reachable team state was explored: no run satisfies every spec
-  TooLarge,     ///< stopped at ReferenceOptions::maxStates
-  Unsupported,  ///< disturbances or robots that join later (the reference plans none of them)
-  Inconsistent, ///< the witness failed the independent replay (a bug of the reference itself)
+  Optimal,       ///< `cost` is the optimal team cost, `events` a run that reaches it
+  Infeasible,    ///< every reachable team state was explored: no run satisfies every spec
+  TooLarge,      ///< stopped at ReferenceOptions::maxStates
+  Unsupported,   ///< disturbances or robots that join later (the reference plans none of them)
+  Inconsistent,  ///< the witness failed the independent replay (a bug of the reference itself)
 };
 
 /// Bounds of the reference search.
@@ -38,7 +38,8 @@ struct ReferenceResult {
 /// A spec holds at a state when its progressed formula holds on the state's letter repeated
 /// forever (the contract's good-prefix semantics). Shares nothing with the planners beyond the
 /// problem's names, costs and the parser; the witness it returns is checked with checkReplay.
-ReferenceResult referenceOptimum(const core::Problem& problem, const ReferenceOptions& options = {});
+ReferenceResult referenceOptimum(const core::Problem& problem,
+                                 const ReferenceOptions& options = {});
 
 /// Printable name of a status, e.g. "optimal".
 const char* statusName(ReferenceStatus s);
