@@ -14,8 +14,8 @@ option(LOCKSTEP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(LOCKSTEP_FUZZ "Build libFuzzer targets (clang only)" OFF)
 option(LOCKSTEP_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(LOCKSTEP_BUILD_BENCH "Build the Google Benchmark figures" ON)
-set(LOCKSTEP_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH
-    "Folder with the shared test vectors and benchmark maps (optional)")
+set(LOCKSTEP_DATA_DIR "${CMAKE_SOURCE_DIR}/data" CACHE PATH
+    "Folder with the test vectors and benchmark maps (data/ of the repository)")
 
 # Warnings for the project's own targets only.
 add_library(lockstep_warnings INTERFACE)

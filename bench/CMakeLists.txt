@@ -3,7 +3,7 @@ add_executable(lockstep_bench
   decentralized_bench.cpp
   render_bench.cpp
 )
-target_compile_definitions(lockstep_bench PRIVATE LOCKSTEP_SHARED_DIR="${LOCKSTEP_SHARED_DIR}")
+target_compile_definitions(lockstep_bench PRIVATE LOCKSTEP_DATA_DIR="${LOCKSTEP_DATA_DIR}")
 target_include_directories(lockstep_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(lockstep_bench PRIVATE lockstep::core lockstep::maps lockstep::render
                       lockstep::physics

@@ -21,7 +21,7 @@ using namespace lockstep;
 
 core::Problem warehouseScenario(std::size_t robots, std::size_t objects, std::uint64_t seed) {
   const std::filesystem::path map =
-      std::filesystem::path(LOCKSTEP_SHARED_DIR) / "data/movingai/warehouse-10-20-10-2-1.map";
+      std::filesystem::path(LOCKSTEP_DATA_DIR) / "movingai/warehouse-10-20-10-2-1.map";
   const core::Workspace ws = maps::loadMap(map);
   maps::GenerateOptions g;
   g.robots = robots;

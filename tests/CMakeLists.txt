@@ -14,7 +14,7 @@ target_link_libraries(lockstep_test_support PUBLIC lockstep::core lockstep::maps
                       PRIVATE lockstep_warnings)
 target_compile_definitions(lockstep_test_support PRIVATE
   LOCKSTEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  LOCKSTEP_SHARED_DIR="${LOCKSTEP_SHARED_DIR}")
+  LOCKSTEP_DATA_DIR="${LOCKSTEP_DATA_DIR}")
 
 add_executable(core_tests
   core/syntax_test.cpp

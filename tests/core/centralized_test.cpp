@@ -165,9 +165,9 @@ objects:
 
 // The shared test vectors: scenarios with exact optima computed independently.
 TEST(Centralized, ReachesEveryTestVectorOptimum) {
-  const auto dir = testing::sharedDir() / "testvectors";
+  const auto dir = testing::dataDir() / "testvectors";
   std::ifstream in(dir / "optimal.json");
-  if (!in) GTEST_SKIP() << "no shared test vectors at " << dir;
+  ASSERT_TRUE(in) << "missing " << dir << " (data/ of the repository)";
   std::stringstream ss;
   ss << in.rdbuf();
   const std::string json = ss.str();
@@ -191,8 +191,8 @@ TEST(Centralized, ReachesEveryTestVectorOptimum) {
 // The index bits follow --max-states, so the same scenario is stored with inline slots (key,
 // index and cost bound in one slot) under one limit and with tag slots under another.
 TEST(Centralized, SlotLayoutDoesNotChangeTheRun) {
-  const auto dir = testing::sharedDir() / "testvectors";
-  if (!std::filesystem::exists(dir / "vector-00.yaml")) GTEST_SKIP() << "no shared test vectors";
+  const auto dir = testing::dataDir() / "testvectors";
+  ASSERT_TRUE(std::filesystem::exists(dir / "vector-00.yaml")) << "missing " << dir;
   for (int i = 0; i < 14; ++i) {
     const std::string file =
         "vector-" + std::string(i < 10 ? "0" : "") + std::to_string(i) + ".yaml";

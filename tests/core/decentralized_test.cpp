@@ -21,8 +21,8 @@ using core::coord::planDecentralized;
 using testing::scenarioFromText;
 
 TEST(Decentralized, EveryTestVectorRunIsValidAndCloseToTheOptimum) {
-  const auto dir = testing::sharedDir() / "testvectors";
-  if (!std::filesystem::exists(dir)) GTEST_SKIP() << "no shared test vectors";
+  const auto dir = testing::dataDir() / "testvectors";
+  ASSERT_TRUE(std::filesystem::exists(dir)) << "missing " << dir << " (data/ of the repository)";
   std::vector<double> ratios;
   for (int i = 0; i < 14; ++i) {
     char name[32];

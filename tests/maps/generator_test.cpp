@@ -61,8 +61,8 @@ TEST(Generator, RobotsWithoutObjectsVisitARegion) {
 }
 
 TEST(Generator, UsesTheLargestComponentOfARealMap) {
-  const auto file = testing::sharedDir() / "data" / "movingai" / "room-32-32-4.map";
-  if (!std::filesystem::exists(file)) GTEST_SKIP();
+  const auto file = testing::dataDir() / "movingai" / "room-32-32-4.map";
+  ASSERT_TRUE(std::filesystem::exists(file)) << "missing " << file << " (data/ of the repository)";
   const core::Workspace ws = loadMap(file);
   GenerateOptions opt;
   opt.robots = 20;

@@ -45,8 +45,8 @@ TEST(Kiva, ReportsBadMaps) {
 }
 
 TEST(Kiva, LoadsTheBenchmarkWarehouseAndItsTasks) {
-  const auto dir = testing::sharedDir() / "data" / "mapd";
-  if (!std::filesystem::exists(dir)) GTEST_SKIP() << "no shared data at " << dir;
+  const auto dir = testing::dataDir() / "mapd";
+  ASSERT_TRUE(std::filesystem::exists(dir)) << "missing " << dir << " (data/ of the repository)";
   const core::Workspace ws = loadMap(dir / "kiva-10-500-5.map");
   EXPECT_EQ(ws.rows(), 21);
   EXPECT_EQ(ws.cols(), 35);
@@ -61,8 +61,8 @@ TEST(Kiva, LoadsTheBenchmarkWarehouseAndItsTasks) {
 }
 
 TEST(Kiva, TurnsTheFirstTasksIntoAPlannableScenario) {
-  const auto dir = testing::sharedDir() / "data" / "mapd";
-  if (!std::filesystem::exists(dir)) GTEST_SKIP() << "no shared data at " << dir;
+  const auto dir = testing::dataDir() / "mapd";
+  ASSERT_TRUE(std::filesystem::exists(dir)) << "missing " << dir << " (data/ of the repository)";
   const auto out = std::filesystem::temp_directory_path() / "lockstep-kiva-test.yaml";
   std::ofstream(out) << kivaScenario(dir / "kiva-10-500-5.map", dir / "kiva-1.task", 4,
                                      (dir / "kiva-10-500-5.map").string());

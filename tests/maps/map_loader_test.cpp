@@ -73,8 +73,8 @@ TEST(MovingAi, ReportsBadHeadersAndSizes) {
 }
 
 TEST(MovingAi, LoadsTheRealBenchmarkMaps) {
-  const auto dir = testing::sharedDir() / "data" / "movingai";
-  if (!std::filesystem::exists(dir)) GTEST_SKIP() << "no shared data at " << dir;
+  const auto dir = testing::dataDir() / "movingai";
+  ASSERT_TRUE(std::filesystem::exists(dir)) << "missing " << dir << " (data/ of the repository)";
   const struct {
     const char* file;
     std::size_t free;

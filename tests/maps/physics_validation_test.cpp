@@ -182,7 +182,7 @@ TEST(PhysicsValidation, EveryLibraryScenarioAndTestVectorStillLoads) {
   for (const auto& e : std::filesystem::directory_iterator(testing::libraryFile("")))
     if (isScenario(e.path())) files.push_back(e.path());
   EXPECT_GE(files.size(), 4u);
-  const auto vectors = testing::sharedDir() / "testvectors";
+  const auto vectors = testing::dataDir() / "testvectors";
   if (std::filesystem::exists(vectors)) {
     const std::size_t library = files.size();
     for (const auto& e : std::filesystem::directory_iterator(vectors))

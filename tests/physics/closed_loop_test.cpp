@@ -129,8 +129,8 @@ TEST(ClosedLoopPhysics, ARobotThatGivesWayGoesAroundWhenThereIsAnotherWay) {
 TEST(ClosedLoopPhysics, ThirtyRobotsOnAnOpenMapFinishAndNoStartedActionIsLost) {
   // Regression: a robot given up while stepping aside lost the action its agent had started
   // meanwhile; the agent waited for it forever and the team ended in a deadlock.
-  const auto file = testing::sharedDir() / "data" / "movingai" / "empty-32-32.map";
-  if (!std::filesystem::exists(file)) GTEST_SKIP() << "no shared maps here";
+  const auto file = testing::dataDir() / "movingai" / "empty-32-32.map";
+  ASSERT_TRUE(std::filesystem::exists(file)) << "missing " << file << " (data/ of the repository)";
   const core::Workspace ws = maps::loadMap(file);
   maps::GenerateOptions g;
   g.robots = 30;

@@ -11,9 +11,9 @@ std::filesystem::path sourceDir() {
   return LOCKSTEP_SOURCE_DIR;
 }
 
-std::filesystem::path sharedDir() {
-  if (const char* env = std::getenv("LOCKSTEP_SHARED_DIR")) return env;
-  return LOCKSTEP_SHARED_DIR;
+std::filesystem::path dataDir() {
+  if (const char* env = std::getenv("LOCKSTEP_DATA_DIR"); env && *env) return env;
+  return LOCKSTEP_DATA_DIR;
 }
 
 core::Problem scenarioFromText(const std::string& yaml) {

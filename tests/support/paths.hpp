@@ -10,8 +10,8 @@ namespace lockstep::testing {
 
 /// The repository's top folder.
 std::filesystem::path sourceDir();
-/// The shared inputs folder (test vectors, benchmark maps); may not exist outside CI.
-std::filesystem::path sharedDir();
+/// The data folder of the repository (test vectors, benchmark maps): data/, or LOCKSTEP_DATA_DIR.
+std::filesystem::path dataDir();
 /// Loads a scenario from text, as if it were the file `test.yaml` in the repository's top folder.
 core::Problem scenarioFromText(const std::string& yaml);
 /// A scenario made by the scenario generator (mixed specs) on an inline grid, e.g.
