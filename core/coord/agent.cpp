@@ -4,6 +4,8 @@
 #include <cassert>
 #include <cmath>
 
+#include "core/search/lower_bound.hpp"
+
 namespace lockstep::core::coord {
 
 RobotAgent::RobotAgent(const Problem& problem, RobotId robot, const AgentConfig& config,

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "core/search/key_layout.hpp"
+#include "core/search/lower_bound.hpp"
 #include "core/search/open_list.hpp"
 #include "core/search/state_table.hpp"
 #include "core/search/task_tables.hpp"

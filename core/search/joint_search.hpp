@@ -8,7 +8,6 @@
 #include "core/ltl/dfa.hpp"
 #include "core/model/problem.hpp"
 #include "core/model/run.hpp"
-#include "core/search/lower_bound.hpp"  // lowerBound and Bound, also reached through this header
 
 namespace lockstep::core::search {
 
