@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <limits>
@@ -124,6 +125,11 @@ ExitCode runPlan(const std::vector<std::string>& args) {
     const core::Problem problem = maps::loadScenario(a.scenario);
     if (const std::string why = plannerRefusal(problem, *a.planner); !why.empty())
       return usageError(why, planHelp());
+    if (!problem.faults.empty())
+      std::fprintf(stderr,
+                   "note: %zu physical fault(s) ('time:' entries of disturbances) take effect "
+                   "only on Box2D (simulate, render); the plan ignores them\n",
+                   problem.faults.size());
     std::ofstream traceFile;
     if (!a.tracePath.empty() && !openTrace(a.tracePath, traceFile, a.options.decentralized))
       return usageError("cannot write the trace file '" + a.tracePath + "'", planHelp());

@@ -48,6 +48,27 @@ std::string planJson(const core::Problem& p, const core::PlanResult& r,
     w.endObject();
   }
   w.endArray();
+  if (!r.noticed.empty()) {
+    // Extension: what a physical run noticed by itself (docs/scenario-format.md, faults).
+    w.key("noticed").beginArray();
+    for (const core::Disturbance& d : r.noticed) {
+      w.beginObject();
+      if (d.kind == core::Disturbance::Kind::Stall) {
+        w.key("kind").value("stall");
+        w.key("robot").value(p.robot(d.robot).name);
+      } else {
+        w.key("kind").value("displaced");
+        w.key("object").value(p.object(d.object).name);
+      }
+      w.key("region").value(p.workspace.regionName(d.to));
+      w.key("after").value(d.after);
+      w.endObject();
+    }
+    w.endArray();
+    w.key("closed").beginArray();
+    for (core::RegionId c : r.blocked) w.value(p.workspace.regionName(c));
+    w.endArray();
+  }
   w.key("stats").beginObject();
   w.key("states_expanded").value(r.statesExpanded);
   w.key("states_stored").value(r.statesStored);

@@ -160,7 +160,10 @@ ExitCode renderScenario(RenderArgs& a) {
                                         physics::defaultSimulationDef(), a.openLoop);
     plan = run.plan;
     if (!run.simulation.finished && plan.satisfied) physicalFailure = run.simulation.reason;
-    rep = render::renderRun(problem, sampledMotion(problem, run.simulation), a.def);
+    // What the run noticed by itself (a stalled robot, a load that slipped off) is part of it.
+    const core::Problem seen = core::withNoticed(
+        problem, run.closedLoop ? run.plan.noticed : std::vector<core::Disturbance>{});
+    rep = render::renderRun(seen, sampledMotion(seen, run.simulation), a.def);
   }
   if (!rep.ok) return inputError(rep.error);
   printSummary(a, rep, plan, physicalFailure);

@@ -100,6 +100,10 @@ core::PlanResult scorePhysical(const core::Problem& problem, const PhysicalRun& 
   core::PlanResult physical;
   physical.planner = plan.planner;
   physical.events = sim.events;
+  if (run.closedLoop) {
+    physical.noticed = plan.noticed;
+    physical.blocked = plan.blocked;
+  }
   core::scoreRun(problem, physical);
   physical.seconds = sim.wallSeconds;
   if (run.closedLoop) {
@@ -168,6 +172,7 @@ ExitCode writeRun(const std::filesystem::path& out, const core::Problem& problem
   std::ofstream tr(out / "trajectory.csv");
   writeTrajectory(tr, problem, sim);
   if (!ev || !tr) return inputError("cannot write to " + out.string());
+  for (const auto& [t, what] : sim.faultLog) std::printf("%7.2f s  %s\n", t, what.c_str());
   const double rtf = sim.wallSeconds > 0 ? sim.simulatedSeconds / sim.wallSeconds : 0.0;
   std::printf(
       "simulated %.1f s in %.3f s wall time (%.0fx real time); %zu events, team cost %g%s\n",

@@ -8,6 +8,7 @@ add_library(lockstep_maps
   generator.cpp
   scenario_loader.cpp
   scenario_physics.cpp
+  scenario_faults.cpp
 )
 add_library(lockstep::maps ALIAS lockstep_maps)
 target_include_directories(lockstep_maps PUBLIC ${PROJECT_SOURCE_DIR})

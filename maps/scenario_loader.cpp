@@ -11,6 +11,7 @@
 #include "core/ltl/translate.hpp"
 #include "maps/map_loader.hpp"
 #include "maps/map_yaml.hpp"
+#include "maps/scenario_faults.hpp"
 #include "maps/scenario_physics.hpp"
 #include "maps/yaml_source.hpp"
 
@@ -81,7 +82,7 @@ core::Problem loadScenarioFromString(const std::string& text, const std::string&
   if (!mapNode.IsDefined()) src.fail(root, "the scenario has no 'map'");
   core::Workspace ws = loadScenarioMap(src, mapNode, baseDir, name);
 
-  core::Problem p{name, std::move(ws), {}, {}, {}, {}, {}};
+  core::Problem p{name, std::move(ws), {}, {}, {}, {}, {}, {}};
 
   // Objects first: specs refer to them.
   std::vector<YAML::Node> objectNodes;
@@ -148,9 +149,14 @@ core::Problem loadScenarioFromString(const std::string& text, const std::string&
   if (auto ds = YamlSource::get(root, "disturbances"); ds.IsDefined() && !ds.IsNull()) {
     if (!ds.IsSequence()) src.fail(ds, "'disturbances' must be a list");
     for (const YAML::Node& d : ds) {
+      if (detail::isFault(d)) {
+        p.faults.push_back(detail::readFault(src, d, p));
+        continue;
+      }
       src.checkMapping(d, "a disturbance", {"after", "leave", "join", "displace"});
       const YAML::Node after = YamlSource::get(d, "after");
-      if (!after.IsDefined()) src.fail(d, "a disturbance needs 'after' (a number of events)");
+      if (!after.IsDefined())
+        src.fail(d, "a disturbance needs 'after' (a number of events) or 'time' (seconds)");
       const double k = src.number(after, "a number of events");
       if (k < 0 || k != static_cast<double>(static_cast<long long>(k)) || k > 1e9)
         src.fail(after, "'after' must be a whole number of events, 0 or more");
@@ -192,6 +198,9 @@ core::Problem loadScenarioFromString(const std::string& text, const std::string&
     std::stable_sort(
         p.disturbances.begin(), p.disturbances.end(),
         [](const core::Disturbance& a, const core::Disturbance& b) { return a.after < b.after; });
+    std::stable_sort(
+        p.faults.begin(), p.faults.end(),
+        [](const core::Fault& a, const core::Fault& b) { return a.timeSeconds < b.timeSeconds; });
   }
 
   p.physics = detail::readPhysics(src, root, mapNode, p.workspace.cellSize());

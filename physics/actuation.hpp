@@ -2,7 +2,9 @@
 
 #include <chrono>
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/model/problem.hpp"
@@ -30,6 +32,9 @@ struct ActuationDef {
   /// events: closed loop has no plan to count; it expects one event per region of the map
   /// plus this many per robot.
   std::size_t closedLoopEventsPerRobot = 10;
+  /// seconds: a robot commanded faster than stillSpeed that stays slower than half of it for
+  /// this long, touching nothing, has a failed drive (the closed loop treats it as stalled).
+  double driveFaultSeconds = 1.0;
 };
 
 /// Default tolerances: still below 0.15 m/s, arrived within 0.06 cells (drops within 0.3),
@@ -68,6 +73,9 @@ struct SimulationResult {
   std::vector<core::Event> events;  ///< in the order they took effect physically
   std::vector<double> eventTimes;   ///< seconds, per event
   std::vector<Sample> samples;
+  /// Physical faults as they happened and as they were noticed, in time order: seconds and
+  /// a sentence ("r3's drive fails", "noticed: r3 does not respond to its drive ...").
+  std::vector<std::pair<double, std::string>> faultLog;
   double simulatedSeconds = 0.0;
   double wallSeconds = 0.0;
 };
@@ -78,7 +86,15 @@ struct ProgressWatch {
   double best = 0.0;          ///< closest approach so far (metres)
   double lastProgress = 0.0;  ///< time of the last improvement (seconds)
   bool armed = false;
+  Vec aim{0.0, 0.0};  ///< the point watched (metres): progress starts over when it changes
 
+  /// Watches the way to `point` from now on when it is not the point watched so far (a robot
+  /// knocked out of its way heads back cell by cell).
+  void aimAt(const Vec& point, double now, double dist) {
+    if (armed && point == aim) return;
+    aim = point;
+    reset(now, dist);
+  }
   void reset(double now, double dist) {
     best = dist;
     lastProgress = now;
@@ -107,6 +123,9 @@ class Actuator {
   /// Where event `e` takes its robot: right of the centre line into the next cell for a
   /// move, onto the object for a pick, the cell's centre for a drop (metres).
   [[nodiscard]] Vec target(const core::Event& e) const;
+  /// Where `e`'s robot heads this step: target(e), or, when a push knocked it out of the
+  /// cells of its action, the way back to the cell the action starts from (wayBack).
+  [[nodiscard]] Vec steer(const core::Event& e) const;
   /// Whether event `e` has taken effect physically: a move when the robot's centre is in the
   /// next cell, a pick or drop when the robot stands on its target (ActuationDef).
   [[nodiscard]] bool arrived(const core::Event& e) const;
@@ -119,6 +138,21 @@ class Actuator {
 
   /// The time limit of a run expected to take `expectedEvents` events (seconds).
   [[nodiscard]] double timeLimit(std::size_t expectedEvents) const;
+
+  /// Commands robot r's velocity this step (m/s): World::drive, noted for the drive-fault
+  /// watch.
+  void drive(core::RobotId r, const Vec& v);
+  /// Whether r's drive has stopped responding (ActuationDef::driveFaultSeconds).
+  [[nodiscard]] bool unresponsive(core::RobotId r) const;
+  /// The object r is known to carry that is no longer welded to it (it slipped off), if any.
+  [[nodiscard]] std::optional<core::ObjectId> lostLoad(core::RobotId r) const;
+  /// Takes note that `o` slipped off its robot: it lies on the floor where it fell.
+  void lost(core::ObjectId o);
+  /// The regions r's disc overlaps, with the lane margin (what a stalled robot closes), the
+  /// region of its centre first.
+  [[nodiscard]] std::vector<core::RegionId> regionsUnder(core::RobotId r) const;
+  /// Appends a line to the record's fault log, at the current time.
+  void logFault(const std::string& what);
 
   /// Robot `r` picks `o` (welded to it) or drops what it carries; someone moves `o` to `to`.
   void pick(core::RobotId r, core::ObjectId o);
@@ -146,8 +180,15 @@ class Actuator {
   SimulationDef def_;
   World world_;
   double lane_ = 0.0;  // right of the centre line, as far as the disc stays in the cell (cells)
+  // The problem's physical faults happen when the world's time reaches them.
+  void injectFaults();
+  void watchDrives();
+
   std::vector<int> holder_;  // per object: robot index, or -1
   SimulationResult res_;
+  std::size_t nextFault_ = 0;
+  std::vector<Vec> commanded_;      // per robot: the velocity asked for this step (m/s)
+  std::vector<double> quietSince_;  // per robot: since when its drive has not responded (s), or -1
   std::uint64_t steps_ = 0, sampleEvery_ = 1;
 };
 

@@ -1,6 +1,9 @@
 #include "physics/closed_loop.hpp"
 
+#include <algorithm>
 #include <cassert>
+
+#include "physics/controller.hpp"
 
 namespace lockstep::physics {
 namespace {
@@ -16,6 +19,7 @@ using core::coord::WorldProgress;
 struct PhysicalWorld::Impl {
   Impl(const core::Problem& problem, const SimulationDef& d, const TrafficDef& t)
       : p(problem), act(problem, d), traffic(problem, t, act) {
+    stalled.assign(p.robots.size(), 0);
     for (std::size_t r = 0; r < p.robots.size(); ++r) {
       traffic.present[r] = p.robots[r].initiallyPresent ? 1 : 0;
       if (!traffic.present[r]) act.world().setActive(RobotId::fromIndex(r), false);
@@ -29,6 +33,46 @@ struct PhysicalWorld::Impl {
   Actuator act;
   Traffic traffic;
   double maxTime = 0.0;
+  std::vector<std::uint8_t> stalled;   // per robot: noticed with a failed drive
+  std::vector<core::ObjectId> fallen;  // noticed slipped off, not yet taken by the executor
+
+  // Faults the world shows by itself: a robot that does not respond to its drive, a load no
+  // longer welded to the robot that carried it.
+  void notice(const core::TeamState& st, WorldProgress& out) {
+    if (p.faults.empty()) return;
+    const core::Workspace& ws = p.workspace;
+    for (std::size_t r = 0; r < traffic.robots.size(); ++r) {
+      if (!traffic.present[r] || stalled[r]) continue;
+      const RobotId id = RobotId::fromIndex(r);
+      if (const auto o = act.lostLoad(id)) {
+        act.lost(*o);
+        fallen.push_back(*o);
+        const auto lies = cellAt(ws, act.world().objectPosition(*o));
+        core::Disturbance d;
+        d.kind = core::Disturbance::Kind::Displace;
+        d.object = *o;
+        d.to = lies ? *lies : st.robotAt[r];
+        out.noticed.push_back(d);
+        act.logFault("noticed: " + p.objects[o->index()].name + " is no longer on " +
+                     p.robots[r].name + "; it lies in " + ws.regionName(d.to));
+      }
+      if (act.unresponsive(id)) {
+        stalled[r] = 1;
+        core::Disturbance d;
+        d.kind = core::Disturbance::Kind::Stall;
+        d.robot = id;
+        d.to = st.robotAt[r];
+        out.noticed.push_back(d);
+        std::string closed;
+        for (RegionId c : act.regionsUnder(id)) {
+          out.blocked.push_back(c);
+          closed += (closed.empty() ? "" : ", ") + ws.regionName(c);
+        }
+        act.logFault("noticed: " + p.robots[r].name +
+                     " does not respond to its drive; it leaves the team and closes " + closed);
+      }
+    }
+  }
 
   [[nodiscard]] bool busy() const {
     if (!traffic.aborts.empty()) return true;  // still to be reported
@@ -57,7 +101,8 @@ struct PhysicalWorld::Impl {
     World& world = act.world();
     while (true) {
       collectReady(out);
-      if (!out.ready.empty() || !out.aborted.empty() || !busy()) break;
+      notice(st, out);
+      if (!out.ready.empty() || !out.aborted.empty() || !out.noticed.empty() || !busy()) break;
       if (world.time() > maxTime) {
         out.failure = "the run did not finish within " + std::to_string(maxTime) +
                       " s of simulated time (--max-time)";
@@ -72,7 +117,7 @@ struct PhysicalWorld::Impl {
       if (!out.failure.empty()) break;
       if (!traffic.aborts.empty()) continue;  // reported at once
       for (std::size_t r = 0; r < traffic.robots.size(); ++r)
-        if (traffic.present[r]) world.drive(RobotId::fromIndex(r), traffic.command(r));
+        if (traffic.present[r] && !stalled[r]) act.drive(RobotId::fromIndex(r), traffic.command(r));
       act.step(traffic.present);
     }
     traffic.state = nullptr;
@@ -143,7 +188,7 @@ void PhysicalWorld::reject(const Event& e) {
 void PhysicalWorld::disturbed(const core::Disturbance& d, const core::TeamState& state) {
   Impl& w = *impl_;
   using K = core::Disturbance::Kind;
-  if (d.kind == K::Leave) {
+  if (d.kind == K::Leave || d.kind == K::Stall) {
     const std::size_t r = d.robot.index();
     const core::ObjectId held = state.carrying[r];
     if (held.valid()) {
@@ -153,11 +198,16 @@ void PhysicalWorld::disturbed(const core::Disturbance& d, const core::TeamState&
       w.act.record(Event{d.robot, ActionKind::Drop, here, here, held});
     }
     w.traffic.robots[r] = RobotTask{};
-    w.traffic.present[r] = 0;
-    w.act.world().setActive(d.robot, false);
+    if (d.kind == K::Leave) {
+      w.traffic.present[r] = 0;
+      w.act.world().setActive(d.robot, false);
+    }  // a stalled robot's body stays: the others see it in their way and go around it
   } else if (d.kind == K::Join) {
     w.traffic.present[d.robot.index()] = 1;
     w.act.world().setActive(d.robot, true);
+  } else if (const auto f = std::find(w.fallen.begin(), w.fallen.end(), d.object);
+             f != w.fallen.end()) {
+    w.fallen.erase(f);  // it slipped off: it lies where it fell
   } else {
     w.act.place(d.object, d.to);
   }

@@ -10,6 +10,12 @@ namespace lockstep::physics {
 /// The cell whose square contains `at` (metres), if it is a free cell of the map.
 std::optional<core::RegionId> cellAt(const core::Workspace& ws, const Vec& at);
 
+/// A robot knocked out of its way (its centre in neither `home` nor `next`): the centre of
+/// the next cell on a shortest way back to `home` (or `home`'s centre when that way is long or
+/// the robot is off the free cells). Nothing when it is in `home` or `next`.
+std::optional<Vec> wayBack(const core::Workspace& ws, const Vec& at, core::RegionId home,
+                           core::RegionId next);
+
 /// Where a robot moving from cell `from` to the neighbouring cell `to` heads: the centre of
 /// `to`, shifted right of the direction of travel by `laneOffset` cells, so that opposite
 /// traffic in a one-cell corridor passes.

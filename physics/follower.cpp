@@ -102,8 +102,14 @@ class Follower {
     const core::RobotId id = core::RobotId::fromIndex(r);
     Cursor& c = cursor_[r];
     const Vec at = world.robotPosition(id);
+    // A plan fixed in advance cannot work around a fault (the closed loop can).
+    if (act_.unresponsive(id))
+      return p_.robots[r].name + " does not respond to its drive (a stall): the plan cannot go on";
+    if (const auto o = act_.lostLoad(id))
+      return p_.objects[o->index()].name + " slipped off " + p_.robots[r].name +
+             ": the plan cannot go on";
     if (c.next >= c.events.size() || !startable(c.events[c.next])) {
-      world.drive(id, Vec::Zero());
+      act_.drive(id, Vec::Zero());
       return {};
     }
     const std::size_t k = c.events[c.next];
@@ -113,20 +119,21 @@ class Follower {
       if (e.kind == core::ActionKind::Drop) act_.drop(id, e.object);
       emit(k);
       ++c.next;
-      if (e.kind != core::ActionKind::Move) world.drive(id, Vec::Zero());
+      if (e.kind != core::ActionKind::Move) act_.drive(id, Vec::Zero());
       return {};
     }
-    const Vec target = act_.target(e);
+    const Vec target = act_.steer(e);
     // Progress watch: a robot that gets no closer for stuckSeconds is blocked.
     if (c.tracking != k) {
       c.tracking = k;
       c.watch = ProgressWatch{};
     }
     const double dist = distance(target, at);
+    c.watch.aimAt(target, world.time(), dist);
     if (c.watch.stalled(world.time(), dist, act_.def().actuation.progressMetres) >
         act_.def().stuckSeconds)
       return act_.blockedReason(e);
-    world.drive(id, approach(at, target, p_.physics));
+    act_.drive(id, approach(at, target, p_.physics));
     return {};
   }
 

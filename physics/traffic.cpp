@@ -279,6 +279,7 @@ Vec Traffic::idleCommand(std::size_t r) const {
     home = home + side * off * rightOf(d) / len;
     break;
   }
+  if (const auto back = wayBack(ws, at, mine, mine)) home = *back;  // knocked out of its cell
   return distance(home, at) > 0.02 * cell() ? approach(at, home, p_.physics) : Vec::Zero();
 }
 
@@ -290,7 +291,7 @@ Vec Traffic::command(std::size_t r) {
     return idleCommand(r);
   }
   const Vec at = pos(r);
-  const Vec v = approach(at, act_.target(s.event), p_.physics);
+  const Vec v = approach(at, act_.steer(s.event), p_.physics);
   const double speed = std::hypot(v.x(), v.y());
   if (speed <= 1e-9) return v;
   const Vec dir = v / speed;

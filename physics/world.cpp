@@ -26,8 +26,9 @@ struct World::Impl {
   b2Body* ground = nullptr;  // anchor of the floor's friction joints
   b2Body* walls = nullptr;   // a body of its own: bodies joined by a joint do not collide
   std::vector<b2Body*> robots, objects;
-  std::vector<b2Joint*> welds;  // per robot: the weld to its carried object
-  std::vector<int> carried;     // per robot: object index or -1
+  std::vector<b2Joint*> welds;       // per robot: the weld to its carried object
+  std::vector<int> carried;          // per robot: object index or -1
+  std::vector<std::uint8_t> failed;  // per robot: its drive failed (Fault::Kind::Stall)
   std::uint64_t steps = 0;
 
   b2Body* disc(const Vec& at, double radius, double mass, std::uint16_t category,
@@ -110,6 +111,7 @@ World::World(const core::Problem& problem, const WorldDef& def) : impl_(std::mak
                                kObject, kWall, def.objectFriction));
   w.welds.assign(problem.robots.size(), nullptr);
   w.carried.assign(problem.robots.size(), -1);
+  w.failed.assign(problem.robots.size(), 0);
   for (std::size_t r = 0; r < problem.robots.size(); ++r)
     if (!problem.robots[r].initiallyPresent) setActive(core::RobotId::fromIndex(r), false);
 }
@@ -152,6 +154,7 @@ double World::robotMass(core::RobotId r) const {
 
 void World::drive(core::RobotId r, const Vec& v) {
   Impl& w = *impl_;
+  if (w.failed[r.index()]) return;
   b2Body* b = w.robots[r.index()];
   const core::PhysicsParams& ph = w.problem->physics;
   Vec vel = v;
@@ -215,6 +218,33 @@ void World::place(core::ObjectId o, const Vec& at) {
   b2Body* b = w.objects[o.index()];
   b->SetTransform(toB2(at), 0.0f);
   b->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
+}
+
+void World::failDrive(core::RobotId r) {
+  Impl& w = *impl_;
+  w.failed[r.index()] = 1;
+  b2Body* b = w.robots[r.index()];
+  for (b2JointEdge* je = b->GetJointList(); je; je = je->next)
+    if (je->joint->GetType() == e_frictionJoint)
+      static_cast<b2FrictionJoint*>(je->joint)->SetMaxForce(
+          static_cast<float>(w.def.lockedWheelFriction * b->GetMass() * 9.81));
+  b->SetAwake(true);
+}
+
+void World::push(core::RobotId r, const Vec& impulse) {
+  impl_->robots[r.index()]->ApplyLinearImpulseToCenter(toB2(impulse), true);
+}
+
+std::optional<core::ObjectId> World::load(core::RobotId r) const {
+  const int o = impl_->carried[r.index()];
+  if (o < 0) return std::nullopt;
+  return core::ObjectId::fromIndex(static_cast<std::size_t>(o));
+}
+
+bool World::touching(core::RobotId r) const {
+  for (const b2ContactEdge* ce = impl_->robots[r.index()]->GetContactList(); ce; ce = ce->next)
+    if (ce->contact->IsTouching()) return true;
+  return false;
 }
 
 }  // namespace lockstep::physics

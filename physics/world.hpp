@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 
 #include "core/model/problem.hpp"
 
@@ -15,6 +16,7 @@ struct WorldDef {
   double objectMassKg = 2.0;
   double robotRollingResistance = 0.05;  ///< friction coefficient of robots on the floor
   double objectFriction = 0.6;           ///< friction coefficient of objects on the floor
+  double lockedWheelFriction = 0.8;      ///< friction coefficient of a robot whose drive failed
 };
 
 /// Default world: 1/60 s steps, 8 velocity and 3 position iterations.
@@ -62,6 +64,18 @@ class World {
   void setActive(core::RobotId r, bool active);
   /// Puts object `o` at `at` (someone outside the team moved it).
   void place(core::ObjectId o, const Vec& at);
+
+  /// Faults (see core::Fault). The drive of `r` fails: drive() no longer moves it, and its
+  /// locked wheels hold it on the floor with WorldDef::lockedWheelFriction.
+  void failDrive(core::RobotId r);
+  /// Pushes `r` by `impulse` (N s) at its centre.
+  void push(core::RobotId r, const Vec& impulse);
+
+  /// What the world itself tells: the object welded to `r`, if any (what its load sensor
+  /// reads; the weld can break without a drop, see core::Fault::Kind::Slip)...
+  [[nodiscard]] std::optional<core::ObjectId> load(core::RobotId r) const;
+  /// ...and whether `r` touches a wall or another robot now.
+  [[nodiscard]] bool touching(core::RobotId r) const;
 
  private:
   struct Impl;

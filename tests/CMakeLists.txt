@@ -48,6 +48,7 @@ add_executable(maps_tests
   maps/kiva_test.cpp
   maps/generator_test.cpp
   maps/physics_validation_test.cpp
+  maps/scenario_faults_test.cpp
 )
 target_link_libraries(maps_tests PRIVATE lockstep_test_support GTest::gtest_main PkgConfig::STB lockstep_warnings)
 gtest_discover_tests(maps_tests PROPERTIES LABELS maps DISCOVERY_TIMEOUT 60)
@@ -67,6 +68,7 @@ add_executable(physics_tests
   physics/actuation_test.cpp
   physics/follower_test.cpp
   physics/closed_loop_test.cpp
+  physics/faults_test.cpp
 )
 target_link_libraries(physics_tests PRIVATE lockstep::physics lockstep_test_support GTest::gtest_main
                       lockstep_warnings)

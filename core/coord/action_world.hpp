@@ -22,6 +22,12 @@ struct WorldProgress {
     RegionId avoid;  ///< when valid: the robot should look for a way that keeps out of it
   };
   std::vector<Abort> aborted;
+  /// Changes the world noticed by itself (physical faults): a robot whose drive stopped
+  /// responding (Kind::Stall, `to` its region), a load that slipped off (Kind::Displace).
+  /// The executor takes them as disturbances at the current event count.
+  std::vector<Disturbance> noticed;
+  /// Regions a stalled robot's body stands in: closed to every robot from now on.
+  std::vector<RegionId> blocked;
   /// Set when the world cannot go on (a robot blocked for good, the time limit): the run ends.
   std::string failure;
 };

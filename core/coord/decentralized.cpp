@@ -4,6 +4,7 @@
 #include <cassert>
 #include <chrono>
 #include <memory>
+#include <optional>
 
 #include "core/coord/agent.hpp"
 #include "core/coord/bus.hpp"
@@ -14,9 +15,11 @@ namespace {
 class Executor {
  public:
   Executor(const Problem& p, const DecentralizedOptions& opt, ActionWorld* world)
-      : p_(p),
+      : original_(p),
+        live_(world && !p.faults.empty() ? std::optional<Problem>(p) : std::nullopt),
+        p_(live_ ? *live_ : p),
         opt_(opt),
-        dist_(p.workspace),
+        dist_(p_.workspace),
         physical_(world),
         world_(TeamState::initial(p)),
         agents_(p.robots.size()),
@@ -29,7 +32,8 @@ class Executor {
               opt_.trace(toJson(p_, m, traced_++, events_.size()));
             })
                       : std::function<void(const Message&)>()) {
-    if (!opt_.distances) opt_.distances = &dist_;
+    // Regions closed during the run change distances: the agents then share this cache.
+    if (!opt_.distances || live_) opt_.distances = &dist_;
   }
 
   PlanResult run() {
@@ -38,7 +42,9 @@ class Executor {
     res.planner = "decentralized";
     std::string reason = execute();
     res.events = events_;
-    scoreRun(p_, res);
+    res.noticed = noticed_;
+    res.blocked = blocked_;
+    scoreRun(original_, res);  // the events replay on the map as it was when they happened
     for (const auto& a : agents_)
       if (a) res.statesExpanded += a->statesExpanded();
     res.statesExpanded += retiredExpanded_;
@@ -124,8 +130,50 @@ class Executor {
       bus_.flush();
       if (disturb() || reorderWanted()) reorder();
     }
+    if (!prog.noticed.empty()) {
+      notice(prog);
+      reorder();
+    }
     if (!prog.failure.empty()) return prog.failure;
     return std::nullopt;
+  }
+
+  // Takes what the world noticed by itself into the run: a stalled robot leaves the team (it
+  // puts down what it carries) and the regions its body stands in close to everyone; a load
+  // that slipped off is a displaced object. Moves under way into a closed region are given up,
+  // and every robot plans again around the closed regions.
+  void notice(const WorldProgress& prog) {
+    assert(live_ && "only a problem with faults has a world that notices them");
+    for (RegionId b : prog.blocked) {
+      if (live_->workspace.blocked(b)) continue;
+      live_->workspace.block(b);
+      blocked_.push_back(b);
+    }
+    if (!prog.blocked.empty()) dist_ = DistanceCache(live_->workspace);
+    std::vector<RobotId> leaving;
+    for (Disturbance d : prog.noticed) {
+      d.after = events_.size();
+      noticed_.push_back(d);
+      applyDisturbance(world_, d);
+      physical_->disturbed(d, world_);
+      if (d.kind == Disturbance::Kind::Stall)
+        leaving.push_back(d.robot);
+      else
+        announce(d);
+      bus_.flush();
+    }
+    for (RobotId r : leaving) leave(r);
+    for (const auto& a : agents_) {
+      if (!a || !a->inFlight()) continue;
+      const Event e = *a->inFlight();
+      if (e.kind != ActionKind::Move || !live_->workspace.blocked(e.to)) continue;
+      physical_->reject(e);
+      a->aborted(p_.workspace.regionName(e.to) + " is closed (a stalled robot stands in it)", e.to);
+    }
+    if (prog.blocked.empty()) return;
+    for (const auto& a : agents_)
+      if (a && a->status() == RobotAgent::Status::Active) a->plan();
+    bus_.flush();
   }
 
   // Applies the disturbances due after the events so far; true when the team must reorder.
@@ -297,6 +345,10 @@ class Executor {
     return why;
   }
 
+  const Problem& original_;
+  // A copy of the problem whose map closes the regions of stalled robots (only when the
+  // problem has physical faults and the run has a world); what everyone plans on.
+  std::optional<Problem> live_;
   const Problem& p_;
   DecentralizedOptions opt_;
   DistanceCache dist_;     // shared by the agents unless the options bring their own
@@ -309,6 +361,8 @@ class Executor {
   std::uint32_t epoch_ = 0;
   std::size_t nextDisturbance_ = 0;
   std::size_t retiredExpanded_ = 0;
+  std::vector<Disturbance> noticed_;  // what the world noticed, with event counts
+  std::vector<RegionId> blocked_;
 };
 
 }  // namespace

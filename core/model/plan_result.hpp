@@ -17,7 +17,12 @@ struct PlanResult {
   std::vector<bool> robotSatisfied;  ///< per robot
   std::vector<bool> robotPresent;    ///< per robot: still in the team at the end
   std::string reason;                ///< when !satisfied: names robots/objects and why
-  std::size_t statesExpanded = 0;    ///< search effort, summed over all searches
+  /// Changes the executor noticed in a physical world during the run (a stalled robot, a
+  /// load that slipped off), each with the event count it took effect at; a replay of
+  /// `events` needs them: see withNoticed().
+  std::vector<Disturbance> noticed;
+  std::vector<RegionId> blocked;   ///< regions closed by stalled robots, in the order closed
+  std::size_t statesExpanded = 0;  ///< search effort, summed over all searches
   std::size_t statesStored = 0;
   double seconds = 0.0;  ///< planning wall time
 };

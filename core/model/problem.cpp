@@ -1,5 +1,7 @@
 #include "core/model/problem.hpp"
 
+#include <algorithm>
+
 namespace lockstep::core {
 
 std::optional<RobotId> Problem::findRobot(std::string_view n) const {
@@ -28,6 +30,28 @@ std::string Problem::atomText(const ltl::Atom& a) const {
 
 std::string Problem::formulaText(const ltl::FormulaStore& store, ltl::FormulaId f) const {
   return store.toString(f, [this](const ltl::Atom& a) { return atomText(a); });
+}
+
+const char* faultName(Fault::Kind k) {
+  switch (k) {
+    case Fault::Kind::Stall:
+      return "stall";
+    case Fault::Kind::Slip:
+      return "slip";
+    case Fault::Kind::Push:
+      return "push";
+  }
+  return "?";
+}
+
+Problem withNoticed(Problem p, const std::vector<Disturbance>& noticed) {
+  for (const Disturbance& d : noticed) {
+    const auto at =
+        std::upper_bound(p.disturbances.begin(), p.disturbances.end(), d.after,
+                         [](std::size_t after, const Disturbance& x) { return after < x.after; });
+    p.disturbances.insert(at, d);
+  }
+  return p;
 }
 
 }  // namespace lockstep::core

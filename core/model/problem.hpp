@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -56,6 +57,9 @@ struct Disturbance {
     Leave,     ///< `robot` leaves; it first drops what it carries in its region
     Join,      ///< `robot` (initiallyPresent == false) joins at its start region
     Displace,  ///< someone outside the team puts `object` into region `to`
+    /// `robot`'s drive failed (noticed by the closed loop, never written in a scenario): it
+    /// leaves as with Leave, but its body stays in region `to` as an obstacle.
+    Stall,
   };
   std::size_t after = 0;  ///< number of events of the run before it happens
   Kind kind = Kind::Leave;
@@ -63,6 +67,23 @@ struct Disturbance {
   ObjectId object;
   RegionId to;
 };
+
+/// A physical fault at a simulated time (a scenario extension, see docs/scenario-format.md):
+/// only the physics layer acts on it, and the closed loop has to notice what it did.
+struct Fault {
+  enum class Kind : std::uint8_t {
+    Stall,  ///< `robot`'s drive fails: it coasts to rest with its wheels locked and stays there
+    Slip,   ///< what `robot` carries slips off and falls to the floor where it is
+    Push,   ///< `robot` is pushed by `impulse`
+  };
+  double timeSeconds = 0.0;  ///< simulated seconds from the start of the run
+  Kind kind = Kind::Stall;
+  RobotId robot;
+  Eigen::Vector2d impulse{0.0, 0.0};  ///< N s, world frame (x east, y north); Push only
+};
+
+/// "stall", "slip" or "push".
+const char* faultName(Fault::Kind k);
 
 /// Problem 1 of the thesis: a workspace, a team with co-safe specs, objects. A plain value;
 /// planners copy `formulas` when they need to progress formulas.
@@ -75,6 +96,9 @@ struct Problem {
   PhysicsParams physics;
   /// Changes during the run, sorted by `after` (stable: file order among equal counts).
   std::vector<Disturbance> disturbances;
+  /// Physical faults, sorted by time (stable: file order among equal times). Planners without
+  /// a physical world ignore them.
+  std::vector<Fault> faults;
 
   [[nodiscard]] std::optional<RobotId> findRobot(std::string_view n) const;
   [[nodiscard]] std::optional<ObjectId> findObject(std::string_view n) const;
@@ -85,5 +109,10 @@ struct Problem {
   /// A formula of `store` (this problem's or a copy of it) in the contract's syntax.
   [[nodiscard]] std::string formulaText(const ltl::FormulaStore& store, ltl::FormulaId f) const;
 };
+
+/// `p` with `noticed` (changes an executor noticed during a run, each with its event count)
+/// merged into its disturbances, after those due at the same count: what a replay of that
+/// run needs.
+Problem withNoticed(Problem p, const std::vector<Disturbance>& noticed);
 
 }  // namespace lockstep::core

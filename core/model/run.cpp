@@ -64,6 +64,7 @@ std::optional<std::string> applyEvent(const Problem& p, TeamState& s, const Even
 void applyDisturbance(TeamState& s, const Disturbance& d) {
   switch (d.kind) {
     case Disturbance::Kind::Leave:
+    case Disturbance::Kind::Stall:
       s.present[d.robot.index()] = s.carrying[d.robot.index()].valid() ? 2 : 0;
       return;
     case Disturbance::Kind::Join:

@@ -89,7 +89,9 @@ RunReport replay(const Problem& p, const std::vector<Event>& events) {
 }
 
 void scoreRun(const Problem& p, PlanResult& result) {
-  const RunReport rep = replay(p, result.events);
+  const RunReport rep = result.noticed.empty()
+                            ? replay(p, result.events)
+                            : replay(withNoticed(p, result.noticed), result.events);
   assert(rep.legal && "planners produce legal runs");
   result.cost = rep.cost;
   result.robotCost = rep.robotCost;

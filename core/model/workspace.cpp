@@ -46,6 +46,24 @@ Workspace::Workspace(std::string name, std::vector<std::vector<bool>> rows, doub
   }
 }
 
+void Workspace::block(RegionId r) {
+  if (blocked_.empty()) blocked_.assign(cells_.size(), 0);
+  if (blocked_[r.index()]) return;
+  blocked_[r.index()] = 1;
+  std::vector<std::uint32_t> offsets;
+  std::vector<RegionId> adjacency;
+  offsets.reserve(offsets_.size());
+  adjacency.reserve(adjacency_.size());
+  offsets.push_back(0);
+  for (std::size_t u = 0; u < cells_.size(); ++u) {
+    for (RegionId v : neighbours(RegionId::fromIndex(u)))
+      if (!blocked_[v.index()]) adjacency.push_back(v);
+    offsets.push_back(static_cast<std::uint32_t>(adjacency.size()));
+  }
+  offsets_ = std::move(offsets);
+  adjacency_ = std::move(adjacency);
+}
+
 bool Workspace::isFree(Cell c) const {
   return regionAt(c).has_value();
 }
@@ -179,6 +197,18 @@ std::uint32_t DistanceCache::missing(RegionId from, RegionId to) {
   if (pairs_.size() >= (std::size_t{1} << 20)) pairs_.clear();
   pairs_.emplace(key, d);
   return d;
+}
+
+std::uint32_t DistanceCache::blockedDistance(RegionId from, RegionId to) {
+  if (from == to) return 0;
+  if (ws_->blocked(to)) return Workspace::kUnreachable;
+  std::uint32_t best = Workspace::kUnreachable;
+  for (RegionId n : ws_->neighbours(from)) {
+    if (ws_->blocked(n)) continue;
+    const std::uint32_t d = distance(n, to);
+    if (d != Workspace::kUnreachable) best = std::min(best, d + 1);
+  }
+  return best;
 }
 
 template <class T>

@@ -75,6 +75,17 @@ class Workspace {
   }
 
   /// World position (metres) of the grid's lower-left corner; (0, 0) unless a map sets it.
+  /// Closes region `r` to everyone (a stalled robot's body stands in it): no region lists it
+  /// as a neighbour any more, so no move enters it, while a robot inside may still leave (its
+  /// own neighbours are kept). Distances to `r` become unreachable, see DistanceCache.
+  void block(RegionId r);
+  /// Whether region `r` was closed by block().
+  [[nodiscard]] bool blocked(RegionId r) const {
+    return !blocked_.empty() && blocked_[r.index()] != 0;
+  }
+  /// Whether any region was closed by block().
+  [[nodiscard]] bool anyBlocked() const { return !blocked_.empty(); }
+
   [[nodiscard]] Eigen::Vector2d origin() const { return origin_; }
   /// Centre of a region in world coordinates (metres).
   [[nodiscard]] Eigen::Vector2d centre(RegionId r) const;
@@ -102,6 +113,7 @@ class Workspace {
   std::unordered_map<std::string, RegionId> replaced_;  // default name -> aliased region
   std::vector<std::uint32_t> offsets_;
   std::vector<RegionId> adjacency_;
+  std::vector<std::uint8_t> blocked_;  // per region, once block() was called
 };
 
 /// Lazily computed, cached BFS distance tables (moves between regions), one per source.
@@ -126,6 +138,8 @@ class DistanceCache {
   /// object) second: its table is preferred, and computed when neither end has one (within the
   /// memory bound), so that lookups keep hitting a few tables that stay in cache.
   std::uint32_t distance(RegionId from, RegionId to) {
+    if (ws_->anyBlocked() && (ws_->blocked(from) || ws_->blocked(to)))
+      return blockedDistance(from, to);
     if (narrow_) {
       if (const std::uint16_t* t = narrowOf_[to.index()]) return widen(t[from.index()]);
       if (const std::uint16_t* t = narrowOf_[from.index()]) return widen(t[to.index()]);
@@ -159,6 +173,9 @@ class DistanceCache {
     return d == kNarrowUnreachable ? Workspace::kUnreachable : d;
   }
   std::uint32_t missing(RegionId from, RegionId to);
+  // Distances with a closed end: into a closed region is unreachable, out of one is a move to
+  // its nearest open neighbour (tables only hold distances between open regions both ways).
+  std::uint32_t blockedDistance(RegionId from, RegionId to);
   template <class T>
   const T* makeTable(RegionId from, std::vector<const T*>& of,
                      std::vector<std::unique_ptr<T[]>>& owned, T unreachable);

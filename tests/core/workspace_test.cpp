@@ -68,6 +68,43 @@ TEST(Workspace, CountsComponents) {
   EXPECT_EQ(w.bfs(RegionId(0))[1], Workspace::kUnreachable);
 }
 
+TEST(Workspace, BlockedRegionCanBeLeftButNotEntered) {
+  // A corridor p1 .. p5 with p3 closed (a stalled robot stands in it).
+  Workspace w("c", {{true, true, true, true, true}}, 1.0);
+  const RegionId p2 = *w.findRegion("p2"), p3 = *w.findRegion("p3"), p4 = *w.findRegion("p4");
+  w.block(p3);
+  EXPECT_TRUE(w.blocked(p3));
+  EXPECT_FALSE(w.blocked(p2));
+  for (RegionId n : w.neighbours(p2)) EXPECT_NE(n, p3);
+  EXPECT_EQ(w.neighbours(p3).size(), 2u) << "a robot inside may still leave";
+  DistanceCache d(w);
+  const RegionId p1 = *w.findRegion("p1"), p5 = *w.findRegion("p5");
+  EXPECT_EQ(d.distance(p1, p5), Workspace::kUnreachable) << "the corridor is cut";
+  EXPECT_EQ(d.distance(p1, p3), Workspace::kUnreachable);
+  EXPECT_EQ(d.distance(p3, p1), 2u);
+  EXPECT_EQ(d.distance(p3, p5), 2u);
+  EXPECT_EQ(d.distance(p3, p3), 0u);
+  EXPECT_EQ(d.distance(p4, p5), 1u);
+}
+
+TEST(Workspace, BlockingKeepsOtherWaysOpen) {
+  // A ring around a wall: closing one side leaves the other.
+  //   ...
+  //   .#.
+  //   ...
+  Workspace w("ring", {{true, true, true}, {true, false, true}, {true, true, true}}, 1.0);
+  const RegionId top = *w.regionAt({0, 1}), bottom = *w.regionAt({2, 1});
+  const RegionId left = *w.regionAt({1, 0}), right = *w.regionAt({1, 2});
+  DistanceCache before(w);
+  EXPECT_EQ(before.distance(left, right), 4u);
+  w.block(top);
+  DistanceCache after(w);
+  EXPECT_EQ(after.distance(left, right), 4u) << "around the bottom";
+  w.block(bottom);
+  DistanceCache cut(w);
+  EXPECT_EQ(cut.distance(left, right), Workspace::kUnreachable);
+}
+
 }  // namespace
 // Both table widths answer what a breadth-first search answers, unreachable regions included.
 void expectCacheAgreesWithBfs(const Workspace& w) {

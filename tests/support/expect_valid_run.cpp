@@ -5,7 +5,9 @@
 namespace lockstep::testing {
 
 void expectValidRun(const core::Problem& p, const core::PlanResult& r) {
-  const ReplayVerdict v = checkReplay(p, toNamed(p, r.events));
+  // A physical run may have noticed changes by itself (faults): they are part of the run.
+  const core::Problem seen = core::withNoticed(p, r.noticed);
+  const ReplayVerdict v = checkReplay(seen, toNamed(seen, r.events));
   ASSERT_TRUE(v.legal) << v.error;
   EXPECT_TRUE(v.allSatisfied()) << "every spec that must hold holds";
   EXPECT_DOUBLE_EQ(v.cost, r.cost);

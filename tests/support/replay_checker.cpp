@@ -52,7 +52,7 @@ ReplayVerdict checkReplay(const core::Problem& p, const std::vector<NamedEvent>&
            p.disturbances[nextDisturbance].after <= done) {
       const core::Disturbance& d = p.disturbances[nextDisturbance++];
       any = true;
-      if (d.kind == core::Disturbance::Kind::Leave) {
+      if (d.kind == core::Disturbance::Kind::Leave || d.kind == core::Disturbance::Kind::Stall) {
         const std::string& n = p.robot(d.robot).name;
         member[n] = s.carrying[n].empty() ? 0 : 2;
       } else if (d.kind == core::Disturbance::Kind::Join) {
