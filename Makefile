@@ -1,5 +1,5 @@
 # lockstep — top-level entry points. See README.md.
-#   make demo   install dependencies, build, run the thesis examples
+#   make demo   install dependencies, build the lockstep command only, run the thesis examples
 #   make test   install dependencies, build (warnings are errors), run every test,
 #               then the core and maps tests again under AddressSanitizer + UBSan, then
 #               build the fuzz targets with clang and run each for 5 s
@@ -14,16 +14,20 @@ FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 60
 CMAKE_GEN := $(shell command -v ninja >/dev/null 2>&1 && echo "-G Ninja")
 
-.PHONY: deps build demo test test-asan bench fuzz format clean
+.PHONY: deps configure build demo test test-asan bench fuzz format clean
 
 deps:
 	@bash scripts/install-deps
 
-build: deps
+configure: deps
 	@cmake -S . -B $(BUILD) $(CMAKE_GEN) -DCMAKE_BUILD_TYPE=Release -DLOCKSTEP_WERROR=ON >/dev/null
+
+build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
-demo: build
+# Only the lockstep command: the demo runs nothing else (no tests, no benchmarks).
+demo: configure
+	@cmake --build $(BUILD) -j $(JOBS) --target lockstep
 	@bash scripts/demo $(BUILD)/apps/lockstep
 
 test: build
