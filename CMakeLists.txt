@@ -42,11 +42,14 @@ find_package(yaml-cpp REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)  # stb_image, stb_image_write, stb_easy_font
 
+include(GNUInstallDirs)
 add_subdirectory(core)
 add_subdirectory(maps)
 add_subdirectory(physics)
 add_subdirectory(render)
 add_subdirectory(apps)
+include(cmake/lockstepScenarioTests.cmake)
+include(cmake/install.cmake)
 
 if(LOCKSTEP_BUILD_TESTS)
   enable_testing()

@@ -24,8 +24,9 @@ add_library(lockstep_core
   coord/decentralized.cpp
 )
 add_library(lockstep::core ALIAS lockstep_core)
-target_include_directories(lockstep_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(lockstep_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/lockstep>)
 # PUBLIC: core/model/workspace.hpp includes <Eigen/Core> (world coordinates are
 # Eigen::Vector2d), so every module linking lockstep::core gets Eigen; the top-level
 # CMakeLists.txt finds it (find_package(Eigen3 REQUIRED NO_MODULE)).
-target_link_libraries(lockstep_core PUBLIC Eigen3::Eigen PRIVATE lockstep_warnings)
+target_link_libraries(lockstep_core PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:lockstep_warnings>)

@@ -10,5 +10,6 @@ add_library(lockstep_maps
   scenario_physics.cpp
 )
 add_library(lockstep::maps ALIAS lockstep_maps)
-target_include_directories(lockstep_maps PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(lockstep_maps PUBLIC lockstep::core PRIVATE yaml-cpp PkgConfig::STB lockstep_warnings)
+target_include_directories(lockstep_maps PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/lockstep>)
+target_link_libraries(lockstep_maps PUBLIC lockstep::core PRIVATE yaml-cpp PkgConfig::STB $<BUILD_INTERFACE:lockstep_warnings>)

@@ -15,5 +15,6 @@ add_library(lockstep_physics
   record.cpp
 )
 add_library(lockstep::physics ALIAS lockstep_physics)
-target_include_directories(lockstep_physics PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(lockstep_physics PUBLIC lockstep::core PRIVATE box2d::box2d lockstep_warnings)
+target_include_directories(lockstep_physics PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/lockstep>)
+target_link_libraries(lockstep_physics PUBLIC lockstep::core PRIVATE box2d::box2d $<BUILD_INTERFACE:lockstep_warnings>)

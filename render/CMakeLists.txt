@@ -15,6 +15,7 @@ add_library(lockstep_render
   render_run.cpp
 )
 add_library(lockstep::render ALIAS lockstep_render)
-target_include_directories(lockstep_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(lockstep_render PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/lockstep>)
 target_link_libraries(lockstep_render PUBLIC lockstep::core PRIVATE PkgConfig::STB PkgConfig::OSMESA PkgConfig::EGL PkgConfig::GL Threads::Threads
-                      lockstep_warnings)
+                      $<BUILD_INTERFACE:lockstep_warnings>)

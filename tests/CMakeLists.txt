@@ -79,3 +79,10 @@ target_link_libraries(apps_tests PRIVATE lockstep_test_support GTest::gtest_main
 target_compile_definitions(apps_tests PRIVATE LOCKSTEP_CLI="$<TARGET_FILE:lockstep>")
 add_dependencies(apps_tests lockstep)
 gtest_discover_tests(apps_tests PROPERTIES LABELS apps DISCOVERY_TIMEOUT 60)
+
+# The installed package: cmake --install into a temporary prefix, examples/embed built against
+# it with find_package(lockstep) and with lockstep.pc, run on Example 2 (team cost 8).
+add_test(NAME package.embed
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/embed_test.sh ${PROJECT_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(package.embed PROPERTIES LABELS package TIMEOUT 900)
