@@ -1,3 +1,5 @@
+find_package(Threads REQUIRED)
+
 add_executable(lockstep
   main.cpp
   options.cpp
@@ -7,6 +9,10 @@ add_executable(lockstep
   map_commands.cpp
   render_command.cpp
   simulate_command.cpp
+  scenario_check.cpp
+  check_command.cpp
 )
 target_include_directories(lockstep PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(lockstep PRIVATE lockstep::core lockstep::maps lockstep::render lockstep::physics lockstep_warnings)
+add_executable(lockstep::lockstep ALIAS lockstep)
+target_link_libraries(lockstep PRIVATE lockstep::core lockstep::maps lockstep::render lockstep::physics Threads::Threads
+                      $<BUILD_INTERFACE:lockstep_warnings>)

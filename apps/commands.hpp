@@ -22,6 +22,8 @@ ExitCode runImportKiva(const std::vector<std::string>& args);
 ExitCode runRender(const std::vector<std::string>& args);
 /// `lockstep simulate SCENARIO --out DIR [--planner ...]`.
 ExitCode runSimulate(const std::vector<std::string>& args);
+/// `lockstep check PATH... [--junit FILE] [--update] [-j N]`: regression scenarios.
+ExitCode runCheck(const std::vector<std::string>& args);
 
 /// The help of `plan` (its planner lines come from the planner registry). Static lifetime.
 const std::string& planHelp();
@@ -30,6 +32,7 @@ extern const char* const kGenerateHelp;
 extern const char* const kImportKivaHelp;
 extern const char* const kRenderHelp;
 extern const char* const kSimulateHelp;
+extern const char* const kCheckHelp;
 
 /// Prints the diagnostic of a bad file (one line FILE:LINE:COLUMN: error: ...); returns BadInput.
 ExitCode loadFailure(const maps::LoadError& error);

@@ -24,6 +24,7 @@ commands:
   import-kiva MAP TASKS turn MAPD benchmark tasks into a scenario
   simulate SCENARIO     plan, then carry the plan out with Box2D bodies (events, trajectory)
   render SCENARIO       plan and render the run: PNG frames, MP4 (--video), figures
+  check PATH...         run regression scenarios (their expect: blocks), --junit FILE
   help [COMMAND]        show help for a command
 
 options:
@@ -40,14 +41,15 @@ struct Command {
   std::string_view help;
 };
 
-const std::array<Command, 6>& commands() {
-  static const std::array<Command, 6> table{{
+const std::array<Command, 7>& commands() {
+  static const std::array<Command, 7> table{{
       {"plan", runPlan, planHelp()},
       {"map", runMap, kMapHelp},
       {"generate", runGenerate, kGenerateHelp},
       {"import-kiva", runImportKiva, kImportKivaHelp},
       {"simulate", runSimulate, kSimulateHelp},
       {"render", runRender, kRenderHelp},
+      {"check", runCheck, kCheckHelp},
   }};
   return table;
 }

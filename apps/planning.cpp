@@ -107,4 +107,27 @@ PhysicalRun runPhysical(const core::Problem& problem, const Planner& planner,
   return run;
 }
 
+core::PlanResult scorePhysical(const core::Problem& problem, const PhysicalRun& run) {
+  const core::PlanResult& plan = run.plan;
+  const physics::SimulationResult& sim = run.simulation;
+  core::PlanResult physical;
+  physical.planner = plan.planner;
+  physical.events = sim.events;
+  core::scoreRun(problem, physical);
+  physical.seconds = sim.wallSeconds;
+  if (run.closedLoop) {
+    if (!plan.satisfied || !plan.reason.empty()) {
+      physical.satisfied = false;
+      physical.reason = plan.reason.empty() ? "the run ended before every spec held" : plan.reason;
+    }
+  } else if (!plan.satisfied) {
+    physical.satisfied = false;
+    physical.reason = "the plan does not satisfy every spec: " + plan.reason;
+  } else if (!sim.finished) {
+    physical.satisfied = false;
+    physical.reason = sim.reason;
+  }
+  return physical;
+}
+
 }  // namespace lockstep::apps

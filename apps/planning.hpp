@@ -65,4 +65,9 @@ PhysicalRun runPhysical(const core::Problem& problem, const Planner& planner,
                         const physics::SimulationDef& def, bool openLoop,
                         const physics::TrafficDef& traffic = physics::defaultTrafficDef());
 
+/// The physical run scored as a plan: its events in effect order and their cost, satisfied
+/// only when the run ended with every spec held (closed loop) or carried out a satisfying plan
+/// to the end; `reason` says why not.
+core::PlanResult scorePhysical(const core::Problem& problem, const PhysicalRun& run);
+
 }  // namespace lockstep::apps

@@ -92,31 +92,6 @@ OptionParser simulateParser(SimulateArgs& a) {
       });
 }
 
-// The physical run scored as a plan: its events in effect order, satisfied only when the run
-// ended with every spec held (closed loop) or carried out a satisfying plan to the end.
-core::PlanResult scorePhysical(const core::Problem& problem, const PhysicalRun& run) {
-  const core::PlanResult& plan = run.plan;
-  const physics::SimulationResult& sim = run.simulation;
-  core::PlanResult physical;
-  physical.planner = plan.planner;
-  physical.events = sim.events;
-  core::scoreRun(problem, physical);
-  physical.seconds = sim.wallSeconds;
-  if (run.closedLoop) {
-    if (!plan.satisfied || !plan.reason.empty()) {
-      physical.satisfied = false;
-      physical.reason = plan.reason.empty() ? "the run ended before every spec held" : plan.reason;
-    }
-  } else if (!plan.satisfied) {
-    physical.satisfied = false;
-    physical.reason = "the plan does not satisfy every spec: " + plan.reason;
-  } else if (!sim.finished) {
-    physical.satisfied = false;
-    physical.reason = sim.reason;
-  }
-  return physical;
-}
-
 // --compare: nothing when the run matches the recorded one (or there is nothing to compare),
 // else the exit code to stop with.
 std::optional<ExitCode> compareWithRecord(const SimulateArgs& a, const core::Problem& problem,

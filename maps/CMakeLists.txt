@@ -8,6 +8,7 @@ add_library(lockstep_maps
   generator.cpp
   scenario_loader.cpp
   scenario_physics.cpp
+  scenario_expect.cpp
 )
 add_library(lockstep::maps ALIAS lockstep_maps)
 target_include_directories(lockstep_maps PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>

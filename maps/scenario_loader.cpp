@@ -71,7 +71,7 @@ core::Problem loadScenarioFromString(const std::string& text, const std::string&
   YamlSource src(displayName, text, "scenario");
   const YAML::Node& root = src.root();
   src.checkMapping(root, "the scenario",
-                   {"name", "map", "robots", "objects", "physics", "disturbances"});
+                   {"name", "map", "robots", "objects", "physics", "disturbances", "expect"});
 
   std::string name = std::filesystem::path(displayName).stem().string();
   if (auto n = YamlSource::get(root, "name"); n.IsDefined())

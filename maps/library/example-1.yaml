@@ -12,3 +12,14 @@ robots:
 objects:
   - name: o1
     start: p5
+
+# lockstep check: what the run must give (docs/scenario-format.md, expect:).
+expect:
+  planner: decentralized
+  satisfied: true
+  cost: 6
+  physics:
+    max_time: 10
+    min_separation: 0.4  # two robot radii: the discs never overlap
+    record: example-1.run  # lockstep check --update rewrites it
+    tolerance: 0.01

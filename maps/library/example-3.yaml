@@ -22,3 +22,12 @@ objects:
     start: p22
   - name: o2
     start: p4
+
+# lockstep check: what the run must give (docs/scenario-format.md, expect:).
+expect:
+  planner: decentralized
+  satisfied: true
+  cost: 13
+  physics:
+    max_time: 10
+    min_separation: 0.4  # two robot radii: the discs never overlap

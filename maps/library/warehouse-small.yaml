@@ -15,3 +15,12 @@ objects:
     start: shelf_1
   - name: tote_2
     start: shelf_2
+
+# lockstep check: what the run must give (docs/scenario-format.md, expect:).
+expect:
+  planner: decentralized
+  satisfied: true
+  cost: 29
+  physics:
+    max_time: 40
+    min_separation: 0.4   # two robot radii: the discs never overlap

@@ -87,7 +87,7 @@ TEST(ScenarioLoader, ReportsYamlSyntaxErrorsWithTheirPosition) {
 TEST(ScenarioLoader, RejectsUnknownKeysAtTheKey) {
   EXPECT_EQ(errorOf(std::string(kGood) + "colour: red\n"),
             "s.yaml:12:1: error: unknown key 'colour' in the scenario (expected name, map, robots, "
-            "objects, physics, disturbances)");
+            "objects, physics, disturbances, expect)");
   EXPECT_EQ(
       errorOf("map: {grid: '..'}\nrobots:\n  - {name: r1, start: p1, speed: 2}\n"),
       "s.yaml:3:27: error: unknown key 'speed' in a robot (expected name, start, spec, costs)");
