@@ -75,11 +75,16 @@ gtest_discover_tests(physics_tests PROPERTIES LABELS physics DISCOVERY_TIMEOUT 6
 
 add_executable(apps_tests
   apps/cli_test.cpp
+  apps/check_test.cpp
 )
 target_link_libraries(apps_tests PRIVATE lockstep_test_support GTest::gtest_main lockstep_warnings)
 target_compile_definitions(apps_tests PRIVATE LOCKSTEP_CLI="$<TARGET_FILE:lockstep>")
 add_dependencies(apps_tests lockstep)
 gtest_discover_tests(apps_tests PROPERTIES LABELS apps DISCOVERY_TIMEOUT 60)
+
+# The library scenarios' expect: blocks, one test per scenario (lockstep check FILE), through
+# the function the CMake package exports (cmake/lockstepScenarioTests.cmake).
+lockstep_add_scenario_tests(${PROJECT_SOURCE_DIR}/maps/library PREFIX "library/" LABELS apps)
 
 # The installed package: cmake --install into a temporary prefix, examples/embed built against
 # it with find_package(lockstep) and with lockstep.pc, run on Example 2 (team cost 8).
