@@ -2,7 +2,8 @@
 #   make demo   install dependencies, build the lockstep command only, run the thesis examples
 #   make test   install dependencies, build (warnings are errors), run every test,
 #               then the core and maps tests again under AddressSanitizer + UBSan, then
-#               build the fuzz targets with clang and run each for 5 s
+#               build the fuzz targets with clang and run each for 5 s; ends with one line
+#               of totals over every stage (scripts/test)
 #   make bench  build and run the Google Benchmark figures
 #   make fuzz   build the libFuzzer targets with clang and run each for FUZZ_SECONDS, then the
 #               planner campaign (random scenarios against the planners) for FUZZ_SECONDS
@@ -30,16 +31,18 @@ demo: configure
 	@cmake --build $(BUILD) -j $(JOBS) --target lockstep
 	@bash scripts/demo $(BUILD)/apps/lockstep
 
+# Ends with one line of totals over every stage: tests: N passed, F failed, S skipped
+# (scripts/test; JUnit XML in $(BUILD)/junit.xml and $(ASAN_BUILD)/junit.xml, the fuzzers'
+# output in $(FUZZ_BUILD)/fuzz.log).
 test: build
-	@cd $(BUILD) && ctest --output-on-failure --no-tests=error -j $(JOBS)
-	@$(MAKE) --no-print-directory test-asan
-	@FUZZ_SEED=1 $(MAKE) --no-print-directory fuzz FUZZ_SECONDS=5
+	@bash scripts/test $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD) $(JOBS) 5
 
 test-asan: deps
 	@cmake -S . -B $(ASAN_BUILD) $(CMAKE_GEN) -DCMAKE_BUILD_TYPE=Debug -DLOCKSTEP_WERROR=ON \
 	  -DLOCKSTEP_SANITIZE=ON -DLOCKSTEP_BUILD_BENCH=OFF >/dev/null
 	@cmake --build $(ASAN_BUILD) -j $(JOBS) --target core_tests maps_tests
-	@cd $(ASAN_BUILD) && ctest --output-on-failure --no-tests=error -j $(JOBS) -L 'core|maps'
+	@cd $(ASAN_BUILD) && ctest --output-on-failure --no-tests=error -j $(JOBS) -L 'core|maps' \
+	  $(if $(ASAN_JUNIT),--output-junit $(ASAN_JUNIT))
 
 bench: build
 	@$(BUILD)/bench/lockstep_bench --benchmark_counters_tabular=true

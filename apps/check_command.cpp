@@ -60,8 +60,8 @@ OptionParser checkParser(CheckArgs& a) {
                          [&a](long long n) { a.jobs = n; });
   };
   return OptionParser(kCheckHelp,
-                      {textOption("--junit", a.junit), flagOption("--update", a.update),
-                       jobs("-j"), jobs("--jobs")},
+                      {textOption("--junit", a.junit), flagOption("--update", a.update), jobs("-j"),
+                       jobs("--jobs")},
                       [&a](const std::string& arg) -> std::string {
                         a.paths.emplace_back(arg);
                         return {};

@@ -46,7 +46,8 @@ void checkPlan(const maps::ScenarioExpect& e, const core::PlanResult& plan,
                std::vector<std::string>& failures) {
   if (e.satisfied && *e.satisfied != plan.satisfied)
     failures.push_back("satisfied: expected " + yesNo(*e.satisfied) + ", got " +
-                       yesNo(plan.satisfied) + (plan.reason.empty() ? "" : " (" + plan.reason + ")"));
+                       yesNo(plan.satisfied) +
+                       (plan.reason.empty() ? "" : " (" + plan.reason + ")"));
   if (e.cost && plan.cost != *e.cost)
     failures.push_back("cost: expected " + num(*e.cost) + ", got " + num(plan.cost));
   if (e.costMax && plan.cost > *e.costMax)
@@ -94,8 +95,8 @@ void checkPhysics(const maps::ScenarioExpect& e, const core::Problem& problem,
     out.failures.push_back("physics: expected every spec satisfied, got: " + physical.reason);
   if (p.minSeparationM) {
     if (const double got = minSeparation(sim); got < *p.minSeparationM)
-      out.failures.push_back("physics min_separation: expected at least " +
-                             num(*p.minSeparationM) + " m, got " + num(got) + " m");
+      out.failures.push_back("physics min_separation: expected at least " + num(*p.minSeparationM) +
+                             " m, got " + num(got) + " m");
   }
   if (!p.record.empty()) checkRecord(p, problem, sim, update, out);
 }
@@ -117,8 +118,8 @@ void runChecks(const std::filesystem::path& file, bool update, CheckOutcome& out
   const Planner& planner = e->planner ? *findPlanner(*e->planner) : defaultPlanner();
   if (const std::string why = plannerRefusal(problem, planner); !why.empty()) {
     out.status = Status::BadInput;
-    out.message = file.string() + ":1:1: error: expect: planner " + std::string(planner.name) +
-                  ": " + why;
+    out.message =
+        file.string() + ":1:1: error: expect: planner " + std::string(planner.name) + ": " + why;
     return;
   }
   checkPlan(*e, planner.run(problem, PlannerOptions{}), out.failures);
@@ -130,11 +131,20 @@ std::string xmlEscaped(const std::string& s) {
   std::string r;
   for (const char c : s) {
     switch (c) {
-      case '&': r += "&amp;"; break;
-      case '<': r += "&lt;"; break;
-      case '>': r += "&gt;"; break;
-      case '"': r += "&quot;"; break;
-      default: r += c;
+      case '&':
+        r += "&amp;";
+        break;
+      case '<':
+        r += "&lt;";
+        break;
+      case '>':
+        r += "&gt;";
+        break;
+      case '"':
+        r += "&quot;";
+        break;
+      default:
+        r += c;
     }
   }
   return r;

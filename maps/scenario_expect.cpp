@@ -90,8 +90,8 @@ std::optional<ScenarioExpect> loadExpectFromString(const std::string& text,
     bool known = false;
     for (std::string_view p : planners) known = known || p == name;
     if (!known)
-      src.fail(v, "unknown planner '" + name + "' in expect (expected " + plannerList(planners) +
-                      ")");
+      src.fail(v,
+               "unknown planner '" + name + "' in expect (expected " + plannerList(planners) + ")");
     e.planner = name;
   }
   if (auto v = YamlSource::get(node, "satisfied"); v.IsDefined())

@@ -46,8 +46,7 @@ TEST(Check, TheLibraryScenariosPassAndTheJunitFileSaysSo) {
   const fs::path xml = scratch("library") / "r.xml";
   const CliRun r = runCli("check " + libraryFile("").string() + " --junit " + xml.string());
   EXPECT_EQ(r.status, 0) << r.out;
-  EXPECT_NE(r.out.find("PASS " + libraryFile("example-2.yaml").string() + "\n"),
-            std::string::npos)
+  EXPECT_NE(r.out.find("PASS " + libraryFile("example-2.yaml").string() + "\n"), std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("SKIP " + libraryFile("corridor.yaml").string() + ": no expect: block\n"),
             std::string::npos)
@@ -82,9 +81,10 @@ TEST(Check, ACostBoundAndTheSatisfiedFlagAreCompared) {
   const CliRun r = runCli("check " + d.string());
   EXPECT_EQ(r.status, 1) << r.out;
   EXPECT_NE(r.out.find("PASS " + (d / "a.yaml").string() + "\n"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("FAIL " + (d / "b.yaml").string() +
-                       ": satisfied: expected false, got true; cost: expected at most 10, got 13\n"),
-            std::string::npos)
+  EXPECT_NE(
+      r.out.find("FAIL " + (d / "b.yaml").string() +
+                 ": satisfied: expected false, got true; cost: expected at most 10, got 13\n"),
+      std::string::npos)
       << r.out;
 }
 
@@ -93,8 +93,7 @@ TEST(Check, ACostBoundAndTheSatisfiedFlagAreCompared) {
 TEST(Check, AChangedControllerGainMakesThePhysicsRecordFail) {
   const fs::path d = scratch("gain");
   fs::copy_file(libraryFile("example-2.run"), d / "example-2.run");
-  const std::string expect =
-      "expect:\n  physics: {record: example-2.run, tolerance: 0.01}\n";
+  const std::string expect = "expect:\n  physics: {record: example-2.run, tolerance: 0.01}\n";
   const fs::path same = write(d / "same.yaml", example2(expect));
   const fs::path changed =
       write(d / "changed.yaml", example2("physics: {max_accel: 1.5}\n" + expect));
@@ -132,8 +131,8 @@ TEST(Check, PhysicalLimitsAreCheckedOnTheBox2dRun) {
   const fs::path slow = write(d / "a.yaml", example2("expect:\n  physics: {max_time: 2}\n"));
   const fs::path close =
       write(d / "b.yaml", example2("expect:\n  physics: {min_separation: 0.5}\n"));
-  const fs::path fine = write(
-      d / "c.yaml", example2("expect:\n  physics: {max_time: 10, min_separation: 0.4}\n"));
+  const fs::path fine =
+      write(d / "c.yaml", example2("expect:\n  physics: {max_time: 10, min_separation: 0.4}\n"));
   const CliRun r = runCli("check " + d.string());
   EXPECT_EQ(r.status, 1) << r.out;
   EXPECT_NE(r.out.find("FAIL " + slow.string() +

@@ -147,7 +147,7 @@ void expectGolden(const char* scenario, const char* golden) {
   const std::string now = goldenText(p, r);
   if (std::getenv("LOCKSTEP_UPDATE_GOLDEN")) {
     std::ofstream(file) << now;
-    GTEST_SKIP() << "rewrote " << file;
+    GTEST_SKIP() << "rewrote " << file << "; to run it, unset LOCKSTEP_UPDATE_GOLDEN";
   }
   std::ifstream in(file);
   ASSERT_TRUE(in) << "missing golden file " << file;

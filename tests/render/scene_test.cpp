@@ -101,7 +101,9 @@ TEST(Scene, TheSameStateDrawsTheSamePixelsOnEveryBackend) {
   const Image b = draw(p, timeline.at(1.3), 320, 200);
   EXPECT_EQ(a.rgb, b.rgb);
   std::string why;
-  if (!createGlContext(8, 8, GlBackend::Egl, &why)) GTEST_SKIP() << "no EGL here: " << why;
+  if (!createGlContext(8, 8, GlBackend::Egl, &why))
+    GTEST_SKIP() << "no EGL display here (" << why
+                 << "); to run it, install Mesa's EGL (apt-get install libegl-mesa0)";
   const Image egl = draw(p, timeline.at(1.3), 320, 200, GlBackend::Egl);
   EXPECT_EQ(egl.rgb, a.rgb) << "both are Mesa's rasterizer";
 }
@@ -186,7 +188,8 @@ TEST(RenderRun, OddSizesAndFiguresWork) {
   EXPECT_EQ(rep.figures, 5u);  // the start and after each of the 4 events
   EXPECT_TRUE(std::filesystem::exists(def.outDir / "frames" / "frame-00016.png"));
   EXPECT_TRUE(std::filesystem::exists(def.outDir / "figures" / "contact-sheet.png"));
-  if (findOnPath("ffmpeg").empty()) GTEST_SKIP() << "no ffmpeg";
+  if (findOnPath("ffmpeg").empty())
+    GTEST_SKIP() << "no ffmpeg on PATH; to run it, install ffmpeg (apt-get install ffmpeg)";
   def.video = def.outDir / "odd.mp4";
   def.figures = false;
   const RenderReport v = renderRun(p, run(p), def);
