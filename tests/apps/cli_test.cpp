@@ -1,34 +1,21 @@
 // The command line as users and scripts see it: output, exit status, error lines.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
 #include <vector>
 
+#include "tests/apps/cli_run.hpp"
 #include "tests/support/paths.hpp"
 
 namespace {
 
-struct CliRun {
-  int status = -1;
-  std::string out;
-};
+using lockstep::testing::CliRun;
 
 CliRun run(const std::string& args) {
-  const std::string cmd = std::string(LOCKSTEP_CLI) + " " + args + " 2>&1";
-  CliRun r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
-  const int st = pclose(pipe);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
+  return lockstep::testing::runCli(args);
 }
 
 std::string lib(const char* f) {
