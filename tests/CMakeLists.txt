@@ -92,3 +92,8 @@ add_test(NAME package.embed
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/embed_test.sh ${PROJECT_BINARY_DIR}
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(package.embed PROPERTIES LABELS package TIMEOUT 900)
+
+# make test's verdict (scripts/test) on stand-in stages: totals, skip reasons, the fuzz log.
+add_test(NAME scripts.verdict
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/verdict_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(scripts.verdict PROPERTIES LABELS package)
