@@ -49,6 +49,7 @@ add_executable(maps_tests
   maps/generator_test.cpp
   maps/physics_validation_test.cpp
   maps/scenario_faults_test.cpp
+  maps/scenario_expect_test.cpp
 )
 target_link_libraries(maps_tests PRIVATE lockstep_test_support GTest::gtest_main PkgConfig::STB lockstep_warnings)
 gtest_discover_tests(maps_tests PROPERTIES LABELS maps DISCOVERY_TIMEOUT 60)
@@ -76,8 +77,25 @@ gtest_discover_tests(physics_tests PROPERTIES LABELS physics DISCOVERY_TIMEOUT 6
 
 add_executable(apps_tests
   apps/cli_test.cpp
+  apps/check_test.cpp
 )
 target_link_libraries(apps_tests PRIVATE lockstep_test_support GTest::gtest_main lockstep_warnings)
 target_compile_definitions(apps_tests PRIVATE LOCKSTEP_CLI="$<TARGET_FILE:lockstep>")
 add_dependencies(apps_tests lockstep)
 gtest_discover_tests(apps_tests PROPERTIES LABELS apps DISCOVERY_TIMEOUT 60)
+
+# The library scenarios' expect: blocks, one test per scenario (lockstep check FILE), through
+# the function the CMake package exports (cmake/lockstepScenarioTests.cmake).
+lockstep_add_scenario_tests(${PROJECT_SOURCE_DIR}/maps/library PREFIX "library/" LABELS apps)
+
+# The installed package: cmake --install into a temporary prefix, examples/embed built against
+# it with find_package(lockstep) and with lockstep.pc, run on Example 2 (team cost 8).
+add_test(NAME package.embed
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/embed_test.sh ${PROJECT_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(package.embed PROPERTIES LABELS package TIMEOUT 900)
+
+# make test's verdict (scripts/test) on stand-in stages: totals, skip reasons, the fuzz log.
+add_test(NAME scripts.verdict
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/verdict_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(scripts.verdict PROPERTIES LABELS package)
