@@ -7,6 +7,7 @@
 
 #include "apps/commands.hpp"
 #include "apps/options.hpp"
+#include "core/base/suggest.hpp"
 
 namespace {
 
@@ -58,6 +59,16 @@ const Command* findCommand(std::string_view name) {
   return nullptr;
 }
 
+// Exit 2 with "unknown command 'NAME'", the closest command when one is close, and a hint.
+ExitCode unknownCommand(const std::string& name) {
+  lockstep::core::NameSuggestion suggestion(name);
+  for (const Command& c : commands()) suggestion.consider(c.name);
+  suggestion.consider("help");
+  std::string msg = "unknown command '" + name + "'";
+  if (suggestion.best()) msg += "; did you mean " + *suggestion.best() + "?";
+  return usageError(msg, kMainHelp);
+}
+
 ExitCode runMain(const std::vector<std::string>& args) {
   if (args.empty()) {
     std::cerr << kMainHelp;
@@ -74,12 +85,17 @@ ExitCode runMain(const std::vector<std::string>& args) {
     return ExitCode::Success;
   }
   if (cmd == "help") {
-    const Command* c = rest.empty() ? nullptr : findCommand(rest[0]);
-    std::cout << (c ? c->help : kMainHelp);
+    if (rest.empty() || rest[0] == "help") {
+      std::cout << kMainHelp;
+      return ExitCode::Success;
+    }
+    const Command* c = findCommand(rest[0]);
+    if (!c) return unknownCommand(rest[0]);
+    std::cout << c->help;
     return ExitCode::Success;
   }
   if (const Command* c = findCommand(cmd)) return c->run(rest);
-  return usageError("unknown command '" + cmd + "'", kMainHelp);
+  return unknownCommand(cmd);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 
 #include "apps/commands.hpp"
 #include "apps/options.hpp"
+#include "core/base/suggest.hpp"
 #include "maps/generator.hpp"
 #include "maps/kiva.hpp"
 #include "maps/map_loader.hpp"
@@ -15,14 +16,16 @@
 
 namespace lockstep::apps {
 
-const char* const kMapHelp = R"(usage: lockstep map info FILE
-       lockstep map show FILE --out MAP.png [--cell PIXELS] [--no-labels]
+const char* const kMapHelp = R"(usage: lockstep map info FILE [--cell-size S]
+       lockstep map show FILE --out MAP.png [--cell PIXELS] [--no-labels] [--cell-size S]
 
 info  prints the size, regions, connected components and bounding box of a map.
 show  draws the map with region names (where they fit) to a PNG file.
 
 FILE is any map lockstep reads: a grid YAML, a ROS map_server YAML, a MovingAI .map or a MAPD
-warehouse map. Exit status 0, or 2 for a bad map (FILE:LINE:COLUMN: error: ...).
+warehouse map. --cell-size S cuts a ROS map_server image into cells of S metres instead of its
+cell_size (a whole number of pixels). Exit status 0, or 2 for a bad map
+(FILE:LINE:COLUMN: error: ...).
 )";
 
 const char* const kGenerateHelp =
@@ -65,8 +68,8 @@ ExitCode writeOutput(const std::string& text, const std::optional<std::filesyste
   return ExitCode::Success;
 }
 
-ExitCode mapInfo(const std::string& file) {
-  const core::Workspace ws = maps::loadMap(file);
+ExitCode mapInfo(const std::string& file, std::optional<double> cellSize) {
+  const core::Workspace ws = maps::loadMap(file, cellSize);
   const auto comp = ws.components();
   std::vector<std::size_t> sizes;
   for (auto c : comp) {
@@ -90,9 +93,9 @@ ExitCode mapInfo(const std::string& file) {
   return ExitCode::Success;
 }
 
-ExitCode mapShow(const std::string& file, const std::filesystem::path& out,
-                 const render::MapImageDef& def) {
-  const render::Image img = render::drawMap(maps::loadMap(file), def);
+ExitCode mapShow(const std::string& file, std::optional<double> cellSize,
+                 const std::filesystem::path& out, const render::MapImageDef& def) {
+  const render::Image img = render::drawMap(maps::loadMap(file, cellSize), def);
   if (!render::writePng(out, img)) return inputError("cannot write " + out.string());
   std::cerr << "wrote " << out.string() << " (" << img.width << "x" << img.height << ")\n";
   return ExitCode::Success;
@@ -107,9 +110,18 @@ ExitCode runMap(const std::vector<std::string>& args) {
     return ExitCode::Success;
   }
   const std::string& sub = args[0];
+  if (sub != "info" && sub != "show") {
+    core::NameSuggestion suggestion(sub);
+    for (const char* s : {"info", "show"}) suggestion.consider(s);
+    return usageError("unknown map subcommand '" + sub + "'" +
+                          (suggestion.best() ? "; did you mean " + *suggestion.best() + "?"
+                                             : std::string(" (expected info or show)")),
+                      kMapHelp);
+  }
   std::string file;
   std::optional<std::filesystem::path> out;
   render::MapImageDef def = render::defaultMapImageDef();
+  std::optional<double> cellSize;
   const OptionParser parser(
       kMapHelp,
       {
@@ -117,6 +129,8 @@ ExitCode runMap(const std::vector<std::string>& args) {
           integerOption("--cell", 2, 512, "a pixel count from 2 to 512", QuoteValue::No,
                         [&def](long long n) { def.cellPixels = static_cast<int>(n); }),
           flagOption("--no-labels", [&def] { def.labels = false; }),
+          numberOption("--cell-size", 1e-6, "metres (a positive number)",
+                       [&cellSize](double s) { cellSize = s; }),
       },
       [&file](const std::string& arg) -> std::string {
         if (!file.empty()) return "more than one map given";
@@ -126,10 +140,8 @@ ExitCode runMap(const std::vector<std::string>& args) {
   if (const auto stop = parser.parse({args.begin() + 1, args.end()})) return *stop;
   if (file.empty()) return usageError("map " + sub + " needs a FILE", kMapHelp);
   if (sub == "show" && !out) return usageError("map show needs --out FILE.png", kMapHelp);
-  if (sub != "info" && sub != "show")
-    return usageError("unknown map subcommand '" + sub + "'", kMapHelp);
   try {
-    return sub == "info" ? mapInfo(file) : mapShow(file, *out, def);
+    return sub == "info" ? mapInfo(file, cellSize) : mapShow(file, cellSize, *out, def);
   } catch (const maps::LoadError& e) {
     return loadFailure(e);
   }

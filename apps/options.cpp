@@ -5,7 +5,23 @@
 #include <iostream>
 #include <utility>
 
+#include "core/base/suggest.hpp"
+
 namespace lockstep::apps {
+
+namespace {
+
+// The command a help text belongs to ("usage: lockstep plan ..." gives "plan"), empty for the
+// main help.
+std::string_view commandOf(std::string_view help) {
+  constexpr std::string_view prefix = "usage: lockstep ";
+  if (!help.starts_with(prefix)) return {};
+  const std::string_view rest = help.substr(prefix.size());
+  const std::string_view word = rest.substr(0, rest.find_first_of(" \n"));
+  return word.starts_with('<') ? std::string_view() : word;
+}
+
+}  // namespace
 
 Option flagOption(std::string name, std::function<void()> set) {
   return {std::move(name), false, [set = std::move(set)](const std::string&) {
@@ -56,6 +72,15 @@ const Option* OptionParser::find(std::string_view name) const {
   return nullptr;
 }
 
+std::string OptionParser::unknownOption(const std::string& arg, std::string_view name) const {
+  core::NameSuggestion suggestion(name);
+  for (const Option& o : options_) suggestion.consider(o.name);
+  suggestion.consider("--help");
+  std::string msg = "unknown option '" + arg + "'";
+  if (suggestion.best()) msg += "; did you mean " + *suggestion.best() + "?";
+  return msg;
+}
+
 std::optional<ExitCode> OptionParser::parse(const std::vector<std::string>& args) const {
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -72,7 +97,7 @@ std::optional<ExitCode> OptionParser::parse(const std::vector<std::string>& args
     const std::size_t eq = a.starts_with("--") ? a.find('=') : std::string::npos;
     const std::string name = a.substr(0, eq);
     const Option* option = find(name);
-    if (!option) return usageError("unknown option '" + a + "'", help_);
+    if (!option) return usageError(unknownOption(a, name), help_);
     std::string value;
     if (!option->takesValue) {
       if (eq != std::string::npos) return usageError("option " + name + " takes no value", help_);
@@ -97,8 +122,14 @@ std::optional<long long> parseInt(std::string_view s) {
 }
 
 ExitCode usageError(const std::string& msg, std::string_view help) {
-  std::cerr << "lockstep: error: " << msg << "\n\n" << help;
+  std::cerr << "lockstep: error: " << msg << "\n" << helpHint(help) << "\n";
   return ExitCode::BadInput;
+}
+
+std::string helpHint(std::string_view help) {
+  const std::string_view command = commandOf(help);
+  if (command.empty()) return "see 'lockstep --help' for the commands";
+  return "see 'lockstep help " + std::string(command) + "' for its usage and options";
 }
 
 ExitCode inputError(const std::string& msg) {

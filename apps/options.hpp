@@ -51,7 +51,8 @@ Option numberOption(std::string name, double min, std::string what,
 
 /// The command line of one command: its help text, its options and what it does with the
 /// arguments that are not options. The same rules for every command: `-h`/`--help` prints the
-/// help; an argument starting with '-' must be a declared option ("unknown option '...'"); an
+/// help; an argument starting with '-' must be a declared option ("unknown option '...'", with
+/// "; did you mean --NAME?" when a declared option is close, see core::NameSuggestion); an
 /// option with a value takes the next argument or the text after '=' ("option --out needs a
 /// value" when there is none or it is empty); a flag takes no value.
 class OptionParser {
@@ -63,13 +64,15 @@ class OptionParser {
 
   /// Parses `args` in order, applying each option as it comes. Returns nothing when the command
   /// should go on, or the exit code to stop with: Success once the help is printed (stdout),
-  /// BadInput once the first error is printed with the help (stderr).
+  /// BadInput once the first error is printed (stderr, see usageError).
   [[nodiscard]] std::optional<ExitCode> parse(const std::vector<std::string>& args) const;
 
   [[nodiscard]] const std::string& help() const { return help_; }
 
  private:
   [[nodiscard]] const Option* find(std::string_view name) const;
+  /// "unknown option 'ARG'", with the closest declared option when one is close.
+  [[nodiscard]] std::string unknownOption(const std::string& arg, std::string_view name) const;
 
   std::string help_;
   std::vector<Option> options_;
@@ -79,8 +82,13 @@ class OptionParser {
 /// The whole of `s` as a decimal integer, or nullopt.
 std::optional<long long> parseInt(std::string_view s);
 
-/// Prints "lockstep: error: MSG", a blank line and `help` to stderr; returns BadInput.
+/// Prints "lockstep: error: MSG" and, on a second line, where the command's help is (see
+/// helpHint) to stderr; returns BadInput. `help` is the command's help text.
 ExitCode usageError(const std::string& msg, std::string_view help);
+
+/// "see 'lockstep help CMD' for its usage and options" for the help text of CMD (its first line
+/// is "usage: lockstep CMD ..."), "see 'lockstep --help' for the commands" for the main help.
+std::string helpHint(std::string_view help);
 
 /// Prints "lockstep: error: MSG" to stderr; returns BadInput.
 ExitCode inputError(const std::string& msg);

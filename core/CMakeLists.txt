@@ -1,4 +1,5 @@
 add_library(lockstep_core
+  base/suggest.cpp
   ltl/syntax.cpp
   ltl/formula.cpp
   ltl/translate.cpp

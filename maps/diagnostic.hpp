@@ -1,7 +1,9 @@
 #pragma once
 
+#include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace lockstep::maps {
 
@@ -25,5 +27,10 @@ class LoadError : public std::runtime_error {
  private:
   Diagnostic diag_;
 };
+
+/// The whole content of an input file. Throws LoadError at 1:1 when it cannot be read, with the
+/// system's reason ("cannot read scenario file: No such file or directory"), or when it is a
+/// directory ("is a directory, not a scenario file"); `what` names the kind of file.
+std::string readInputFile(const std::filesystem::path& file, std::string_view what);
 
 }  // namespace lockstep::maps

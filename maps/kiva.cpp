@@ -1,6 +1,5 @@
 #include "maps/kiva.hpp"
 
-#include <fstream>
 #include <regex>
 #include <sstream>
 
@@ -16,14 +15,6 @@ std::vector<std::string> lines(const std::string& text) {
     out.push_back(l);
   }
   return out;
-}
-
-std::string readFile(const std::filesystem::path& file, const char* what) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw LoadError({file.string(), 1, 1, std::string("cannot read ") + what + " file"});
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 }  // namespace
@@ -95,7 +86,7 @@ core::Workspace loadKivaMap(const std::string& text, const std::string& displayN
 }
 
 std::vector<KivaTask> loadKivaTasks(const std::filesystem::path& file, int endpoints) {
-  const auto ls = lines(readFile(file, "task"));
+  const auto ls = lines(readInputFile(file, "task"));
   auto fail = [&](std::size_t line, const std::string& msg) {
     throw LoadError({file.string(), static_cast<int>(line) + 1, 1, msg});
   };
@@ -126,7 +117,7 @@ std::vector<KivaTask> loadKivaTasks(const std::filesystem::path& file, int endpo
 std::string kivaScenario(const std::filesystem::path& mapFile,
                          const std::filesystem::path& tasksFile, std::size_t k,
                          const std::string& mapRef) {
-  const core::Workspace ws = loadKivaMap(readFile(mapFile, "map"), mapFile.string());
+  const core::Workspace ws = loadKivaMap(readInputFile(mapFile, "map"), mapFile.string());
   int endpoints = 0, parks = 0;
   while (ws.findRegion("e" + std::to_string(endpoints))) ++endpoints;
   while (ws.findRegion("park" + std::to_string(parks))) ++parks;

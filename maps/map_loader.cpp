@@ -1,6 +1,5 @@
 #include "maps/map_loader.hpp"
 
-#include <fstream>
 #include <sstream>
 
 #include "maps/kiva.hpp"
@@ -24,20 +23,21 @@ bool looksLikeMovingAi(const std::string& text) {
 
 }  // namespace
 
-core::Workspace loadMap(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw LoadError({file.string(), 1, 1, "cannot read map file"});
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return loadMapFromString(ss.str(), file.string());
+core::Workspace loadMap(const std::filesystem::path& file, std::optional<double> cellSize) {
+  return loadMapFromString(readInputFile(file, "map"), file.string(), cellSize);
 }
 
-core::Workspace loadMapFromString(const std::string& text, const std::string& displayName) {
-  if (looksLikeMovingAi(text)) return loadMovingAi(text, displayName);
+core::Workspace loadMapFromString(const std::string& text, const std::string& displayName,
+                                  std::optional<double> cellSize) {
+  const bool movingAi = looksLikeMovingAi(text);
+  if (cellSize && (movingAi || looksLikeKiva(text)))
+    throw LoadError({displayName, 1, 1, detail::kCellSizeOnlyForMapServer});
+  if (movingAi) return loadMovingAi(text, displayName);
   if (looksLikeKiva(text)) return loadKivaMap(text, displayName);
   detail::YamlSource src(displayName, text, "map");
-  return detail::workspaceFromYaml(
-      src, src.root(), std::filesystem::path(displayName).parent_path(), stem(displayName));
+  return detail::workspaceFromYaml(src, src.root(),
+                                   std::filesystem::path(displayName).parent_path(),
+                                   stem(displayName), cellSize);
 }
 
 core::Workspace loadMovingAi(const std::string& text, const std::string& displayName) {

@@ -1,15 +1,78 @@
 #include "maps/map_server.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
+#include <optional>
 
 #include <stb_image.h>
 
 namespace lockstep::maps::detail {
+namespace {
+
+// A grey image (one byte per pixel, rows from the top) and how map_server reads it.
+struct OccupancyImage {
+  const unsigned char* pixels;
+  long long width, height;
+  bool negate;
+  double freeThreshold;
+
+  [[nodiscard]] bool free(long long x, long long y) const {
+    const double v = pixels[y * width + x] / 255.0;
+    const double p = negate ? v : 1.0 - v;
+    return p < freeThreshold;
+  }
+};
+
+// The grid of cells of k x k pixels, cut from the lower-left corner: a cell is free when every
+// pixel in it is. Adds the number of free cells to `freeCells`.
+std::vector<std::vector<bool>> cutCells(const OccupancyImage& img, long long k,
+                                        std::size_t& freeCells) {
+  const long long cols = img.width / k, rows = img.height / k;
+  std::vector<std::vector<bool>> grid(static_cast<std::size_t>(rows),
+                                      std::vector<bool>(static_cast<std::size_t>(cols)));
+  for (long long r = 0; r < rows; ++r) {
+    const long long y0 = img.height - (rows - r) * k;
+    for (long long c = 0; c < cols; ++c) {
+      bool free = true;
+      for (long long y = y0; y < y0 + k && free; ++y)
+        for (long long x = c * k; x < (c + 1) * k && free; ++x) free = img.free(x, y);
+      grid[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)] = free;
+      if (free) ++freeCells;
+    }
+  }
+  return grid;
+}
+
+std::string metres(double m) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", m);
+  return buf;
+}
+
+// "image 'X' has no free cell of S m", and the largest smaller cell size (a whole number of
+// pixels) that has free cells, with their number.
+std::string noFreeCell(const OccupancyImage& img, const std::string& image, long long k,
+                       double resolution) {
+  std::string msg = "image '" + image + "' has no free cell of " +
+                    metres(static_cast<double>(k) * resolution) + " m";
+  for (long long smaller = k - 1; smaller >= 1; --smaller) {
+    std::size_t count = 0;
+    cutCells(img, smaller, count);
+    if (count == 0) continue;
+    const std::string size = metres(static_cast<double>(smaller) * resolution);
+    return msg + "; cells of " + size + " m have " + std::to_string(count) +
+           " free (cell_size: " + size + ", or --cell-size " + size + " for map info)";
+  }
+  return msg + " at any cell size (no free pixel)";
+}
+
+}  // namespace
 
 core::Workspace workspaceFromMapServer(const YamlSource& src, const YAML::Node& map,
                                        const std::filesystem::path& baseDir,
-                                       const std::string& defaultName) {
+                                       const std::string& defaultName,
+                                       std::optional<double> cellSizeOverride) {
   src.checkMapping(map, "the map_server map",
                    {"image", "resolution", "origin", "negate", "occupied_thresh", "free_thresh",
                     "mode", "cell_size", "name"});
@@ -25,6 +88,7 @@ core::Workspace workspaceFromMapServer(const YamlSource& src, const YAML::Node& 
   double cellSize = 1.0;
   const YAML::Node cellNode = YamlSource::get(map, "cell_size");
   if (cellNode.IsDefined()) cellSize = src.positive(cellNode, "cell_size");
+  if (cellSizeOverride) cellSize = *cellSizeOverride;
   const double ratio = cellSize / resolution;
   const long long k = std::llround(ratio);
   if (k < 1 || std::fabs(ratio - static_cast<double>(k)) > 1e-6 * ratio)
@@ -90,27 +154,10 @@ core::Workspace workspaceFromMapServer(const YamlSource& src, const YAML::Node& 
                             " pixels) is smaller than one cell of " + std::to_string(k) +
                             " pixels");
 
-  auto pixelFree = [&](long long x, long long y) {
-    const double v = pixels.get()[y * w + x] / 255.0;
-    const double p = negate ? v : 1.0 - v;
-    return p < freeT;
-  };
-  std::vector<std::vector<bool>> grid(static_cast<std::size_t>(rows),
-                                      std::vector<bool>(static_cast<std::size_t>(cols)));
-  bool anyFree = false;
-  for (long long r = 0; r < rows; ++r) {
-    const long long y0 = h - (rows - r) * k;  // cells are cut from the lower-left corner
-    for (long long c = 0; c < cols; ++c) {
-      bool free = true;
-      for (long long y = y0; y < y0 + k && free; ++y)
-        for (long long x = c * k; x < (c + 1) * k && free; ++x) free = pixelFree(x, y);
-      grid[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)] = free;
-      anyFree = anyFree || free;
-    }
-  }
-  if (!anyFree)
-    src.fail(imageNode,
-             "image '" + image + "' has no free cell of " + std::to_string(cellSize) + " m");
+  const OccupancyImage img{pixels.get(), w, h, negate, freeT};
+  std::size_t freeCells = 0;
+  std::vector<std::vector<bool>> grid = cutCells(img, k, freeCells);
+  if (freeCells == 0) src.fail(imageNode, noFreeCell(img, image, k, resolution));
   return core::Workspace(std::move(name), std::move(grid), cellSize, {}, {ox, oy});
 }
 

@@ -9,10 +9,12 @@ namespace lockstep::maps::detail {
 
 core::Workspace workspaceFromYaml(const YamlSource& src, const YAML::Node& map,
                                   const std::filesystem::path& baseDir,
-                                  const std::string& defaultName) {
+                                  const std::string& defaultName,
+                                  std::optional<double> cellSizeOverride) {
   if (map.IsMap() && YamlSource::get(map, "image").IsDefined() &&
       !YamlSource::get(map, "grid").IsDefined())
-    return workspaceFromMapServer(src, map, baseDir, defaultName);
+    return workspaceFromMapServer(src, map, baseDir, defaultName, cellSizeOverride);
+  if (cellSizeOverride) src.fail(map, kCellSizeOnlyForMapServer);
   src.checkMapping(map, "the map", {"name", "cell_size", "grid", "names"});
 
   std::string name = defaultName;

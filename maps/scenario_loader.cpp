@@ -1,7 +1,6 @@
 #include "maps/scenario_loader.hpp"
 
 #include <algorithm>
-#include <fstream>
 #include <optional>
 #include <regex>
 #include <set>
@@ -29,10 +28,40 @@ core::Workspace loadScenarioMap(const YamlSource& src, const YAML::Node& mapNode
   const std::filesystem::path file =
       std::filesystem::path(path).is_absolute() ? std::filesystem::path(path) : baseDir / path;
   std::error_code ec;
+  if (std::filesystem::is_directory(file, ec))
+    src.fail(mapNode, "map file '" + path + "' is a directory (" +
+                          file.lexically_normal().string() + ")");
   if (!std::filesystem::is_regular_file(file, ec))
     src.fail(mapNode, "map file '" + path + "' not found (looked for " +
                           file.lexically_normal().string() + ")");
   return loadMap(file);
+}
+
+// " (did you mean 'NAME'?)" for the region of `ws` closest to `name`, or "".
+std::string closestRegion(const core::Workspace& ws, const std::string& name) {
+  core::NameSuggestion suggestion(name);
+  for (std::size_t i = 0; i < ws.regionCount(); ++i)
+    suggestion.consider(ws.regionName(core::RegionId::fromIndex(i)));
+  return detail::didYouMean(suggestion);
+}
+
+// The same for the objects (or robots) of a scenario.
+template <class Defs>
+std::string closestName(const Defs& defs, const std::string& name) {
+  core::NameSuggestion suggestion(name);
+  for (const auto& d : defs) suggestion.consider(d.name);
+  return detail::didYouMean(suggestion);
+}
+
+// An LTL error message with a suggestion for the unknown region or object it names.
+std::string withSuggestion(const core::Problem& p, const std::string& message) {
+  for (const std::string_view kind : {"unknown region '", "unknown object '"}) {
+    if (!message.starts_with(kind) || !message.ends_with('\'')) continue;
+    const std::string name = message.substr(kind.size(), message.size() - kind.size() - 1);
+    return message + (kind == "unknown region '" ? closestRegion(p.workspace, name)
+                                                   : closestName(p.objects, name));
+  }
+  return message;
 }
 
 core::RegionId region(const YamlSource& src, const core::Workspace& ws, const YAML::Node& node,
@@ -52,7 +81,7 @@ core::RegionId region(const YamlSource& src, const core::Workspace& ws, const YA
                          ", column " + std::to_string(c) + ")");
     }
   }
-  src.fail(node, "unknown region '" + name + "' for " + who);
+  src.fail(node, "unknown region '" + name + "' for " + who + closestRegion(ws, name));
 }
 
 // `what` is "robot" or "object".
@@ -127,7 +156,7 @@ core::Problem loadScenarioFromString(const std::string& text, const std::string&
       const auto [line, col] = src.positionInScalar(spec, e.offset);
       src.failAt(line, col,
                  "in the spec of " + def.name + ", column " + std::to_string(e.offset + 1) + ": " +
-                     e.message);
+                     withSuggestion(p, e.message));
     }
     def.spec = compiled.formula;
     if (p.formulas.atomsOf(def.spec).size() > core::ltl::Dfa::kMaxAtoms)
@@ -165,7 +194,7 @@ core::Problem loadScenarioFromString(const std::string& text, const std::string&
         dist.kind = core::Disturbance::Kind::Leave;
         const std::string rn = src.scalar(leave, "a robot name");
         const auto r = p.findRobot(rn);
-        if (!r) src.fail(leave, "unknown robot '" + rn + "' leaves");
+        if (!r) src.fail(leave, "unknown robot '" + rn + "' leaves" + closestName(p.robots, rn));
         dist.robot = *r;
       } else if (join.IsDefined()) {
         dist.kind = core::Disturbance::Kind::Join;
@@ -183,7 +212,7 @@ core::Problem loadScenarioFromString(const std::string& text, const std::string&
           src.fail(displace, "'displace' needs 'object' and 'to'");
         const std::string on = src.scalar(o, "an object name");
         const auto obj = p.findObject(on);
-        if (!obj) src.fail(o, "unknown object '" + on + "' to displace");
+        if (!obj) src.fail(o, "unknown object '" + on + "' to displace" + closestName(p.objects, on));
         dist.object = *obj;
         dist.to = region(src, p.workspace, to, "the displaced object '" + on + "'");
       }
@@ -199,11 +228,7 @@ core::Problem loadScenarioFromString(const std::string& text, const std::string&
 }
 
 core::Problem loadScenario(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw LoadError({file.string(), 1, 1, "cannot read scenario file"});
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return loadScenarioFromString(ss.str(), file.string(), file.parent_path());
+  return loadScenarioFromString(readInputFile(file, "scenario"), file.string(), file.parent_path());
 }
 
 }  // namespace lockstep::maps

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/base/suggest.hpp"
+
 namespace lockstep::maps::detail {
 namespace {
 
@@ -52,9 +54,15 @@ void YamlSource::checkMapping(const YAML::Node& node, std::string_view what,
     bool ok = false;
     for (auto a : allowed) ok = ok || a == k;
     if (!ok) {
+      core::NameSuggestion suggestion(k);
       std::string list;
-      for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-      fail(key, "unknown key '" + k + "' in " + std::string(what) + " (expected " + list + ")");
+      for (auto a : allowed) {
+        list += (list.empty() ? "" : ", ") + std::string(a);
+        suggestion.consider(a);
+      }
+      fail(key, "unknown key '" + k + "' in " + std::string(what) +
+                    (suggestion.best() ? "; did you mean '" + *suggestion.best() + "'?"
+                                       : " (expected " + list + ")"));
     }
     for (const auto& s : seen)
       if (s == k) fail(key, "duplicate key '" + k + "' in " + std::string(what));
@@ -163,6 +171,10 @@ std::pair<int, int> YamlSource::positionInScalar(const YAML::Node& node, std::si
     }
   }
   return {static_cast<int>(l) + 1, static_cast<int>(i) + 1};
+}
+
+std::string didYouMean(const core::NameSuggestion& suggestion) {
+  return suggestion.best() ? " (did you mean '" + *suggestion.best() + "'?)" : std::string();
 }
 
 }  // namespace lockstep::maps::detail

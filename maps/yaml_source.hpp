@@ -8,6 +8,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/base/suggest.hpp"
 #include "maps/diagnostic.hpp"
 
 namespace lockstep::maps::detail {
@@ -28,7 +29,8 @@ class YamlSource {
   /// Throws LoadError at a 1-based line and column.
   [[noreturn]] void failAt(int line, int column, const std::string& message) const;
 
-  /// Checks that `node` is a mapping whose keys are all in `allowed` and unique.
+  /// Checks that `node` is a mapping whose keys are all in `allowed` and unique. An unknown key
+  /// fails with "did you mean" the closest allowed key, or with the list of allowed keys.
   void checkMapping(const YAML::Node& node, std::string_view what,
                     std::initializer_list<std::string_view> allowed) const;
   /// The value of `key` in a mapping, or an undefined node.
@@ -58,5 +60,8 @@ class YamlSource {
   std::string text_;
   YAML::Node root_;
 };
+
+/// " (did you mean 'NAME'?)" for the suggestion's best candidate, or "" when there is none.
+std::string didYouMean(const core::NameSuggestion& suggestion);
 
 }  // namespace lockstep::maps::detail
