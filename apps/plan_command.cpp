@@ -133,7 +133,8 @@ ExitCode runPlan(const std::vector<std::string>& args) {
                                 std::chrono::duration<double>(a.timeLimitSeconds));
       a.options.search.deadline = a.options.decentralized.search.deadline = deadline;
     }
-    const core::PlanResult result = a.planner->run(problem, a.options);
+    const core::PlanResult result =
+        planTeam(problem, core::splitTeam(problem), *a.planner, a.options);
     std::cout << (a.json ? planJson(problem, result) : planText(problem, result));
     return successIf(result.satisfied);
   } catch (const maps::LoadError& e) {

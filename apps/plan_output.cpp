@@ -11,6 +11,16 @@ namespace lockstep::apps {
 using core::actionName;
 using core::JsonWriter;
 
+namespace {
+
+// Why robot `i`'s spec does not hold: its own reason (a robot left out), else the run's.
+std::string robotReason(const core::PlanResult& r, std::size_t i) {
+  if (i < r.robotReason.size() && !r.robotReason[i].empty()) return r.robotReason[i];
+  return r.satisfied ? std::string() : r.reason;
+}
+
+}  // namespace
+
 std::string planJson(const core::Problem& p, const core::PlanResult& r,
                      const std::vector<double>* eventTimes) {
   JsonWriter w;
@@ -25,8 +35,13 @@ std::string planJson(const core::Problem& p, const core::PlanResult& r,
     w.beginObject();
     w.key("name").value(p.robots[i].name);
     w.key("cost").value(i < r.robotCost.size() ? r.robotCost[i] : 0.0);
-    w.key("satisfied").value(i < r.robotSatisfied.size() && r.robotSatisfied[i]);
+    const bool satisfied = i < r.robotSatisfied.size() && r.robotSatisfied[i];
+    w.key("satisfied").value(satisfied);
+    if (const std::string why = robotReason(r, i); !satisfied && !why.empty())
+      w.key("reason").value(why);
     if (i < r.robotPresent.size() && !r.robotPresent[i]) w.key("present").value(false);
+    w.key("start").value(p.workspace.regionName(p.robots[i].start));
+    w.key("spec").value(p.robots[i].specText);
     w.endObject();
   }
   w.endArray();

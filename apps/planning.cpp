@@ -77,6 +77,16 @@ std::string plannerRefusal(const core::Problem& problem, const Planner& planner)
          (able.size() == 1 ? " handles them" : " handle them");
 }
 
+core::PlanResult planTeam(const core::Problem& problem, const core::TeamSplit& split,
+                          const Planner& planner, const PlannerOptions& options) {
+  if (split.keptIds.empty()) {
+    core::PlanResult none;
+    none.planner = std::string(planner.name);
+    return core::widenResult(problem, split, std::move(none));
+  }
+  return core::widenResult(problem, split, planner.run(split.planned(problem), options));
+}
+
 PhysicalRun runPhysical(const core::Problem& problem, const Planner& planner,
                         const core::coord::DecentralizedOptions& decentralized,
                         const physics::SimulationDef& def, bool openLoop,

@@ -8,6 +8,7 @@
 #include "core/coord/decentralized.hpp"
 #include "core/model/plan_result.hpp"
 #include "core/model/problem.hpp"
+#include "core/model/team_split.hpp"
 #include "core/search/joint_search.hpp"
 #include "physics/closed_loop.hpp"
 #include "physics/follower.hpp"
@@ -47,6 +48,12 @@ Option plannerOption(const Planner*& target);
 /// Why `planner` cannot take `problem` (disturbances need a planner that handles them), or an
 /// empty string.
 std::string plannerRefusal(const core::Problem& problem, const Planner& planner);
+
+/// Plans the team of `split.planned(problem)` (the robots whose specs can hold, see
+/// core::splitTeam) with `planner`; the result is for the whole `problem` (core::widenResult).
+/// With nobody left to plan, the result has no events.
+core::PlanResult planTeam(const core::Problem& problem, const core::TeamSplit& split,
+                          const Planner& planner, const PlannerOptions& options);
 
 /// A run on the Box2D world: a closed-loop planner's agents in closed loop with it (unless
 /// `openLoop`), other planners' plans carried out by dependencies. A closed loop that ends

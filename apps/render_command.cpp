@@ -152,16 +152,25 @@ ExitCode renderScenario(RenderArgs& a) {
   std::string physicalFailure;
   render::RenderReport rep;
   core::PlanResult plan;
+  // Robots whose specs cannot hold are left out (not drawn); the others run as usual.
+  const core::TeamSplit split = core::splitTeam(problem);
+  const core::Problem& planned = split.planned(problem);
+  if (split.keptIds.empty()) {
+    std::cout << "nothing to render: "
+              << planTeam(problem, split, *a.planner, options).reason << "\n";
+    return ExitCode::Failure;
+  }
   if (a.discrete) {
-    plan = a.planner->run(problem, options);
-    rep = render::renderRun(problem, plan.events, a.def);
+    plan = a.planner->run(planned, options);
+    rep = render::renderRun(planned, plan.events, a.def);
   } else {
-    const PhysicalRun run = runPhysical(problem, *a.planner, options.decentralized,
+    const PhysicalRun run = runPhysical(planned, *a.planner, options.decentralized,
                                         physics::defaultSimulationDef(), a.openLoop);
     plan = run.plan;
     if (!run.simulation.finished && plan.satisfied) physicalFailure = run.simulation.reason;
-    rep = render::renderRun(problem, sampledMotion(problem, run.simulation), a.def);
+    rep = render::renderRun(planned, sampledMotion(planned, run.simulation), a.def);
   }
+  plan = core::widenResult(problem, split, std::move(plan));
   if (!rep.ok) return inputError(rep.error);
   printSummary(a, rep, plan, physicalFailure);
   return successIf(plan.satisfied && physicalFailure.empty());

@@ -7,6 +7,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "apps/commands.hpp"
 #include "apps/options.hpp"
@@ -136,12 +137,24 @@ std::optional<ExitCode> compareWithRecord(const SimulateArgs& a, const core::Pro
   return std::nullopt;
 }
 
-// t,kind,name,x,y,holder: one row per present robot and per object and sample.
+// The rows print times with 4 decimals: samples closer than that share a row.
+bool sameTime(double a, double b) {
+  char x[32], y[32];
+  std::snprintf(x, sizeof x, "%.4f", a);
+  std::snprintf(y, sizeof y, "%.4f", b);
+  return std::string_view(x) == std::string_view(y);
+}
+
+// t,kind,name,x,y,holder: one row per present robot and per object and time. Samples taken at
+// the same time (before and after a pick or drop at t = 0, the last grid time and the final
+// state) are written once, as the last of them: the state at the end of that instant.
 void writeTrajectory(std::ostream& tr, const core::Problem& problem,
                      const physics::SimulationResult& sim) {
   tr << "t,kind,name,x,y,holder\n";
   char line[256];
-  for (const physics::Sample& smp : sim.samples) {
+  for (std::size_t k = 0; k < sim.samples.size(); ++k) {
+    const physics::Sample& smp = sim.samples[k];
+    if (k + 1 < sim.samples.size() && sameTime(smp.t, sim.samples[k + 1].t)) continue;
     for (std::size_t r = 0; r < smp.robots.size(); ++r) {
       if (!smp.present[r]) continue;
       std::snprintf(line, sizeof line, "%.4f,robot,%s,%.5f,%.5f,\n", smp.t,
@@ -158,15 +171,17 @@ void writeTrajectory(std::ostream& tr, const core::Problem& problem,
   }
 }
 
-// DIR/events.json and DIR/trajectory.csv, then the summary.
-ExitCode writeRun(const std::filesystem::path& out, const core::Problem& problem,
-                  const core::PlanResult& physical, const physics::SimulationResult& sim) {
+// DIR/events.json (for the whole team) and DIR/trajectory.csv (the robots planned), then the
+// summary.
+ExitCode writeRun(const std::filesystem::path& out, const core::Problem& whole,
+                  const core::Problem& planned, const core::PlanResult& physical,
+                  const physics::SimulationResult& sim) {
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
   std::ofstream ev(out / "events.json");
-  ev << planJson(problem, physical, &sim.eventTimes);
+  ev << planJson(whole, physical, &sim.eventTimes);
   std::ofstream tr(out / "trajectory.csv");
-  writeTrajectory(tr, problem, sim);
+  writeTrajectory(tr, planned, sim);
   if (!ev || !tr) return inputError("cannot write to " + out.string());
   const double rtf = sim.wallSeconds > 0 ? sim.simulatedSeconds / sim.wallSeconds : 0.0;
   std::printf(
@@ -193,20 +208,27 @@ ExitCode simulateScenario(const SimulateArgs& a) {
     if (!trafficOut) return inputError("cannot write " + a.trafficLog.string());
     traffic.log = [&trafficOut](const std::string& line) { trafficOut << line << "\n"; };
   }
-  const PhysicalRun run = runPhysical(problem, *a.planner, dopt, a.def, a.openLoop, traffic);
+  // Robots whose specs cannot hold are left out; the others run as usual.
+  const core::TeamSplit split = core::splitTeam(problem);
+  const core::Problem& planned = split.planned(problem);
+  PhysicalRun run;
+  if (!split.keptIds.empty())
+    run = runPhysical(planned, *a.planner, dopt, a.def, a.openLoop, traffic);
   if (!run.fallbackFrom.empty())
     std::printf("closed loop stopped (%s); carried out the planned run instead\n",
                 run.fallbackFrom.c_str());
-  const core::PlanResult physical = scorePhysical(problem, run);
-  if (const auto stop = compareWithRecord(a, problem, run.simulation)) return *stop;
+  const core::PlanResult physical =
+      split.keptIds.empty() ? planTeam(problem, split, *a.planner, {})
+                            : core::widenResult(problem, split, scorePhysical(planned, run));
+  if (const auto stop = compareWithRecord(a, planned, run.simulation)) return *stop;
   if (!a.record.empty()) {
     std::ofstream rec(a.record, std::ios::binary);
-    rec << physics::recordRun(problem, run.simulation);
+    rec << physics::recordRun(planned, run.simulation);
     if (!rec) return inputError("cannot write " + a.record.string());
     std::printf("recorded the run in %s\n", a.record.c_str());
   }
   if (a.out.empty()) return successIf(physical.satisfied);
-  return writeRun(a.out, problem, physical, run.simulation);
+  return writeRun(a.out, problem, planned, physical, run.simulation);
 }
 
 }  // namespace

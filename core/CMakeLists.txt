@@ -8,6 +8,7 @@ add_library(lockstep_core
   model/problem.cpp
   model/run.cpp
   model/run_replay.cpp
+  model/team_split.cpp
   io/json_writer.cpp
   search/huge_page_allocator.cpp
   search/joint_search.cpp

@@ -17,6 +17,8 @@ struct PlanResult {
   std::vector<bool> robotSatisfied;  ///< per robot
   std::vector<bool> robotPresent;    ///< per robot: still in the team at the end
   std::string reason;                ///< when !satisfied: names robots/objects and why
+  /// Per robot (may be empty): why its spec cannot hold, for a robot left out of the team.
+  std::vector<std::string> robotReason;
   std::size_t statesExpanded = 0;    ///< search effort, summed over all searches
   std::size_t statesStored = 0;
   double seconds = 0.0;  ///< planning wall time
