@@ -1,4 +1,5 @@
 // `lockstep simulate SCENARIO --out DIR [--planner ...]`
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -145,16 +146,21 @@ bool sameTime(double a, double b) {
   return std::string_view(x) == std::string_view(y);
 }
 
-// t,kind,name,x,y,holder: one row per present robot and per object and time. Samples taken at
-// the same time (before and after a pick or drop at t = 0, the last grid time and the final
-// state) are written once, as the last of them: the state at the end of that instant.
+// t,kind,name,x,y,holder: one row per present robot and per object and time, at every
+// `gridSeconds` and at the final state. The samples taken at events in between (key frames of
+// the renderer) are left out; of several samples at one time (before and after a pick at t = 0,
+// the final state on a grid time) the last is written: the state at the end of that instant.
 void writeTrajectory(std::ostream& tr, const core::Problem& problem,
-                     const physics::SimulationResult& sim) {
+                     const physics::SimulationResult& sim, double gridSeconds) {
   tr << "t,kind,name,x,y,holder\n";
   char line[256];
   for (std::size_t k = 0; k < sim.samples.size(); ++k) {
     const physics::Sample& smp = sim.samples[k];
-    if (k + 1 < sim.samples.size() && sameTime(smp.t, sim.samples[k + 1].t)) continue;
+    const bool last = k + 1 == sim.samples.size();
+    const double ticks = smp.t / gridSeconds;
+    if (!last && (sameTime(smp.t, sim.samples[k + 1].t) ||
+                  std::fabs(ticks - std::round(ticks)) > 1e-6))
+      continue;
     for (std::size_t r = 0; r < smp.robots.size(); ++r) {
       if (!smp.present[r]) continue;
       std::snprintf(line, sizeof line, "%.4f,robot,%s,%.5f,%.5f,\n", smp.t,
@@ -175,13 +181,13 @@ void writeTrajectory(std::ostream& tr, const core::Problem& problem,
 // summary.
 ExitCode writeRun(const std::filesystem::path& out, const core::Problem& whole,
                   const core::Problem& planned, const core::PlanResult& physical,
-                  const physics::SimulationResult& sim) {
+                  const physics::SimulationResult& sim, double gridSeconds) {
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
   std::ofstream ev(out / "events.json");
   ev << planJson(whole, physical, &sim.eventTimes);
   std::ofstream tr(out / "trajectory.csv");
-  writeTrajectory(tr, planned, sim);
+  writeTrajectory(tr, planned, sim, gridSeconds);
   if (!ev || !tr) return inputError("cannot write to " + out.string());
   const double rtf = sim.wallSeconds > 0 ? sim.simulatedSeconds / sim.wallSeconds : 0.0;
   std::printf(
@@ -228,7 +234,7 @@ ExitCode simulateScenario(const SimulateArgs& a) {
     std::printf("recorded the run in %s\n", a.record.c_str());
   }
   if (a.out.empty()) return successIf(physical.satisfied);
-  return writeRun(a.out, problem, planned, physical, run.simulation);
+  return writeRun(a.out, problem, planned, physical, run.simulation, a.def.sampleSeconds);
 }
 
 }  // namespace
