@@ -50,21 +50,36 @@ std::string metres(double m) {
   return buf;
 }
 
-// "image 'X' has no free cell of S m", and the largest smaller cell size (a whole number of
-// pixels) that has free cells, with their number.
+// "image 'X' has no free cell of S m", and a smaller cell size (a whole number of pixels) that
+// has free cells, with their number: the largest whose free cells cover at least half of the
+// free pixels, else the largest with any free cell.
 std::string noFreeCell(const OccupancyImage& img, const std::string& image, long long k,
                        double resolution) {
   std::string msg = "image '" + image + "' has no free cell of " +
                     metres(static_cast<double>(k) * resolution) + " m";
+  std::size_t freePixels = 0;
+  for (long long y = 0; y < img.height; ++y)
+    for (long long x = 0; x < img.width; ++x) freePixels += img.free(x, y) ? 1 : 0;
+  if (freePixels == 0) return msg + " at any cell size (no free pixel)";
+  long long best = 0;
+  std::size_t bestCount = 0;
   for (long long smaller = k - 1; smaller >= 1; --smaller) {
     std::size_t count = 0;
     cutCells(img, smaller, count);
     if (count == 0) continue;
-    const std::string size = metres(static_cast<double>(smaller) * resolution);
-    return msg + "; cells of " + size + " m have " + std::to_string(count) +
-           " free (cell_size: " + size + ", or --cell-size " + size + " for map info)";
+    if (best == 0) {
+      best = smaller;
+      bestCount = count;
+    }
+    if (2 * count * static_cast<std::size_t>(smaller * smaller) >= freePixels) {
+      best = smaller;
+      bestCount = count;
+      break;
+    }
   }
-  return msg + " at any cell size (no free pixel)";
+  const std::string size = metres(static_cast<double>(best) * resolution);
+  return msg + "; cells of " + size + " m have " + std::to_string(bestCount) +
+         " free (cell_size: " + size + ", or --cell-size " + size + " for map info)";
 }
 
 }  // namespace

@@ -37,11 +37,24 @@ core::Workspace loadScenarioMap(const YamlSource& src, const YAML::Node& mapNode
   return loadMap(file);
 }
 
-// " (did you mean 'NAME'?)" for the region of `ws` closest to `name`, or "".
+bool looksLikeDefaultName(const std::string& name) {
+  static const std::regex defaultName("p[0-9]+");
+  return std::regex_match(name, defaultName);
+}
+
+// " (did you mean 'NAME'?)" for the region of `ws` closest to `name`, or "". A default name
+// (pK) is not "corrected" to another cell's number: it gets the range of the cells' names.
 std::string closestRegion(const core::Workspace& ws, const std::string& name) {
+  const bool numbered = looksLikeDefaultName(name);
   core::NameSuggestion suggestion(name);
-  for (std::size_t i = 0; i < ws.regionCount(); ++i)
-    suggestion.consider(ws.regionName(core::RegionId::fromIndex(i)));
+  for (std::size_t i = 0; i < ws.regionCount(); ++i) {
+    const auto r = core::RegionId::fromIndex(i);
+    const std::string n = ws.regionName(r);
+    if (!numbered || n != ws.defaultName(ws.cellOf(r))) suggestion.consider(n);
+  }
+  if (numbered && !suggestion.best())
+    return " (the map's cells are p1 to p" +
+           std::to_string(static_cast<long long>(ws.rows()) * ws.cols()) + ")";
   return detail::didYouMean(suggestion);
 }
 

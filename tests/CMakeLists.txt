@@ -48,6 +48,7 @@ add_executable(maps_tests
   maps/kiva_test.cpp
   maps/generator_test.cpp
   maps/physics_validation_test.cpp
+  maps/suggestion_test.cpp
 )
 target_link_libraries(maps_tests PRIVATE lockstep_test_support GTest::gtest_main PkgConfig::STB lockstep_warnings)
 gtest_discover_tests(maps_tests PROPERTIES LABELS maps DISCOVERY_TIMEOUT 60)

@@ -98,7 +98,7 @@ TEST(MapLoader, ReportsAMissingFile) {
     loadMap("/nonexistent/x.yaml");
     FAIL();
   } catch (const LoadError& e) {
-    EXPECT_EQ(e.diagnostic().str(), "/nonexistent/x.yaml:1:1: error: cannot read map file");
+    EXPECT_EQ(e.diagnostic().str(), "/nonexistent/x.yaml:1:1: error: cannot read map file: No such file or directory");
   }
 }
 

@@ -135,7 +135,7 @@ TEST_F(MapServer, ReportsBadInput) {
   EXPECT_EQ(errorOf("image: m.pgm\nresolution: 0.3\ncell_size: 1.0\n"),
             ":3:12: error: cell_size (1.000000 m) must be a whole number of pixels of 0.300000 m");
   EXPECT_EQ(errorOf("image: dark.pgm\nresolution: 1\n"),
-            ":1:8: error: image 'dark.pgm' has no free cell of 1.000000 m");
+            ":1:8: error: image 'dark.pgm' has no free cell of 1 m at any cell size (no free pixel)");
   EXPECT_EQ(errorOf("image: m.pgm\nresolution: 1\norigin: [0, 0, 0.5]\n"),
             ":3:16: error: rotated map origins (yaw != 0) are not supported");
   EXPECT_EQ(errorOf("image: m.pgm\nresolution: 1\nmode: raw\n"),
@@ -146,6 +146,48 @@ TEST_F(MapServer, ReportsBadInput) {
             ":3:1: error: unknown key 'color' in the map_server map (expected image, resolution, "
             "origin, negate, "
             "occupied_thresh, free_thresh, mode, cell_size, name)");
+}
+
+// A TurtleBot3-world-like arena: 4 m x 4 m at 0.05 m per pixel, a wall 0.1 m thick around it
+// and a 3 x 3 grid of round pillars (radius 0.15 m, 1.1 m apart). Every 1 m cell touches a wall
+// or a pillar; smaller cells fit between them.
+void writeArena(const fs::path& dir) {
+  constexpr int kSize = 80;
+  std::vector<unsigned char> px(kSize * kSize, W);
+  for (int y = 0; y < kSize; ++y) {
+    for (int x = 0; x < kSize; ++x) {
+      bool occupied = x < 2 || y < 2 || x >= kSize - 2 || y >= kSize - 2;
+      for (int cy : {18, 40, 62})
+        for (int cx : {18, 40, 62}) occupied |= (x - cx) * (x - cx) + (y - cy) * (y - cy) <= 9;
+      if (occupied) px[static_cast<std::size_t>(y * kSize + x)] = B;
+    }
+  }
+  std::ofstream f(dir / "arena.pgm", std::ios::binary);
+  f << "P5\n" << kSize << " " << kSize << "\n255\n";
+  f.write(reinterpret_cast<const char*>(px.data()), static_cast<std::streamsize>(px.size()));
+}
+
+TEST_F(MapServer, NoFreeCellNamesACellSizeThatHasFreeCells) {
+  writeArena(dir_);
+  const std::string error = errorOf("image: arena.pgm\nresolution: 0.05\n");
+  EXPECT_EQ(error,
+            ":1:8: error: image 'arena.pgm' has no free cell of 1 m; cells of 0.55 m have 27 free "
+            "(cell_size: 0.55, or --cell-size 0.55 for map info)");
+  // The size it names works: the largest whose free cells cover half the free pixels (27 cells
+  // of 11 x 11 pixels, 59 % of 5515; 0.75 m has one free cell, 0.6 m ten).
+  EXPECT_EQ(loadMap(dir_ / "map.yaml", 0.55).regionCount(), 27u);
+  EXPECT_EQ(loadMap(dir_ / "map.yaml", 0.75).regionCount(), 1u);
+  const core::Workspace ws = loadMap(yaml("image: arena.pgm\nresolution: 0.05\ncell_size: 0.55\n"));
+  EXPECT_EQ(ws.regionCount(), 27u) << "the file's cell_size and the override agree";
+}
+
+TEST_F(MapServer, ACellSizeOverrideReplacesTheFilesCellSize) {
+  pgm("m.pgm", 4, 4, std::vector<unsigned char>(16, W));
+  yaml("image: m.pgm\nresolution: 0.5\ncell_size: 2\n");
+  EXPECT_EQ(loadMap(dir_ / "map.yaml").regionCount(), 1u);
+  const core::Workspace ws = loadMap(dir_ / "map.yaml", 1.0);
+  EXPECT_EQ(ws.regionCount(), 4u);
+  EXPECT_DOUBLE_EQ(ws.cellSize(), 1.0);
 }
 
 }  // namespace

@@ -92,7 +92,7 @@ TEST(ScenarioLoader, RejectsUnknownKeysAtTheKey) {
       errorOf("map: {grid: '..'}\nrobots:\n  - {name: r1, start: p1, speed: 2}\n"),
       "s.yaml:3:27: error: unknown key 'speed' in a robot (expected name, start, spec, costs)");
   EXPECT_EQ(errorOf("map: {grid: '..'}\nrobots: [{name: r1, start: p1, costs: {mov: 2}}]\n"),
-            "s.yaml:2:40: error: unknown key 'mov' in costs (expected move, pick, drop)");
+            "s.yaml:2:40: error: unknown key 'mov' in costs; did you mean 'move'?");
   EXPECT_EQ(
       errorOf("map: {grid: '..', size: 3}\nrobots: [{name: r1, start: p1}]\n"),
       "s.yaml:1:19: error: unknown key 'size' in the map (expected name, cell_size, grid, names)");
@@ -136,7 +136,7 @@ TEST(ScenarioLoader, RejectsUnknownRegionsAndWallStarts) {
   EXPECT_EQ(
       errorOf(
           "map: {grid: '..'}\nrobots: [{name: r1, start: p1}]\nobjects: [{name: o1, start: p7}]\n"),
-      "s.yaml:3:29: error: unknown region 'p7' for object 'o1'");
+      "s.yaml:3:29: error: unknown region 'p7' for object 'o1' (the map's cells are p1 to p2)");
 }
 
 TEST(ScenarioLoader, RejectsNonPositiveCosts) {
@@ -186,7 +186,8 @@ TEST(ScenarioLoader, PointsSpecErrorsAtTheTokenInsideTheSpec) {
   // Plain scalar.
   EXPECT_EQ(
       errorOf("map: {grid: '...'}\nrobots:\n  - name: r1\n    start: p1\n    spec: F at(p9)\n"),
-      "s.yaml:5:16: error: in the spec of r1, column 6: unknown region 'p9'");
+      "s.yaml:5:16: error: in the spec of r1, column 6: unknown region 'p9' (the map's cells are "
+            "p1 to p3)");
   EXPECT_EQ(
       errorOf(
           "map: {grid: '...'}\nrobots:\n  - name: r1\n    start: p1\n    spec: 'F in(o2, p1)'\n"),
