@@ -36,6 +36,8 @@ add_executable(core_tests
   core/big_map_test.cpp
   core/planner_fuzz_test.cpp
   core/planner_findings_test.cpp
+  core/suggest_test.cpp
+  core/team_split_test.cpp
 )
 target_link_libraries(core_tests PRIVATE lockstep_test_support GTest::gtest_main lockstep_warnings)
 gtest_discover_tests(core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
@@ -75,6 +77,7 @@ gtest_discover_tests(physics_tests PROPERTIES LABELS physics DISCOVERY_TIMEOUT 6
 
 add_executable(apps_tests
   apps/cli_test.cpp
+  apps/cli_messages_test.cpp
 )
 target_link_libraries(apps_tests PRIVATE lockstep_test_support GTest::gtest_main lockstep_warnings)
 target_compile_definitions(apps_tests PRIVATE LOCKSTEP_CLI="$<TARGET_FILE:lockstep>")

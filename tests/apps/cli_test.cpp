@@ -1,6 +1,7 @@
 // The command line as users and scripts see it: output, exit status, error lines.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -9,31 +10,13 @@
 #include <string>
 #include <vector>
 
-#include "tests/support/paths.hpp"
+#include "tests/apps/cli_run.hpp"
 
 namespace {
 
-struct CliRun {
-  int status = -1;
-  std::string out;
-};
-
-CliRun run(const std::string& args) {
-  const std::string cmd = std::string(LOCKSTEP_CLI) + " " + args + " 2>&1";
-  CliRun r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
-  const int st = pclose(pipe);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
-
-std::string lib(const char* f) {
-  return lockstep::testing::libraryFile(f).string();
-}
+using lockstep::testing::CliRun;
+using lockstep::testing::lib;
+using lockstep::testing::run;
 
 TEST(Cli, PlanPrintsTheContractJsonAndExitsZero) {
   const CliRun r = run("plan " + lib("example-1.yaml") + " --planner centralized --json");
@@ -305,9 +288,9 @@ TEST(Cli, EveryCommandNamesAnUnknownOption) {
            "simulate " + scenario + " --bogus"}) {
     const CliRun r = run(args);
     EXPECT_EQ(r.status, 2) << args;
-    EXPECT_NE(r.out.find("lockstep: error: unknown option '--bogus'\n"), std::string::npos)
-        << args << ": " << r.out;
-    EXPECT_NE(r.out.find("usage: lockstep"), std::string::npos) << "the help follows: " << r.out;
+    EXPECT_EQ(r.firstLine(), "lockstep: error: unknown option '--bogus'") << args;
+    EXPECT_EQ(r.out.find("usage: lockstep"), std::string::npos) << "no help text: " << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 2) << "a line and a hint: " << r.out;
   }
 }
 
