@@ -40,8 +40,13 @@ void RobotAgent::plan() {
     return;
   }
   if (dfa_.dead(q_)) {
-    fail("the spec of " + problem_.robot(self_).name + " can no longer be satisfied (\"" +
-         problem_.robot(self_).specText + "\" was violated)");
+    // A spec no run can satisfy was not violated: it cannot become true (an F formula, say).
+    if (dfa_.dead(ltl::Dfa::kInitial))
+      fail("the spec of " + problem_.robot(self_).name + " can never be satisfied (\"" +
+           problem_.robot(self_).specText + "\" is contradictory)");
+    else
+      fail("the spec of " + problem_.robot(self_).name + " can no longer be satisfied (\"" +
+           problem_.robot(self_).specText + "\" was violated)");
     return;
   }
   plan::PlanOptions po;

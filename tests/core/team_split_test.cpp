@@ -72,6 +72,18 @@ TEST(TeamSplit, TheRestOfTheTeamIsPlannedAndTheResultCoversEveryRobot) {
   }
 }
 
+// Without the split (a planner called on the whole team), the reason does not call a spec that
+// can never become true "violated".
+TEST(TeamSplit, APlannerOnTheWholeTeamCallsTheSpecContradictoryNotViolated) {
+  const Problem p = withSpecOfR2("F (in(o1, p1) & in(o1, p5))");
+  for (const PlanResult& r : {coord::planDecentralized(p), baseline::planCentralized(p)}) {
+    EXPECT_FALSE(r.satisfied);
+    EXPECT_EQ(r.reason.find("violated"), std::string::npos) << r.planner << ": " << r.reason;
+    EXPECT_NE(r.reason.find("the spec of r2 can never be satisfied"), std::string::npos)
+        << r.planner << ": " << r.reason;
+  }
+}
+
 TEST(TeamSplit, IdsOfDisturbancesFollowTheRobotsKept) {
   const Problem p = scenarioFromText(
       "map: {grid: '.....'}\n"
