@@ -40,8 +40,11 @@ constexpr const char* kPlanOptions =
                      search of the decentralized agents on its own), same outcome
   -h, --help         show this help
 
-Exit status: 0 every spec satisfied, 1 no satisfying run found (the JSON says why in
-"reason"), 2 bad input (one line FILE:LINE:COLUMN: error: ... on stderr).
+A robot whose spec cannot hold whatever the others do (e.g. F (in(o1, p1) & in(o1, p5))) is
+left out, with the reason, and the rest of the team is planned.
+
+Exit status: 0 every spec satisfied, 1 no satisfying run found or robots left out (the JSON
+says why in "reason"), 2 bad input (one line FILE:LINE:COLUMN: error: ... on stderr).
 )";
 
 // "  --planner NAME     decentralized (default: ...)" and one line per other planner.

@@ -35,7 +35,8 @@ carried out by dependencies instead (and the summary says so). Other planners pl
 their plan is then carried out by dependencies (each robot in its own order, picks and drops
 in the plan's order). Writes DIR/events.json (the contract's JSON, each event with its time
 "t" in seconds, in the order the events took effect physically) and DIR/trajectory.csv
-(t,kind,name,x,y,holder every 0.1 s), and prints a summary.
+(t,kind,name,x,y,holder every 0.1 s and at the final state), and prints a summary. Robots
+whose specs cannot hold are left out (see lockstep help plan).
 
 options:
   --out DIR          where events.json and trajectory.csv go (required)
