@@ -156,8 +156,8 @@ ExitCode renderScenario(RenderArgs& a) {
   const core::TeamSplit split = core::splitTeam(problem);
   const core::Problem& planned = split.planned(problem);
   if (split.keptIds.empty()) {
-    std::cout << "nothing to render: "
-              << planTeam(problem, split, *a.planner, options).reason << "\n";
+    std::cout << "nothing to render: " << planTeam(problem, split, *a.planner, options).reason
+              << "\n";
     return ExitCode::Failure;
   }
   if (a.discrete) {

@@ -159,8 +159,8 @@ void writeTrajectory(std::ostream& tr, const core::Problem& problem,
     const physics::Sample& smp = sim.samples[k];
     const bool last = k + 1 == sim.samples.size();
     const double ticks = smp.t / gridSeconds;
-    if (!last && (sameTime(smp.t, sim.samples[k + 1].t) ||
-                  std::fabs(ticks - std::round(ticks)) > 1e-6))
+    if (!last &&
+        (sameTime(smp.t, sim.samples[k + 1].t) || std::fabs(ticks - std::round(ticks)) > 1e-6))
       continue;
     for (std::size_t r = 0; r < smp.robots.size(); ++r) {
       if (!smp.present[r]) continue;

@@ -29,8 +29,8 @@ core::Workspace loadScenarioMap(const YamlSource& src, const YAML::Node& mapNode
       std::filesystem::path(path).is_absolute() ? std::filesystem::path(path) : baseDir / path;
   std::error_code ec;
   if (std::filesystem::is_directory(file, ec))
-    src.fail(mapNode, "map file '" + path + "' is a directory (" +
-                          file.lexically_normal().string() + ")");
+    src.fail(mapNode,
+             "map file '" + path + "' is a directory (" + file.lexically_normal().string() + ")");
   if (!std::filesystem::is_regular_file(file, ec))
     src.fail(mapNode, "map file '" + path + "' not found (looked for " +
                           file.lexically_normal().string() + ")");
@@ -72,7 +72,7 @@ std::string withSuggestion(const core::Problem& p, const std::string& message) {
     if (!message.starts_with(kind) || !message.ends_with('\'')) continue;
     const std::string name = message.substr(kind.size(), message.size() - kind.size() - 1);
     return message + (kind == "unknown region '" ? closestRegion(p.workspace, name)
-                                                   : closestName(p.objects, name));
+                                                 : closestName(p.objects, name));
   }
   return message;
 }
@@ -225,7 +225,8 @@ core::Problem loadScenarioFromString(const std::string& text, const std::string&
           src.fail(displace, "'displace' needs 'object' and 'to'");
         const std::string on = src.scalar(o, "an object name");
         const auto obj = p.findObject(on);
-        if (!obj) src.fail(o, "unknown object '" + on + "' to displace" + closestName(p.objects, on));
+        if (!obj)
+          src.fail(o, "unknown object '" + on + "' to displace" + closestName(p.objects, on));
         dist.object = *obj;
         dist.to = region(src, p.workspace, to, "the displaced object '" + on + "'");
       }

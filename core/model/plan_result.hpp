@@ -19,7 +19,7 @@ struct PlanResult {
   std::string reason;                ///< when !satisfied: names robots/objects and why
   /// Per robot (may be empty): why its spec cannot hold, for a robot left out of the team.
   std::vector<std::string> robotReason;
-  std::size_t statesExpanded = 0;    ///< search effort, summed over all searches
+  std::size_t statesExpanded = 0;  ///< search effort, summed over all searches
   std::size_t statesStored = 0;
   double seconds = 0.0;  ///< planning wall time
 };

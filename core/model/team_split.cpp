@@ -147,7 +147,8 @@ TeamSplit splitTeam(const Problem& p) {
     any = any || !split.leftOut[i].empty();
   }
   if (!any) {
-    for (std::size_t i = 0; i < p.robots.size(); ++i) split.keptIds.push_back(RobotId::fromIndex(i));
+    for (std::size_t i = 0; i < p.robots.size(); ++i)
+      split.keptIds.push_back(RobotId::fromIndex(i));
     return split;
   }
   Problem kept{p.name, p.workspace, {}, p.objects, p.formulas, p.physics, {}};

@@ -71,8 +71,8 @@ TEST(CliMessages, AMistypedOptionNamesTheClosestOption) {
            {"simulate " + scenario + " --recrod x", "--recrod'; did you mean --record?",
             "simulate"},
            {"render " + scenario + " --figure", "--figure'; did you mean --figures?", "render"},
-           {"map show " + lib("corridor.yaml") + " --no-label", "--no-label'; did you mean "
-            "--no-labels?", "map"},
+           {"map show " + lib("corridor.yaml") + " --no-label",
+            "--no-label'; did you mean --no-labels?", "map"},
            {"generate --robot 2", "--robot'; did you mean --robots?", "generate"},
            {"import-kiva a b --task 3", "--task'; did you mean --tasks?", "import-kiva"},
            {"plan " + scenario + " --hlep", "--hlep'; did you mean --help?", "plan"},
@@ -220,8 +220,9 @@ TEST(CliMessages, ARobotWhoseSpecCannotHoldIsLeftOutAndTheRestIsPlanned) {
     EXPECT_EQ(r.out.find("violated"), std::string::npos) << r.out;
   }
   const CliRun text = run("plan " + f.string());
-  EXPECT_EQ(text.firstLine(), "scenario lockstep-cli-messages-partial  planner decentralized  NOT "
-                              "satisfied  team cost 2");
+  EXPECT_EQ(text.firstLine(),
+            "scenario lockstep-cli-messages-partial  planner decentralized  NOT satisfied  team "
+            "cost 2");
   EXPECT_EQ(secondLine(text),
             "reason: r2 left out: its spec cannot hold (o1 cannot be in p1 and p5 at once)");
 }

@@ -7,7 +7,7 @@ namespace {
 
 TEST(EditDistance, CountsInsertionsDeletionsSubstitutionsAndSwaps) {
   EXPECT_EQ(editDistance("planner", "planner"), 0u);
-  EXPECT_EQ(editDistance("planer", "planner"), 1u);   // insertion
+  EXPECT_EQ(editDistance("planer", "planner"), 1u);    // insertion
   EXPECT_EQ(editDistance("plannner", "planner"), 1u);  // deletion
   EXPECT_EQ(editDistance("plenner", "planner"), 1u);   // substitution
   EXPECT_EQ(editDistance("plna", "plan"), 1u);         // swap of two neighbours

@@ -18,7 +18,9 @@ Problem withSpecOfR2(const std::string& spec) {
       "map: {grid: '.....'}\n"
       "robots:\n"
       "  - {name: r1, start: p5, spec: 'F at(p3)'}\n"
-      "  - {name: r2, start: p1, spec: '" + spec + "'}\n"
+      "  - {name: r2, start: p1, spec: '" +
+      spec +
+      "'}\n"
       "objects: [{name: o1, start: p3}, {name: o2, start: p4}]\n");
 }
 
@@ -35,8 +37,7 @@ TEST(TeamSplit, AnObjectCannotBeInTwoRegionsAtOnce) {
 TEST(TeamSplit, ARobotCannotBeInTwoRegionsOrCarryTwoObjectsAtOnce) {
   EXPECT_EQ(reasonFor("F at(p2) & F (at(p1) & at(p4))"), "r2 cannot be at p1 and p4 at once");
   EXPECT_EQ(reasonFor("F (carry(o1) & carry(o2))"), "r2 cannot carry o1 and o2 at once");
-  EXPECT_EQ(reasonFor("F !(carry(o1) -> !in(o1, p2))"),
-            "o1 cannot lie in p2 while r2 carries it");
+  EXPECT_EQ(reasonFor("F !(carry(o1) -> !in(o1, p2))"), "o1 cannot lie in p2 while r2 carries it");
 }
 
 TEST(TeamSplit, AnInitiallyViolatedSpecIsNamed) {

@@ -98,7 +98,8 @@ TEST(MapLoader, ReportsAMissingFile) {
     loadMap("/nonexistent/x.yaml");
     FAIL();
   } catch (const LoadError& e) {
-    EXPECT_EQ(e.diagnostic().str(), "/nonexistent/x.yaml:1:1: error: cannot read map file: No such file or directory");
+    EXPECT_EQ(e.diagnostic().str(),
+              "/nonexistent/x.yaml:1:1: error: cannot read map file: No such file or directory");
   }
 }
 

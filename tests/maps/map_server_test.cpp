@@ -134,8 +134,9 @@ TEST_F(MapServer, ReportsBadInput) {
             ":3:14: error: free_thresh must be below occupied_thresh");
   EXPECT_EQ(errorOf("image: m.pgm\nresolution: 0.3\ncell_size: 1.0\n"),
             ":3:12: error: cell_size (1.000000 m) must be a whole number of pixels of 0.300000 m");
-  EXPECT_EQ(errorOf("image: dark.pgm\nresolution: 1\n"),
-            ":1:8: error: image 'dark.pgm' has no free cell of 1 m at any cell size (no free pixel)");
+  EXPECT_EQ(
+      errorOf("image: dark.pgm\nresolution: 1\n"),
+      ":1:8: error: image 'dark.pgm' has no free cell of 1 m at any cell size (no free pixel)");
   EXPECT_EQ(errorOf("image: m.pgm\nresolution: 1\norigin: [0, 0, 0.5]\n"),
             ":3:16: error: rotated map origins (yaw != 0) are not supported");
   EXPECT_EQ(errorOf("image: m.pgm\nresolution: 1\nmode: raw\n"),

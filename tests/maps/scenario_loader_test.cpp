@@ -187,7 +187,7 @@ TEST(ScenarioLoader, PointsSpecErrorsAtTheTokenInsideTheSpec) {
   EXPECT_EQ(
       errorOf("map: {grid: '...'}\nrobots:\n  - name: r1\n    start: p1\n    spec: F at(p9)\n"),
       "s.yaml:5:16: error: in the spec of r1, column 6: unknown region 'p9' (the map's cells are "
-            "p1 to p3)");
+      "p1 to p3)");
   EXPECT_EQ(
       errorOf(
           "map: {grid: '...'}\nrobots:\n  - name: r1\n    start: p1\n    spec: 'F in(o2, p1)'\n"),

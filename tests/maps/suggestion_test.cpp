@@ -53,10 +53,10 @@ TEST(Suggestion, UnknownRegionFarFromEveryRegionHasNoSuggestion) {
 }
 
 TEST(Suggestion, UnknownObjectNamesTheClosestObject) {
-  EXPECT_EQ(errorOf(kMap + kObjects +
-                    "robots: [{name: r1, start: dock, spec: 'F in(crat, shelf_a)'}]\n"),
-            "s.yaml:3:46: error: in the spec of r1, column 6: unknown object 'crat' (did you mean "
-            "'crate'?)");
+  EXPECT_EQ(
+      errorOf(kMap + kObjects + "robots: [{name: r1, start: dock, spec: 'F in(crat, shelf_a)'}]\n"),
+      "s.yaml:3:46: error: in the spec of r1, column 6: unknown object 'crat' (did you mean "
+      "'crate'?)");
   EXPECT_EQ(errorOf(kMap + kObjects + "robots: [{name: r1, start: dock}]\n" +
                     "disturbances: [{after: 1, displace: {object: crates, to: dock}}]\n"),
             "s.yaml:4:46: error: unknown object 'crates' to displace (did you mean 'crate'?)");
@@ -86,7 +86,8 @@ TEST(Suggestion, ADirectoryIsNamedAsADirectory) {
     loadScenario(dir);
     FAIL();
   } catch (const LoadError& e) {
-    EXPECT_EQ(e.diagnostic().str(), dir.string() + ":1:1: error: is a directory, not a scenario file");
+    EXPECT_EQ(e.diagnostic().str(),
+              dir.string() + ":1:1: error: is a directory, not a scenario file");
   }
   try {
     loadMap(dir);
