@@ -63,7 +63,7 @@ const Command* findCommand(std::string_view name) {
 ExitCode unknownCommand(const std::string& name) {
   lockstep::core::NameSuggestion suggestion(name);
   for (const Command& c : commands()) suggestion.consider(c.name);
-  suggestion.consider("help");
+  for (const char* other : {"help", "--help", "--version"}) suggestion.consider(other);
   std::string msg = "unknown command '" + name + "'";
   if (suggestion.best()) msg += "; did you mean " + *suggestion.best() + "?";
   return usageError(msg, kMainHelp);

@@ -55,6 +55,8 @@ TEST(CliMessages, UnknownCommandIsOneLineAndAHint) {
   EXPECT_EQ(run("plna").firstLine(), "lockstep: error: unknown command 'plna'; did you mean plan?");
   EXPECT_EQ(run("help simulte").firstLine(),
             "lockstep: error: unknown command 'simulte'; did you mean simulate?");
+  EXPECT_EQ(run("--hlep").firstLine(),
+            "lockstep: error: unknown command '--hlep'; did you mean --help?");
   EXPECT_EQ(run("map ifno x").firstLine(),
             "lockstep: error: unknown map subcommand 'ifno'; did you mean info?");
 }
