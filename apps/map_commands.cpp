@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -62,8 +63,9 @@ ExitCode writeOutput(const std::string& text, const std::optional<std::filesyste
     std::cout << text;
     return ExitCode::Success;
   }
+  errno = 0;
   std::ofstream f(*out, std::ios::binary);
-  if (!f || !(f << text)) return inputError("cannot write " + out->string());
+  if (!f || !(f << text)) return inputError("cannot write " + out->string() + systemReason());
   std::cerr << "wrote " << out->string() << "\n";
   return ExitCode::Success;
 }

@@ -1,7 +1,9 @@
 #include "apps/options.hpp"
 
+#include <cerrno>
 #include <charconv>
 #include <cstdlib>
+#include <cstring>
 #include <iostream>
 #include <utility>
 
@@ -130,6 +132,10 @@ std::string helpHint(std::string_view help) {
   const std::string_view command = commandOf(help);
   if (command.empty()) return "see 'lockstep --help' for the commands";
   return "see 'lockstep help " + std::string(command) + "' for its usage and options";
+}
+
+std::string systemReason() {
+  return errno != 0 ? std::string(": ") + std::strerror(errno) : std::string();
 }
 
 ExitCode inputError(const std::string& msg) {

@@ -93,4 +93,8 @@ std::string helpHint(std::string_view help);
 /// Prints "lockstep: error: MSG" to stderr; returns BadInput.
 ExitCode inputError(const std::string& msg);
 
+/// ": REASON", the system's words for errno (": Permission denied"), or "" when errno is 0.
+/// Set errno to 0 before the call that may fail.
+std::string systemReason();
+
 }  // namespace lockstep::apps

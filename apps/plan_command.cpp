@@ -1,5 +1,6 @@
 // `lockstep plan SCENARIO [options]`
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cstdint>
 #include <fstream>
@@ -129,7 +130,7 @@ ExitCode runPlan(const std::vector<std::string>& args) {
       return usageError(why, planHelp());
     std::ofstream traceFile;
     if (!a.tracePath.empty() && !openTrace(a.tracePath, traceFile, a.options.decentralized))
-      return usageError("cannot write the trace file '" + a.tracePath + "'", planHelp());
+      return inputError("cannot write the trace file '" + a.tracePath + "'" + systemReason());
     if (a.timeLimitSeconds > 0.0) {
       const auto deadline = std::chrono::steady_clock::now() +
                             std::chrono::duration_cast<std::chrono::steady_clock::duration>(
@@ -152,6 +153,7 @@ ExitCode loadFailure(const maps::LoadError& error) {
 
 bool openTrace(const std::string& path, std::ofstream& file,
                core::coord::DecentralizedOptions& options) {
+  errno = 0;
   file.open(path, std::ios::binary | std::ios::trunc);
   if (!file) return false;
   options.trace = [&file](const std::string& line) { file << line << '\n'; };

@@ -1,4 +1,5 @@
 // `lockstep simulate SCENARIO --out DIR [--planner ...]`
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -125,9 +126,16 @@ core::PlanResult scorePhysical(const core::Problem& problem, const PhysicalRun& 
 std::optional<ExitCode> compareWithRecord(const SimulateArgs& a, const core::Problem& problem,
                                           const physics::SimulationResult& sim) {
   if (a.compare.empty()) return std::nullopt;
+  std::error_code ec;
+  if (std::filesystem::is_directory(a.compare, ec)) {
+    std::cerr << a.compare.string() << ":1:1: error: is a directory, not a recorded run\n";
+    return ExitCode::BadInput;
+  }
+  errno = 0;
   std::ifstream in(a.compare, std::ios::binary);
   if (!in) {
-    std::cerr << a.compare.string() << ":1:1: error: cannot read the recorded run\n";
+    std::cerr << a.compare.string() << ":1:1: error: cannot read the recorded run" << systemReason()
+              << "\n";
     return ExitCode::BadInput;
   }
   const std::string recorded((std::istreambuf_iterator<char>(in)), {});
@@ -185,11 +193,12 @@ ExitCode writeRun(const std::filesystem::path& out, const core::Problem& whole,
                   const physics::SimulationResult& sim, double gridSeconds) {
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
+  errno = 0;
   std::ofstream ev(out / "events.json");
   ev << planJson(whole, physical, &sim.eventTimes);
   std::ofstream tr(out / "trajectory.csv");
   writeTrajectory(tr, planned, sim, gridSeconds);
-  if (!ev || !tr) return inputError("cannot write to " + out.string());
+  if (!ev || !tr) return inputError("cannot write to " + out.string() + systemReason());
   const double rtf = sim.wallSeconds > 0 ? sim.simulatedSeconds / sim.wallSeconds : 0.0;
   std::printf(
       "simulated %.1f s in %.3f s wall time (%.0fx real time); %zu events, team cost %g%s\n",
@@ -207,12 +216,13 @@ ExitCode simulateScenario(const SimulateArgs& a) {
   dopt.strictThesis = a.strict;
   std::ofstream traceFile;
   if (!a.tracePath.empty() && !openTrace(a.tracePath, traceFile, dopt))
-    return inputError("cannot write " + a.tracePath);
+    return inputError("cannot write " + a.tracePath + systemReason());
   physics::TrafficDef traffic;
   std::ofstream trafficOut;
   if (!a.trafficLog.empty()) {
+    errno = 0;
     trafficOut.open(a.trafficLog);
-    if (!trafficOut) return inputError("cannot write " + a.trafficLog.string());
+    if (!trafficOut) return inputError("cannot write " + a.trafficLog.string() + systemReason());
     traffic.log = [&trafficOut](const std::string& line) { trafficOut << line << "\n"; };
   }
   // Robots whose specs cannot hold are left out; the others run as usual.
@@ -229,9 +239,10 @@ ExitCode simulateScenario(const SimulateArgs& a) {
                             : core::widenResult(problem, split, scorePhysical(planned, run));
   if (const auto stop = compareWithRecord(a, planned, run.simulation)) return *stop;
   if (!a.record.empty()) {
+    errno = 0;
     std::ofstream rec(a.record, std::ios::binary);
     rec << physics::recordRun(planned, run.simulation);
-    if (!rec) return inputError("cannot write " + a.record.string());
+    if (!rec) return inputError("cannot write " + a.record.string() + systemReason());
     std::printf("recorded the run in %s\n", a.record.c_str());
   }
   if (a.out.empty()) return successIf(physical.satisfied);

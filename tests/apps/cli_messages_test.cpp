@@ -117,6 +117,22 @@ TEST(CliMessages, FileErrorsCarryTheSystemsReason) {
             "/nonexistent/t.task:1:1: error: cannot read task file: No such file or directory");
 }
 
+TEST(CliMessages, OutputsThatCannotBeWrittenCarryTheSystemsReason) {
+  const std::string scenario = lib("example-1.yaml");
+  EXPECT_EQ(run("plan " + scenario + " --trace /nonexistent/t.jsonl").firstLine(),
+            "lockstep: error: cannot write the trace file '/nonexistent/t.jsonl': No such file or "
+            "directory");
+  EXPECT_EQ(run("generate --map " + lib("corridor.yaml") +
+                " --robots 1 --objects 0 --out /nonexistent/g.yaml")
+                .firstLine(),
+            "lockstep: error: cannot write /nonexistent/g.yaml: No such file or directory");
+  const CliRun compare = run("simulate " + scenario + " --compare /nonexistent/r.txt");
+  EXPECT_EQ(compare.status, 2);
+  EXPECT_EQ(compare.firstLine(),
+            "/nonexistent/r.txt:1:1: error: cannot read the recorded run: No such file or "
+            "directory");
+}
+
 TEST(CliMessages, ADirectoryIsNamedWhereAFileIsExpected) {
   const fs::path dir = fs::temp_directory_path() / "lockstep-cli-messages-dir";
   fs::create_directories(dir);
@@ -125,6 +141,8 @@ TEST(CliMessages, ADirectoryIsNamedWhereAFileIsExpected) {
   EXPECT_EQ(r.firstLine(), dir.string() + ":1:1: error: is a directory, not a scenario file");
   EXPECT_EQ(run("map info " + dir.string()).firstLine(),
             dir.string() + ":1:1: error: is a directory, not a map file");
+  EXPECT_EQ(run("simulate " + lib("example-1.yaml") + " --compare " + dir.string()).firstLine(),
+            dir.string() + ":1:1: error: is a directory, not a recorded run");
 }
 
 TEST(CliMessages, ScenarioErrorsNameTheClosestKeyRegionObjectAndRobot) {
