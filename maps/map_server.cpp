@@ -106,10 +106,14 @@ core::Workspace workspaceFromMapServer(const YamlSource& src, const YAML::Node& 
   if (cellSizeOverride) cellSize = *cellSizeOverride;
   const double ratio = cellSize / resolution;
   const long long k = std::llround(ratio);
-  if (k < 1 || std::fabs(ratio - static_cast<double>(k)) > 1e-6 * ratio)
+  if (k < 1 || std::fabs(ratio - static_cast<double>(k)) > 1e-6 * ratio) {
+    if (cellSizeOverride)
+      src.fail(resNode, "the cell size " + metres(cellSize) +
+                            " m is not a whole number of pixels of " + metres(resolution) + " m");
     src.fail(cellNode.IsDefined() ? cellNode : resNode,
              "cell_size (" + std::to_string(cellSize) + " m) must be a whole number of pixels of " +
                  std::to_string(resolution) + " m");
+  }
 
   double ox = 0, oy = 0;
   if (auto o = YamlSource::get(map, "origin"); o.IsDefined()) {

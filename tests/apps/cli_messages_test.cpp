@@ -200,6 +200,9 @@ TEST(CliMessages, AMapServerMapWithoutFreeCellsNamesACellSizeThatHasSome) {
   EXPECT_NE(ok.out.find("grid        12 rows x 12 columns, cell 0.25 m"), std::string::npos)
       << ok.out;
   EXPECT_NE(ok.out.find("regions     64 free cells"), std::string::npos) << ok.out;
+  EXPECT_EQ(
+      run("map info " + map.string() + " --cell-size 0.3").firstLine(),
+      map.string() + ":2:13: error: the cell size 0.3 m is not a whole number of pixels of 0.25 m");
   const CliRun grid = run("map info " + lib("corridor.yaml") + " --cell-size 0.5");
   EXPECT_EQ(grid.status, 2);
   EXPECT_EQ(grid.firstLine(),
