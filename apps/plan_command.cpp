@@ -1,5 +1,6 @@
 // `lockstep plan SCENARIO [options]`
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -41,8 +42,11 @@ constexpr const char* kPlanOptions =
                      search of the decentralized agents on its own), same outcome
   -h, --help         show this help
 
-Exit status: 0 every spec satisfied, 1 no satisfying run found (the JSON says why in
-"reason"), 2 bad input (one line FILE:LINE:COLUMN: error: ... on stderr).
+A robot whose spec cannot hold whatever the others do (e.g. F (in(o1, p1) & in(o1, p5))) is
+left out, with the reason, and the rest of the team is planned.
+
+Exit status: 0 every spec satisfied, 1 no satisfying run found or robots left out (the JSON
+says why in "reason"), 2 bad input (one line FILE:LINE:COLUMN: error: ... on stderr).
 )";
 
 // "  --planner NAME     decentralized (default: ...)" and one line per other planner.
@@ -132,14 +136,15 @@ ExitCode runPlan(const std::vector<std::string>& args) {
                    problem.faults.size());
     std::ofstream traceFile;
     if (!a.tracePath.empty() && !openTrace(a.tracePath, traceFile, a.options.decentralized))
-      return usageError("cannot write the trace file '" + a.tracePath + "'", planHelp());
+      return inputError("cannot write the trace file '" + a.tracePath + "'" + systemReason());
     if (a.timeLimitSeconds > 0.0) {
       const auto deadline = std::chrono::steady_clock::now() +
                             std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                 std::chrono::duration<double>(a.timeLimitSeconds));
       a.options.search.deadline = a.options.decentralized.search.deadline = deadline;
     }
-    const core::PlanResult result = a.planner->run(problem, a.options);
+    const core::PlanResult result =
+        planTeam(problem, core::splitTeam(problem), *a.planner, a.options);
     std::cout << (a.json ? planJson(problem, result) : planText(problem, result));
     return successIf(result.satisfied);
   } catch (const maps::LoadError& e) {
@@ -154,6 +159,7 @@ ExitCode loadFailure(const maps::LoadError& error) {
 
 bool openTrace(const std::string& path, std::ofstream& file,
                core::coord::DecentralizedOptions& options) {
+  errno = 0;
   file.open(path, std::ios::binary | std::ios::trunc);
   if (!file) return false;
   options.trace = [&file](const std::string& line) { file << line << '\n'; };

@@ -1,4 +1,6 @@
 // `lockstep simulate SCENARIO --out DIR [--planner ...]`
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -7,6 +9,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "apps/commands.hpp"
 #include "apps/options.hpp"
@@ -33,7 +36,8 @@ carried out by dependencies instead (and the summary says so). Other planners pl
 their plan is then carried out by dependencies (each robot in its own order, picks and drops
 in the plan's order). Writes DIR/events.json (the contract's JSON, each event with its time
 "t" in seconds, in the order the events took effect physically) and DIR/trajectory.csv
-(t,kind,name,x,y,holder every 0.1 s), and prints a summary.
+(t,kind,name,x,y,holder every 0.1 s and at the final state), and prints a summary. Robots
+whose specs cannot hold are left out (see lockstep help plan).
 
 options:
   --out DIR          where events.json and trajectory.csv go (required)
@@ -97,9 +101,16 @@ OptionParser simulateParser(SimulateArgs& a) {
 std::optional<ExitCode> compareWithRecord(const SimulateArgs& a, const core::Problem& problem,
                                           const physics::SimulationResult& sim) {
   if (a.compare.empty()) return std::nullopt;
+  std::error_code ec;
+  if (std::filesystem::is_directory(a.compare, ec)) {
+    std::cerr << a.compare.string() << ":1:1: error: is a directory, not a recorded run\n";
+    return ExitCode::BadInput;
+  }
+  errno = 0;
   std::ifstream in(a.compare, std::ios::binary);
   if (!in) {
-    std::cerr << a.compare.string() << ":1:1: error: cannot read the recorded run\n";
+    std::cerr << a.compare.string() << ":1:1: error: cannot read the recorded run" << systemReason()
+              << "\n";
     return ExitCode::BadInput;
   }
   const std::string recorded((std::istreambuf_iterator<char>(in)), {});
@@ -111,12 +122,29 @@ std::optional<ExitCode> compareWithRecord(const SimulateArgs& a, const core::Pro
   return std::nullopt;
 }
 
-// t,kind,name,x,y,holder: one row per present robot and per object and sample.
+// The rows print times with 4 decimals: samples closer than that share a row.
+bool sameTime(double a, double b) {
+  char x[32], y[32];
+  std::snprintf(x, sizeof x, "%.4f", a);
+  std::snprintf(y, sizeof y, "%.4f", b);
+  return std::string_view(x) == std::string_view(y);
+}
+
+// t,kind,name,x,y,holder: one row per present robot and per object and time, at every
+// `gridSeconds` and at the final state. The samples taken at events in between (key frames of
+// the renderer) are left out; of several samples at one time (before and after a pick at t = 0,
+// the final state on a grid time) the last is written: the state at the end of that instant.
 void writeTrajectory(std::ostream& tr, const core::Problem& problem,
-                     const physics::SimulationResult& sim) {
+                     const physics::SimulationResult& sim, double gridSeconds) {
   tr << "t,kind,name,x,y,holder\n";
   char line[256];
-  for (const physics::Sample& smp : sim.samples) {
+  for (std::size_t k = 0; k < sim.samples.size(); ++k) {
+    const physics::Sample& smp = sim.samples[k];
+    const bool last = k + 1 == sim.samples.size();
+    const double ticks = smp.t / gridSeconds;
+    if (!last &&
+        (sameTime(smp.t, sim.samples[k + 1].t) || std::fabs(ticks - std::round(ticks)) > 1e-6))
+      continue;
     for (std::size_t r = 0; r < smp.robots.size(); ++r) {
       if (!smp.present[r]) continue;
       std::snprintf(line, sizeof line, "%.4f,robot,%s,%.5f,%.5f,\n", smp.t,
@@ -133,16 +161,19 @@ void writeTrajectory(std::ostream& tr, const core::Problem& problem,
   }
 }
 
-// DIR/events.json and DIR/trajectory.csv, then the summary.
-ExitCode writeRun(const std::filesystem::path& out, const core::Problem& problem,
-                  const core::PlanResult& physical, const physics::SimulationResult& sim) {
+// DIR/events.json (for the whole team) and DIR/trajectory.csv (the robots planned), then the
+// summary.
+ExitCode writeRun(const std::filesystem::path& out, const core::Problem& whole,
+                  const core::Problem& planned, const core::PlanResult& physical,
+                  const physics::SimulationResult& sim, double gridSeconds) {
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
+  errno = 0;
   std::ofstream ev(out / "events.json");
-  ev << planJson(problem, physical, &sim.eventTimes);
+  ev << planJson(whole, physical, &sim.eventTimes);
   std::ofstream tr(out / "trajectory.csv");
-  writeTrajectory(tr, problem, sim);
-  if (!ev || !tr) return inputError("cannot write to " + out.string());
+  writeTrajectory(tr, planned, sim, gridSeconds);
+  if (!ev || !tr) return inputError("cannot write to " + out.string() + systemReason());
   for (const auto& [t, what] : sim.faultLog) std::printf("%7.2f s  %s\n", t, what.c_str());
   const double rtf = sim.wallSeconds > 0 ? sim.simulatedSeconds / sim.wallSeconds : 0.0;
   std::printf(
@@ -161,28 +192,37 @@ ExitCode simulateScenario(const SimulateArgs& a) {
   dopt.strictThesis = a.strict;
   std::ofstream traceFile;
   if (!a.tracePath.empty() && !openTrace(a.tracePath, traceFile, dopt))
-    return inputError("cannot write " + a.tracePath);
+    return inputError("cannot write " + a.tracePath + systemReason());
   physics::TrafficDef traffic;
   std::ofstream trafficOut;
   if (!a.trafficLog.empty()) {
+    errno = 0;
     trafficOut.open(a.trafficLog);
-    if (!trafficOut) return inputError("cannot write " + a.trafficLog.string());
+    if (!trafficOut) return inputError("cannot write " + a.trafficLog.string() + systemReason());
     traffic.log = [&trafficOut](const std::string& line) { trafficOut << line << "\n"; };
   }
-  const PhysicalRun run = runPhysical(problem, *a.planner, dopt, a.def, a.openLoop, traffic);
+  // Robots whose specs cannot hold are left out; the others run as usual.
+  const core::TeamSplit split = core::splitTeam(problem);
+  const core::Problem& planned = split.planned(problem);
+  PhysicalRun run;
+  if (!split.keptIds.empty())
+    run = runPhysical(planned, *a.planner, dopt, a.def, a.openLoop, traffic);
   if (!run.fallbackFrom.empty())
     std::printf("closed loop stopped (%s); carried out the planned run instead\n",
                 run.fallbackFrom.c_str());
-  const core::PlanResult physical = scorePhysical(problem, run);
-  if (const auto stop = compareWithRecord(a, problem, run.simulation)) return *stop;
+  const core::PlanResult physical =
+      split.keptIds.empty() ? planTeam(problem, split, *a.planner, {})
+                            : core::widenResult(problem, split, scorePhysical(planned, run));
+  if (const auto stop = compareWithRecord(a, planned, run.simulation)) return *stop;
   if (!a.record.empty()) {
+    errno = 0;
     std::ofstream rec(a.record, std::ios::binary);
-    rec << physics::recordRun(problem, run.simulation);
-    if (!rec) return inputError("cannot write " + a.record.string());
+    rec << physics::recordRun(planned, run.simulation);
+    if (!rec) return inputError("cannot write " + a.record.string() + systemReason());
     std::printf("recorded the run in %s\n", a.record.c_str());
   }
   if (a.out.empty()) return successIf(physical.satisfied);
-  return writeRun(a.out, problem, physical, run.simulation);
+  return writeRun(a.out, problem, planned, physical, run.simulation, a.def.sampleSeconds);
 }
 
 }  // namespace

@@ -22,6 +22,8 @@ struct PlanResult {
   /// `events` needs them: see withNoticed().
   std::vector<Disturbance> noticed;
   std::vector<RegionId> blocked;   ///< regions closed by stalled robots, in the order closed
+  /// Per robot (may be empty): why its spec cannot hold, for a robot left out of the team.
+  std::vector<std::string> robotReason;
   std::size_t statesExpanded = 0;  ///< search effort, summed over all searches
   std::size_t statesStored = 0;
   double seconds = 0.0;  ///< planning wall time

@@ -44,7 +44,7 @@ fs::path write(const fs::path& file, const std::string& text) {
 
 TEST(Check, TheLibraryScenariosPassAndTheJunitFileSaysSo) {
   const fs::path xml = scratch("library") / "r.xml";
-  const CliRun r = runCli("check " + libraryFile("").string() + " --junit " + xml.string());
+  const CliRun r = run("check " + libraryFile("").string() + " --junit " + xml.string());
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("PASS " + libraryFile("example-2.yaml").string() + "\n"), std::string::npos)
       << r.out;
@@ -64,7 +64,7 @@ TEST(Check, TheLibraryScenariosPassAndTheJunitFileSaysSo) {
 TEST(Check, AWrongCostFailsWithExpectedAndGotInTheLineAndTheJunitFile) {
   const fs::path d = scratch("cost");
   const fs::path f = write(d / "wrong.yaml", example2("expect: {cost: 7}\n"));
-  const CliRun r = runCli("check " + f.string() + " --junit " + (d / "r.xml").string());
+  const CliRun r = run("check " + f.string() + " --junit " + (d / "r.xml").string());
   EXPECT_EQ(r.status, 1) << r.out;
   EXPECT_NE(r.out.find("FAIL " + f.string() + ": cost: expected 7, got 8\n"), std::string::npos)
       << r.out;
@@ -78,7 +78,7 @@ TEST(Check, ACostBoundAndTheSatisfiedFlagAreCompared) {
   const fs::path d = scratch("bound");
   write(d / "a.yaml", example2("expect: {cost: {max: 8}, satisfied: true}\n"));
   write(d / "b.yaml", example2("expect: {planner: selfish, cost: {max: 10}, satisfied: false}\n"));
-  const CliRun r = runCli("check " + d.string());
+  const CliRun r = run("check " + d.string());
   EXPECT_EQ(r.status, 1) << r.out;
   EXPECT_NE(r.out.find("PASS " + (d / "a.yaml").string() + "\n"), std::string::npos) << r.out;
   EXPECT_NE(
@@ -97,9 +97,9 @@ TEST(Check, AChangedControllerGainMakesThePhysicsRecordFail) {
   const fs::path same = write(d / "same.yaml", example2(expect));
   const fs::path changed =
       write(d / "changed.yaml", example2("physics: {max_accel: 1.5}\n" + expect));
-  const CliRun ok = runCli("check " + same.string());
+  const CliRun ok = run("check " + same.string());
   EXPECT_EQ(ok.status, 0) << ok.out;
-  const CliRun r = runCli("check " + changed.string());
+  const CliRun r = run("check " + changed.string());
   EXPECT_EQ(r.status, 1) << r.out;
   EXPECT_NE(r.out.find("FAIL " + changed.string() +
                        ": physics record example-2.run: the run differs (tolerance 0.01 m): "),
@@ -110,20 +110,20 @@ TEST(Check, AChangedControllerGainMakesThePhysicsRecordFail) {
 TEST(Check, UpdateWritesAMissingRecordThatTheNextRunMatches) {
   const fs::path d = scratch("update");
   const fs::path f = write(d / "s.yaml", example2("expect:\n  physics: {record: s.run}\n"));
-  const CliRun missing = runCli("check " + f.string());
+  const CliRun missing = run("check " + f.string());
   EXPECT_EQ(missing.status, 1) << missing.out;
   EXPECT_NE(missing.out.find("FAIL " + f.string() +
                              ": physics record s.run: missing (write it with lockstep check "
                              "--update)\n"),
             std::string::npos)
       << missing.out;
-  const CliRun update = runCli("check --update " + f.string());
+  const CliRun update = run("check --update " + f.string());
   EXPECT_EQ(update.status, 0) << update.out;
   EXPECT_NE(update.out.find("  wrote " + (d / "s.run").string() + "\n"), std::string::npos)
       << update.out;
   EXPECT_EQ(readText(d / "s.run"), readText(libraryFile("example-2.run")))
       << "the same run as the library's record of Example 2";
-  EXPECT_EQ(runCli("check " + f.string()).status, 0);
+  EXPECT_EQ(run("check " + f.string()).status, 0);
 }
 
 TEST(Check, PhysicalLimitsAreCheckedOnTheBox2dRun) {
@@ -133,7 +133,7 @@ TEST(Check, PhysicalLimitsAreCheckedOnTheBox2dRun) {
       write(d / "b.yaml", example2("expect:\n  physics: {min_separation: 0.5}\n"));
   const fs::path fine =
       write(d / "c.yaml", example2("expect:\n  physics: {max_time: 10, min_separation: 0.4}\n"));
-  const CliRun r = runCli("check " + d.string());
+  const CliRun r = run("check " + d.string());
   EXPECT_EQ(r.status, 1) << r.out;
   EXPECT_NE(r.out.find("FAIL " + slow.string() +
                        ": physics max_time: expected the run to end within 2 s, it was stopped "
@@ -149,8 +149,8 @@ TEST(Check, PhysicalLimitsAreCheckedOnTheBox2dRun) {
 
 TEST(Check, ParallelRunsPrintTheSameLinesInTheSameOrder) {
   const std::string lib = libraryFile("").string();
-  const CliRun one = runCli("check " + lib);
-  const CliRun two = runCli("check -j 3 " + lib);
+  const CliRun one = run("check " + lib);
+  const CliRun two = run("check -j 3 " + lib);
   EXPECT_EQ(one.status, 0) << one.out;
   EXPECT_EQ(two.status, 0) << two.out;
   EXPECT_EQ(two.out, one.out);
@@ -159,7 +159,7 @@ TEST(Check, ParallelRunsPrintTheSameLinesInTheSameOrder) {
 TEST(Check, ABadExpectBlockIsBadInputAtTheValue) {
   const fs::path d = scratch("bad");
   const fs::path f = write(d / "s.yaml", example2("expect:\n  cost: -1\n"));
-  const CliRun r = runCli("check " + f.string());
+  const CliRun r = run("check " + f.string());
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_NE(r.out.find("ERROR " + f.string() + "\n" + f.string() +
                        ":9:9: error: expect: cost -1 is out of range: at least 0\n"),
@@ -168,13 +168,13 @@ TEST(Check, ABadExpectBlockIsBadInputAtTheValue) {
 }
 
 TEST(Check, APathThatDoesNotExistIsBadInput) {
-  const CliRun r = runCli("check /nonexistent/scenarios");
+  const CliRun r = run("check /nonexistent/scenarios");
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_EQ(r.out, "lockstep: error: no such file or directory: /nonexistent/scenarios\n");
 }
 
 TEST(Check, HelpCheckShowsItsUsage) {
-  const CliRun r = runCli("help check");
+  const CliRun r = run("help check");
   EXPECT_EQ(r.status, 0);
   EXPECT_EQ(r.out.substr(0, r.out.find('\n')), "usage: lockstep check PATH... [options]");
 }

@@ -1,6 +1,9 @@
 // The command line as users and scripts see it: output, exit status, error lines.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -8,19 +11,12 @@
 #include <vector>
 
 #include "tests/apps/cli_run.hpp"
-#include "tests/support/paths.hpp"
 
 namespace {
 
 using lockstep::testing::CliRun;
-
-CliRun run(const std::string& args) {
-  return lockstep::testing::runCli(args);
-}
-
-std::string lib(const char* f) {
-  return lockstep::testing::libraryFile(f).string();
-}
+using lockstep::testing::lib;
+using lockstep::testing::run;
 
 TEST(Cli, PlanPrintsTheContractJsonAndExitsZero) {
   const CliRun r = run("plan " + lib("example-1.yaml") + " --planner centralized --json");
@@ -292,9 +288,9 @@ TEST(Cli, EveryCommandNamesAnUnknownOption) {
            "simulate " + scenario + " --bogus"}) {
     const CliRun r = run(args);
     EXPECT_EQ(r.status, 2) << args;
-    EXPECT_NE(r.out.find("lockstep: error: unknown option '--bogus'\n"), std::string::npos)
-        << args << ": " << r.out;
-    EXPECT_NE(r.out.find("usage: lockstep"), std::string::npos) << "the help follows: " << r.out;
+    EXPECT_EQ(r.firstLine(), "lockstep: error: unknown option '--bogus'") << args;
+    EXPECT_EQ(r.out.find("usage: lockstep"), std::string::npos) << "no help text: " << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 2) << "a line and a hint: " << r.out;
   }
 }
 
