@@ -57,8 +57,8 @@ int main(int argc, char** argv) {
   }
   std::printf(
       "planner_campaign: %zu scenarios in %.0f s (seed %llu): reference decided %zu, exact "
-      "decided %zu, loader rejections %zu, findings %zu\n",
+      "decided %zu, reference out of time %zu, loader rejections %zu, findings %zu\n",
       stats.scenarios, elapsed(), static_cast<unsigned long long>(seed), stats.referenceDecided,
-      stats.exactDecided, stats.invalid, stats.findings);
+      stats.exactDecided, stats.referenceSlow, stats.invalid, stats.findings);
   return stats.findings == 0 ? 0 : 1;
 }

@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <cstdio>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "tests/support/paths.hpp"
 #include "tests/support/planner_checks.hpp"
@@ -18,6 +20,24 @@ namespace lockstep {
 namespace {
 
 using testing::scenarioFromText;
+
+TEST(PlannerChecks, NamesEachSearchBeforeItStarts) {
+  // A campaign charges a scenario that runs out of time to the search then running; a slow
+  // reference search (the oracle) is not held against the planners.
+  const core::Problem p = testing::scenarioFromText(R"yaml(
+map: {grid: "....\n"}
+robots:
+  - {name: r1, start: p1, spec: "F at(p4)"}
+)yaml");
+  testing::CheckOptions o;
+  o.everyPlanner = true;
+  std::vector<std::string> stages;
+  o.onStage = [&](const std::string& s) { stages.push_back(s); };
+  EXPECT_TRUE(testing::checkScenario(p, o).findings.empty());
+  EXPECT_EQ(stages, (std::vector<std::string>{"the exact planner (A*)", "the reference search",
+                                              "the exact planner (Dijkstra)", "the selfish planner",
+                                              "the decentralized planner"}));
+}
 
 TEST(ReferenceSearch, ReportsInfeasibleWhenAWallCutsTheTargetOff) {
   const auto p = scenarioFromText(R"yaml(

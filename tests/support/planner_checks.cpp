@@ -10,6 +10,7 @@
 #include <cstring>
 #include <optional>
 #include <sstream>
+#include <string_view>
 
 #include "core/baseline/centralized.hpp"
 #include "core/coord/decentralized.hpp"
@@ -20,6 +21,10 @@ namespace lockstep::testing {
 namespace {
 
 constexpr double kEps = 1e-9;
+constexpr const char* kReferenceStage = "the reference search";
+constexpr const char* kExactStage = "the exact planner (A*)";
+// A line of the child's report that names the search starting now.
+constexpr std::string_view kStageMark = "@stage ";
 
 std::string num(double v) {
   std::ostringstream s;
@@ -67,13 +72,18 @@ CheckReport checkScenario(const core::Problem& p, const CheckOptions& o) {
   core::search::SearchOptions astar;
   astar.maxStates = o.exactStates;
   std::vector<core::PlanResult> exact;  // A*, then Dijkstra when compared with the reference
+  auto stage = [&](const char* name) {
+    if (o.onStage) o.onStage(name);
+  };
   if (!disturbed) {
+    stage(kExactStage);
     exact.push_back(core::baseline::planCentralized(p, astar));
     add(runProblems(p, exact[0]));
     rep.exactDecided = !undecided(exact[0]);
   }
   ReferenceResult ref;
   if (!disturbed && o.reference) {
+    stage(kReferenceStage);
     ref = referenceOptimum(p, ReferenceOptions{o.referenceStates});
     if (ref.status == ReferenceStatus::Inconsistent)
       add({"reference search: its own run fails the replay: " + ref.detail});
@@ -81,6 +91,7 @@ CheckReport checkScenario(const core::Problem& p, const CheckOptions& o) {
         ref.status == ReferenceStatus::Optimal || ref.status == ReferenceStatus::Infeasible;
     core::search::SearchOptions dijkstra = astar;
     dijkstra.useHeuristic = false;
+    stage("the exact planner (Dijkstra)");
     exact.push_back(core::baseline::planCentralized(p, dijkstra));
     add(runProblems(p, exact[1]));
     for (std::size_t k = 0; k < exact.size() && rep.referenceDecided; ++k) {
@@ -113,7 +124,11 @@ CheckReport checkScenario(const core::Problem& p, const CheckOptions& o) {
     optimum = exact[0].cost;
   }
   std::vector<core::PlanResult> others;
-  if (!disturbed) others.push_back(core::baseline::planSelfish(p, astar));
+  if (!disturbed) {
+    stage("the selfish planner");
+    others.push_back(core::baseline::planSelfish(p, astar));
+  }
+  stage("the decentralized planner");
   others.push_back(core::coord::planDecentralized(p));
   for (const core::PlanResult& r : others) {
     const std::vector<std::string> bad = runProblems(p, r);
@@ -167,9 +182,14 @@ std::vector<std::string> isolatedProblemsOf(const RandomScenario& s, const Check
   if (child == 0) {
     ::close(fds[0]);
     ::alarm(static_cast<unsigned>(o.secondsPerScenario));
+    CheckOptions staged = o;
+    staged.onStage = [fd = fds[1]](const std::string& name) {
+      const std::string line = std::string(kStageMark) + name + "\n";
+      [[maybe_unused]] const ssize_t k = ::write(fd, line.data(), line.size());
+    };
     CheckReport r;
     std::string out;
-    for (std::string line : problemsOf(s, o, dir, r)) {
+    for (std::string line : problemsOf(s, staged, dir, r)) {
       std::replace(line.begin(), line.end(), '\n', ' ');
       out += line + "\n";
     }
@@ -189,13 +209,19 @@ std::vector<std::string> isolatedProblemsOf(const RandomScenario& s, const Check
   ::close(fds[0]);
   int status = 0;
   ::waitpid(child, &status, 0);
+  std::istringstream in(text);
+  std::string line, running = "the loader";
+  while (in.peek() == '@' && std::getline(in, line)) running = line.substr(kStageMark.size());
   if (WIFSIGNALED(status)) {
     const int sig = WTERMSIG(status);
-    return {sig == SIGALRM ? "no answer within " + std::to_string(o.secondsPerScenario) + " s"
-                           : std::string("crash: ") + ::strsignal(sig)};
+    if (sig == SIGALRM && running == kReferenceStage) {
+      report.referenceSlow = true;  // the oracle, not a planner, ran out of time
+      return {};
+    }
+    return {(sig == SIGALRM ? "no answer within " + std::to_string(o.secondsPerScenario) + " s"
+                            : std::string("crash: ") + ::strsignal(sig)) +
+            " (in " + running + ")"};
   }
-  std::istringstream in(text);
-  std::string line;
   std::vector<std::string> problems;
   if (std::getline(in, line)) {
     report.referenceDecided = line.size() >= 1 && line[0] == '1';
@@ -216,6 +242,7 @@ bool checkGenerated(const RandomScenario& s, const CheckOptions& o,
   f.problems = isolatedProblemsOf(s, o, dir, report);
   stats.referenceDecided += report.referenceDecided;
   stats.exactDecided += report.exactDecided;
+  stats.referenceSlow += report.referenceSlow;
   if (f.problems.empty()) return true;
   const bool loader = f.problems[0].starts_with("the loader");
   stats.invalid += loader;

@@ -24,6 +24,10 @@ struct CheckOptions {
   std::size_t exactStates = 400'000;      ///< SearchOptions::maxStates of the exact planner
   /// A scenario whose checks take longer is a finding (checkGenerated runs each in a child).
   std::size_t secondsPerScenario = 60;
+  /// Told the name of each search before it starts ("the reference search", "the exact
+  /// planner (A*)", ...), when set: a scenario that takes too long is charged to the search
+  /// that was running, and a slow reference search (the oracle) is not a planner's finding.
+  std::function<void(const std::string&)> onStage;
 };
 
 /// What checkScenario found. Every entry of `findings` is one violated invariant.
@@ -31,6 +35,7 @@ struct CheckReport {
   std::vector<std::string> findings;
   bool referenceDecided = false;  ///< the reference search ended (optimal or infeasible)
   bool exactDecided = false;      ///< the exact planner ended (satisfied or infeasible)
+  bool referenceSlow = false;     ///< the reference search ran out of time (checkGenerated)
 };
 
 /// Problems with a planner's result: an illegal replay, a cost that differs from the replay's,
@@ -49,6 +54,9 @@ struct CampaignStats {
   std::size_t referenceDecided = 0;
   std::size_t exactDecided = 0;
   std::size_t invalid = 0;  ///< generated scenarios the loader rejected (each a finding)
+  /// Scenarios the reference search could not decide within CheckOptions::secondsPerScenario
+  /// (the oracle was too slow: not a finding, the planners were not judged).
+  std::size_t referenceSlow = 0;
   std::size_t findings = 0;
 };
 
