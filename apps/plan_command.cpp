@@ -10,6 +10,7 @@
 #include "apps/options.hpp"
 #include "apps/plan_output.hpp"
 #include "apps/planning.hpp"
+#include "core/search/team_bound.hpp"
 #include "maps/scenario_loader.hpp"
 
 namespace lockstep::apps {
@@ -133,7 +134,9 @@ ExitCode runPlan(const std::vector<std::string>& args) {
                                 std::chrono::duration<double>(a.timeLimitSeconds));
       a.options.search.deadline = a.options.decentralized.search.deadline = deadline;
     }
-    const core::PlanResult result = a.planner->run(problem, a.options);
+    core::PlanResult result = a.planner->run(problem, a.options);
+    core::DistanceCache distances(problem.workspace);
+    result.lowerBound = core::search::teamLowerBound(problem, distances);
     std::cout << (a.json ? planJson(problem, result) : planText(problem, result));
     return successIf(result.satisfied);
   } catch (const maps::LoadError& e) {

@@ -1,6 +1,7 @@
 #include "apps/plan_output.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -19,6 +20,7 @@ std::string planJson(const core::Problem& p, const core::PlanResult& r,
   w.key("planner").value(r.planner);
   w.key("satisfied").value(r.satisfied);
   w.key("cost").value(r.cost);
+  if (r.lowerBound) w.key("lower_bound").value(*r.lowerBound);
   if (!r.satisfied) w.key("reason").value(r.reason);
   w.key("robots").beginArray();
   for (std::size_t i = 0; i < p.robots.size(); ++i) {
@@ -62,6 +64,7 @@ std::string planText(const core::Problem& p, const core::PlanResult& r) {
   o << "scenario " << p.name << "  planner " << r.planner << "  "
     << (r.satisfied ? "satisfied" : "NOT satisfied") << "  team cost " << JsonWriter::number(r.cost)
     << "\n";
+  if (r.lowerBound) o << boundLine(r.cost, *r.lowerBound, r.satisfied) << "\n";
   if (!r.satisfied) o << "reason: " << r.reason << "\n";
   o << "\n";
   std::size_t nameW = 5, specW = 4;
@@ -93,6 +96,16 @@ std::string planText(const core::Problem& p, const core::PlanResult& r) {
                 r.statesExpanded, r.statesStored, r.seconds);
   o << stats;
   return o.str();
+}
+
+std::string boundLine(double cost, double lowerBound, bool satisfied) {
+  if (std::isinf(lowerBound)) return "lower bound infinite (no run can satisfy every spec)";
+  std::string line = "lower bound " + JsonWriter::number(lowerBound);
+  if (!satisfied) return line;
+  if (lowerBound <= 0.0) return line + (cost <= 0.0 ? "  gap 1 (optimal)" : "");
+  char gap[64];
+  std::snprintf(gap, sizeof gap, "  gap %.3f (cost / lower bound)", cost / lowerBound);
+  return line + gap + (cost <= lowerBound ? ", optimal" : "");
 }
 
 }  // namespace lockstep::apps

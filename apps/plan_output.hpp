@@ -14,6 +14,10 @@ namespace lockstep::apps {
 std::string planJson(const core::Problem& p, const core::PlanResult& r,
                      const std::vector<double>* eventTimes = nullptr);
 
+/// The text line of a plan's certified lower bound: "lower bound 9  gap 1.111 (cost / lower
+/// bound)", or without the gap when the plan is not satisfied; infinite bounds say so.
+std::string boundLine(double cost, double lowerBound, bool satisfied);
+
 /// A readable summary: a robot table and the event list.
 std::string planText(const core::Problem& p, const core::PlanResult& r);
 

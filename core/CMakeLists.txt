@@ -11,6 +11,7 @@ add_library(lockstep_core
   search/huge_page_allocator.cpp
   search/joint_search.cpp
   search/lower_bound.cpp
+  search/team_bound.cpp
   search/task_tables.cpp
   baseline/centralized.cpp
   plan/robot_plan.cpp

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,9 @@ struct PlanResult {
   std::size_t statesExpanded = 0;    ///< search effort, summed over all searches
   std::size_t statesStored = 0;
   double seconds = 0.0;  ///< planning wall time
+  /// A certified lower bound on the team optimum (search::teamLowerBound), when one was
+  /// computed; infinite when no run can satisfy every spec.
+  std::optional<double> lowerBound;
 };
 
 /// Fills cost, robotCost, robotSatisfied and satisfied from a replay of `result.events`.

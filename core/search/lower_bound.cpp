@@ -342,7 +342,12 @@ JointHeuristic::JointHeuristic(const Problem& problem, ltl::FormulaStore& store,
   assert(dfas_.size() == tracked_.size() && "one automaton per tracked robot");
 }
 
-double JointHeuristic::operator()(const TeamState& s, const std::vector<ltl::Dfa::State>& q) {
+double JointHeuristic::Parts::largest() const {
+  return std::max({ownSum, teamMax, objectSum});
+}
+
+JointHeuristic::Parts JointHeuristic::parts(const TeamState& s,
+                                            const std::vector<ltl::Dfa::State>& q) {
   double ownSum = 0.0, teamMax = 0.0;
   bool infinite = false;
   for (std::size_t t = 0; t < q.size() && !infinite; ++t) {
@@ -373,8 +378,8 @@ double JointHeuristic::operator()(const TeamState& s, const std::vector<ltl::Dfa
     objectTouched_[o] = 0;
   }
   touched_.clear();
-  if (infinite) return kInf;
-  return std::max({ownSum, teamMax, objectSum});
+  if (infinite) return {kInf, kInf, kInf};
+  return {ownSum, objectSum, teamMax};
 }
 
 const std::vector<ObjectId>& JointHeuristic::objectsOf(std::size_t t, ltl::Dfa::State q) {

@@ -43,9 +43,22 @@ class JointHeuristic {
                  const std::vector<RobotId>& active, DistanceCache& distances,
                  std::vector<RobotId> tracked, std::vector<const ltl::Dfa*> dfas);
 
+  /// The three bounds the heuristic takes the largest of (all infinite when some spec can no
+  /// longer be satisfied).
+  struct Parts {
+    double ownSum = 0.0;     ///< robots' own costs, summed over the tracked robots
+    double objectSum = 0.0;  ///< object-attributable costs, summed over objects
+    double teamMax = 0.0;    ///< the largest team bound of a single spec
+    [[nodiscard]] double largest() const;
+  };
+
   /// The bound in team state `s` with tracked robot t's automaton in state `q[t]`; infinite
   /// when some spec can no longer be satisfied.
-  double operator()(const TeamState& s, const std::vector<ltl::Dfa::State>& q);
+  double operator()(const TeamState& s, const std::vector<ltl::Dfa::State>& q) {
+    return parts(s, q).largest();
+  }
+  /// The three bounds of operator() separately.
+  Parts parts(const TeamState& s, const std::vector<ltl::Dfa::State>& q);
 
  private:
   const std::vector<ObjectId>& objectsOf(std::size_t t, ltl::Dfa::State q);

@@ -1,0 +1,78 @@
+#include "core/search/team_bound.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "core/model/run_replay.hpp"
+#include "core/search/lower_bound.hpp"
+
+namespace lockstep::core::search {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+bool integral(double w) {
+  return w == std::floor(w);
+}
+
+// The cheapest walk to the first pick of a run, or 0 when a run may need none.
+//
+// Proof that it adds to the object-attributable bound. When no robot carries anything at the
+// start, the first pick of any run takes an object from the region where it started (nothing
+// has moved an object before it), and the robot that makes it walks there from its own start
+// carrying nothing: at least w_move(R) * d(start(R), start(o)) for some robot R and object o.
+// Those moves carry no object, so no object's attributable cost (its picks, its drops and the
+// moves of whoever carries it) includes them. The object-attributable bound is positive only
+// when some object must be picked (an `in`, `carry` or negated `in` atom that does not hold,
+// with every object on the floor), so the walk is then part of every satisfying run.
+double firstWalk(const Problem& p, const TeamState& s, DistanceCache& dist) {
+  for (ObjectId held : s.carrying)
+    if (held.valid()) return 0.0;
+  double best = kInf;
+  for (std::size_t r = 0; r < p.robots.size(); ++r) {
+    const double move = p.robots[r].costs.move;
+    for (RegionId at : s.objectAt) {
+      if (!at.valid()) continue;
+      const std::uint32_t d = dist.distance(s.robotAt[r], at);
+      if (d != Workspace::kUnreachable) best = std::min(best, move * d);
+    }
+  }
+  return std::isinf(best) ? 0.0 : best;
+}
+
+}  // namespace
+
+std::optional<double> teamLowerBound(const Problem& p, DistanceCache& distances) {
+  if (!p.disturbances.empty()) return std::nullopt;
+  RunReplay replay(p);
+  replay.settle();
+  std::vector<RobotId> team;
+  std::vector<const ltl::Dfa*> dfas;
+  std::vector<ltl::Dfa::State> q;
+  for (std::size_t r = 0; r < p.robots.size(); ++r) {
+    const RobotId id = RobotId::fromIndex(r);
+    team.push_back(id);
+    dfas.push_back(&replay.dfa(id));
+    q.push_back(replay.automaton(id));
+    if (replay.dfa(id).dead(q.back())) return kInf;
+  }
+  // The A* heuristic of the exact planner is admissible in every state, the initial one too:
+  // each of its three parts is a lower bound on the cost of every run that satisfies all
+  // specs (see JointHeuristic), so its largest part is one on the optimum.
+  JointHeuristic heuristic(p, replay.store(), team, distances, team, dfas);
+  const JointHeuristic::Parts parts = heuristic.parts(replay.state(), q);
+  double bound = parts.largest();
+  if (std::isinf(bound)) return kInf;
+  if (parts.objectSum > 0.0)
+    bound = std::max(bound, parts.objectSum + firstWalk(p, replay.state(), distances));
+  bool integer = true;
+  for (const RobotDef& r : p.robots)
+    integer = integer && integral(r.costs.move) && integral(r.costs.pick) && integral(r.costs.drop);
+  // The parts add up integers exactly when the weights are integers; the margin only guards
+  // against rounding of fractional weights.
+  return integer ? std::ceil(bound - 1e-9) : std::floor(bound + 1e-9);
+}
+
+}  // namespace lockstep::core::search
