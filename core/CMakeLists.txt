@@ -15,6 +15,8 @@ add_library(lockstep_core
   search/task_tables.cpp
   baseline/centralized.cpp
   plan/robot_plan.cpp
+  plan/delivery_order.cpp
+  plan/batch_plan.cpp
   coord/ordering.cpp
   coord/messages.cpp
   coord/bus.cpp

@@ -1,5 +1,7 @@
 #include "core/plan/robot_plan.hpp"
 
+#include "core/plan/delivery_order.hpp"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -152,6 +154,12 @@ double actionCost(const Costs& w, DistanceCache& distances, RegionId robotAt, Ob
 RobotPlan planRobot(const Problem& problem, const ltl::FormulaStore& store, ltl::Dfa& dfa,
                     RobotId robot, const TeamState& s, ltl::Dfa::State q0, DistanceCache& distances,
                     const PlanOptions& options) {
+  // A batch of many deliveries: searching T' would explode, so the visits are ordered.
+  const auto batch = batchVisits(store, dfa.formula(q0));
+  if (batch && batch->size() > options.maxSearchedVisits) {
+    RobotPlan ordered = planBatch(problem, store, dfa, robot, s, q0, distances);
+    if (ordered.found) return ordered;
+  }
   RobotPlan plan;
   plan.robot = robot;
   const Costs& w = problem.robot(robot).costs;
@@ -277,6 +285,11 @@ RobotPlan planRobot(const Problem& problem, const ltl::FormulaStore& store, ltl:
     }
   }
   plan.nodes = nodes.size();
+  if (goal < 0 && batch && nodes.size() > options.maxNodes) {
+    RobotPlan ordered = planBatch(problem, store, dfa, robot, s, q0, distances);
+    ordered.nodes = plan.nodes;
+    if (ordered.found) return ordered;
+  }
   if (goal < 0) {
     if (plan.reason.empty())
       plan.reason = "no run of its extended transition system satisfies the spec of " +

@@ -50,6 +50,10 @@ struct RobotPlan {
   std::vector<std::vector<ObjectId>> locks;  ///< per state, sorted; locks.back() is empty
   double cost = 0.0;                         ///< cost of the run of T' (Def. 12 weights)
   std::size_t nodes = 0;                     ///< T' states stored by the search
+  /// How the run was found: the search of T' (a cheapest run), or, for a batch spec (see
+  /// planBatch) whose search would explode, an order of its visits: the cheapest one by
+  /// dynamic programming over subsets (the same cost as the search), or a heuristic one.
+  enum class Order : std::uint8_t { Searched, Subsets, Heuristic } order = Order::Searched;
 };
 
 /// The plan state of robot `r` in the team state `s`.
@@ -63,6 +67,10 @@ struct PlanOptions {
   std::size_t maxNodes = 200'000;  ///< bound on the T' states stored by one plan search
   bool lockInitialState = true;    ///< Alg. 1 also locks what state q0 needs (the thesis does not)
   std::uint64_t seed = 1;          ///< seeds Alg. 1's choice of the object to lock
+  /// Batch specs (see planBatch) with more visits than this are not searched: the search of
+  /// T' stores about 3^n (n + 1) states for n deliveries (every delivered object may also be
+  /// moved out of the way again), beyond maxNodes from 10 deliveries on.
+  std::size_t maxSearchedVisits = 8;
 };
 
 /// A robot plan by model checking on T' (Def. 12, Prop. 3): a cheapest run of T' from the
@@ -72,6 +80,15 @@ struct PlanOptions {
 RobotPlan planRobot(const Problem& problem, const ltl::FormulaStore& store, ltl::Dfa& dfa,
                     RobotId robot, const TeamState& s, ltl::Dfa::State q, DistanceCache& distances,
                     const PlanOptions& options = {});
+
+/// The plan of a batch spec (plan::batchVisits: deliveries `F in(o, r)` and visits `F at(r)`)
+/// as a run of T' that does the visits one after the other: in the cheapest order when there
+/// are at most `maxSubsetVisits` of them, else in plan::heuristicOrder's order. Not found when
+/// the formula of `q` is no batch, the robot carries an object the batch does not deliver, or
+/// a visit cannot be reached.
+RobotPlan planBatch(const Problem& problem, const ltl::FormulaStore& store, ltl::Dfa& dfa,
+                    RobotId robot, const TeamState& s, ltl::Dfa::State q, DistanceCache& distances,
+                    std::size_t maxSubsetVisits = 12);
 
 /// Alg. 1 (Synchronize): fills `plan.locks`. For every plan state it tries the states another
 /// robot could make of it by moving objects the plan does not move there; when the plan's word
