@@ -12,6 +12,29 @@ namespace lockstep::apps {
 using core::actionName;
 using core::JsonWriter;
 
+namespace {
+
+// Which robots' batches of deliveries were ordered instead of searched (empty when none).
+std::string planOrderNote(const core::Problem& p, const core::PlanResult& r) {
+  std::string heuristic, subsets;
+  for (std::size_t i = 0; i < r.robotPlanOrder.size(); ++i) {
+    std::string& list = r.robotPlanOrder[i] == "heuristic" ? heuristic : subsets;
+    if (r.robotPlanOrder[i].empty()) continue;
+    list += (list.empty() ? "" : ", ") + p.robots[i].name;
+  }
+  std::string out;
+  if (!heuristic.empty())
+    out += "note: too many deliveries to search the plans of " + heuristic +
+           ": their deliveries were ordered by a heuristic (cheapest insertion, 2-opt, or-opt), "
+           "not proven cheapest\n";
+  if (!subsets.empty())
+    out += "note: the deliveries of " + subsets +
+           " were ordered by dynamic programming over subsets instead of a search (as cheap)\n";
+  return out;
+}
+
+}  // namespace
+
 std::string planJson(const core::Problem& p, const core::PlanResult& r,
                      const std::vector<double>* eventTimes) {
   JsonWriter w;
@@ -29,6 +52,8 @@ std::string planJson(const core::Problem& p, const core::PlanResult& r,
     w.key("cost").value(i < r.robotCost.size() ? r.robotCost[i] : 0.0);
     w.key("satisfied").value(i < r.robotSatisfied.size() && r.robotSatisfied[i]);
     if (i < r.robotPresent.size() && !r.robotPresent[i]) w.key("present").value(false);
+    if (i < r.robotPlanOrder.size() && !r.robotPlanOrder[i].empty())
+      w.key("plan_order").value(r.robotPlanOrder[i]);
     w.endObject();
   }
   w.endArray();
@@ -66,6 +91,7 @@ std::string planText(const core::Problem& p, const core::PlanResult& r) {
     << "\n";
   if (r.lowerBound) o << boundLine(r.cost, *r.lowerBound, r.satisfied) << "\n";
   if (!r.satisfied) o << "reason: " << r.reason << "\n";
+  o << planOrderNote(p, r);
   o << "\n";
   std::size_t nameW = 5, specW = 4;
   for (const auto& rb : p.robots) {

@@ -74,6 +74,7 @@ void RobotAgent::plan() {
       fail(plan_.reason + " (\"" + problem_.robot(self_).specText + "\")");
     return;
   }
+  planOrder_ = std::max(planOrder_, plan_.order);
   plan::lockPlan(plan_, problem_, store_, dfa_, qBefore_, q_, po);
   pos_ = 0;
   announced_.clear();

@@ -85,6 +85,8 @@ class RobotAgent final : public Endpoint {
   [[nodiscard]] const std::string& waiting() const { return waiting_; }
   [[nodiscard]] bool busy() const { return help_.busy() || run_.inFlight().has_value(); }
   [[nodiscard]] std::size_t statesExpanded() const { return expanded_; }
+  /// The least exact way any of the robot's plans was made so far (see RobotPlan::order).
+  [[nodiscard]] plan::RobotPlan::Order planOrder() const { return planOrder_; }
 
  private:
   void see(const Event& e);  // updates the view and the automaton
@@ -128,6 +130,7 @@ class RobotAgent final : public Endpoint {
 
   plan::RobotPlan plan_;
   std::size_t pos_ = 0;                // actions of plan_ done
+  plan::RobotPlan::Order planOrder_ = plan::RobotPlan::Order::Searched;
   std::set<std::uint32_t> announced_;  // action indices reported done
   std::vector<ObjectId> lastLocks_;
 

@@ -41,6 +41,9 @@ class Executor {
     scoreRun(p_, res);
     for (const auto& a : agents_)
       if (a) res.statesExpanded += a->statesExpanded();
+    for (std::size_t r = 0; r < agents_.size(); ++r)
+      if (agents_[r]) notePlanOrder(r, agents_[r]->planOrder());
+    if (!planOrder_.empty()) res.robotPlanOrder = planOrder_;
     res.statesExpanded += retiredExpanded_;
     if (!reason.empty()) {
       res.satisfied = false;
@@ -174,6 +177,7 @@ class Executor {
     if (a) a->leave();
     bus_.flush();
     if (a) retiredExpanded_ += a->statesExpanded();
+    if (a) notePlanOrder(robot.index(), a->planOrder());
     agents_[robot.index()].reset();
     bus_.flush();
   }
@@ -309,6 +313,14 @@ class Executor {
   std::uint32_t epoch_ = 0;
   std::size_t nextDisturbance_ = 0;
   std::size_t retiredExpanded_ = 0;
+  std::vector<std::string> planOrder_;  // per robot, once some plan was not searched
+
+  void notePlanOrder(std::size_t robot, plan::RobotPlan::Order order) {
+    if (order == plan::RobotPlan::Order::Searched) return;
+    planOrder_.resize(p_.robots.size());
+    const char* name = order == plan::RobotPlan::Order::Subsets ? "subsets" : "heuristic";
+    if (planOrder_[robot] != "heuristic") planOrder_[robot] = name;
+  }
 };
 
 }  // namespace

@@ -17,6 +17,11 @@ struct PlanResult {
   std::vector<double> robotCost;     ///< per robot
   std::vector<bool> robotSatisfied;  ///< per robot
   std::vector<bool> robotPresent;    ///< per robot: still in the team at the end
+  /// Per robot (decentralized only; may be empty): how its plans were made when not all by
+  /// the exact search of its transition system: "subsets" (a batch of deliveries ordered by
+  /// dynamic programming, as cheap as the search) or "heuristic" (ordered by a heuristic,
+  /// not proven cheapest); empty when every plan was searched.
+  std::vector<std::string> robotPlanOrder;
   std::string reason;                ///< when !satisfied: names robots/objects and why
   std::size_t statesExpanded = 0;    ///< search effort, summed over all searches
   std::size_t statesStored = 0;
