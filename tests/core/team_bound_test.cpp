@@ -71,11 +71,34 @@ TEST(TeamBound, NeverExceedsTheExactOptimumOnGeneratedScenarios) {
     ++solved;
     EXPECT_LE(b, r.cost + 1e-9) << "seed " << seed << "\n" << s.yaml();
     tight += b >= r.cost - 1e-9;
-    ratio += r.cost > 0 ? (b > 0 ? r.cost / b : 0.0) : 1.0;
+    ratio += r.cost > 0 && b > 0 ? r.cost / b : 1.0;
   }
   std::printf("%d scenarios solved exactly, bound tight on %d, mean optimum / bound %.3f\n",
               solved, tight, solved ? ratio / solved : 0.0);
   EXPECT_EQ(solved, 200) << "enough scenarios are compared";
+}
+
+// Teams with several deliveries on open grids, where the walks to the objects' first picks
+// (the assignment part of the bound) matter, and hand-overs could undercut a careless bound.
+TEST(TeamBound, NeverExceedsTheExactOptimumOfGeneratedDeliveryTeams) {
+  const std::string grids[] = {"......\n......\n......", ".....\n.#.#.\n.....\n.#.#.",
+                               "........\n........"};
+  int solved = 0, tight = 0;
+  for (const std::string& grid : grids)
+    for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+      const std::size_t robots = 2 + seed % 2, objects = 2 + (seed / 2) % 2;
+      const auto p = testing::generatedScenario(grid, robots, objects, seed);
+      const double b = boundOf(p);
+      core::search::SearchOptions o = core::search::defaultSearchOptions();
+      o.maxStates = 3'000'000;
+      const auto r = core::baseline::planCentralized(p, o);
+      if (!r.satisfied) continue;
+      ++solved;
+      EXPECT_LE(b, r.cost) << "seed " << seed << " on\n" << grid;
+      tight += b == r.cost;
+    }
+  std::printf("%d generated teams solved exactly, bound tight on %d\n", solved, tight);
+  EXPECT_GE(solved, 24);
 }
 
 // Example 1 of the thesis: r2 needs o1 (in p5) in p1; the object costs a pick, a drop and four
