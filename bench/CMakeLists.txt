@@ -3,6 +3,7 @@ add_executable(lockstep_bench
   decentralized_bench.cpp
   render_bench.cpp
   batch_bench.cpp
+  bound_bench.cpp
 )
 target_compile_definitions(lockstep_bench PRIVATE LOCKSTEP_DATA_DIR="${LOCKSTEP_DATA_DIR}")
 target_include_directories(lockstep_bench PRIVATE ${PROJECT_SOURCE_DIR})
