@@ -21,8 +21,8 @@ namespace ltl = lockstep::core::ltl;
 
 core::Problem kiva(std::size_t tasks) {
   const auto dir = std::filesystem::path(LOCKSTEP_DATA_DIR) / "mapd";
-  const std::string text = maps::kivaScenario(dir / "kiva-10-500-5.map", dir / "kiva-1.task",
-                                              tasks, "kiva-10-500-5.map");
+  const std::string text = maps::kivaScenario(dir / "kiva-10-500-5.map", dir / "kiva-1.task", tasks,
+                                              "kiva-10-500-5.map");
   return maps::loadScenarioFromString(text, "kiva.yaml", dir);
 }
 
@@ -35,8 +35,7 @@ struct Batches {
   std::vector<core::plan::VisitCosts> costs;
   core::DistanceCache dist;
 
-  explicit Batches(std::size_t tasks)
-      : p(kiva(tasks)), store(p.formulas), dist(p.workspace) {
+  explicit Batches(std::size_t tasks) : p(kiva(tasks)), store(p.formulas), dist(p.workspace) {
     const core::TeamState s = core::TeamState::initial(p);
     dfas.reserve(p.robots.size());
     for (std::size_t i = 0; i < p.robots.size(); ++i) {
@@ -58,8 +57,7 @@ void KivaHeuristicOrder(benchmark::State& state) {
   if (b.costs[0].size() > core::plan::kMaxExactVisits) return;
   double sum = 0.0, worst = 1.0;
   for (const auto& c : b.costs) {
-    const double ratio =
-        c.cost(core::plan::heuristicOrder(c)) / c.cost(core::plan::exactOrder(c));
+    const double ratio = c.cost(core::plan::heuristicOrder(c)) / c.cost(core::plan::exactOrder(c));
     sum += ratio;
     worst = std::max(worst, ratio);
   }
@@ -67,7 +65,12 @@ void KivaHeuristicOrder(benchmark::State& state) {
   state.counters["worst"] = worst;
 }
 BENCHMARK(KivaHeuristicOrder)
-    ->Arg(100)->Arg(120)->Arg(140)->Arg(160)->Arg(200)->Arg(500)
+    ->Arg(100)
+    ->Arg(120)
+    ->Arg(140)
+    ->Arg(160)
+    ->Arg(200)
+    ->Arg(500)
     ->Unit(benchmark::kMillisecond);
 
 void KivaSubsetOrder(benchmark::State& state) {

@@ -3,15 +3,9 @@
 // and until specs. Also reports the selfish baseline's cost on the same scenario when it
 // finishes within its state bound.
 #include <benchmark/benchmark.h>
-
-#include <filesystem>
-#include <fstream>
-
+#include "bench/warehouse_scenario.hpp"
 #include "core/baseline/centralized.hpp"
 #include "core/coord/decentralized.hpp"
-#include "maps/generator.hpp"
-#include "maps/map_loader.hpp"
-#include "maps/scenario_loader.hpp"
 #include "physics/closed_loop.hpp"
 #include "physics/follower.hpp"
 
@@ -20,16 +14,7 @@ namespace {
 using namespace lockstep;
 
 core::Problem warehouseScenario(std::size_t robots, std::size_t objects, std::uint64_t seed) {
-  const std::filesystem::path map =
-      std::filesystem::path(LOCKSTEP_DATA_DIR) / "movingai/warehouse-10-20-10-2-1.map";
-  const core::Workspace ws = maps::loadMap(map);
-  maps::GenerateOptions g;
-  g.robots = robots;
-  g.objects = objects;
-  g.mix = true;
-  g.seed = seed;
-  const std::string text = maps::generateScenario(ws, map.string(), g);
-  return maps::loadScenarioFromString(text, "warehouse-bench.yaml", map.parent_path());
+  return bench::warehouseScenario("warehouse-10-20-10-2-1.map", robots, objects, seed);
 }
 
 void BM_DecentralizedWarehouse(benchmark::State& state) {

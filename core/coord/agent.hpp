@@ -129,7 +129,7 @@ class RobotAgent final : public Endpoint {
   std::size_t expanded_ = 0;
 
   plan::RobotPlan plan_;
-  std::size_t pos_ = 0;                // actions of plan_ done
+  std::size_t pos_ = 0;  // actions of plan_ done
   plan::RobotPlan::Order planOrder_ = plan::RobotPlan::Order::Searched;
   std::set<std::uint32_t> announced_;  // action indices reported done
   std::vector<ObjectId> lastLocks_;

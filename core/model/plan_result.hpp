@@ -22,8 +22,8 @@ struct PlanResult {
   /// dynamic programming, as cheap as the search) or "heuristic" (ordered by a heuristic,
   /// not proven cheapest); empty when every plan was searched.
   std::vector<std::string> robotPlanOrder;
-  std::string reason;                ///< when !satisfied: names robots/objects and why
-  std::size_t statesExpanded = 0;    ///< search effort, summed over all searches
+  std::string reason;              ///< when !satisfied: names robots/objects and why
+  std::size_t statesExpanded = 0;  ///< search effort, summed over all searches
   std::size_t statesStored = 0;
   double seconds = 0.0;  ///< planning wall time
   /// A certified lower bound on the team optimum (search::teamLowerBound), when one was

@@ -47,8 +47,7 @@ class Tour {
     }
     for (std::size_t i = std::max<std::size_t>(fixed_, 1); i < n; ++i)
       for (std::size_t j = i + 1; j < n; ++j) {
-        const double before =
-            edge(at(i - 1), at(i)) + edge(at(j), at(j + 1)) + (fwd[j] - fwd[i]);
+        const double before = edge(at(i - 1), at(i)) + edge(at(j), at(j + 1)) + (fwd[j] - fwd[i]);
         const double after = edge(at(i - 1), at(j)) + edge(at(i), at(j + 1)) + (bwd[j] - bwd[i]);
         if (after < before - kEps) {
           std::reverse(t_.begin() + static_cast<std::ptrdiff_t>(i),
@@ -212,7 +211,8 @@ std::vector<std::size_t> exactOrder(const VisitCosts& c) {
   std::vector<double> best((full + 1) * n, kInf);
   std::vector<std::uint8_t> prev((full + 1) * n, 0);
   for (std::size_t j = 0; j < n; ++j)
-    if (c.forcedFirst() >= n || c.forcedFirst() == j) best[(std::size_t{1} << j) * n + j] = c.first(j);
+    if (c.forcedFirst() >= n || c.forcedFirst() == j)
+      best[(std::size_t{1} << j) * n + j] = c.first(j);
   for (std::size_t mask = 1; mask <= full; ++mask)
     for (std::size_t last = 0; last < n; ++last) {
       const double here = best[mask * n + last];

@@ -31,8 +31,8 @@ class VisitCosts {
   /// The costs for robot weights `w` in region `robotAt` carrying `carrying` (one of the
   /// visits' objects, or nothing), objects where `objectAt` says. Infinite links where a
   /// region cannot be reached.
-  VisitCosts(const std::vector<Visit>& visits, const Costs& w, RegionId robotAt,
-             ObjectId carrying, const std::vector<RegionId>& objectAt, DistanceCache& distances);
+  VisitCosts(const std::vector<Visit>& visits, const Costs& w, RegionId robotAt, ObjectId carrying,
+             const std::vector<RegionId>& objectAt, DistanceCache& distances);
 
   [[nodiscard]] std::size_t size() const { return inner_.size(); }
   [[nodiscard]] double first(std::size_t j) const { return first_[j]; }

@@ -146,8 +146,8 @@ double walksToFirstPicks(const Problem& p, const ltl::FormulaStore& store,
       const ltl::Atom& atom = store.atomInfo(a);
       if (atom.kind == ltl::AtomKind::At) continue;
       const std::size_t o = atom.object.index();
-      need[o] = std::max(need[o], objectLowerBound(p, store, formulas[r], RobotId::fromIndex(r),
-                                                   s, team, dist, atom.object));
+      need[o] = std::max(need[o], objectLowerBound(p, store, formulas[r], RobotId::fromIndex(r), s,
+                                                   team, dist, atom.object));
       if (atom.kind == ltl::AtomKind::In && !target[o].valid() && demands(store, formulas[r], a))
         target[o] = atom.region;
     }
@@ -155,7 +155,9 @@ double walksToFirstPicks(const Problem& p, const ltl::FormulaStore& store,
   std::vector<std::size_t> picked;  // D: the objects every satisfying run picks
   for (std::size_t o = 0; o < objects; ++o)
     if (need[o] > 0.0 && s.objectAt[o].valid()) picked.push_back(o);
-  if (picked.empty()) return 0.0;
+  // The assignment is cubic: 0.2 s for 500 objects; beyond this many, no walks are claimed.
+  constexpr std::size_t kMaxAssigned = 1000;
+  if (picked.empty() || picked.size() > kMaxAssigned) return 0.0;
   // Columns: robot starts, the last drops of the objects of D, and (at no cost) the last
   // drops of the other objects.
   const double big = 1e15;

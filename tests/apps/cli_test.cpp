@@ -185,6 +185,39 @@ TEST(Cli, BadMapExitsTwo) {
   EXPECT_EQ(r.out, f.string() + ":5:2: error: row has 1 cells, header says width 2\n");
 }
 
+TEST(Cli, PlanReportsACertifiedLowerBoundAndTheGap) {
+  const CliRun j = run("plan " + lib("example-2.yaml") + " --json");
+  EXPECT_EQ(j.status, 0) << j.out;
+  EXPECT_NE(j.out.find("\"lower_bound\": 6,"), std::string::npos) << j.out;
+  const CliRun t = run("plan " + lib("example-1.yaml") + " --planner centralized");
+  EXPECT_NE(t.out.find("\nlower bound 6  gap 1.000 (cost / lower bound), optimal\n"),
+            std::string::npos)
+      << t.out;
+  const auto f = std::filesystem::temp_directory_path() / "lockstep-cli-bound-infeasible.yaml";
+  std::ofstream(f) << "map: {grid: '..#..'}\nrobots: [{name: r1, start: p1, spec: 'F at(p5)'}]\n";
+  EXPECT_NE(run("plan " + f.string() + " --json").out.find("\"lower_bound\": null,"),
+            std::string::npos);
+  EXPECT_NE(run("plan " + f.string()).out.find("\nlower bound infinite"), std::string::npos);
+}
+
+TEST(Cli, PlanSaysWhenDeliveriesWereOrderedByAHeuristic) {
+  const auto dir = lockstep::testing::dataDir() / "mapd";
+  const auto f = std::filesystem::temp_directory_path() / "lockstep-cli-kiva-140.yaml";
+  const CliRun g = run("import-kiva " + (dir / "kiva-10-500-5.map").string() + " " +
+                       (dir / "kiva-1.task").string() + " --tasks 140 --out " + f.string());
+  ASSERT_EQ(g.status, 0) << g.out;
+  const CliRun t = run("plan " + f.string());
+  EXPECT_EQ(t.status, 0) << t.out;
+  EXPECT_NE(t.out.find("note: too many deliveries to search the plans of r0, r1,"),
+            std::string::npos)
+      << t.out.substr(0, 2000);
+  const CliRun j = run("plan " + f.string() + " --json");
+  EXPECT_NE(j.out.find("{\"name\": \"r0\", \"cost\": "), std::string::npos);
+  EXPECT_NE(j.out.find("\"satisfied\": true, \"plan_order\": \"heuristic\"}"),
+            std::string::npos)
+      << j.out.substr(0, 2000);
+}
+
 TEST(Cli, GenerateWritesAScenarioThatPlans) {
   const auto f = std::filesystem::temp_directory_path() / "lockstep-cli-generated.yaml";
   const CliRun g = run("generate --map " + lib("warehouse-small.map.yaml") +

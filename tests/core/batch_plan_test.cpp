@@ -25,8 +25,8 @@ using core::plan::VisitCosts;
 // The first `tasks` tasks of the MAPD Kiva benchmark: task i goes to robot i mod 10.
 core::Problem kiva(std::size_t tasks) {
   const auto dir = testing::dataDir() / "mapd";
-  const std::string text = maps::kivaScenario(dir / "kiva-10-500-5.map", dir / "kiva-1.task",
-                                              tasks, "kiva-10-500-5.map");
+  const std::string text = maps::kivaScenario(dir / "kiva-10-500-5.map", dir / "kiva-1.task", tasks,
+                                              "kiva-10-500-5.map");
   return maps::loadScenarioFromString(text, "kiva.yaml", dir);
 }
 

@@ -1,9 +1,6 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <regex>
-#include <sstream>
 
 #include "core/baseline/centralized.hpp"
 #include "maps/scenario_loader.hpp"
@@ -166,17 +163,10 @@ objects:
 // The shared test vectors: scenarios with exact optima computed independently.
 TEST(Centralized, ReachesEveryTestVectorOptimum) {
   const auto dir = testing::dataDir() / "testvectors";
-  std::ifstream in(dir / "optimal.json");
-  ASSERT_TRUE(in) << "missing " << dir << " (data/ of the repository)";
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string json = ss.str();
-  const std::regex entry("\"(vector-[0-9]+\\.yaml)\"\\s*:\\s*([0-9.]+)");
+  ASSERT_TRUE(std::filesystem::exists(dir / "optimal.json"))
+      << "missing " << dir << " (data/ of the repository)";
   int count = 0;
-  for (auto it = std::sregex_iterator(json.begin(), json.end(), entry);
-       it != std::sregex_iterator(); ++it) {
-    const std::string file = (*it)[1];
-    const double optimum = std::stod((*it)[2]);
+  for (const auto& [file, optimum] : testing::testVectorOptima()) {
     SCOPED_TRACE(file);
     const auto p = maps::loadScenario(dir / file);
     const auto r = planCentralized(p);

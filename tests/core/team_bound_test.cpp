@@ -2,9 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <regex>
-#include <sstream>
+#include <filesystem>
 
 #include "core/baseline/centralized.hpp"
 #include "core/search/team_bound.hpp"
@@ -27,17 +25,10 @@ double boundOf(const core::Problem& p) {
 
 TEST(TeamBound, NeverExceedsATestVectorOptimum) {
   const auto dir = testing::dataDir() / "testvectors";
-  std::ifstream in(dir / "optimal.json");
-  ASSERT_TRUE(in) << "missing " << dir << " (data/ of the repository)";
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string json = ss.str();
-  const std::regex entry("\"(vector-[0-9]+\\.yaml)\"\\s*:\\s*([0-9.]+)");
+  ASSERT_TRUE(std::filesystem::exists(dir / "optimal.json"))
+      << "missing " << dir << " (data/ of the repository)";
   int count = 0, tight = 0;
-  for (auto it = std::sregex_iterator(json.begin(), json.end(), entry);
-       it != std::sregex_iterator(); ++it) {
-    const std::string file = (*it)[1];
-    const double optimum = std::stod((*it)[2]);
+  for (const auto& [file, optimum] : testing::testVectorOptima()) {
     SCOPED_TRACE(file);
     const double b = boundOf(maps::loadScenario(dir / file));
     EXPECT_LE(b, optimum);
@@ -73,8 +64,8 @@ TEST(TeamBound, NeverExceedsTheExactOptimumOnGeneratedScenarios) {
     tight += b >= r.cost - 1e-9;
     ratio += r.cost > 0 && b > 0 ? r.cost / b : 1.0;
   }
-  std::printf("%d scenarios solved exactly, bound tight on %d, mean optimum / bound %.3f\n",
-              solved, tight, solved ? ratio / solved : 0.0);
+  std::printf("%d scenarios solved exactly, bound tight on %d, mean optimum / bound %.3f\n", solved,
+              tight, solved ? ratio / solved : 0.0);
   EXPECT_EQ(solved, 200) << "enough scenarios are compared";
 }
 

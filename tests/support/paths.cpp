@@ -1,6 +1,9 @@
 #include "tests/support/paths.hpp"
 
 #include <cstdlib>
+#include <fstream>
+#include <regex>
+#include <sstream>
 
 #include "maps/generator.hpp"
 #include "maps/scenario_loader.hpp"
@@ -14,6 +17,19 @@ std::filesystem::path sourceDir() {
 std::filesystem::path dataDir() {
   if (const char* env = std::getenv("LOCKSTEP_DATA_DIR"); env && *env) return env;
   return LOCKSTEP_DATA_DIR;
+}
+
+std::vector<std::pair<std::string, double>> testVectorOptima() {
+  std::ifstream in(dataDir() / "testvectors" / "optimal.json");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string json = ss.str();
+  const std::regex entry("\"(vector-[0-9]+\\.yaml)\"\\s*:\\s*([0-9.]+)");
+  std::vector<std::pair<std::string, double>> out;
+  for (auto it = std::sregex_iterator(json.begin(), json.end(), entry);
+       it != std::sregex_iterator(); ++it)
+    out.emplace_back((*it)[1], std::stod((*it)[2]));
+  return out;
 }
 
 core::Problem scenarioFromText(const std::string& yaml) {

@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/model/problem.hpp"
 
@@ -12,6 +14,9 @@ namespace lockstep::testing {
 std::filesystem::path sourceDir();
 /// The data folder of the repository (test vectors, benchmark maps): data/, or LOCKSTEP_DATA_DIR.
 std::filesystem::path dataDir();
+/// The test vectors (data/testvectors) with their exact optima, from optimal.json, in file
+/// order: (file name, optimum). Empty when the file is missing.
+std::vector<std::pair<std::string, double>> testVectorOptima();
 /// Loads a scenario from text, as if it were the file `test.yaml` in the repository's top folder.
 core::Problem scenarioFromText(const std::string& yaml);
 /// A scenario made by the scenario generator (mixed specs) on an inline grid, e.g.
