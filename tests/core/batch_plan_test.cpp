@@ -143,6 +143,37 @@ TEST(BatchPlan, CostsWhatTheSearchOfTheExtendedSystemCosts) {
   }
 }
 
+// A robot that already carries one of its batch's objects delivers it first, without a pick.
+TEST(BatchPlan, AnObjectInHandIsDeliveredFirst) {
+  const auto p = testing::scenarioFromText(R"y(
+map: {grid: "......."}
+robots:
+  - {name: r1, start: p4, spec: "F in(o1, p7) & F in(o2, p1) & F in(o3, p6)"}
+objects:
+  - {name: o1, start: p4}
+  - {name: o2, start: p2}
+  - {name: o3, start: p3}
+)y");
+  ltl::FormulaStore store = p.formulas;
+  ltl::Dfa dfa(store, p.robots[0].spec);
+  const core::RobotId r1 = core::RobotId::fromIndex(0);
+  core::TeamState s = core::TeamState::initial(p);
+  s.carrying[0] = core::ObjectId::fromIndex(0);
+  s.objectAt[0] = core::RegionId();
+  const auto q = dfa.step(ltl::Dfa::kInitial, core::letterOf(store, dfa, r1, s));
+  core::DistanceCache dist(p.workspace);
+  const auto plan = core::plan::planBatch(p, store, dfa, r1, s, q, dist);
+  ASSERT_TRUE(plan.found) << plan.reason;
+  ASSERT_EQ(plan.actions.size(), 3u);
+  EXPECT_EQ(plan.actions[0].object, core::ObjectId::fromIndex(0));
+  EXPECT_EQ(plan.actions[0].kind, core::plan::StepKind::Deliver);
+  // o1: 3 moves and a drop (4). Then o2 (walk 5, carry 1, pick, drop: 8) and o3 (walk 2,
+  // carry 3: 7) cost 15; o3 first (walk 4, carry 3: 9) and o2 (walk 4, carry 1: 7) cost 16.
+  EXPECT_EQ(plan.actions[1].object, core::ObjectId::fromIndex(1));
+  EXPECT_EQ(plan.actions[2].object, core::ObjectId::fromIndex(2));
+  EXPECT_DOUBLE_EQ(plan.cost, 4.0 + 15.0);
+}
+
 // Before: every robot's search stopped at 200,000 states and the team was not satisfied.
 TEST(BatchPlan, TeamsWithFourteenDeliveriesPerRobotAreSatisfied) {
   const auto p = kiva(140);
