@@ -12,6 +12,7 @@
 #include "apps/options.hpp"
 #include "apps/plan_output.hpp"
 #include "apps/planning.hpp"
+#include "core/search/team_bound.hpp"
 #include "maps/scenario_loader.hpp"
 
 namespace lockstep::apps {
@@ -143,8 +144,11 @@ ExitCode runPlan(const std::vector<std::string>& args) {
                                 std::chrono::duration<double>(a.timeLimitSeconds));
       a.options.search.deadline = a.options.decentralized.search.deadline = deadline;
     }
-    const core::PlanResult result =
-        planTeam(problem, core::splitTeam(problem), *a.planner, a.options);
+    const core::TeamSplit split = core::splitTeam(problem);
+    core::PlanResult result = planTeam(problem, split, *a.planner, a.options);
+    // A bound on the optimum of the robots planned (those whose specs can hold).
+    core::DistanceCache distances(problem.workspace);
+    result.lowerBound = core::search::teamLowerBound(split.planned(problem), distances);
     std::cout << (a.json ? planJson(problem, result) : planText(problem, result));
     return successIf(result.satisfied);
   } catch (const maps::LoadError& e) {

@@ -1,6 +1,7 @@
 #include "apps/plan_output.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -19,6 +20,25 @@ std::string robotReason(const core::PlanResult& r, std::size_t i) {
   return r.satisfied ? std::string() : r.reason;
 }
 
+// Which robots' batches of deliveries were ordered instead of searched (empty when none).
+std::string planOrderNote(const core::Problem& p, const core::PlanResult& r) {
+  std::string heuristic, subsets;
+  for (std::size_t i = 0; i < r.robotPlanOrder.size(); ++i) {
+    std::string& list = r.robotPlanOrder[i] == "heuristic" ? heuristic : subsets;
+    if (r.robotPlanOrder[i].empty()) continue;
+    list += (list.empty() ? "" : ", ") + p.robots[i].name;
+  }
+  std::string out;
+  if (!heuristic.empty())
+    out += "note: too many deliveries to search the plans of " + heuristic +
+           ": their deliveries were ordered by a heuristic (cheapest insertion, 2-opt, or-opt), "
+           "not proven cheapest\n";
+  if (!subsets.empty())
+    out += "note: the deliveries of " + subsets +
+           " were ordered by dynamic programming over subsets instead of a search (as cheap)\n";
+  return out;
+}
+
 }  // namespace
 
 std::string planJson(const core::Problem& p, const core::PlanResult& r,
@@ -29,6 +49,7 @@ std::string planJson(const core::Problem& p, const core::PlanResult& r,
   w.key("planner").value(r.planner);
   w.key("satisfied").value(r.satisfied);
   w.key("cost").value(r.cost);
+  if (r.lowerBound) w.key("lower_bound").value(*r.lowerBound);
   if (!r.satisfied) w.key("reason").value(r.reason);
   w.key("robots").beginArray();
   for (std::size_t i = 0; i < p.robots.size(); ++i) {
@@ -42,6 +63,8 @@ std::string planJson(const core::Problem& p, const core::PlanResult& r,
     if (i < r.robotPresent.size() && !r.robotPresent[i]) w.key("present").value(false);
     w.key("start").value(p.workspace.regionName(p.robots[i].start));
     w.key("spec").value(p.robots[i].specText);
+    if (i < r.robotPlanOrder.size() && !r.robotPlanOrder[i].empty())
+      w.key("plan_order").value(r.robotPlanOrder[i]);
     w.endObject();
   }
   w.endArray();
@@ -99,6 +122,8 @@ std::string planText(const core::Problem& p, const core::PlanResult& r) {
     << (r.satisfied ? "satisfied" : "NOT satisfied") << "  team cost " << JsonWriter::number(r.cost)
     << "\n";
   if (!r.satisfied) o << "reason: " << r.reason << "\n";
+  if (r.lowerBound) o << boundLine(r.cost, *r.lowerBound, r.satisfied) << "\n";
+  o << planOrderNote(p, r);
   o << "\n";
   std::size_t nameW = 5, specW = 4;
   for (const auto& rb : p.robots) {
@@ -129,6 +154,16 @@ std::string planText(const core::Problem& p, const core::PlanResult& r) {
                 r.statesExpanded, r.statesStored, r.seconds);
   o << stats;
   return o.str();
+}
+
+std::string boundLine(double cost, double lowerBound, bool satisfied) {
+  if (std::isinf(lowerBound)) return "lower bound infinite (no run can satisfy every spec)";
+  std::string line = "lower bound " + JsonWriter::number(lowerBound);
+  if (!satisfied) return line;
+  if (lowerBound <= 0.0) return line + (cost <= 0.0 ? "  gap 1 (optimal)" : "");
+  char gap[64];
+  std::snprintf(gap, sizeof gap, "  gap %.3f (cost / lower bound)", cost / lowerBound);
+  return line + gap + (cost <= lowerBound ? ", optimal" : "");
 }
 
 }  // namespace lockstep::apps

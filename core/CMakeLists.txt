@@ -13,9 +13,12 @@ add_library(lockstep_core
   search/huge_page_allocator.cpp
   search/joint_search.cpp
   search/lower_bound.cpp
+  search/team_bound.cpp
   search/task_tables.cpp
   baseline/centralized.cpp
   plan/robot_plan.cpp
+  plan/delivery_order.cpp
+  plan/batch_plan.cpp
   coord/ordering.cpp
   coord/messages.cpp
   coord/bus.cpp

@@ -38,6 +38,8 @@ add_executable(core_tests
   core/planner_findings_test.cpp
   core/suggest_test.cpp
   core/team_split_test.cpp
+  core/team_bound_test.cpp
+  core/batch_plan_test.cpp
 )
 target_link_libraries(core_tests PRIVATE lockstep_test_support GTest::gtest_main lockstep_warnings)
 gtest_discover_tests(core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)

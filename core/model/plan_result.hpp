@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,9 +25,17 @@ struct PlanResult {
   std::vector<RegionId> blocked;   ///< regions closed by stalled robots, in the order closed
   /// Per robot (may be empty): why its spec cannot hold, for a robot left out of the team.
   std::vector<std::string> robotReason;
+  /// Per robot (decentralized only; may be empty): how its plans were made when not all by
+  /// the exact search of its transition system: "subsets" (a batch of deliveries ordered by
+  /// dynamic programming, as cheap as the search) or "heuristic" (ordered by a heuristic,
+  /// not proven cheapest); empty when every plan was searched.
+  std::vector<std::string> robotPlanOrder;
   std::size_t statesExpanded = 0;  ///< search effort, summed over all searches
   std::size_t statesStored = 0;
   double seconds = 0.0;  ///< planning wall time
+  /// A certified lower bound on the team optimum (search::teamLowerBound), when one was
+  /// computed; infinite when no run can satisfy every spec.
+  std::optional<double> lowerBound;
 };
 
 /// Fills cost, robotCost, robotSatisfied and satisfied from a replay of `result.events`.
