@@ -1,6 +1,7 @@
-// `lockstep render SCENARIO --out DIR [--video FILE.mp4] [--figures] ...`
+// `lockstep render SCENARIO [--out DIR] [--video FILE.mp4] [--figures] ...`
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -16,21 +17,29 @@
 
 namespace lockstep::apps {
 
-const char* const kRenderHelp = R"(usage: lockstep render SCENARIO --out DIR [options]
+const char* const kRenderHelp = R"(usage: lockstep render SCENARIO [--out DIR] [--video FILE.mp4] [options]
 
 Runs the scenario with Box2D bodies (as `simulate` does: the decentralized agents in closed
 loop with the physics, other planners' plans carried out by dependencies) and renders the
-physical run like the thesis' figures, headless (Mesa software rendering): PNG frames in
-DIR/frames/, poses interpolated to the frame rate. With --discrete, the discrete run is drawn
-on a timeline instead (robots gliding from cell centre to cell centre).
+physical run like the thesis' figures, headless (Mesa software rendering), poses interpolated
+to the frame rate: PNG frames in DIR/frames/ with --out (unless --no-frames), an MP4 with
+--video. A legend lists each robot's colour, spec and status, with the time, the team cost and
+how many specs hold; each robot's goal regions and remaining path are drawn in its colour.
+With --discrete, the discrete run is drawn on a timeline instead (robots gliding from cell
+centre to cell centre).
 
 options:
-  --out DIR          where frames (and figures) go (required)
-  --video FILE.mp4   also encode an H.264 MP4 (needs ffmpeg)
-  --figures          one PNG per discrete step in DIR/figures/, plus contact-sheet.png
-  --no-frames        do not write the PNG frames (with --video or --figures)
-  --size WxH         frame size in pixels (default 1280x720)
-  --fps N            frames per second of run time (default 30)
+  --out DIR          where frames and figures go (needed by --frames and --figures)
+  --video FILE.mp4   encode an H.264 MP4 (needs ffmpeg); works without --out
+  --figures          one figure per discrete step in DIR/figures/ (step-000: the initial
+                     state), plus a contact sheet
+  --format FMT       figures as png (default) or svg (vector, text as text)
+  --frames           write the PNG frames (the default with --out)
+  --no-frames        do not write the PNG frames
+  --size WxH|auto    frame size in pixels (default auto: 16:9 or shaped like the map)
+  --fps N            frames per second of video (default 30)
+  --speed X          simulated seconds per second of video (default 1; 10 is a time-lapse)
+  --trails S         draw the last S seconds of each robot's path (default 0: none)
   --planner NAME     decentralized (default), centralized or selfish
   --strict-thesis    decentralized planner as in the thesis
   --discrete         draw the discrete run, without physics
@@ -50,14 +59,19 @@ struct RenderArgs {
   const Planner* planner = &defaultPlanner();
   render::RenderDef def;
   bool haveOut = false, strict = false, discrete = false, openLoop = false;
+  bool noFrames = false, framesAsked = false;
 };
 
 std::string parseSize(const std::string& v, render::RenderDef& def) {
+  if (v == "auto") {
+    def.width = def.height = 0;
+    return {};
+  }
   const auto x = v.find('x');
   const auto w = x == std::string::npos ? std::nullopt : parseInt(v.substr(0, x));
   const auto h = x == std::string::npos ? std::nullopt : parseInt(v.substr(x + 1));
   if (!w || !h || *w < 16 || *h < 16 || *w > 8192 || *h > 8192)
-    return "--size needs WxH between 16 and 8192 pixels, not '" + v + "'";
+    return "--size needs auto or WxH between 16 and 8192 pixels, not '" + v + "'";
   def.width = static_cast<int>(*w);
   def.height = static_cast<int>(*h);
   return {};
@@ -80,7 +94,22 @@ OptionParser renderParser(RenderArgs& a) {
       kRenderHelp,
       {
           flagOption("--figures", a.def.figures),
-          flagOption("--no-frames", [&a] { a.def.frames = false; }),
+          flagOption("--no-frames", a.noFrames),
+          flagOption("--frames", a.framesAsked),
+          valueOption("--format",
+                      [&a](const std::string& v) {
+                        if (v == "png")
+                          a.def.figureFormat = render::FigureFormat::Png;
+                        else if (v == "svg")
+                          a.def.figureFormat = render::FigureFormat::Svg;
+                        else
+                          return "--format is png or svg, not '" + v + "'";
+                        return std::string();
+                      }),
+          numberOption("--speed", 0.01, "a number of simulated seconds per video second",
+                       [&a](double x) { a.def.speed = x; }),
+          numberOption("--trails", 0.0, "a number of seconds",
+                       [&a](double x) { a.def.scene.trailSeconds = x; }),
           flagOption("--strict-thesis", a.strict),
           flagOption("--open-loop", a.openLoop),
           flagOption("--discrete", a.discrete),
@@ -104,11 +133,15 @@ OptionParser renderParser(RenderArgs& a) {
       });
 }
 
+// A progress bar with the time left, estimated from the pace so far.
 void showProgress(double f) {
+  static const auto start = std::chrono::steady_clock::now();
+  const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const int done = static_cast<int>(f * 40);
   std::fprintf(stderr, "\r[%-40.*s] %3d%%", done, "########################################",
                static_cast<int>(f * 100));
-  if (f >= 1.0) std::fprintf(stderr, "\n");
+  if (f > 0.02 && f < 1.0) std::fprintf(stderr, "  %4.0f s left ", spent * (1.0 - f) / f);
+  if (f >= 1.0) std::fprintf(stderr, "  %4.0f s      \n", spent);
 }
 
 // The physical run's samples as the renderer's key frames.
@@ -130,9 +163,9 @@ render::SampledMotion sampledMotion(const core::Problem& problem,
 void printSummary(const RenderArgs& a, const render::RenderReport& rep,
                   const core::PlanResult& plan, const std::string& physicalFailure) {
   const render::RenderDef& def = a.def;
-  std::cout << "rendered " << rep.frames << " frames (" << def.width << "x" << def.height << ", "
+  std::cout << "rendered " << rep.frames << " frames (" << rep.width << "x" << rep.height << ", "
             << def.fps << " fps, " << rep.backend << ") in " << rep.seconds << " s";
-  if (def.frames) std::cout << " to " << (def.outDir / "frames").string();
+  if (def.frames && a.haveOut) std::cout << " to " << (def.outDir / "frames").string();
   if (def.video) std::cout << "; video " << def.video->string();
   if (def.figures)
     std::cout << "; " << rep.figures << " figures in " << (def.outDir / "figures").string();
@@ -173,9 +206,15 @@ ExitCode runRender(const std::vector<std::string>& args) {
   RenderArgs a;
   if (const auto stop = renderParser(a).parse(args)) return *stop;
   if (a.scenario.empty()) return usageError("render needs a SCENARIO file", kRenderHelp);
-  if (!a.haveOut) return usageError("render needs --out DIR", kRenderHelp);
+  if (a.noFrames && a.framesAsked)
+    return usageError("--frames and --no-frames contradict each other", kRenderHelp);
+  if (!a.haveOut && (a.def.figures || a.framesAsked))
+    return usageError(std::string(a.def.figures ? "--figures" : "--frames") + " needs --out DIR",
+                      kRenderHelp);
+  a.def.frames = a.haveOut && !a.noFrames;
   if (!a.def.frames && !a.def.video && !a.def.figures)
-    return usageError("--no-frames leaves nothing to write (add --video or --figures)",
+    return usageError(a.haveOut ? "--no-frames leaves nothing to write (add --video or --figures)"
+                                : "render needs --out DIR or --video FILE.mp4",
                       kRenderHelp);
   try {
     return renderScenario(a);

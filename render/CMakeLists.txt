@@ -7,6 +7,15 @@ find_package(Threads REQUIRED)
 
 add_library(lockstep_render
   map_image.cpp
+  font.cpp
+  gl_painter.cpp
+  layout.cpp
+  labels.cpp
+  legend.cpp
+  run_notes.cpp
+  image_ops.cpp
+  svg.cpp
+  figures.cpp
   gl_context.cpp
   scene.cpp
   timeline.cpp

@@ -1,6 +1,9 @@
 #pragma once
 
 #include <cstddef>
+#include <vector>
+
+#include "core/model/run.hpp"
 
 #include "render/scene.hpp"
 
@@ -17,6 +20,10 @@ class Motion {
   /// The state right after the first `k` events of the run (one figure per step).
   [[nodiscard]] virtual SceneState afterEvents(std::size_t k) const = 0;
   [[nodiscard]] virtual std::size_t eventCount() const = 0;
+  /// The run's events in effect order.
+  [[nodiscard]] virtual const std::vector<core::Event>& events() const = 0;
+  /// When each event takes effect (seconds), per robot not decreasing.
+  [[nodiscard]] virtual const std::vector<double>& eventTimes() const = 0;
 };
 
 }  // namespace lockstep::render

@@ -9,7 +9,11 @@
 #include <deque>
 #include <mutex>
 #include <thread>
+#include <tuple>
 
+#include "render/figures.hpp"
+#include "render/font.hpp"
+#include "render/run_notes.hpp"
 #include "render/video.hpp"
 
 namespace lockstep::render {
@@ -20,20 +24,6 @@ std::filesystem::path numbered(const std::filesystem::path& dir, const char* ste
   char name[64];
   std::snprintf(name, sizeof name, "%s-%0*zu.png", stem, digits, k);
   return dir / name;
-}
-
-// Nearest-neighbour copy of `src` scaled into `dst` at (x0, y0) with size w x h.
-void blit(const Image& src, Image& dst, int x0, int y0, int w, int h) {
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      const int sx = x * src.width / w, sy = y * src.height / h;
-      const std::uint8_t* s = src.rgb.data() + (static_cast<std::size_t>(sy) * src.width + sx) * 3;
-      std::uint8_t* d =
-          dst.rgb.data() + (static_cast<std::size_t>(y0 + y) * dst.width + (x0 + x)) * 3;
-      d[0] = s[0];
-      d[1] = s[1];
-      d[2] = s[2];
-    }
 }
 
 // Writes PNG files on worker threads while the frames are being rendered: PNG compression
@@ -86,6 +76,35 @@ class PngWriters {
   std::atomic<bool> failed_{false};
 };
 
+// Keeps where each robot was over the last `seconds`, one point per `step` seconds.
+class Trails {
+ public:
+  Trails(std::size_t robots, double seconds, double step)
+      : seconds_(seconds), step_(step), points_(robots) {}
+  void add(const SceneState& s) {
+    if (seconds_ <= 0) return;
+    const bool take = s.time - last_ >= step_;
+    for (std::size_t r = 0; r < points_.size() && r < s.robotAt.size(); ++r) {
+      auto& q = points_[r];
+      if (take || q.empty()) q.push_back({s.time, s.robotAt[r]});
+      while (!q.empty() && q.front().first < s.time - seconds_) q.pop_front();
+    }
+    if (take) last_ = s.time;
+  }
+  void fill(SceneState& s) const {
+    if (seconds_ <= 0) return;
+    s.robotTrail.assign(points_.size(), {});
+    for (std::size_t r = 0; r < points_.size(); ++r) {
+      for (auto it = points_[r].rbegin(); it != points_[r].rend(); ++it)
+        s.robotTrail[r].push_back(it->second);  // newest first: the line starts at the robot
+    }
+  }
+
+ private:
+  double seconds_, step_, last_ = -1e300;
+  std::vector<std::deque<std::pair<double, Eigen::Vector2d>>> points_;
+};
+
 }  // namespace
 
 RenderReport renderRun(const core::Problem& problem, const std::vector<core::Event>& events,
@@ -98,15 +117,24 @@ RenderReport renderRun(const core::Problem& problem, const Motion& timeline, con
   const auto t0 = std::chrono::steady_clock::now();
   RenderReport rep;
   std::string why;
-  auto ctx = createGlContext(def.width, def.height, def.backend, &why);
+  if (!Font::system(&why)) {
+    rep.error = why;
+    return rep;
+  }
+  int width = def.width, height = def.height;
+  if (width <= 0 || height <= 0) std::tie(width, height) = autoFrameSize(problem, def.scene);
+  rep.width = width;
+  rep.height = height;
+  auto ctx = createGlContext(width, height, def.backend, &why);
   if (!ctx) {
     rep.error = why;
     return rep;
   }
   rep.backend = ctx->name();
+  const bool frames = def.frames && !def.outDir.empty();
   std::error_code ec;
   const std::filesystem::path frameDir = def.outDir / "frames";
-  std::filesystem::create_directories(def.frames ? frameDir : def.outDir, ec);
+  if (frames) std::filesystem::create_directories(frameDir, ec);
   if (!ec && def.video && def.video->has_parent_path())
     std::filesystem::create_directories(def.video->parent_path(), ec);
   if (ec) {
@@ -115,21 +143,30 @@ RenderReport renderRun(const core::Problem& problem, const Motion& timeline, con
   }
   std::unique_ptr<VideoWriter> video;
   if (def.video) {
-    video = VideoWriter::open(*def.video, def.width, def.height, def.fps, &why);
+    video = VideoWriter::open(*def.video, width, height, def.fps, &why);
     if (!video) {
       rep.error = why;
       return rep;
     }
   }
-  Scene scene(problem, def.width, def.height, def.scene);
+  Scene scene(problem, width, height, def.scene);
+  const RunNotes notes(problem, timeline.events(), timeline.eventTimes());
+  Trails trails(problem.robots.size(), def.scene.trailSeconds, 0.2);
   Image frame;
   PngWriters pngs;
-  // One more second at the end, so the last state can be seen.
+  // One more second of video at the end, so the last state can be seen.
+  const double speed = def.speed > 0 ? def.speed : 1.0;
   const std::size_t count =
-      static_cast<std::size_t>(std::ceil((timeline.duration() + 1.0) * def.fps)) + 1;
+      static_cast<std::size_t>(std::ceil((timeline.duration() / speed + 1.0) * def.fps)) + 1;
+  SceneState before;
   for (std::size_t i = 0; i < count; ++i) {
-    scene.drawFrame(*ctx, timeline.at(static_cast<double>(i) / def.fps));
-    if (def.frames) {
+    SceneState s = timeline.at(static_cast<double>(i) * speed / def.fps);
+    notes.annotate(s, i == 0 ? nullptr : &before);
+    trails.add(s);
+    trails.fill(s);
+    scene.drawFrame(*ctx, s);
+    before = std::move(s);
+    if (frames) {
       ctx->read(frame);
       pngs.add(numbered(frameDir, "frame", i, 5), frame);
     }
@@ -149,32 +186,12 @@ RenderReport renderRun(const core::Problem& problem, const Motion& timeline, con
     return rep;
   }
   if (def.figures) {
-    const std::filesystem::path figDir = def.outDir / "figures";
-    std::filesystem::create_directories(figDir, ec);
-    const std::size_t steps = timeline.eventCount() + 1;
-    const int cols = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(steps))));
-    const int rows = static_cast<int>((steps + static_cast<std::size_t>(cols) - 1) / cols);
-    const int thumbW = std::max(1, std::min(def.width / 2, 2400 / cols));
-    const int thumbH = std::max(1, thumbW * def.height / def.width);
-    Image sheet;
-    sheet.width = cols * (thumbW + 4) + 4;
-    sheet.height = rows * (thumbH + 4) + 4;
-    sheet.rgb.assign(static_cast<std::size_t>(sheet.width) * sheet.height * 3, 255);
-    for (std::size_t k = 0; k < steps; ++k) {
-      scene.drawFrame(*ctx, timeline.afterEvents(k));
-      ctx->read(frame);
-      if (!writePng(numbered(figDir, "step", k, 3), frame, true)) {
-        rep.error = "cannot write the figures in " + figDir.string();
-        return rep;
-      }
-      const int c = static_cast<int>(k) % cols, r = static_cast<int>(k) / cols;
-      blit(frame, sheet, 4 + c * (thumbW + 4), 4 + r * (thumbH + 4), thumbW, thumbH);
-      ++rep.figures;
-    }
-    if (!writePng(figDir / "contact-sheet.png", sheet)) {
-      rep.error = "cannot write the contact sheet";
+    const int n = writeFigures(problem, timeline, notes, scene, *ctx, def, &why);
+    if (n < 0) {
+      rep.error = why;
       return rep;
     }
+    rep.figures = static_cast<std::size_t>(n);
   }
   rep.ok = true;
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -15,23 +15,33 @@
 
 namespace lockstep::render {
 
+/// The file format of figures.
+enum class FigureFormat {
+  Png,  ///< drawn by OpenGL, like the frames
+  Svg,  ///< vector: the same shapes as SVG elements, text as text
+};
+
 /// What renderRun writes.
 struct RenderDef {
-  int width = 1280;  ///< pixels
-  int height = 720;  ///< pixels
-  int fps = 30;      ///< frames per simulated second
+  int width = 0;       ///< pixels; 0 (with height 0): autoFrameSize
+  int height = 0;      ///< pixels
+  int fps = 30;        ///< frames per second of video
+  double speed = 1.0;  ///< simulated seconds per second of video (10: a time-lapse)
   GlBackend backend = GlBackend::Auto;
   std::filesystem::path outDir;                ///< frames go to outDir/frames/frame-NNNNN.png
-  bool frames = true;                          ///< write the PNG frames
+  bool frames = true;                          ///< write the PNG frames (needs outDir)
   std::optional<std::filesystem::path> video;  ///< also encode an MP4 here
-  bool figures = false;  ///< outDir/figures/step-NNN.png per discrete step + contact-sheet.png
+  /// outDir/figures/step-NNN.png (or .svg) per discrete step, step-000 the initial state, and
+  /// contact-sheet.png (.svg)
+  bool figures = false;
+  FigureFormat figureFormat = FigureFormat::Png;
   SceneDef scene = defaultSceneDef();
   TimelineDef timeline = defaultTimelineDef();
   /// Called after each frame with the fraction done (0..1), when set.
   std::function<void(double)> progress;
 };
 
-/// Default: 1280x720 at 30 fps, PNG frames, no video, no figures.
+/// Default: frame size from the map, 30 fps, real time, PNG frames, no video, no figures.
 inline RenderDef defaultRenderDef() {
   return {};
 }
@@ -41,6 +51,7 @@ struct RenderReport {
   bool ok = false;
   std::string error;        ///< when !ok
   std::string backend;      ///< "osmesa" or "egl"
+  int width = 0, height = 0;  ///< frame size used (pixels)
   std::size_t frames = 0;   ///< frames rendered
   std::size_t figures = 0;  ///< figure PNGs written
   double seconds = 0.0;     ///< wall time

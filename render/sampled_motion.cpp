@@ -23,6 +23,21 @@ SampledMotion::SampledMotion(const core::Problem& problem, std::vector<SceneStat
   };
   run.settle();
   record(0.0);
+  for (std::size_t r = 0; r < nr; ++r)
+    satisfiedFirst_.push_back(run.satisfied(core::RobotId::fromIndex(r)) ? 1 : 0);
+  // Before any event: robots and objects where the problem starts them (the first sample may
+  // already show an event of time 0).
+  initial_.robotAt = keys_.front().robotAt;
+  initial_.robotPresent = keys_.front().robotPresent;
+  for (std::size_t r = 0; r < nr && r < initial_.robotAt.size(); ++r) {
+    initial_.robotAt[r] = problem.workspace.centre(problem.robots[r].start);
+    initial_.robotPresent[r] = problem.robots[r].initiallyPresent ? 1 : 0;
+  }
+  for (const auto& o : problem.objects) {
+    initial_.objectAt.push_back(problem.workspace.centre(o.start));
+    initial_.holder.push_back(-1);
+  }
+  initial_.robotSatisfied = satisfiedFirst_;
   for (std::size_t k = 0; k < events_.size(); ++k) {
     [[maybe_unused]] auto err = run.step(events_[k]);
     assert(!err && "recorded runs are legal");
@@ -63,6 +78,7 @@ SceneState SampledMotion::at(double t) const {
 
 SceneState SampledMotion::afterEvents(std::size_t k) const {
   k = std::min(k, events_.size());
+  if (k == 0) return initial_;
   SceneState s = at(k == 0 ? 0.0 : times_[k - 1]);
   if (k > 0) s.cost = costAfter_[k - 1];
   return s;

@@ -21,13 +21,17 @@ class SampledMotion final : public Motion {
   [[nodiscard]] SceneState at(double t) const override;
   [[nodiscard]] SceneState afterEvents(std::size_t k) const override;
   [[nodiscard]] std::size_t eventCount() const override { return events_.size(); }
+  [[nodiscard]] const std::vector<core::Event>& events() const override { return events_; }
+  [[nodiscard]] const std::vector<double>& eventTimes() const override { return times_; }
 
  private:
   std::vector<SceneState> keys_;
+  SceneState initial_;  // the problem's initial state, before any event
   std::vector<core::Event> events_;
   std::vector<double> times_;
   std::vector<double> costAfter_;    // team cost after each event
   std::vector<double> satisfiedAt_;  // per robot: seconds from which its spec holds
+  std::vector<std::uint8_t> satisfiedFirst_;  // per robot: its spec holds before any event
 };
 
 }  // namespace lockstep::render

@@ -4,100 +4,109 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+#include <map>
 
-#include "render/easy_font.hpp"
+#include "render/font.hpp"
+#include "render/labels.hpp"
+#include "render/legend.hpp"
 
 namespace lockstep::render {
 namespace {
 
-constexpr int kMargin = 4;    // pixels around the map
-constexpr int kGlyphH = 7;    // stb_easy_font glyph height at scale 1 (pixels)
-constexpr int kTextBox = 10;  // height that also holds descenders, at scale 1 (pixels)
+constexpr Rgba kWall{60, 60, 60, 255};
+constexpr Rgba kFloor{238, 238, 238, 255};
+constexpr Rgba kGoalFloor{255, 243, 205, 255};
+constexpr Rgba kGrid{200, 200, 200, 255};
+constexpr Rgba kBody{150, 150, 150, 255};
+constexpr Rgba kOnFloor{30, 70, 230, 255};
+constexpr Rgba kCarried{220, 30, 30, 255};
+constexpr Rgba kHalo{255, 255, 255, 235};
 
-void rgb(int r, int g, int b) {
-  glColor3ub(static_cast<GLubyte>(r), static_cast<GLubyte>(g), static_cast<GLubyte>(b));
+// Okabe and Ito's colour-blind-safe palette, blue and vermillion last (objects are blue/red).
+constexpr Rgba kPalette[] = {{230, 159, 0, 255}, {86, 180, 233, 255}, {0, 158, 115, 255},
+                             {204, 121, 167, 255}, {240, 228, 66, 255}, {0, 114, 178, 255},
+                             {213, 94, 0, 255},   {0, 0, 0, 255}};
+// The same hues dark enough for text on a light floor.
+constexpr Rgba kPaletteInk[] = {{170, 105, 0, 255}, {20, 120, 180, 255}, {0, 120, 85, 255},
+                                {165, 70, 125, 255}, {135, 120, 0, 255}, {0, 90, 150, 255},
+                                {180, 70, 0, 255},   {0, 0, 0, 255}};
+
+Rgba withAlpha(Rgba c, int a) {
+  c.a = static_cast<std::uint8_t>(a);
+  return c;
 }
 
-void rect(double x0, double y0, double x1, double y1) {
-  glBegin(GL_QUADS);
-  glVertex2d(x0, y0);
-  glVertex2d(x1, y0);
-  glVertex2d(x1, y1);
-  glVertex2d(x0, y1);
-  glEnd();
-}
-
-void disc(double cx, double cy, double r) {
-  glBegin(GL_TRIANGLE_FAN);
-  glVertex2d(cx, cy);
-  constexpr int kSegments = 20;
-  for (int k = 0; k <= kSegments; ++k) {
-    const double a = 2.0 * M_PI * k / kSegments;
-    glVertex2d(cx + r * std::cos(a), cy + r * std::sin(a));
+// Rectangles covering each shape of `list` (each segment of a line on its own).
+void coverOf(const DrawList& list, std::vector<PixelRect>& out) {
+  for (const DrawOp& op : list.ops()) {
+    if (op.kind != DrawOp::Kind::Polyline) {
+      out.push_back(boundsOf(op));
+      continue;
+    }
+    for (std::size_t i = 0; i + 3 < op.points.size(); i += 2) {
+      DrawOp seg = op;
+      seg.points.assign(op.points.begin() + static_cast<std::ptrdiff_t>(i),
+                        op.points.begin() + static_cast<std::ptrdiff_t>(i + 4));
+      out.push_back(boundsOf(seg));
+    }
   }
-  glEnd();
 }
 
-// Width in pixels of `text` at scale 1.
-int textWidth(const std::string& text) {
-  std::string copy = text;
-  return stb_easy_font_width(copy.data());
-}
-
-// Text with its top-left corner at (x, y) pixels, glyphs `scale` times their size.
-void drawText(double x, double y, double scale, const std::string& text) {
-  static std::vector<char> buffer;
-  buffer.resize(text.size() * 16 * 64 + 64);  // at most 16 quads of 64 bytes per glyph
-  std::string copy = text;
-  const int quads = stb_easy_font_print(0, 0, copy.data(), nullptr, buffer.data(),
-                                        static_cast<int>(buffer.size()));
-  glPushMatrix();
-  glTranslated(x, y, 0);
-  glScaled(scale, scale, 1);
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glVertexPointer(2, GL_FLOAT, 16, buffer.data());
-  glDrawArrays(GL_QUADS, 0, quads * 4);
-  glDisableClientState(GL_VERTEX_ARRAY);
-  glPopMatrix();
-}
-
-void pixelProjection(int w, int h) {
-  glViewport(0, 0, w, h);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrtho(0, w, h, 0, -1, 1);  // pixels, y down
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-  glDisable(GL_DEPTH_TEST);
-  glDisable(GL_LIGHTING);
-  glDisable(GL_TEXTURE_2D);
+// The same area as `rects`, as runs of 16-pixel tiles: fewer, non-overlapping copies.
+std::vector<PixelRect> mergeRects(const std::vector<PixelRect>& rects, int w, int h) {
+  constexpr int kTile = 16;
+  const int tw = (w + kTile - 1) / kTile, th = (h + kTile - 1) / kTile;
+  std::vector<std::uint8_t> mask(static_cast<std::size_t>(tw) * th, 0);
+  for (const PixelRect& r : rects) {
+    const int x0 = std::max(0, r.x0) / kTile, x1 = std::min(w - 1, r.x1) / kTile;
+    const int y0 = std::max(0, r.y0) / kTile, y1 = std::min(h - 1, r.y1) / kTile;
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) mask[static_cast<std::size_t>(y) * tw + x] = 1;
+  }
+  std::vector<PixelRect> out;
+  for (int y = 0; y < th; ++y)
+    for (int x = 0; x < tw;) {
+      if (!mask[static_cast<std::size_t>(y) * tw + x]) {
+        ++x;
+        continue;
+      }
+      int e = x;
+      while (e < tw && mask[static_cast<std::size_t>(y) * tw + e]) ++e;
+      out.push_back({x * kTile, y * kTile, std::min(w, e * kTile), std::min(h, (y + 1) * kTile)});
+      x = e;
+    }
+  return out;
 }
 
 }  // namespace
 
+Rgba Scene::robotColour(std::size_t r) {
+  return kPalette[r % std::size(kPalette)];
+}
+
 Scene::Scene(const core::Problem& problem, int width, int height, const SceneDef& def)
     : problem_(&problem), width_(width), height_(height), def_(def) {
-  headerPx_ = def.header ? std::min(height / 4, 2 * kGlyphH + 8) : 0;
-  const core::Box b = problem.workspace.bounds();
-  const double aw = std::max(1, width - 2 * kMargin);
-  const double ah = std::max(1, height - headerPx_ - 2 * kMargin);
-  scale_ = std::min(aw / (b.maxX - b.minX), ah / (b.maxY - b.minY));
-  offsetX_ = kMargin + (aw - scale_ * (b.maxX - b.minX)) / 2.0;
-  offsetY_ = headerPx_ + kMargin + (ah - scale_ * (b.maxY - b.minY)) / 2.0;
-  target_.assign(problem.workspace.regionCount(), 0);
+  layout_ = layoutFrame(problem, width, height, def);
+  goals_.assign(problem.workspace.regionCount(), {});
   const core::ltl::FormulaStore& store = problem.formulas;
-  for (const auto& r : problem.robots)
-    for (core::ltl::AtomId a : store.atomsOf(r.spec)) {
+  for (std::size_t r = 0; r < problem.robots.size(); ++r)
+    for (core::ltl::AtomId a : store.atomsOf(problem.robots[r].spec)) {
       const core::ltl::Atom& atom = store.atomInfo(a);
-      if (atom.region.valid()) target_[atom.region.index()] = 1;
+      if (!atom.region.valid()) continue;
+      auto& g = goals_[atom.region.index()];
+      if (std::find(g.begin(), g.end(), r) == g.end()) g.push_back(r);
     }
+  buildBackground();
+}
+
+Eigen::Vector2d Scene::px(const Eigen::Vector2d& w) const {
+  return {layout_.offsetX + (w.x() - layout_.view.minX) * layout_.scale,
+          layout_.offsetY + (layout_.view.maxY - w.y()) * layout_.scale};
 }
 
 std::pair<int, int> Scene::pixelOf(double x, double y) const {
-  const core::Box b = problem_->workspace.bounds();
-  return {static_cast<int>(std::floor(offsetX_ + (x - b.minX) * scale_)),
-          static_cast<int>(std::floor(offsetY_ + (b.maxY - y) * scale_))};
+  const Eigen::Vector2d p = px({x, y});
+  return {static_cast<int>(std::floor(p.x())), static_cast<int>(std::floor(p.y()))};
 }
 
 SceneState Scene::initialState() const {
@@ -114,46 +123,163 @@ SceneState Scene::initialState() const {
   return s;
 }
 
-void Scene::drawBackground() const {
-  pixelProjection(width_, height_);
-  glClearColor(1, 1, 1, 1);
-  glClear(GL_COLOR_BUFFER_BIT);
+void Scene::buildBackground() {
+  DrawList& bg = background_;
   const core::Workspace& ws = problem_->workspace;
-  const core::Box b = ws.bounds();
-  const double cell = ws.cellSize() * scale_;
-  auto px = [&](double x) { return offsetX_ + (x - b.minX) * scale_; };
-  auto py = [&](double y) { return offsetY_ + (b.maxY - y) * scale_; };
-  // Walls: the whole map dark, free cells drawn over it.
-  rgb(60, 60, 60);
-  rect(px(b.minX), py(b.maxY), px(b.maxX), py(b.minY));
+  const core::Box v = layout_.view;
+  const double cell = ws.cellSize() * layout_.scale;
+  bg.rect(0, 0, width_, height_, {255, 255, 255, 255});
+  const Eigen::Vector2d tl = px({v.minX, v.maxY}), br = px({v.maxX, v.minY});
+  bg.rect(tl.x(), tl.y(), br.x(), br.y(), kWall);
   const double line = cell >= 6 ? 1.0 : 0.0;  // grid lines where cells are big enough
   for (std::size_t i = 0; i < ws.regionCount(); ++i) {
-    const Eigen::Vector2d centre = ws.centre(core::RegionId::fromIndex(i));
-    const double cx = centre.x(), cy = centre.y();
-    const double x0 = px(cx) - cell / 2, y0 = py(cy) - cell / 2;
-    if (target_[i])
-      rgb(255, 236, 170);
-    else
-      rgb(238, 238, 238);
-    rect(x0 + line, y0 + line, x0 + cell, y0 + cell);
-    if (line > 0) {
-      rgb(190, 190, 190);
-      rect(x0, y0, x0 + cell, y0 + line);
-      rect(x0, y0, x0 + line, y0 + cell);
+    const Eigen::Vector2d c = px(ws.centre(core::RegionId::fromIndex(i)));
+    const double x0 = c.x() - cell / 2, y0 = c.y() - cell / 2;
+    if (line > 0) bg.rect(x0, y0, x0 + cell, y0 + cell, kGrid);
+    bg.rect(x0 + line, y0 + line, x0 + cell, y0 + cell, goals_[i].empty() ? kFloor : kGoalFloor);
+  }
+  // Goal marks: a frame per robot naming the region, nested, in the robot's colour.
+  for (std::size_t i = 0; i < ws.regionCount(); ++i) {
+    if (goals_[i].empty()) continue;
+    const Eigen::Vector2d c = px(ws.centre(core::RegionId::fromIndex(i)));
+    const double x0 = c.x() - cell / 2 + line, y0 = c.y() - cell / 2 + line;
+    const double x1 = c.x() + cell / 2, y1 = c.y() + cell / 2;
+    if (cell < 10) {
+      const double h = std::max(1.0, cell * 0.3);
+      bg.rect(c.x() - h, c.y() - h, c.x() + h, c.y() + h, robotColour(goals_[i][0]));
+      continue;
+    }
+    const double lw = std::clamp(std::round(cell / 16), 1.0, 3.0);
+    for (std::size_t k = 0; k < goals_[i].size() && k < 3; ++k) {
+      const double in = 1 + static_cast<double>(k) * (lw + 1);
+      const Rgba col = robotColour(goals_[i][k]);
+      bg.rect(x0 + in, y0 + in, x1 - in, y0 + in + lw, col);
+      bg.rect(x0 + in, y1 - in - lw, x1 - in, y1 - in, col);
+      bg.rect(x0 + in, y0 + in, x0 + in + lw, y1 - in, col);
+      bg.rect(x1 - in - lw, y0 + in, x1 - in, y1 - in, col);
     }
   }
-  if (def_.labels) {
-    rgb(110, 110, 110);
-    for (std::size_t i = 0; i < ws.regionCount(); ++i) {
-      const core::RegionId r = core::RegionId::fromIndex(i);
-      const std::string name = ws.regionName(r);
-      const double scale = cell >= 48 ? 2.0 : 1.0;
-      if (textWidth(name) * scale + 3 > cell || kGlyphH * scale + 3 > cell / 2) continue;
-      const Eigen::Vector2d centre = ws.centre(r);
-      const double cx = centre.x(), cy = centre.y();
-      drawText(px(cx) - cell / 2 + 2, py(cy) - cell / 2 + 2, scale, name);
+  if (def_.labels) regionLabels(ws, layout_, [this](const Eigen::Vector2d& w) { return px(w); },
+                                bg, staticLabels_);
+  if (def_.header) legendBackground(*problem_, layout_, bg);
+}
+
+DrawList Scene::bodies(const SceneState& s) const {
+  DrawList out;
+  const double cell = problem_->workspace.cellSize() * layout_.scale;
+  const double lw = std::clamp(cell / 14, 1.0, 2.5);
+  auto line = [&](const Eigen::Vector2d* head, const std::vector<Eigen::Vector2d>& pts, Rgba c) {
+    std::vector<float> xy;
+    if (head) {
+      const Eigen::Vector2d h = px(*head);
+      xy = {static_cast<float>(h.x()), static_cast<float>(h.y())};
+    }
+    for (const Eigen::Vector2d& w : pts) {
+      const Eigen::Vector2d p = px(w);
+      xy.push_back(static_cast<float>(p.x()));
+      xy.push_back(static_cast<float>(p.y()));
+    }
+    out.polyline(std::move(xy), lw, c);
+  };
+  for (std::size_t r = 0; r < s.robotTrail.size() && r < s.robotAt.size(); ++r)
+    if (s.robotPresent[r]) line(&s.robotAt[r], s.robotTrail[r], withAlpha(robotColour(r), 90));
+  for (std::size_t r = 0; r < s.robotPath.size() && r < s.robotAt.size(); ++r)
+    if (s.robotPresent[r]) line(&s.robotAt[r], s.robotPath[r], withAlpha(robotColour(r), 170));
+  std::vector<PixelRect> taken;  // labels placed this frame, and the robots' bodies
+  drawRobots(s, out, taken);
+  drawObjects(s, out, taken);
+  if (def_.header) legendBodies(*problem_, layout_, s, out);
+  return out;
+}
+
+void Scene::drawRobots(const SceneState& s, DrawList& out, std::vector<PixelRect>& taken) const {
+  const double cell = problem_->workspace.cellSize() * layout_.scale;
+  const double rb = problem_->physics.robotRadius * layout_.scale;  // never more than the body
+  const double rw = std::clamp(rb * 0.25, 1.0, 4.0);
+  const Font* font = Font::system();
+  const int labelPx = std::clamp(static_cast<int>(rb * 0.45), 9, layout_.fontPx + 3);
+  const bool names = def_.labels && font && cell >= 8;
+  std::vector<Eigen::Vector2d> at(s.robotAt.size());
+  for (std::size_t r = 0; r < s.robotAt.size(); ++r) {
+    if (!s.robotPresent[r]) continue;
+    at[r] = px(s.robotAt[r]);
+    const double cx = at[r].x(), cy = at[r].y();
+    out.disc(cx, cy, rb, robotColour(r));
+    if (rb >= 4) {
+      const double h = (rb - rw) * M_SQRT1_2;
+      out.rect(cx - h, cy - h, cx + h, cy + h, kBody, true);
     }
   }
+  // Every body is an obstacle for every label.
+  for (std::size_t r = 0; r < s.robotAt.size(); ++r)
+    if (s.robotPresent[r])
+      taken.push_back({static_cast<int>(at[r].x() - rb), static_cast<int>(at[r].y() - rb),
+                        static_cast<int>(at[r].x() + rb) + 1, static_cast<int>(at[r].y() + rb) + 1});
+  if (!names) return;
+  const FontFace& f = font->face(labelPx);
+  for (std::size_t r = 0; r < s.robotAt.size(); ++r) {
+    if (!s.robotPresent[r]) continue;
+    const std::string& n = problem_->robots[r].name;
+    const auto spot = placeLabel(at[r], rb + 1, f.width(n), f.lineHeight, layout_.map,
+                                 {&staticLabels_}, taken);
+    if (spot) out.text(spot->x0, spot->y0, labelPx, n, kPaletteInk[r % std::size(kPaletteInk)], kHalo);
+  }
+}
+
+void Scene::drawObjects(const SceneState& s, DrawList& out, std::vector<PixelRect>& taken) const {
+  const core::Workspace& ws = problem_->workspace;
+  const double cell = ws.cellSize() * layout_.scale;
+  const double objR = problem_->physics.objectRadius * layout_.scale;
+  // Objects lying in one cell side by side, centred on the cell.
+  std::map<std::pair<long, long>, std::vector<std::size_t>> byCell;
+  for (std::size_t o = 0; o < s.objectAt.size(); ++o)
+    if (s.holder[o] < 0)
+      byCell[{std::lround(std::floor(s.objectAt[o].x() / ws.cellSize())),
+              std::lround(std::floor(s.objectAt[o].y() / ws.cellSize()))}]
+          .push_back(o);
+  std::vector<Eigen::Vector2d> at(s.objectAt.size());
+  for (const auto& [key, objs] : byCell) {
+    if (objs.size() == 1) {
+      at[objs[0]] = px(s.objectAt[objs[0]]);
+      continue;
+    }
+    const Eigen::Vector2d c = px({(key.first + 0.5) * ws.cellSize(), (key.second + 0.5) * ws.cellSize()});
+    const double k = static_cast<double>(objs.size());
+    const double d = std::min(2 * objR + 2, cell * 0.9 / k);
+    for (std::size_t i = 0; i < objs.size(); ++i)
+      at[objs[i]] = {c.x() + (static_cast<double>(i) - (k - 1) / 2) * d, c.y()};
+  }
+  for (std::size_t o = 0; o < s.objectAt.size(); ++o) {
+    if (s.holder[o] >= 0) at[o] = px(s.objectAt[o]);
+    out.disc(at[o].x(), at[o].y(), objR, s.holder[o] >= 0 ? kCarried : kOnFloor);
+  }
+  const Font* font = Font::system();
+  if (!def_.labels || !font || cell < 24) return;
+  const int labelPx = std::clamp(static_cast<int>(problem_->physics.robotRadius * layout_.scale * 0.4), 9, layout_.fontPx);
+  const FontFace& f = font->face(labelPx);
+  for (std::size_t o = 0; o < s.objectAt.size(); ++o) {
+    const std::string& n = problem_->objects[o].name;
+    const auto spot =
+        placeLabel(at[o], objR + 1, f.width(n), f.lineHeight, layout_.map, {&staticLabels_}, taken);
+    if (spot)
+      out.text(spot->x0, spot->y0, labelPx, n, s.holder[o] >= 0 ? Rgba{170, 20, 20, 255} : Rgba{20, 50, 170, 255},
+               kHalo);
+  }
+}
+
+void Scene::drawBackground() const {
+  painter_.reset();
+  GlPainter::begin(width_, height_);
+  glClearColor(1, 1, 1, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  painter_.paint(background_);
+}
+
+void Scene::drawBodies(const SceneState& state, std::vector<PixelRect>* covered) const {
+  GlPainter::begin(width_, height_);
+  const DrawList list = bodies(state);
+  painter_.paint(list);
+  if (covered) coverOf(list, *covered);
 }
 
 void Scene::drawFrame(GlContext& ctx, const SceneState& state) {
@@ -162,74 +288,12 @@ void Scene::drawFrame(GlContext& ctx, const SceneState& state) {
     ctx.saveFrame();
     haveBackground_ = true;
   } else {
+    glDisable(GL_BLEND);
     ctx.restoreRects(covered_);
   }
-  covered_.clear();
-  drawBodies(state, &covered_);
-}
-
-void Scene::drawBodies(const SceneState& s, std::vector<PixelRect>* covered) const {
-  // Every drawing below reports a box around what it draws (one pixel of slack).
-  auto cover = [&](double x0, double y0, double x1, double y1) {
-    if (covered)
-      covered->push_back({static_cast<int>(std::floor(x0)) - 1,
-                          static_cast<int>(std::floor(y0)) - 1, static_cast<int>(std::ceil(x1)) + 1,
-                          static_cast<int>(std::ceil(y1)) + 1});
-  };
-  pixelProjection(width_, height_);
-  const core::PhysicsParams& ph = problem_->physics;
-  const double cell = problem_->workspace.cellSize() * scale_;
-  const double side = std::max(5.0, 2.4 * ph.robotRadius * scale_);
-  const double objR = std::max(2.5, ph.objectRadius * scale_);
-  const bool names = cell >= 20;
-  for (std::size_t r = 0; r < s.robotAt.size(); ++r) {
-    if (!s.robotPresent[r]) continue;
-    const auto [x, y] = pixelOf(s.robotAt[r].x(), s.robotAt[r].y());
-    const double cx = x + 0.5, cy = y + 0.5;
-    cover(cx - side / 2 - 1, cy - side / 2 - 1, cx + side / 2 + 1, cy + side / 2 + 1);
-    rgb(40, 40, 40);
-    rect(cx - side / 2 - 1, cy - side / 2 - 1, cx + side / 2 + 1, cy + side / 2 + 1);
-    rgb(150, 150, 150);
-    rect(cx - side / 2, cy - side / 2, cx + side / 2, cy + side / 2);
-    if (names) {
-      const std::string& n = problem_->robots[r].name;
-      const double ts = cell >= 80 ? 2.0 : 1.0;
-      rgb(0, 0, 0);
-      drawText(cx - textWidth(n) * ts / 2.0, cy + side / 2 + 3, ts, n);  // below the square
-      cover(cx - textWidth(n) * ts / 2.0, cy + side / 2 + 3, cx + textWidth(n) * ts / 2.0,
-            cy + side / 2 + 3 + kTextBox * ts);
-    }
-  }
-  // Objects on the floor over the robots, so one waiting to be picked stays visible.
-  rgb(30, 70, 230);
-  for (std::size_t o = 0; o < s.objectAt.size(); ++o) {
-    if (s.holder[o] >= 0) continue;
-    const auto [x, y] = pixelOf(s.objectAt[o].x(), s.objectAt[o].y());
-    disc(x + 0.5, y + 0.5, objR);
-    cover(x + 0.5 - objR, y + 0.5 - objR, x + 0.5 + objR, y + 0.5 + objR);
-  }
-  rgb(220, 30, 30);
-  for (std::size_t o = 0; o < s.objectAt.size(); ++o) {
-    if (s.holder[o] < 0) continue;
-    const auto [x, y] = pixelOf(s.objectAt[o].x(), s.objectAt[o].y());
-    disc(x + 0.5, y + 0.5, objR);
-    cover(x + 0.5 - objR, y + 0.5 - objR, x + 0.5 + objR, y + 0.5 + objR);
-  }
-  if (def_.header) {
-    rgb(255, 255, 255);
-    rect(0, 0, width_, headerPx_);
-    cover(0, 0, width_, headerPx_);
-    char head[64];
-    std::snprintf(head, sizeof head, "t %.1f s   cost %g  ", s.time, s.cost);
-    std::string text = head;
-    for (std::size_t r = 0; r < s.robotAt.size(); ++r) {
-      if (!s.robotPresent[r]) continue;
-      text += "  " + problem_->robots[r].name + (s.robotSatisfied[r] ? " done" : " ...");
-    }
-    const double scale = textWidth(text) * 2 + 8 <= width_ ? 2.0 : 1.0;
-    rgb(0, 0, 0);
-    drawText(4, (headerPx_ - kGlyphH * scale) / 2, scale, text);
-  }
+  std::vector<PixelRect> now;
+  drawBodies(state, &now);
+  covered_ = mergeRects(now, width_, height_);
 }
 
 }  // namespace lockstep::render

@@ -5,45 +5,52 @@
 #include <vector>
 
 #include "core/model/problem.hpp"
+#include "render/draw_list.hpp"
 #include "render/gl_context.hpp"
+#include "render/gl_painter.hpp"
+#include "render/layout.hpp"
 
 namespace lockstep::render {
 
 /// What one frame shows, in world coordinates (metres, x right, y up).
 struct SceneState {
-  double time = 0.0;                         ///< seconds, for the header
+  double time = 0.0;                         ///< seconds, for the legend
   double cost = 0.0;                         ///< team cost so far
   std::vector<Eigen::Vector2d> robotAt;      ///< per robot of the problem
   std::vector<std::uint8_t> robotPresent;    ///< per robot: drawn when non-zero
   std::vector<std::uint8_t> robotSatisfied;  ///< per robot: its spec holds
   std::vector<Eigen::Vector2d> objectAt;     ///< per object
   std::vector<int> holder;                   ///< per object: robot index, or -1
+  /// Per robot, when set: what it is doing ("moving", "carrying o3", "helping r7", "waiting",
+  /// "done"), for the legend.
+  std::vector<std::string> robotStatus;
+  /// Per robot, when set: the cell centres it will still visit, in order (drawn thin).
+  std::vector<std::vector<Eigen::Vector2d>> robotPath;
+  /// Per robot, when set: where it was lately, oldest first (the trail).
+  std::vector<std::vector<Eigen::Vector2d>> robotTrail;
 };
 
-/// How a scene is laid out.
-struct SceneDef {
-  bool labels = true;  ///< region names, where they fit inside their cell
-  bool header = true;  ///< the header line (time, cost, spec status)
-};
-
-/// Default layout: labels and header on.
-inline SceneDef defaultSceneDef() {
-  return {};
-}
-
-/// The thesis' figures as a GL scene: the grid of regions with their names, walls and shelves
-/// dark, the regions each spec mentions marked, robots as gray squares with their names,
-/// objects as circles (blue on the floor, red while carried), and a header line. Draws with
-/// OpenGL 1.x into the current context of the given size; the problem must outlive the scene.
+/// The thesis' figures as a scene: the grid of regions (walls and shelves dark) with the named
+/// ones labelled, each robot's goal regions marked in its colour, robots as gray squares
+/// inscribed in their physical discs (ringed in their colour), objects as circles (blue on the
+/// floor, red while carried) with their names, and a legend panel (time, team cost, each
+/// robot's spec and status). The scene is a DrawList in pixels: painted with OpenGL into the
+/// current context of the given size, or written as SVG. The problem must outlive the scene.
 class Scene {
  public:
   Scene(const core::Problem& problem, int width, int height,
         const SceneDef& def = defaultSceneDef());
 
-  /// Draws the static layer (map, names, targets) into the current context.
+  /// The static layer: map, region names, goal marks, the legend's fixed parts.
+  [[nodiscard]] const DrawList& background() const { return background_; }
+  /// What changes from frame to frame: paths, trails, robots, objects, their labels, the
+  /// legend's time, cost and statuses.
+  [[nodiscard]] DrawList bodies(const SceneState& state) const;
+
+  /// Paints the background into the current context.
   void drawBackground() const;
-  /// Draws robots, objects and the header over the background; `covered`, when given,
-  /// receives rectangles that contain every pixel drawn.
+  /// Paints the bodies over the background; `covered`, when given, receives rectangles that
+  /// contain every pixel drawn.
   void drawBodies(const SceneState& state, std::vector<PixelRect>* covered = nullptr) const;
   /// One frame in `ctx`: the first call draws the background and keeps it in the context;
   /// later calls put back only what the previous frame's bodies covered, then draw the bodies.
@@ -54,15 +61,26 @@ class Scene {
   [[nodiscard]] std::pair<int, int> pixelOf(double x, double y) const;
   /// The state of the problem's initial team: robots and objects at their start regions.
   [[nodiscard]] SceneState initialState() const;
+  [[nodiscard]] const Layout& layout() const { return layout_; }
+  [[nodiscard]] int width() const { return width_; }
+  [[nodiscard]] int height() const { return height_; }
+  /// Robot `r`'s colour (colour-blind-safe palette, repeating after 8).
+  [[nodiscard]] static Rgba robotColour(std::size_t r);
 
  private:
+  void buildBackground();
+  void drawRobots(const SceneState& s, DrawList& out, std::vector<PixelRect>& taken) const;
+  void drawObjects(const SceneState& s, DrawList& out, std::vector<PixelRect>& taken) const;
+  [[nodiscard]] Eigen::Vector2d px(const Eigen::Vector2d& world) const;
+
   const core::Problem* problem_;
   int width_, height_;
   SceneDef def_;
-  int headerPx_ = 0;
-  double scale_ = 1.0;  // pixels per metre
-  double offsetX_ = 0.0, offsetY_ = 0.0;
-  std::vector<std::uint8_t> target_;  // per region: some spec mentions it
+  Layout layout_;
+  std::vector<std::vector<std::size_t>> goals_;  // per region: robots whose spec names it
+  DrawList background_;
+  std::vector<PixelRect> staticLabels_;  // region labels, which bodies' labels avoid
+  mutable GlPainter painter_;  // font textures of the current context
   bool haveBackground_ = false;
   std::vector<PixelRect> covered_;  // by the bodies of the last frame drawn with drawFrame
 };

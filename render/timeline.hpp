@@ -36,6 +36,8 @@ class Timeline final : public Motion {
   /// The state right after the first `k` events (one per figure).
   [[nodiscard]] SceneState afterEvents(std::size_t k) const override;
   [[nodiscard]] std::size_t eventCount() const override { return events_.size(); }
+  [[nodiscard]] const std::vector<core::Event>& events() const override { return events_; }
+  [[nodiscard]] const std::vector<double>& eventTimes() const override { return end_; }
 
  private:
   SceneState stateOf(const core::TeamState& s, double time, double cost,

@@ -44,7 +44,7 @@ std::unique_ptr<VideoWriter> VideoWriter::open(const std::filesystem::path& file
       shellQuote(ffmpeg.string()) + " -loglevel error -y -f rawvideo -pix_fmt rgba -s " +
       std::to_string(width) + "x" + std::to_string(height) + " -r " + std::to_string(fps) +
       " -i - -vf " + shellQuote("vflip,pad=ceil(iw/2)*2:ceil(ih/2)*2") +
-      " -c:v libx264 -preset veryfast"
+      " -c:v libx264 -preset veryfast -crf 18 -tune animation"
       " -pix_fmt yuv420p -movflags +faststart " +
       shellQuote(file.string());
   std::FILE* pipe = ::popen(cmd.c_str(), "w");

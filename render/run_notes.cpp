@@ -1,0 +1,87 @@
+#include "render/run_notes.hpp"
+
+#include <algorithm>
+
+namespace lockstep::render {
+
+RunNotes::RunNotes(const core::Problem& problem, const std::vector<core::Event>& events,
+                   const std::vector<double>& times)
+    : problem_(&problem), events_(events) {
+  const std::size_t nr = problem.robots.size();
+  ofRobot_.assign(nr, {});
+  timesOf_.assign(nr, {});
+  for (std::size_t k = 0; k < events.size(); ++k) {
+    const std::size_t r = events[k].robot.index();
+    ofRobot_[r].push_back(k);
+    timesOf_[r].push_back(k < times.size() ? times[k] : 0.0);
+  }
+  owners_.assign(problem.objects.size(), {});
+  const core::ltl::FormulaStore& store = problem.formulas;
+  for (std::size_t r = 0; r < nr; ++r)
+    for (core::ltl::AtomId a : store.atomsOf(problem.robots[r].spec)) {
+      const core::ltl::Atom& atom = store.atomInfo(a);
+      if (!atom.object.valid()) continue;
+      auto& o = owners_[atom.object.index()];
+      if (std::find(o.begin(), o.end(), r) == o.end()) o.push_back(r);
+    }
+}
+
+// `next`: position in ofRobot_[r] of the robot's next event.
+void RunNotes::fill(SceneState& s, std::size_t r, std::size_t next, bool moving) const {
+  const std::vector<std::size_t>& mine = ofRobot_[r];
+  std::vector<Eigen::Vector2d>& path = s.robotPath[r];
+  path.clear();
+  for (std::size_t i = next; i < mine.size() && path.size() < 400; ++i)
+    if (events_[mine[i]].kind == core::ActionKind::Move)
+      path.push_back(problem_->workspace.centre(events_[mine[i]].to));
+  std::string& st = s.robotStatus[r];
+  const bool satisfied = r < s.robotSatisfied.size() && s.robotSatisfied[r];
+  for (std::size_t o = 0; o < s.holder.size(); ++o)
+    if (s.holder[o] == static_cast<int>(r)) {
+      st = "carrying " + problem_->objects[o].name;
+      return;
+    }
+  if (next >= mine.size()) {
+    st = satisfied ? "done" : "waiting";
+    return;
+  }
+  // Helping: the next pick or drop is of an object only another robot's spec names.
+  for (std::size_t i = next; i < mine.size(); ++i) {
+    const core::Event& e = events_[mine[i]];
+    if (e.kind == core::ActionKind::Move) continue;
+    const auto& owners = owners_[e.object.index()];
+    if (!owners.empty() && std::find(owners.begin(), owners.end(), r) == owners.end()) {
+      st = "helping " + problem_->robots[owners.front()].name;
+      return;
+    }
+    break;
+  }
+  st = moving ? "moving" : "waiting";
+}
+
+void RunNotes::annotate(SceneState& s, const SceneState* before) const {
+  const std::size_t nr = ofRobot_.size();
+  s.robotStatus.assign(nr, {});
+  s.robotPath.assign(nr, {});
+  for (std::size_t r = 0; r < nr; ++r) {
+    const auto& t = timesOf_[r];
+    const auto next = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), s.time) - t.begin());
+    bool moving = next < t.size() && events_[ofRobot_[r][next]].kind == core::ActionKind::Move;
+    if (moving && before && r < before->robotAt.size())
+      moving = (s.robotAt[r] - before->robotAt[r]).norm() > 1e-4;
+    fill(s, r, next, moving);
+  }
+}
+
+void RunNotes::annotateAfter(SceneState& s, std::size_t k) const {
+  const std::size_t nr = ofRobot_.size();
+  s.robotStatus.assign(nr, {});
+  s.robotPath.assign(nr, {});
+  for (std::size_t r = 0; r < nr; ++r) {
+    const auto& mine = ofRobot_[r];
+    const auto next = static_cast<std::size_t>(std::lower_bound(mine.begin(), mine.end(), k) - mine.begin());
+    fill(s, r, next, next < mine.size() && events_[mine[next]].kind == core::ActionKind::Move);
+  }
+}
+
+}  // namespace lockstep::render

@@ -1,0 +1,36 @@
+#pragma once
+
+#include <vector>
+
+#include "core/model/problem.hpp"
+#include "core/model/run.hpp"
+#include "render/scene.hpp"
+
+namespace lockstep::render {
+
+/// What the frames explain about a run beyond where things are: each robot's status and the
+/// cells it will still visit, read from the run's events and the times they take effect.
+class RunNotes {
+ public:
+  /// `events` in effect order, `times` (seconds) when each takes effect; per robot the times
+  /// do not decrease.
+  RunNotes(const core::Problem& problem, const std::vector<core::Event>& events,
+           const std::vector<double>& times);
+
+  /// Sets `s.robotStatus` and `s.robotPath` for time `s.time`; `before` (the frame before, or
+  /// null) tells a robot that moves from one that waits.
+  void annotate(SceneState& s, const SceneState* before) const;
+  /// The same for the state right after the first `k` events (a figure).
+  void annotateAfter(SceneState& s, std::size_t k) const;
+
+ private:
+  void fill(SceneState& s, std::size_t r, std::size_t next, bool moving) const;
+
+  const core::Problem* problem_;
+  std::vector<core::Event> events_;
+  std::vector<std::vector<std::size_t>> ofRobot_;  // per robot: its events, in order
+  std::vector<std::vector<double>> timesOf_;       // per robot: their times
+  std::vector<std::vector<std::size_t>> owners_;   // per object: robots whose spec names it
+};
+
+}  // namespace lockstep::render
