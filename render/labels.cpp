@@ -47,13 +47,14 @@ std::optional<PixelRect> placeLabel(const Eigen::Vector2d& c, double clearance, 
 
 void regionLabels(const core::Workspace& ws, const Layout& L,
                   const std::function<Eigen::Vector2d(const Eigen::Vector2d&)>& toPixel,
-                  DrawList& out, std::vector<PixelRect>& taken) {
+                  DrawList& out, std::vector<PixelRect>& taken, PlainLabels& plainOut,
+                  const std::function<Rgba(std::size_t)>& floorUnder) {
   const Font* font = Font::system();
   if (!font) return;
   const double cell = ws.cellSize() * L.scale;
   const int namedPx = std::clamp(static_cast<int>(std::min(L.fontPx * 0.85, cell * 0.34)), 9,
                                  L.fontPx);
-  const int plainPx = std::min(static_cast<int>(std::min(L.fontPx * 0.85, cell * 0.3)), L.fontPx);
+  const int plainPx = static_cast<int>(std::min(std::max(9.0, L.fontPx * 0.85), cell * 0.3));
   const FontFace& named = font->face(namedPx);
   std::vector<std::size_t> order;
   for (std::size_t i = 0; i < ws.regionCount(); ++i) order.push_back(i);
@@ -91,9 +92,15 @@ void regionLabels(const core::Workspace& ws, const Layout& L,
     const int x0 = static_cast<int>(std::lround(c.x() - w / 2.0));
     const PixelRect rect{x0, static_cast<int>(std::lround(top + 1)), x0 + w,
                          static_cast<int>(std::lround(top + 1)) + h};
-    if (!isFree(rect, {&taken})) continue;
+    if (!isFree(rect, {&taken, &plainOut.rects})) continue;
     out.text(rect.x0, rect.y0, plainPx, name, {125, 125, 125, 255});
-    taken.push_back(rect);
+    const Rgba under = floorUnder(i);
+    if (under.a == 0) {
+      taken.push_back(rect);
+    } else {
+      plainOut.rects.push_back(rect);
+      plainOut.under.push_back(under);
+    }
   }
 }
 

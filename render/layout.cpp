@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "render/font.hpp"
+#include "render/legend.hpp"
 
 namespace lockstep::render {
 namespace {
@@ -16,28 +16,6 @@ int fontFor(int w, int h) {
 
 int even(double v) {
   return 2 * static_cast<int>(std::ceil(v / 2.0));
-}
-
-// Widths (pixels) of a legend row's columns: swatch + name, status, the whole spec.
-struct Columns {
-  int name = 0, status = 0, spec = 0, pad = 0;
-  int row = 0;  // row height
-  [[nodiscard]] int natural() const { return pad * 5 + name + status + spec; }
-};
-
-Columns columnsOf(const core::Problem& p, int fontPx) {
-  Columns c;
-  const Font* font = Font::system();
-  c.pad = std::max(4, fontPx / 2);
-  if (!font) return c;
-  const FontFace& f = font->face(fontPx);
-  c.row = f.lineHeight + 3;
-  for (const auto& r : p.robots) {
-    c.name = std::max(c.name, fontPx + c.pad + f.width(r.name));
-    c.spec = std::max(c.spec, f.width(r.specText));
-  }
-  c.status = f.width("carrying o00");
-  return c;
 }
 
 double fitScale(const core::Box& v, int w, int h) {
@@ -68,7 +46,7 @@ Layout layoutFrame(const core::Problem& problem, int width, int height, const Sc
   L.fontPx = fontFor(width, height);
   L.map = {0, 0, width, height};
   if (def.header) {
-    const Columns c = columnsOf(problem, L.fontPx);
+    const LegendMetrics c = legendMetrics(problem, L.fontPx);
     const int n = static_cast<int>(problem.robots.size());
     const int headerH = 2 * c.row + c.pad;
     // Beside: one column as wide as needed, between 22% and 36% of the frame.
@@ -114,7 +92,7 @@ std::pair<int, int> autoFrameSize(const core::Problem& problem, const SceneDef& 
   const int mapW = static_cast<int>(std::ceil(L.scale * vw)) + 2 * kMargin;
   const int mapH = static_cast<int>(std::ceil(L.scale * vh)) + 2 * kMargin;
   if (!def.header) return {std::max(even(mapW), 64), std::max(even(mapH), 64)};
-  const Columns c = columnsOf(problem, L.fontPx);
+  const LegendMetrics c = legendMetrics(problem, L.fontPx);
   const int n = static_cast<int>(problem.robots.size());
   if (L.legendBeside) {
     const int legendH = (n + 2) * c.row + 2 * c.pad;

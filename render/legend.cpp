@@ -27,12 +27,12 @@ Grid gridOf(const core::Problem& p, const Layout& L) {
   const Font* font = Font::system();
   if (!font) return g;
   g.face = &font->face(L.fontPx);
-  g.pad = std::max(4, L.fontPx / 2);
-  g.row = g.face->lineHeight + 3;
-  for (const auto& r : p.robots)
-    g.nameW = std::max(g.nameW, L.fontPx + g.pad + g.face->width(r.name));
-  g.statusW = g.face->width("carrying o00");
+  const LegendMetrics m = legendMetrics(p, L.fontPx);
+  g.pad = m.pad;
+  g.row = m.row;
+  g.nameW = m.name;
   g.colW = (L.legend.x1 - L.legend.x0 - g.pad) / std::max(1, L.legendColumns);
+  g.statusW = std::min(m.status, g.colW * 2 / 5);
   g.top = L.legend.y0 + g.pad + 2 * g.row;
   g.everyone = p.robots.size() <=
                static_cast<std::size_t>(L.legendRows) * static_cast<std::size_t>(L.legendColumns);
@@ -47,6 +47,25 @@ void nameCell(const core::Problem& p, const Grid& g, std::size_t r, int x, int y
 }
 
 }  // namespace
+
+LegendMetrics legendMetrics(const core::Problem& p, int fontPx) {
+  LegendMetrics m;
+  m.pad = std::max(4, fontPx / 2);
+  const Font* font = Font::system();
+  if (!font) return m;
+  const FontFace& f = font->face(fontPx);
+  m.row = f.lineHeight + 3;
+  std::string robot, object = "o00";
+  for (const auto& r : p.robots) {
+    m.name = std::max(m.name, fontPx + m.pad + f.width(r.name));
+    m.spec = std::max(m.spec, f.width(r.specText));
+    if (f.width(r.name) > f.width(robot)) robot = r.name;
+  }
+  for (const auto& o : p.objects)
+    if (f.width(o.name) > f.width(object)) object = o.name;
+  m.status = std::max(f.width("carrying " + object), f.width("helping " + robot));
+  return m;
+}
 
 std::string statusOf(const core::Problem& p, const SceneState& s, std::size_t r) {
   if (r < s.robotStatus.size() && !s.robotStatus[r].empty()) return s.robotStatus[r];

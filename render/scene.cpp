@@ -132,11 +132,16 @@ void Scene::buildBackground() {
   const Eigen::Vector2d tl = px({v.minX, v.maxY}), br = px({v.maxX, v.minY});
   bg.rect(tl.x(), tl.y(), br.x(), br.y(), kWall);
   const double line = cell >= 6 ? 1.0 : 0.0;  // grid lines where cells are big enough
+  const double s = ws.cellSize();
   for (std::size_t i = 0; i < ws.regionCount(); ++i) {
-    const Eigen::Vector2d c = px(ws.centre(core::RegionId::fromIndex(i)));
-    const double x0 = c.x() - cell / 2, y0 = c.y() - cell / 2;
-    if (line > 0) bg.rect(x0, y0, x0 + cell, y0 + cell, kGrid);
-    bg.rect(x0 + line, y0 + line, x0 + cell, y0 + cell, goals_[i].empty() ? kFloor : kGoalFloor);
+    // Corners from the cell's row and column, so neighbours share their rounded edges.
+    const core::Cell c = ws.cellOf(core::RegionId::fromIndex(i));
+    const Eigen::Vector2d a = px({c.col * s, (ws.rows() - c.row) * s});
+    const Eigen::Vector2d b = px({(c.col + 1) * s, (ws.rows() - 1 - c.row) * s});
+    const double x0 = std::round(a.x()), y0 = std::round(a.y());
+    const double x1 = std::round(b.x()), y1 = std::round(b.y());
+    if (line > 0) bg.rect(x0, y0, x1, y1, kGrid);
+    bg.rect(x0 + line, y0 + line, x1, y1, goals_[i].empty() ? kFloor : kGoalFloor);
   }
   // Goal marks: a frame per robot naming the region, nested, in the robot's colour.
   for (std::size_t i = 0; i < ws.regionCount(); ++i) {
@@ -159,8 +164,10 @@ void Scene::buildBackground() {
       bg.rect(x1 - in - lw, y0 + in, x1 - in, y1 - in, col);
     }
   }
-  if (def_.labels) regionLabels(ws, layout_, [this](const Eigen::Vector2d& w) { return px(w); },
-                                bg, staticLabels_);
+  if (def_.labels)
+    regionLabels(
+        ws, layout_, [this](const Eigen::Vector2d& w) { return px(w); }, bg, staticLabels_,
+        plainLabels_, [this](std::size_t i) { return goals_[i].empty() ? kFloor : Rgba{0, 0, 0, 0}; });
   if (def_.header) legendBackground(*problem_, layout_, bg);
 }
 
@@ -197,12 +204,43 @@ void Scene::drawRobots(const SceneState& s, DrawList& out, std::vector<PixelRect
   const double rb = problem_->physics.robotRadius * layout_.scale;  // never more than the body
   const double rw = std::clamp(rb * 0.25, 1.0, 4.0);
   const Font* font = Font::system();
-  const int labelPx = std::clamp(static_cast<int>(rb * 0.45), 9, layout_.fontPx + 3);
+  const int labelPx =
+      std::clamp(static_cast<int>(std::max(rb * 0.6, cell * 0.15)), 9, layout_.fontPx + 2);
   const bool names = def_.labels && font && cell >= 8;
   std::vector<Eigen::Vector2d> at(s.robotAt.size());
+  // Every body is an obstacle for every label.
   for (std::size_t r = 0; r < s.robotAt.size(); ++r) {
     if (!s.robotPresent[r]) continue;
     at[r] = px(s.robotAt[r]);
+    taken.push_back({static_cast<int>(at[r].x() - rb), static_cast<int>(at[r].y() - rb),
+                     static_cast<int>(at[r].x() + rb) + 1, static_cast<int>(at[r].y() + rb) + 1});
+  }
+  // Labels first: a robot's name may hide default region names (painted over with the floor
+  // before the bodies), never a named region or another label.
+  DrawList labels;
+  if (names) {
+    const FontFace& f = font->face(labelPx);
+    for (std::size_t r = 0; r < s.robotAt.size(); ++r) {
+      if (!s.robotPresent[r]) continue;
+      const std::string& n = problem_->robots[r].name;
+      auto spot = placeLabel(at[r], rb + 1, f.width(n), f.lineHeight, layout_.map,
+                             {&staticLabels_, &plainLabels_.rects}, taken);
+      if (!spot) {
+        spot = placeLabel(at[r], rb + 1, f.width(n), f.lineHeight, layout_.map, {&staticLabels_},
+                          taken);
+        if (spot)
+          for (std::size_t k = 0; k < plainLabels_.rects.size(); ++k) {
+            const PixelRect& q = plainLabels_.rects[k];
+            if (q.x0 < spot->x1 && spot->x0 < q.x1 && q.y0 < spot->y1 && spot->y0 < q.y1)
+              out.rect(q.x0, q.y0, q.x1, q.y1, plainLabels_.under[k]);
+          }
+      }
+      if (spot)
+        labels.text(spot->x0, spot->y0, labelPx, n, kPaletteInk[r % std::size(kPaletteInk)], kHalo);
+    }
+  }
+  for (std::size_t r = 0; r < s.robotAt.size(); ++r) {
+    if (!s.robotPresent[r]) continue;
     const double cx = at[r].x(), cy = at[r].y();
     out.disc(cx, cy, rb, robotColour(r));
     if (rb >= 4) {
@@ -210,20 +248,7 @@ void Scene::drawRobots(const SceneState& s, DrawList& out, std::vector<PixelRect
       out.rect(cx - h, cy - h, cx + h, cy + h, kBody, true);
     }
   }
-  // Every body is an obstacle for every label.
-  for (std::size_t r = 0; r < s.robotAt.size(); ++r)
-    if (s.robotPresent[r])
-      taken.push_back({static_cast<int>(at[r].x() - rb), static_cast<int>(at[r].y() - rb),
-                        static_cast<int>(at[r].x() + rb) + 1, static_cast<int>(at[r].y() + rb) + 1});
-  if (!names) return;
-  const FontFace& f = font->face(labelPx);
-  for (std::size_t r = 0; r < s.robotAt.size(); ++r) {
-    if (!s.robotPresent[r]) continue;
-    const std::string& n = problem_->robots[r].name;
-    const auto spot = placeLabel(at[r], rb + 1, f.width(n), f.lineHeight, layout_.map,
-                                 {&staticLabels_}, taken);
-    if (spot) out.text(spot->x0, spot->y0, labelPx, n, kPaletteInk[r % std::size(kPaletteInk)], kHalo);
-  }
+  out.append(labels);
 }
 
 void Scene::drawObjects(const SceneState& s, DrawList& out, std::vector<PixelRect>& taken) const {
@@ -255,12 +280,14 @@ void Scene::drawObjects(const SceneState& s, DrawList& out, std::vector<PixelRec
   }
   const Font* font = Font::system();
   if (!def_.labels || !font || cell < 24) return;
-  const int labelPx = std::clamp(static_cast<int>(problem_->physics.robotRadius * layout_.scale * 0.4), 9, layout_.fontPx);
+  const int labelPx = std::clamp(
+      static_cast<int>(std::max(objR * 0.8, cell * 0.13)), 9, layout_.fontPx);
   const FontFace& f = font->face(labelPx);
   for (std::size_t o = 0; o < s.objectAt.size(); ++o) {
     const std::string& n = problem_->objects[o].name;
     const auto spot =
-        placeLabel(at[o], objR + 1, f.width(n), f.lineHeight, layout_.map, {&staticLabels_}, taken);
+        placeLabel(at[o], objR + 1, f.width(n), f.lineHeight, layout_.map,
+                                 {&staticLabels_, &plainLabels_.rects}, taken);
     if (spot)
       out.text(spot->x0, spot->y0, labelPx, n, s.holder[o] >= 0 ? Rgba{170, 20, 20, 255} : Rgba{20, 50, 170, 255},
                kHalo);

@@ -8,6 +8,7 @@
 #include "render/draw_list.hpp"
 #include "render/gl_context.hpp"
 #include "render/gl_painter.hpp"
+#include "render/labels.hpp"
 #include "render/layout.hpp"
 
 namespace lockstep::render {
@@ -79,7 +80,8 @@ class Scene {
   Layout layout_;
   std::vector<std::vector<std::size_t>> goals_;  // per region: robots whose spec names it
   DrawList background_;
-  std::vector<PixelRect> staticLabels_;  // region labels, which bodies' labels avoid
+  std::vector<PixelRect> staticLabels_;  // named regions' labels, which bodies' labels avoid
+  PlainLabels plainLabels_;              // default region names, which robots' names may hide
   mutable GlPainter painter_;  // font textures of the current context
   bool haveBackground_ = false;
   std::vector<PixelRect> covered_;  // by the bodies of the last frame drawn with drawFrame
