@@ -76,35 +76,6 @@ class PngWriters {
   std::atomic<bool> failed_{false};
 };
 
-// Keeps where each robot was over the last `seconds`, one point per `step` seconds.
-class Trails {
- public:
-  Trails(std::size_t robots, double seconds, double step)
-      : seconds_(seconds), step_(step), points_(robots) {}
-  void add(const SceneState& s) {
-    if (seconds_ <= 0) return;
-    const bool take = s.time - last_ >= step_;
-    for (std::size_t r = 0; r < points_.size() && r < s.robotAt.size(); ++r) {
-      auto& q = points_[r];
-      if (take || q.empty()) q.push_back({s.time, s.robotAt[r]});
-      while (!q.empty() && q.front().first < s.time - seconds_) q.pop_front();
-    }
-    if (take) last_ = s.time;
-  }
-  void fill(SceneState& s) const {
-    if (seconds_ <= 0) return;
-    s.robotTrail.assign(points_.size(), {});
-    for (std::size_t r = 0; r < points_.size(); ++r) {
-      for (auto it = points_[r].rbegin(); it != points_[r].rend(); ++it)
-        s.robotTrail[r].push_back(it->second);  // newest first: the line starts at the robot
-    }
-  }
-
- private:
-  double seconds_, step_, last_ = -1e300;
-  std::vector<std::deque<std::pair<double, Eigen::Vector2d>>> points_;
-};
-
 }  // namespace
 
 RenderReport renderRun(const core::Problem& problem, const std::vector<core::Event>& events,

@@ -84,4 +84,23 @@ void RunNotes::annotateAfter(SceneState& s, std::size_t k) const {
   }
 }
 
+void Trails::add(const SceneState& s) {
+  if (seconds_ <= 0) return;
+  const bool take = s.time - last_ >= step_;
+  for (std::size_t r = 0; r < points_.size() && r < s.robotAt.size(); ++r) {
+    auto& q = points_[r];
+    if (take || q.empty()) q.push_back({s.time, s.robotAt[r]});
+    while (!q.empty() && q.front().first < s.time - seconds_) q.pop_front();
+  }
+  if (take) last_ = s.time;
+}
+
+void Trails::fill(SceneState& s) const {
+  if (seconds_ <= 0) return;
+  s.robotTrail.assign(points_.size(), {});
+  for (std::size_t r = 0; r < points_.size(); ++r)  // newest first: the line starts at the robot
+    for (auto it = points_[r].rbegin(); it != points_[r].rend(); ++it)
+      s.robotTrail[r].push_back(it->second);
+}
+
 }  // namespace lockstep::render

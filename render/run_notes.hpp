@@ -1,5 +1,7 @@
 #pragma once
 
+#include <deque>
+#include <utility>
 #include <vector>
 
 #include "core/model/problem.hpp"
@@ -31,6 +33,22 @@ class RunNotes {
   std::vector<std::vector<std::size_t>> ofRobot_;  // per robot: its events, in order
   std::vector<std::vector<double>> timesOf_;       // per robot: their times
   std::vector<std::vector<std::size_t>> owners_;   // per object: robots whose spec names it
+};
+
+/// Where each robot was over the last `seconds`, one point per `step` seconds, for the trails
+/// of frames drawn in time order.
+class Trails {
+ public:
+  Trails(std::size_t robots, double seconds, double step)
+      : seconds_(seconds), step_(step), points_(robots) {}
+  /// Records the robots' positions at `s.time` (later than the last call's).
+  void add(const SceneState& s);
+  /// Sets `s.robotTrail` (nothing when the trails are 0 seconds long).
+  void fill(SceneState& s) const;
+
+ private:
+  double seconds_, step_, last_ = -1e300;
+  std::vector<std::deque<std::pair<double, Eigen::Vector2d>>> points_;
 };
 
 }  // namespace lockstep::render

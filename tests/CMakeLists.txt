@@ -56,9 +56,11 @@ add_executable(render_tests
   render/map_image_test.cpp
   render/scene_test.cpp
   render/verdicts_test.cpp
+  render/drawing_test.cpp
+  render/outputs_test.cpp
 )
 target_link_libraries(render_tests PRIVATE lockstep::render lockstep_test_support GTest::gtest_main
-                      lockstep_warnings)
+                      PkgConfig::STB lockstep_warnings)
 target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR})
 gtest_discover_tests(render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)
 

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -244,6 +245,22 @@ TEST(Cli, RenderWritesFiguresAndNeedsAnOutputFolder) {
   EXPECT_TRUE(std::filesystem::exists(dir / "figures" / "contact-sheet.png"));
   EXPECT_EQ(run("render " + lib("example-1.yaml")).status, 2) << "--out is required";
   EXPECT_EQ(run("render " + lib("example-1.yaml") + " --out x --size 9x9").status, 2);
+}
+
+TEST(Cli, RenderVideoAloneNeedsNoOutputFolderAndWritesNoFrames) {
+  if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) GTEST_SKIP() << "no ffmpeg";
+  const auto dir = std::filesystem::temp_directory_path() / "lockstep-cli-video-alone";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto video = dir / "e1.mp4";
+  const CliRun r = run("render " + lib("example-1.yaml") + " --video " + video.string() +
+                       " --size 320x180 --speed 4");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_GT(std::filesystem::file_size(video), 0u);
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), 1) << "only the video";
+  EXPECT_EQ(run("render " + lib("example-1.yaml") + " --figures").status, 2) << "figures need --out";
+  EXPECT_EQ(run("render " + lib("example-1.yaml") + " --out x --frames --no-frames").status, 2);
+  EXPECT_EQ(run("render " + lib("example-1.yaml") + " --out x --format gif").status, 2);
 }
 
 // Physical validation at load: a robot wider than its cell is bad input, reported at the value

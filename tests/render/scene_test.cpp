@@ -13,6 +13,7 @@
 #include "render/scene.hpp"
 #include "render/timeline.hpp"
 #include "render/video.hpp"
+#include "tests/render/render_probe.hpp"
 #include "tests/support/paths.hpp"
 
 namespace lockstep::render {
@@ -44,29 +45,10 @@ std::vector<Event> run(const core::Problem& p) {
           {r1, ActionKind::Drop, R("p3"), R("p3"), o1}};
 }
 
-struct Rgb {
-  int r, g, b;
-};
-
-Rgb pixel(const Image& img, std::pair<int, int> at) {
-  const std::uint8_t* p =
-      img.rgb.data() + (static_cast<std::size_t>(at.second) * img.width + at.first) * 3;
-  return {p[0], p[1], p[2]};
-}
-
-Image draw(const core::Problem& p, const SceneState& s, int w, int h,
-           GlBackend b = GlBackend::Auto) {
-  std::string why;
-  auto ctx = createGlContext(w, h, b, &why);
-  EXPECT_TRUE(ctx) << why;
-  if (!ctx) return {};
-  const Scene scene(p, w, h);
-  scene.drawBackground();
-  scene.drawBodies(s);
-  Image img;
-  ctx->read(img);
-  return img;
-}
+using probe::draw;
+using probe::pixel;
+using probe::Rgb;
+using probe::scratch;
 
 std::pair<int, int> centreOf(const core::Problem& p, const Scene& scene, const char* region) {
   const Eigen::Vector2d c = p.workspace.centre(*p.workspace.findRegion(region));
@@ -102,8 +84,8 @@ TEST(Scene, TheSameStateDrawsTheSamePixelsOnEveryBackend) {
   EXPECT_EQ(a.rgb, b.rgb);
   std::string why;
   if (!createGlContext(8, 8, GlBackend::Egl, &why)) GTEST_SKIP() << "no EGL here: " << why;
-  const Image egl = draw(p, timeline.at(1.3), 320, 200, GlBackend::Egl);
-  EXPECT_EQ(egl.rgb, a.rgb) << "both are Mesa's rasterizer";
+  const Image egl = draw(p, timeline.at(1.3), 320, 200, defaultSceneDef(), GlBackend::Egl);
+  EXPECT_EQ(egl.rgb, a.rgb) << "both are Mesa's rasterizer, anti-aliasing included: no tolerance";
 }
 
 TEST(Scene, RestoringOnlyWhatBodiesCoveredGivesTheSameFrames) {
@@ -162,14 +144,6 @@ TEST(SampledMotion, InterpolatesRecordedPosesAndFollowsTheEventsTimes) {
   EXPECT_EQ(m.at(3.4).robotSatisfied[0], 0);
   EXPECT_EQ(m.at(3.5).robotSatisfied[0], 1) << "r1's delivery takes effect at 3.5 s";
   EXPECT_DOUBLE_EQ(m.duration(), 3.5);
-}
-
-// A fresh folder of this test process (runs of the suite may overlap).
-std::filesystem::path scratch(const char* name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   (std::string(name) + "-" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  return dir;
 }
 
 TEST(RenderRun, OddSizesAndFiguresWork) {
