@@ -52,7 +52,7 @@ class Frames {
   explicit Frames(const Fixture& f)
       : timeline_(f.problem, f.events),
         notes_(f.problem, timeline_.events(), timeline_.eventTimes()),
-        trails_(f.problem.robots.size(), 10.0, 0.2) {}
+        trails_(f.problem.robots.size(), 10.0, 0.4) {}
   render::SceneState next() {
     render::SceneState s = timeline_.at(t_);
     notes_.annotate(s, have_ ? &before_ : nullptr);

@@ -130,11 +130,21 @@ const FontFace& Font::face(int px) const {
         static_cast<float>(f->scale), static_cast<int>(b.c));
   }
   f->glow = dilate(f->ink, f->atlasW, f->atlasH, f->halo);
+  std::vector<Glyph> ascii;
+  for (char32_t a = 32; a < 127; ++a) {
+    ascii.push_back(f->glyph(a));  // from the map: `ascii` is still empty
+
+    for (char32_t b = 32; b < 127; ++b)
+      f->asciiKern.push_back(static_cast<float>(
+          f->scale * stbtt_GetCodepointKernAdvance(info, static_cast<int>(a), static_cast<int>(b))));
+  }
+  f->ascii = std::move(ascii);
   slot = std::move(f);
   return *slot;
 }
 
 const Glyph& FontFace::glyph(char32_t c) const {
+  if (c >= 32 && c < 127 && !ascii.empty()) return ascii[c - 32];
   auto it = glyphs.find(c);
   if (it == glyphs.end()) it = glyphs.find(U'?');
   assert(it != glyphs.end());
@@ -149,9 +159,12 @@ std::vector<int> FontFace::layout(const std::u32string& text) const {
   for (std::size_t i = 0; i < text.size(); ++i) {
     xs.push_back(static_cast<int>(std::lround(pen)));
     pen += glyph(text[i]).advance;
-    if (i + 1 < text.size())
-      pen += scale * stbtt_GetCodepointKernAdvance(fi, static_cast<int>(text[i]),
-                                                   static_cast<int>(text[i + 1]));
+    if (i + 1 >= text.size()) continue;
+    const char32_t a = text[i], b = text[i + 1];
+    if (a >= 32 && a < 127 && b >= 32 && b < 127 && !asciiKern.empty())
+      pen += asciiKern[(a - 32) * 95 + (b - 32)];
+    else
+      pen += scale * stbtt_GetCodepointKernAdvance(fi, static_cast<int>(a), static_cast<int>(b));
   }
   xs.push_back(static_cast<int>(std::lround(pen)));
   return xs;

@@ -28,6 +28,8 @@ struct FontFace {
   std::vector<std::uint8_t> ink;   ///< atlasW * atlasH coverage, rows from the top
   std::vector<std::uint8_t> glow;  ///< the same glyphs dilated by `halo` pixels
   std::map<char32_t, Glyph> glyphs;
+  std::vector<Glyph> ascii;      ///< glyphs of the code points 32..126, for quick lookup
+  std::vector<float> asciiKern;  ///< kerning (pixels) between two of them, 95 x 95
   const void* info = nullptr;  ///< the font's stbtt_fontinfo, for kerning
   double scale = 0.0;          ///< font units to pixels
 

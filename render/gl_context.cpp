@@ -140,37 +140,49 @@ void GlContext::read(Image& out) {
   toImage(finish(), width_, height_, out);
 }
 
-// Mesa's software rasterizer keeps its own copy of the framebuffer, so copies go through GL.
+// The copy is a texture of the framebuffer: putting parts back is one batch of textured quads,
+// sampled texel for texel (nearest, at pixel centres), so the pixels come back unchanged.
 void GlContext::saveFrame() {
-  glFinish();
-  saved_.resize(static_cast<std::size_t>(width_) * height_ * 4);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, saved_.data());
+  GLuint tex = savedTexture_;
+  if (tex == 0) glGenTextures(1, &tex);
+  savedTexture_ = tex;
+  glBindTexture(GL_TEXTURE_2D, tex);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 0, 0, width_, height_, 0);
 }
 
 void GlContext::restoreRects(const std::vector<PixelRect>& rects) {
-  if (saved_.empty()) return;
+  if (savedTexture_ == 0) return;
   glViewport(0, 0, width_, height_);
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
   glOrtho(0, width_, 0, height_, -1, 1);
   glMatrixMode(GL_MODELVIEW);
   glLoadIdentity();
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glPixelStorei(GL_UNPACK_ROW_LENGTH, width_);
+  glDisable(GL_BLEND);
+  glEnable(GL_TEXTURE_2D);
+  glBindTexture(GL_TEXTURE_2D, savedTexture_);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  const double w = width_, h = height_;
+  glBegin(GL_QUADS);
   for (const PixelRect& r : rects) {
     const int x0 = std::max(r.x0, 0), x1 = std::min(r.x1, width_);
     const int y0 = std::max(r.y0, 0), y1 = std::min(r.y1, height_);
     if (x0 >= x1 || y0 >= y1) continue;
-    const int bottom = height_ - y1;  // the copy is bottom-up
-    glPixelStorei(GL_UNPACK_SKIP_PIXELS, x0);
-    glPixelStorei(GL_UNPACK_SKIP_ROWS, bottom);
-    glRasterPos2i(x0, bottom);
-    glDrawPixels(x1 - x0, y1 - y0, GL_RGBA, GL_UNSIGNED_BYTE, saved_.data());
+    const int bottom = height_ - y1, top = height_ - y0;  // the copy is bottom-up
+    glTexCoord2d(x0 / w, bottom / h);
+    glVertex2i(x0, bottom);
+    glTexCoord2d(x1 / w, bottom / h);
+    glVertex2i(x1, bottom);
+    glTexCoord2d(x1 / w, top / h);
+    glVertex2i(x1, top);
+    glTexCoord2d(x0 / w, top / h);
+    glVertex2i(x0, top);
   }
-  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
-  glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
-  glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+  glEnd();
+  glDisable(GL_TEXTURE_2D);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
 }
 
 std::unique_ptr<GlContext> createGlContext(int width, int height, GlBackend backend,

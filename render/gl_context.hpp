@@ -39,7 +39,7 @@ class GlContext {
   virtual const std::uint8_t* finish() = 0;
   /// finish() converted into `out` (RGB, rows from the top).
   void read(Image& out);
-  /// Keeps a copy of the framebuffer (e.g. a static background drawn once).
+  /// Keeps a copy of the framebuffer (e.g. a static background drawn once), as a texture.
   void saveFrame();
   /// Puts back only these parts of the copy (clipped to the frame; resets the projection).
   void restoreRects(const std::vector<PixelRect>& rects);
@@ -50,7 +50,7 @@ class GlContext {
  private:
   int width_;
   int height_;
-  std::vector<std::uint8_t> saved_;  // RGBA, bottom-up
+  unsigned savedTexture_ = 0;  // the copy kept by saveFrame
 };
 
 /// Creates a context of `width` x `height` pixels (each at least 1). Returns null and sets

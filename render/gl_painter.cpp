@@ -9,69 +9,120 @@
 
 namespace lockstep::render {
 namespace {
+// x, y, u, v and a colour.
+struct Vertex {
+  float x, y, u, v;
+  std::uint8_t c[4];
+};
+}  // namespace
 
-void colour(Rgba c, double alpha) {
-  glColor4ub(c.r, c.g, c.b, static_cast<GLubyte>(std::lround(c.a * std::clamp(alpha, 0.0, 1.0))));
-}
+// Triangles of one texture, drawn with one call. Shapes sample an opaque texel of the same
+// texture (`solid`), so shapes and text of one size go into one draw call.
+class GlBatch {
+ public:
+  void use(unsigned texture, float solidU, float solidV) {
+    if (texture != texture_) flush();
+    texture_ = texture;
+    su_ = solidU;
+    sv_ = solidV;
+  }
+  [[nodiscard]] unsigned texture() const { return texture_; }
+  void tri(const Vertex& a, const Vertex& b, const Vertex& c) { vs_.insert(vs_.end(), {a, b, c}); }
+  // Two triangles: a b c, a c d.
+  void quad(const Vertex& a, const Vertex& b, const Vertex& c, const Vertex& d) {
+    vs_.insert(vs_.end(), {a, b, c, a, c, d});
+  }
+  void flush() {
+    if (vs_.empty()) return;
+    glEnable(GL_TEXTURE_2D);
+    glBindTexture(GL_TEXTURE_2D, texture_);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glTexCoordPointer(2, GL_FLOAT, sizeof(Vertex), &vs_[0].u);
+    glVertexPointer(2, GL_FLOAT, sizeof(Vertex), &vs_[0].x);
+    glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Vertex), vs_[0].c);
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vs_.size()));
+    glDisableClientState(GL_COLOR_ARRAY);
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+    glDisable(GL_TEXTURE_2D);
+    vs_.clear();
+  }
+  void forget() {
+    vs_.clear();
+    texture_ = 0;
+  }
+  /// A vertex of a shape (the opaque texel).
+  [[nodiscard]] Vertex v(double x, double y, Rgba c, double alpha) const {
+    return vt(x, y, c, alpha, su_, sv_);
+  }
+  /// A vertex sampling the texture at (u, v).
+  [[nodiscard]] static Vertex vt(double x, double y, Rgba c, double alpha, double u, double w) {
+    const auto a = static_cast<std::uint8_t>(std::lround(c.a * std::clamp(alpha, 0.0, 1.0)));
+    return {static_cast<float>(x), static_cast<float>(y), static_cast<float>(u),
+            static_cast<float>(w), {c.r, c.g, c.b, a}};
+  }
+
+ private:
+  unsigned texture_ = 0;
+  float su_ = 0, sv_ = 0;
+  std::vector<Vertex> vs_;
+};
+
+namespace {
 
 // A band between two concentric circles: radius r0 with opacity a0 to r1 with opacity a1.
-void band(double cx, double cy, double r0, double a0, double r1, double a1, Rgba c, int n) {
-  glBegin(GL_TRIANGLE_STRIP);
-  for (int k = 0; k <= n; ++k) {
-    const double t = 2.0 * M_PI * k / n, cs = std::cos(t), sn = std::sin(t);
-    colour(c, a0);
-    glVertex2d(cx + r0 * cs, cy + r0 * sn);
-    colour(c, a1);
-    glVertex2d(cx + r1 * cs, cy + r1 * sn);
+void band(GlBatch& b, double cx, double cy, double r0, double a0, double r1, double a1, Rgba c,
+          int n) {
+  for (int k = 0; k < n; ++k) {
+    const double t0 = 2.0 * M_PI * k / n, t1 = 2.0 * M_PI * (k + 1) / n;
+    const double c0 = std::cos(t0), s0 = std::sin(t0), c1 = std::cos(t1), s1 = std::sin(t1);
+    b.quad(b.v(cx + r0 * c0, cy + r0 * s0, c, a0), b.v(cx + r1 * c0, cy + r1 * s0, c, a1),
+           b.v(cx + r1 * c1, cy + r1 * s1, c, a1), b.v(cx + r0 * c1, cy + r0 * s1, c, a0));
   }
-  glEnd();
 }
 
 int segments(double r) {
-  return std::clamp(static_cast<int>(std::ceil(r * 1.5)) + 8, 12, 128);
+  return std::clamp(static_cast<int>(std::ceil(r * 0.6)) + 6, 8, 48);
 }
 
-void disc(const DrawOp& op) {
+void disc(GlBatch& b, const DrawOp& op) {
   const double r = op.x1, cx = op.x0, cy = op.y0;
   const int n = segments(r);
   const double inner = std::max(0.0, r - 0.5), peak = std::min(1.0, r * 2.0);
   if (inner > 0) {
-    colour(op.colour, peak);
-    glBegin(GL_TRIANGLE_FAN);
-    glVertex2d(cx, cy);
-    for (int k = 0; k <= n; ++k) {
-      const double t = 2.0 * M_PI * k / n;
-      glVertex2d(cx + inner * std::cos(t), cy + inner * std::sin(t));
+    const Vertex centre = b.v(cx, cy, op.colour, peak);
+    for (int k = 0; k < n; ++k) {
+      const double t0 = 2.0 * M_PI * k / n, t1 = 2.0 * M_PI * (k + 1) / n;
+      const Vertex p0 = b.v(cx + inner * std::cos(t0), cy + inner * std::sin(t0), op.colour, peak);
+      const Vertex p1 = b.v(cx + inner * std::cos(t1), cy + inner * std::sin(t1), op.colour, peak);
+      b.tri(centre, p0, p1);
     }
-    glEnd();
   }
-  band(cx, cy, inner, peak, r + 0.5, 0.0, op.colour, n);
+  band(b, cx, cy, inner, peak, r + 0.5, 0.0, op.colour, n);
 }
 
-void ring(const DrawOp& op) {
+void ring(GlBatch& b, const DrawOp& op) {
   const double r = op.x1, w = std::min(op.width, r), cx = op.x0, cy = op.y0;
   const int n = segments(r);
   if (w >= 1.0) {
-    band(cx, cy, r - w - 0.5, 0.0, r - w + 0.5, 1.0, op.colour, n);
-    band(cx, cy, r - w + 0.5, 1.0, r - 0.5, 1.0, op.colour, n);
-    band(cx, cy, r - 0.5, 1.0, r + 0.5, 0.0, op.colour, n);
+    band(b, cx, cy, r - w - 0.5, 0.0, r - w + 0.5, 1.0, op.colour, n);
+    band(b, cx, cy, r - w + 0.5, 1.0, r - 0.5, 1.0, op.colour, n);
+    band(b, cx, cy, r - 0.5, 1.0, r + 0.5, 0.0, op.colour, n);
   } else {
-    band(cx, cy, r - w - 0.5, 0.0, r - w / 2, w, op.colour, n);
-    band(cx, cy, r - w / 2, w, r + 0.5, 0.0, op.colour, n);
+    band(b, cx, cy, r - w - 0.5, 0.0, r - w / 2, w, op.colour, n);
+    band(b, cx, cy, r - w / 2, w, r + 0.5, 0.0, op.colour, n);
   }
 }
 
-void rect(const DrawOp& op) {
+void rect(GlBatch& b, const DrawOp& op) {
+  const Rgba c = op.colour;
   if (!op.smooth) {
-    colour(op.colour, 1.0);
     const double x0 = std::round(op.x0), y0 = std::round(op.y0);
     const double x1 = std::round(op.x1), y1 = std::round(op.y1);
-    glBegin(GL_QUADS);
-    glVertex2d(x0, y0);
-    glVertex2d(x1, y0);
-    glVertex2d(x1, y1);
-    glVertex2d(x0, y1);
-    glEnd();
+    b.quad(b.v(x0, y0, c, 1), b.v(x1, y0, c, 1), b.v(x1, y1, c, 1), b.v(x0, y1, c, 1));
     return;
   }
   // Inner box fully opaque, a one-pixel ramp around it.
@@ -80,41 +131,35 @@ void rect(const DrawOp& op) {
   const double iy0 = std::min(op.y0 + 0.5, cym), iy1 = std::max(op.y1 - 0.5, cym);
   const double peak = std::min({1.0, op.x1 - op.x0, op.y1 - op.y0});
   const double ox0 = op.x0 - 0.5, ox1 = op.x1 + 0.5, oy0 = op.y0 - 0.5, oy1 = op.y1 + 0.5;
-  const double in[4][2] = {{ix0, iy0}, {ix1, iy0}, {ix1, iy1}, {ix0, iy1}};
-  const double out[4][2] = {{ox0, oy0}, {ox1, oy0}, {ox1, oy1}, {ox0, oy1}};
-  colour(op.colour, peak);
-  glBegin(GL_QUADS);
-  for (const auto& v : in) glVertex2d(v[0], v[1]);
-  glEnd();
-  glBegin(GL_TRIANGLE_STRIP);
-  for (int k = 0; k <= 4; ++k) {
-    colour(op.colour, peak);
-    glVertex2d(in[k % 4][0], in[k % 4][1]);
-    colour(op.colour, 0.0);
-    glVertex2d(out[k % 4][0], out[k % 4][1]);
-  }
-  glEnd();
+  const Vertex in[4] = {b.v(ix0, iy0, c, peak), b.v(ix1, iy0, c, peak), b.v(ix1, iy1, c, peak),
+                        b.v(ix0, iy1, c, peak)};
+  const Vertex out[4] = {b.v(ox0, oy0, c, 0), b.v(ox1, oy0, c, 0), b.v(ox1, oy1, c, 0),
+                         b.v(ox0, oy1, c, 0)};
+  b.quad(in[0], in[1], in[2], in[3]);
+  for (int k = 0; k < 4; ++k) b.quad(in[k], out[k], out[(k + 1) % 4], in[(k + 1) % 4]);
 }
 
-// Each segment as a strip across the line: ramp, full opacity, ramp.
-void polyline(const DrawOp& op) {
+// Each segment as a strip across the line: opacity rising from the edge to the centre line and
+// falling again (a tent, the coverage of a thin line), or ramp, full opacity, ramp when wide.
+void polyline(GlBatch& b, const DrawOp& op) {
   const double hw = op.width / 2, peak = std::min(1.0, op.width);
-  const double core = std::max(0.0, hw - 0.5);
+  const bool wide = op.width > 2.0;
+  const double core = wide ? hw - 0.5 : 0.0;
   const std::vector<float>& p = op.points;
+  const double offs[4] = {-(core + (wide ? 1.0 : hw + 0.5)), -core, core, core + (wide ? 1.0 : hw + 0.5)};
+  const double alphas[4] = {0.0, peak, peak, 0.0};
   for (std::size_t i = 0; i + 3 < p.size(); i += 2) {
     const double ax = p[i], ay = p[i + 1], bx = p[i + 2], by = p[i + 3];
     const double len = std::hypot(bx - ax, by - ay);
     if (len < 1e-6) continue;
     const double nx = -(by - ay) / len, ny = (bx - ax) / len;
-    const double offs[4] = {-(core + 1.0), -core, core, core + 1.0};
-    const double alphas[4] = {0.0, peak, peak, 0.0};
-    glBegin(GL_TRIANGLE_STRIP);
-    for (int k = 0; k < 4; ++k) {
-      colour(op.colour, alphas[k]);
-      glVertex2d(ax + nx * offs[k], ay + ny * offs[k]);
-      glVertex2d(bx + nx * offs[k], by + ny * offs[k]);
+    for (int k = 0; k < 3; ++k) {
+      if (k == 1 && !wide) continue;  // no flat core
+      b.quad(b.v(ax + nx * offs[k], ay + ny * offs[k], op.colour, alphas[k]),
+             b.v(bx + nx * offs[k], by + ny * offs[k], op.colour, alphas[k]),
+             b.v(bx + nx * offs[k + 1], by + ny * offs[k + 1], op.colour, alphas[k + 1]),
+             b.v(ax + nx * offs[k + 1], ay + ny * offs[k + 1], op.colour, alphas[k + 1]));
     }
-    glEnd();
   }
 }
 
@@ -165,10 +210,28 @@ PixelRect boundsOf(const DrawOp& op) {
   return {};
 }
 
+GlPainter::GlPainter() : batch_(std::make_unique<GlBatch>()) {}
+
 GlPainter::~GlPainter() = default;  // textures go with their context
 
 void GlPainter::reset() {
   textures_.clear();
+  batch_->forget();
+}
+
+// The face's atlas as one texture: glyph coverage in the top rows, the halo below it, then two
+// opaque rows for shapes.
+const GlPainter::FaceTexture& GlPainter::texture(const FontFace& f) {
+  auto it = textures_.find(f.px);
+  if (it != textures_.end()) return it->second;
+  batch_->flush();  // uploading binds a texture
+  std::vector<std::uint8_t> all = f.ink;
+  all.insert(all.end(), f.glow.begin(), f.glow.end());
+  all.insert(all.end(), static_cast<std::size_t>(f.atlasW) * 2, 255);
+  const int h = 2 * f.atlasH + 2;
+  FaceTexture t{upload(all, f.atlasW, h), static_cast<double>(f.atlasW), static_cast<double>(h),
+                f.atlasH};
+  return textures_.emplace(f.px, t).first->second;
 }
 
 void GlPainter::begin(int width, int height) {
@@ -187,65 +250,58 @@ void GlPainter::begin(int width, int height) {
 }
 
 void GlPainter::paint(const DrawList& list) {
+  GlBatch& batch = *batch_;
+  const Font* font = Font::system();
+  if (batch.texture() == 0) {
+    if (!font) return;
+    const FaceTexture& t = texture(font->face(12));
+    batch.use(t.id, static_cast<float>(0.5 / t.w), static_cast<float>((t.h - 1) / t.h));
+  }
   for (const DrawOp& op : list.ops()) {
     switch (op.kind) {
       case DrawOp::Kind::Rect:
-        rect(op);
+        rect(batch, op);
         break;
       case DrawOp::Kind::Disc:
-        disc(op);
+        disc(batch, op);
         break;
       case DrawOp::Kind::Ring:
-        ring(op);
+        ring(batch, op);
         break;
       case DrawOp::Kind::Polyline:
-        polyline(op);
+        polyline(batch, op);
         break;
       case DrawOp::Kind::Text:
-        paintText(op);
+        paintText(op, batch);
         break;
     }
   }
+  batch.flush();
 }
 
-void GlPainter::paintText(const DrawOp& op) {
+void GlPainter::paintText(const DrawOp& op, GlBatch& batch) {
   const Font* font = Font::system();
   if (!font || op.text.empty()) return;
   const FontFace& f = font->face(op.fontPx);
-  auto it = textures_.find(f.px);
-  if (it == textures_.end())
-    it = textures_
-             .emplace(f.px, std::make_pair(upload(f.ink, f.atlasW, f.atlasH),
-                                           upload(f.glow, f.atlasW, f.atlasH)))
-             .first;
+  const FaceTexture& t = texture(f);
+  batch.use(t.id, static_cast<float>(0.5 / t.w), static_cast<float>((t.h - 1) / t.h));
   const std::u32string codes = decodeUtf8(op.text);
   const std::vector<int> xs = f.layout(codes);
   const double left = std::round(op.x0), base = std::round(op.y0) + f.ascent;
-  glEnable(GL_TEXTURE_2D);
-  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
   for (int pass = op.halo.a > 0 ? 0 : 1; pass < 2; ++pass) {
-    glBindTexture(GL_TEXTURE_2D, pass == 0 ? it->second.second : it->second.first);
-    colour(pass == 0 ? op.halo : op.colour, 1.0);
-    glBegin(GL_QUADS);
+    const Rgba c = pass == 0 ? op.halo : op.colour;
+    const int row = pass == 0 ? t.glowRow : 0;
     for (std::size_t i = 0; i < codes.size(); ++i) {
       const Glyph& g = f.glyph(codes[i]);
       if (g.w <= 0 || codes[i] == U' ') continue;
       const double x0 = left + xs[i] + g.dx, y0 = base + g.dy;
-      const double u0 = static_cast<double>(g.ax) / f.atlasW, v0 = static_cast<double>(g.ay) / f.atlasH;
-      const double u1 = static_cast<double>(g.ax + g.w) / f.atlasW;
-      const double v1 = static_cast<double>(g.ay + g.h) / f.atlasH;
-      glTexCoord2d(u0, v0);
-      glVertex2d(x0, y0);
-      glTexCoord2d(u1, v0);
-      glVertex2d(x0 + g.w, y0);
-      glTexCoord2d(u1, v1);
-      glVertex2d(x0 + g.w, y0 + g.h);
-      glTexCoord2d(u0, v1);
-      glVertex2d(x0, y0 + g.h);
+      const double u0 = g.ax / t.w, u1 = (g.ax + g.w) / t.w;
+      const double v0 = (row + g.ay) / t.h, v1 = (row + g.ay + g.h) / t.h;
+      batch.quad(GlBatch::vt(x0, y0, c, 1, u0, v0), GlBatch::vt(x0 + g.w, y0, c, 1, u1, v0),
+                 GlBatch::vt(x0 + g.w, y0 + g.h, c, 1, u1, v1),
+                 GlBatch::vt(x0, y0 + g.h, c, 1, u0, v1));
     }
-    glEnd();
   }
-  glDisable(GL_TEXTURE_2D);
 }
 
 }  // namespace lockstep::render

@@ -1,12 +1,16 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <utility>
 
 #include "render/draw_list.hpp"
 #include "render/gl_context.hpp"
 
 namespace lockstep::render {
+
+class GlBatch;
+struct FontFace;
 
 /// Box (pixels) that contains every pixel `op` touches, anti-aliasing and halo included.
 PixelRect boundsOf(const DrawOp& op);
@@ -16,7 +20,7 @@ PixelRect boundsOf(const DrawOp& op);
 /// shape), which both Mesa back-ends rasterize identically. Text comes from the font atlas.
 class GlPainter {
  public:
-  GlPainter() = default;
+  GlPainter();
   ~GlPainter();
   GlPainter(const GlPainter&) = delete;
   GlPainter& operator=(const GlPainter&) = delete;
@@ -29,8 +33,15 @@ class GlPainter {
   void reset();
 
  private:
-  void paintText(const DrawOp& op);
-  std::map<int, std::pair<unsigned, unsigned>> textures_;  // font px -> (ink, halo) textures
+  struct FaceTexture {
+    unsigned id;
+    double w, h;  // texels
+    int glowRow;  // first row of the halo glyphs
+  };
+  const FaceTexture& texture(const FontFace& face);
+  void paintText(const DrawOp& op, GlBatch& batch);
+  std::map<int, FaceTexture> textures_;  // font px -> its atlas
+  std::unique_ptr<GlBatch> batch_;  // its vertex buffer, kept from frame to frame
 };
 
 }  // namespace lockstep::render

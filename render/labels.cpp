@@ -89,7 +89,8 @@ void regionLabels(const core::Workspace& ws, const Layout& L,
     const FontFace& plain = font->face(plainPx);
     const int w = plain.width(name), h = plain.lineHeight;
     if (w > cell - 4 || h > cell * 0.4) continue;
-    const int x0 = static_cast<int>(std::lround(c.x() - w / 2.0));
+    // In the cell's top-left corner, clear of a body at the centre.
+    const int x0 = static_cast<int>(std::lround(c.x() - cell / 2 + std::max(3.0, cell * 0.06)));
     const PixelRect rect{x0, static_cast<int>(std::lround(top + 1)), x0 + w,
                          static_cast<int>(std::lround(top + 1)) + h};
     if (!isFree(rect, {&taken, &plainOut.rects})) continue;

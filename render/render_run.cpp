@@ -122,7 +122,8 @@ RenderReport renderRun(const core::Problem& problem, const Motion& timeline, con
   }
   Scene scene(problem, width, height, def.scene);
   const RunNotes notes(problem, timeline.events(), timeline.eventTimes());
-  Trails trails(problem.robots.size(), def.scene.trailSeconds, 0.2);
+  Trails trails(problem.robots.size(), def.scene.trailSeconds,
+                std::max(0.2, def.scene.trailSeconds / 25));
   Image frame;
   PngWriters pngs;
   // One more second of video at the end, so the last state can be seen.

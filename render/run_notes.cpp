@@ -31,7 +31,7 @@ void RunNotes::fill(SceneState& s, std::size_t r, std::size_t next, bool moving)
   const std::vector<std::size_t>& mine = ofRobot_[r];
   std::vector<Eigen::Vector2d>& path = s.robotPath[r];
   path.clear();
-  for (std::size_t i = next; i < mine.size() && path.size() < 400; ++i)
+  for (std::size_t i = next; i < mine.size() && path.size() < 120; ++i)
     if (events_[mine[i]].kind == core::ActionKind::Move)
       path.push_back(problem_->workspace.centre(events_[mine[i]].to));
   std::string& st = s.robotStatus[r];

@@ -183,6 +183,17 @@ DrawList Scene::bodies(const SceneState& s) const {
     }
     for (const Eigen::Vector2d& w : pts) {
       const Eigen::Vector2d p = px(w);
+      const std::size_t n = xy.size();
+      // A point in line with the two before it only lengthens the last segment.
+      if (n >= 4) {
+        const double ax = xy[n - 4], ay = xy[n - 3], bx = xy[n - 2], by = xy[n - 1];
+        if (std::abs((bx - ax) * (p.y() - by) - (by - ay) * (p.x() - bx)) < 1e-3 &&
+            (bx - ax) * (p.x() - bx) + (by - ay) * (p.y() - by) >= 0) {
+          xy[n - 2] = static_cast<float>(p.x());
+          xy[n - 1] = static_cast<float>(p.y());
+          continue;
+        }
+      }
       xy.push_back(static_cast<float>(p.x()));
       xy.push_back(static_cast<float>(p.y()));
     }
