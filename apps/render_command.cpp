@@ -163,12 +163,18 @@ render::SampledMotion sampledMotion(const core::Problem& problem,
 void printSummary(const RenderArgs& a, const render::RenderReport& rep,
                   const core::PlanResult& plan, const std::string& physicalFailure) {
   const render::RenderDef& def = a.def;
-  std::cout << "rendered " << rep.frames << " frames (" << rep.width << "x" << rep.height << ", "
-            << def.fps << " fps, " << rep.backend << ") in " << rep.seconds << " s";
-  if (def.frames && a.haveOut) std::cout << " to " << (def.outDir / "frames").string();
+  if (rep.frames > 0)
+    std::cout << "rendered " << rep.frames << " frames (" << rep.width << "x" << rep.height
+              << ", " << def.fps << " fps, " << rep.backend << ") in " << rep.seconds << " s";
+  else
+    std::cout << "rendered " << rep.figures << " figures (" << rep.width << "x" << rep.height
+              << ", " << rep.backend << ") in " << rep.seconds << " s";
+  if (def.frames) std::cout << " to " << (def.outDir / "frames").string();
   if (def.video) std::cout << "; video " << def.video->string();
-  if (def.figures)
+  if (def.figures && rep.frames > 0)
     std::cout << "; " << rep.figures << " figures in " << (def.outDir / "figures").string();
+  else if (def.figures)
+    std::cout << " to " << (def.outDir / "figures").string();
   std::cout << "\nplan: " << a.planner->name << ", team cost " << plan.cost
             << (plan.satisfied ? "" : ", NOT satisfied: " + plan.reason)
             << (physicalFailure.empty() ? "" : "; physical run stopped: " + physicalFailure)

@@ -129,7 +129,9 @@ RenderReport renderRun(const core::Problem& problem, const Motion& timeline, con
   // One more second of video at the end, so the last state can be seen.
   const double speed = def.speed > 0 ? def.speed : 1.0;
   const std::size_t count =
-      static_cast<std::size_t>(std::ceil((timeline.duration() / speed + 1.0) * def.fps)) + 1;
+      !frames && !video
+          ? 0  // only figures: no frame is needed
+          : static_cast<std::size_t>(std::ceil((timeline.duration() / speed + 1.0) * def.fps)) + 1;
   SceneState before;
   for (std::size_t i = 0; i < count; ++i) {
     SceneState s = timeline.at(static_cast<double>(i) * speed / def.fps);

@@ -85,7 +85,8 @@ std::string svgElements(const DrawList& list) {
         const FontFace& f = font->face(op.fontPx);
         out += "<text x=\"" + num(std::round(op.x0)) + "\" y=\"" +
                num(std::round(op.y0) + f.ascent) + "\" font-family=\"" + Font::family() +
-               "\" font-size=\"" + std::to_string(f.px) + "\"" + paint("fill", op.colour);
+               "\" font-size=\"" + std::to_string(f.px) + "\" xml:space=\"preserve\"" +
+               paint("fill", op.colour);
         if (op.halo.a > 0)
           out += paint("stroke", op.halo) + " stroke-width=\"" + std::to_string(2 * f.halo) +
                  "\" stroke-linejoin=\"round\" paint-order=\"stroke\"";

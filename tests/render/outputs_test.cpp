@@ -24,23 +24,10 @@ using probe::pixel;
 using probe::Rgb;
 using probe::scratch;
 
-constexpr const char* kScenario = R"yaml(
-map: {grid: "...#.\n....."}
-robots:
-  - {name: r1, start: p1, spec: "F in(o1, p3)"}
-  - {name: r2, start: p5, spec: "true"}
-objects:
-  - {name: o1, start: p2}
-)yaml";
+constexpr const char* kScenario = probe::kDelivery;
 
 std::vector<core::Event> run(const core::Problem& p) {
-  auto R = [&](const char* n) { return *p.workspace.findRegion(n); };
-  const core::RobotId r1 = core::RobotId::fromIndex(0);
-  const core::ObjectId o1 = core::ObjectId::fromIndex(0);
-  return {{r1, ActionKind::Move, R("p1"), R("p2"), {}},
-          {r1, ActionKind::Pick, R("p2"), R("p2"), o1},
-          {r1, ActionKind::Move, R("p2"), R("p3"), {}},
-          {r1, ActionKind::Drop, R("p3"), R("p3"), o1}};
+  return probe::deliveryRun(p);
 }
 
 // Standard output of a shell command.

@@ -26,23 +26,10 @@ using core::RegionId;
 using core::RobotId;
 
 // r1 at p1 takes o1 from p2 to p3; r2 stands in p5; p4 is a wall.
-constexpr const char* kScenario = R"yaml(
-map: {grid: "...#.\n....."}
-robots:
-  - {name: r1, start: p1, spec: "F in(o1, p3)"}
-  - {name: r2, start: p5, spec: "true"}
-objects:
-  - {name: o1, start: p2}
-)yaml";
+constexpr const char* kScenario = probe::kDelivery;
 
-std::vector<Event> run(const core::Problem& p) {
-  auto R = [&](const char* n) { return *p.workspace.findRegion(n); };
-  const RobotId r1 = RobotId::fromIndex(0);
-  const ObjectId o1 = ObjectId::fromIndex(0);
-  return {{r1, ActionKind::Move, R("p1"), R("p2"), {}},
-          {r1, ActionKind::Pick, R("p2"), R("p2"), o1},
-          {r1, ActionKind::Move, R("p2"), R("p3"), {}},
-          {r1, ActionKind::Drop, R("p3"), R("p3"), o1}};
+std::vector<core::Event> run(const core::Problem& p) {
+  return probe::deliveryRun(p);
 }
 
 using probe::draw;
