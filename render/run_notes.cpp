@@ -31,9 +31,11 @@ void RunNotes::fill(SceneState& s, std::size_t r, std::size_t next, bool moving)
   const std::vector<std::size_t>& mine = ofRobot_[r];
   std::vector<Eigen::Vector2d>& path = s.robotPath[r];
   path.clear();
-  for (std::size_t i = next; i < mine.size() && path.size() < 120; ++i)
-    if (events_[mine[i]].kind == core::ActionKind::Move)
-      path.push_back(problem_->workspace.centre(events_[mine[i]].to));
+  // The moves up to its next pick or drop: where it is heading now.
+  for (std::size_t i = next; i < mine.size() && path.size() < 120; ++i) {
+    if (events_[mine[i]].kind != core::ActionKind::Move) break;
+    path.push_back(problem_->workspace.centre(events_[mine[i]].to));
+  }
   std::string& st = s.robotStatus[r];
   const bool satisfied = r < s.robotSatisfied.size() && s.robotSatisfied[r];
   for (std::size_t o = 0; o < s.holder.size(); ++o)

@@ -11,7 +11,8 @@
 namespace lockstep::render {
 
 /// What the frames explain about a run beyond where things are: each robot's status and the
-/// cells it will still visit, read from the run's events and the times they take effect.
+/// cells it moves through until its next pick or drop, read from the run's events and the
+/// times they take effect.
 class RunNotes {
  public:
   /// `events` in effect order, `times` (seconds) when each takes effect; per robot the times

@@ -25,7 +25,7 @@ struct SceneState {
   /// Per robot, when set: what it is doing ("moving", "carrying o3", "helping r7", "waiting",
   /// "done"), for the legend.
   std::vector<std::string> robotStatus;
-  /// Per robot, when set: the cell centres it will still visit, in order (drawn thin).
+  /// Per robot, when set: the cell centres it will visit next, in order (drawn thin).
   std::vector<std::vector<Eigen::Vector2d>> robotPath;
   /// Per robot, when set: where it was lately, oldest first (the trail).
   std::vector<std::vector<Eigen::Vector2d>> robotTrail;
