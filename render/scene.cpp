@@ -217,7 +217,7 @@ void Scene::drawRobots(const SceneState& s, DrawList& out, std::vector<PixelRect
   const Font* font = Font::system();
   const int labelPx =
       std::clamp(static_cast<int>(std::max(rb * 0.6, cell * 0.15)), 9, layout_.fontPx + 2);
-  const bool names = def_.labels && font && cell >= 8;
+  const bool names = def_.labels && font && cell >= 6;
   std::vector<Eigen::Vector2d> at(s.robotAt.size());
   // Every body is an obstacle for every label.
   for (std::size_t r = 0; r < s.robotAt.size(); ++r) {
