@@ -77,6 +77,7 @@ class DrawList {
     op.halo = halo;
     ops_.push_back(std::move(op));
   }
+  void append1(const DrawOp& op) { ops_.push_back(op); }
   void append(const DrawList& other) { ops_.insert(ops_.end(), other.ops_.begin(), other.ops_.end()); }
   void clear() { ops_.clear(); }
   [[nodiscard]] const std::vector<DrawOp>& ops() const { return ops_; }

@@ -172,6 +172,12 @@ void Scene::buildBackground() {
 }
 
 DrawList Scene::bodies(const SceneState& s) const {
+  DrawList out = mapBodies(s);
+  if (def_.header) legendBodies(*problem_, layout_, s, out);
+  return out;
+}
+
+DrawList Scene::mapBodies(const SceneState& s) const {
   DrawList out;
   const double cell = problem_->workspace.cellSize() * layout_.scale;
   const double lw = std::clamp(cell / 14, 1.0, 2.5);
@@ -206,7 +212,6 @@ DrawList Scene::bodies(const SceneState& s) const {
   std::vector<PixelRect> taken;  // labels placed this frame, and the robots' bodies
   drawRobots(s, out, taken);
   drawObjects(s, out, taken);
-  if (def_.header) legendBodies(*problem_, layout_, s, out);
   return out;
 }
 
@@ -320,18 +325,72 @@ void Scene::drawBodies(const SceneState& state, std::vector<PixelRect>* covered)
   if (covered) coverOf(list, *covered);
 }
 
+namespace {
+
+bool sameOp(const DrawOp& a, const DrawOp& b) {
+  return a.kind == b.kind && a.x0 == b.x0 && a.y0 == b.y0 && a.x1 == b.x1 && a.y1 == b.y1 &&
+         a.colour.r == b.colour.r && a.colour.g == b.colour.g && a.colour.b == b.colour.b &&
+         a.colour.a == b.colour.a && a.fontPx == b.fontPx && a.text == b.text &&
+         a.points == b.points;
+}
+
+bool meetsAny(const PixelRect& r, const std::vector<PixelRect>& rects) {
+  for (const PixelRect& o : rects)
+    if (r.x0 < o.x1 && o.x0 < r.x1 && r.y0 < o.y1 && o.y0 < r.y1) return true;
+  return false;
+}
+
+}  // namespace
+
+// The map's bodies are put back and drawn anew every frame; the legend's only where they
+// changed (most frames change the time line at most).
 void Scene::drawFrame(GlContext& ctx, const SceneState& state) {
+  DrawList legend;
+  if (def_.header) legendBodies(*problem_, layout_, state, legend);
+  const DrawList map = mapBodies(state);
+  std::vector<PixelRect> mapNow;
+  coverOf(map, mapNow);
+  mapNow = mergeRects(mapNow, width_, height_);
+  std::vector<PixelRect> legendDirty;
+  const auto& ops = legend.ops();
+  const auto& before = legend_.ops();
+  const bool fresh = !haveBackground_ || ops.size() != before.size();
+  for (std::size_t i = 0; i < ops.size() && !fresh; ++i)
+    if (!sameOp(ops[i], before[i])) {
+      legendDirty.push_back(boundsOf(before[i]));
+      legendDirty.push_back(boundsOf(ops[i]));
+    }
+  if (fresh && haveBackground_) coverOf(legend_, legendDirty);
+  // What is put back: the map's last bodies and the legend's changes, grown until every legend
+  // shape that meets it lies inside it (a shape is never painted twice over itself).
+  std::vector<PixelRect> restore = covered_;
+  restore.insert(restore.end(), legendDirty.begin(), legendDirty.end());
+  std::vector<std::uint8_t> redo(ops.size(), fresh ? 1 : 0);
+  for (bool grew = true; grew && !fresh;) {
+    grew = false;
+    for (std::size_t i = 0; i < ops.size(); ++i)
+      if (!redo[i] && meetsAny(boundsOf(ops[i]), restore)) {
+        redo[i] = 1;
+        restore.push_back(boundsOf(ops[i]));
+        grew = true;
+      }
+  }
   if (!haveBackground_) {
     drawBackground();
     ctx.saveFrame();
     haveBackground_ = true;
   } else {
     glDisable(GL_BLEND);
-    ctx.restoreRects(covered_);
+    ctx.restoreRects(restore);
   }
-  std::vector<PixelRect> now;
-  drawBodies(state, &now);
-  covered_ = mergeRects(now, width_, height_);
+  DrawList again;
+  for (std::size_t i = 0; i < ops.size(); ++i)
+    if (redo[i]) again.append1(ops[i]);
+  GlPainter::begin(width_, height_);
+  painter_.paint(map);
+  painter_.paint(again);
+  covered_ = std::move(mapNow);
+  legend_ = std::move(legend);
 }
 
 }  // namespace lockstep::render

@@ -70,6 +70,7 @@ class Scene {
 
  private:
   void buildBackground();
+  [[nodiscard]] DrawList mapBodies(const SceneState& s) const;
   void drawRobots(const SceneState& s, DrawList& out, std::vector<PixelRect>& taken) const;
   void drawObjects(const SceneState& s, DrawList& out, std::vector<PixelRect>& taken) const;
   [[nodiscard]] Eigen::Vector2d px(const Eigen::Vector2d& world) const;
@@ -84,7 +85,8 @@ class Scene {
   PlainLabels plainLabels_;              // default region names, which robots' names may hide
   mutable GlPainter painter_;  // font textures of the current context
   bool haveBackground_ = false;
-  std::vector<PixelRect> covered_;  // by the bodies of the last frame drawn with drawFrame
+  std::vector<PixelRect> covered_;  // by the map's bodies of the last frame drawn with drawFrame
+  DrawList legend_;                 // the legend's bodies of that frame
 };
 
 }  // namespace lockstep::render
