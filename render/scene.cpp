@@ -220,8 +220,10 @@ void Scene::drawRobots(const SceneState& s, DrawList& out, std::vector<PixelRect
   const double rb = problem_->physics.robotRadius * layout_.scale;  // never more than the body
   const double rw = std::clamp(rb * 0.25, 1.0, 4.0);
   const Font* font = Font::system();
+  // Names as large as the legend's text where cells leave room, smaller on dense maps.
+  const double wanted = cell >= 20 ? layout_.fontPx * 0.85 : 0.0;
   const int labelPx =
-      std::clamp(static_cast<int>(std::max(rb * 0.6, cell * 0.15)), 9, layout_.fontPx + 2);
+      std::clamp(static_cast<int>(std::max({rb * 0.6, cell * 0.15, wanted})), 9, layout_.fontPx + 2);
   const bool names = def_.labels && font && cell >= 6;
   std::vector<Eigen::Vector2d> at(s.robotAt.size());
   // Every body is an obstacle for every label.
