@@ -92,6 +92,32 @@ TEST(Scene, RestoringOnlyWhatBodiesCoveredGivesTheSameFrames) {
   }
 }
 
+TEST(Scene, FrameByFrameDrawingIsTheSameOnOSMesaAndEgl) {
+  const auto p = testing::scenarioFromText(kScenario);
+  const Timeline timeline(p, run(p));
+  std::string why;
+  if (!createGlContext(8, 8, GlBackend::Egl, &why)) GTEST_SKIP() << "no EGL here: " << why;
+  auto frames = [&](GlBackend b) {
+    auto ctx = createGlContext(400, 240, b);
+    EXPECT_TRUE(ctx);
+    std::vector<std::vector<std::uint8_t>> out;
+    if (!ctx) return out;
+    Scene scene(p, 400, 240);
+    for (double t = 0.0; t < 4.0; t += 0.25) {
+      scene.drawFrame(*ctx, timeline.at(t));
+      Image img;
+      ctx->read(img);
+      out.push_back(img.rgb);
+    }
+    return out;
+  };
+  const auto osmesa = frames(GlBackend::OSMesa);
+  const auto egl = frames(GlBackend::Egl);
+  ASSERT_EQ(osmesa.size(), egl.size());
+  for (std::size_t k = 0; k < osmesa.size(); ++k)
+    EXPECT_EQ(osmesa[k], egl[k]) << "frame " << k << ": no tolerance, the same rasterizer";
+}
+
 TEST(Timeline, RobotsGlideAndPicksKeepTheirOrder) {
   const auto p = testing::scenarioFromText(kScenario);
   TimelineDef def;
