@@ -13,6 +13,7 @@
 #include "render/scene.hpp"
 #include "render/timeline.hpp"
 #include "render/video.hpp"
+#include "tests/render/render_probe.hpp"
 #include "tests/support/paths.hpp"
 
 namespace lockstep::render {
@@ -25,48 +26,16 @@ using core::RegionId;
 using core::RobotId;
 
 // r1 at p1 takes o1 from p2 to p3; r2 stands in p5; p4 is a wall.
-constexpr const char* kScenario = R"yaml(
-map: {grid: "...#.\n....."}
-robots:
-  - {name: r1, start: p1, spec: "F in(o1, p3)"}
-  - {name: r2, start: p5, spec: "true"}
-objects:
-  - {name: o1, start: p2}
-)yaml";
+constexpr const char* kScenario = probe::kDelivery;
 
-std::vector<Event> run(const core::Problem& p) {
-  auto R = [&](const char* n) { return *p.workspace.findRegion(n); };
-  const RobotId r1 = RobotId::fromIndex(0);
-  const ObjectId o1 = ObjectId::fromIndex(0);
-  return {{r1, ActionKind::Move, R("p1"), R("p2"), {}},
-          {r1, ActionKind::Pick, R("p2"), R("p2"), o1},
-          {r1, ActionKind::Move, R("p2"), R("p3"), {}},
-          {r1, ActionKind::Drop, R("p3"), R("p3"), o1}};
+std::vector<core::Event> run(const core::Problem& p) {
+  return probe::deliveryRun(p);
 }
 
-struct Rgb {
-  int r, g, b;
-};
-
-Rgb pixel(const Image& img, std::pair<int, int> at) {
-  const std::uint8_t* p =
-      img.rgb.data() + (static_cast<std::size_t>(at.second) * img.width + at.first) * 3;
-  return {p[0], p[1], p[2]};
-}
-
-Image draw(const core::Problem& p, const SceneState& s, int w, int h,
-           GlBackend b = GlBackend::Auto) {
-  std::string why;
-  auto ctx = createGlContext(w, h, b, &why);
-  EXPECT_TRUE(ctx) << why;
-  if (!ctx) return {};
-  const Scene scene(p, w, h);
-  scene.drawBackground();
-  scene.drawBodies(s);
-  Image img;
-  ctx->read(img);
-  return img;
-}
+using probe::draw;
+using probe::pixel;
+using probe::Rgb;
+using probe::scratch;
 
 std::pair<int, int> centreOf(const core::Problem& p, const Scene& scene, const char* region) {
   const Eigen::Vector2d c = p.workspace.centre(*p.workspace.findRegion(region));
@@ -104,8 +73,8 @@ TEST(Scene, TheSameStateDrawsTheSamePixelsOnEveryBackend) {
   if (!createGlContext(8, 8, GlBackend::Egl, &why))
     GTEST_SKIP() << "no EGL display here (" << why
                  << "); to run it, install Mesa's EGL (apt-get install libegl-mesa0)";
-  const Image egl = draw(p, timeline.at(1.3), 320, 200, GlBackend::Egl);
-  EXPECT_EQ(egl.rgb, a.rgb) << "both are Mesa's rasterizer";
+  const Image egl = draw(p, timeline.at(1.3), 320, 200, defaultSceneDef(), GlBackend::Egl);
+  EXPECT_EQ(egl.rgb, a.rgb) << "both are Mesa's rasterizer, anti-aliasing included: no tolerance";
 }
 
 TEST(Scene, RestoringOnlyWhatBodiesCoveredGivesTheSameFrames) {
@@ -123,6 +92,34 @@ TEST(Scene, RestoringOnlyWhatBodiesCoveredGivesTheSameFrames) {
     ctx->read(incremental);
     EXPECT_EQ(incremental.rgb, fresh[k].rgb) << "t = " << times[k];
   }
+}
+
+TEST(Scene, FrameByFrameDrawingIsTheSameOnOSMesaAndEgl) {
+  const auto p = testing::scenarioFromText(kScenario);
+  const Timeline timeline(p, run(p));
+  std::string why;
+  if (!createGlContext(8, 8, GlBackend::Egl, &why))
+    GTEST_SKIP() << "no EGL display here (" << why
+                 << "); to run it, install Mesa's EGL (apt-get install libegl-mesa0)";
+  auto frames = [&](GlBackend b) {
+    auto ctx = createGlContext(400, 240, b);
+    EXPECT_TRUE(ctx);
+    std::vector<std::vector<std::uint8_t>> out;
+    if (!ctx) return out;
+    Scene scene(p, 400, 240);
+    for (double t = 0.0; t < 4.0; t += 0.25) {
+      scene.drawFrame(*ctx, timeline.at(t));
+      Image img;
+      ctx->read(img);
+      out.push_back(img.rgb);
+    }
+    return out;
+  };
+  const auto osmesa = frames(GlBackend::OSMesa);
+  const auto egl = frames(GlBackend::Egl);
+  ASSERT_EQ(osmesa.size(), egl.size());
+  for (std::size_t k = 0; k < osmesa.size(); ++k)
+    EXPECT_EQ(osmesa[k], egl[k]) << "frame " << k << ": no tolerance, the same rasterizer";
 }
 
 TEST(Timeline, RobotsGlideAndPicksKeepTheirOrder) {
@@ -164,14 +161,6 @@ TEST(SampledMotion, InterpolatesRecordedPosesAndFollowsTheEventsTimes) {
   EXPECT_EQ(m.at(3.4).robotSatisfied[0], 0);
   EXPECT_EQ(m.at(3.5).robotSatisfied[0], 1) << "r1's delivery takes effect at 3.5 s";
   EXPECT_DOUBLE_EQ(m.duration(), 3.5);
-}
-
-// A fresh folder of this test process (runs of the suite may overlap).
-std::filesystem::path scratch(const char* name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   (std::string(name) + "-" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  return dir;
 }
 
 TEST(RenderRun, OddSizesAndFiguresWork) {
