@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -84,7 +85,11 @@ CheckReport checkScenario(const core::Problem& p, const CheckOptions& o) {
   ReferenceResult ref;
   if (!disturbed && o.reference) {
     stage(kReferenceStage);
-    ref = referenceOptimum(p, ReferenceOptions{o.referenceStates});
+    // The oracle gets half of the scenario's time; the planners keep the rest.
+    ReferenceOptions ro{o.referenceStates};
+    ro.deadline = std::chrono::steady_clock::now() +
+                  std::chrono::milliseconds(500 * static_cast<long long>(o.secondsPerScenario));
+    ref = referenceOptimum(p, ro);
     if (ref.status == ReferenceStatus::Inconsistent)
       add({"reference search: its own run fails the replay: " + ref.detail});
     rep.referenceDecided =

@@ -348,7 +348,8 @@ class Reference {
         dead = dead || next[2 * n_ + m_ + i] == Formulas::kFalse;
       }
       if (done) return finish(idx, res);
-      if (records_.size() > o_.maxStates) {
+      if (records_.size() > o_.maxStates ||
+          ((++polls_ & 1023) == 0 && std::chrono::steady_clock::now() >= o_.deadline)) {
         res.status = ReferenceStatus::TooLarge;
         res.states = records_.size();
         return res;
@@ -423,6 +424,7 @@ class Reference {
   Formulas fs_;
   std::vector<RobotSpec> specs_;
   std::vector<Record> records_;
+  std::uint64_t polls_ = 0;  // expansions, to look at the clock every 1024 of them
   std::unordered_map<Key, int, KeyHash> index_;
   std::function<void(Key, double, int, Step)> reach_;
 };

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <chrono>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -13,7 +14,7 @@ namespace lockstep::testing {
 enum class ReferenceStatus {
   Optimal,       ///< `cost` is the optimal team cost, `events` a run that reaches it
   Infeasible,    ///< every reachable team state was explored: no run satisfies every spec
-  TooLarge,      ///< stopped at ReferenceOptions::maxStates
+  TooLarge,      ///< stopped at ReferenceOptions::maxStates or its deadline
   Unsupported,   ///< disturbances or robots that join later (the reference plans none of them)
   Inconsistent,  ///< the witness failed the independent replay (a bug of the reference itself)
 };
@@ -21,6 +22,9 @@ enum class ReferenceStatus {
 /// Bounds of the reference search.
 struct ReferenceOptions {
   std::size_t maxStates = 200'000;  ///< distinct team states stored before giving up
+  /// Gives up (TooLarge) at this time: the oracle of a time-boxed campaign must leave the
+  /// planners their share of the budget.
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
 };
 
 /// Result of referenceOptimum.
