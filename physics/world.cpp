@@ -70,7 +70,7 @@ World::World(const core::Problem& problem, const WorldDef& def) : impl_(std::mak
   w.walls = w.world.CreateBody(&gd);
   // Continuous collision only matters when a robot moves a fair part of its radius in a step;
   // at warehouse speeds it never does, and it costs a time-of-impact pass every step.
-  w.world.SetContinuousPhysics(problem.physics.maxSpeed * def.timeStepSeconds >
+  w.world.SetContinuousPhysics(problem.physics.maxSpeed * problem.physics.timeStepSeconds >
                                0.25 * problem.physics.robotRadius);
   // Walls: each row's runs of blocked cells become one box; the bounds are four thin boxes.
   const double s = ws.cellSize();
@@ -104,11 +104,13 @@ World::World(const core::Problem& problem, const WorldDef& def) : impl_(std::mak
   box(bounds.minX - t, bounds.minY, bounds.minX, bounds.maxY);
   box(bounds.maxX, bounds.minY, bounds.maxX + t, bounds.maxY);
   for (const auto& r : problem.robots)
-    w.robots.push_back(w.disc(ws.centre(r.start), problem.physics.robotRadius, def.robotMassKg,
-                              kRobot, kWall | kRobot, def.robotRollingResistance));
+    w.robots.push_back(w.disc(ws.centre(r.start), problem.physics.robotRadius,
+                              problem.physics.robotMassKg, kRobot, kWall | kRobot,
+                              problem.physics.robotFriction));
   for (const auto& o : problem.objects)
-    w.objects.push_back(w.disc(ws.centre(o.start), problem.physics.objectRadius, def.objectMassKg,
-                               kObject, kWall, def.objectFriction));
+    w.objects.push_back(w.disc(ws.centre(o.start), problem.physics.objectRadius,
+                               problem.physics.objectMassKg, kObject, kWall,
+                               problem.physics.objectFriction));
   w.welds.assign(problem.robots.size(), nullptr);
   w.carried.assign(problem.robots.size(), -1);
   w.failed.assign(problem.robots.size(), 0);
@@ -119,17 +121,17 @@ World::World(const core::Problem& problem, const WorldDef& def) : impl_(std::mak
 World::~World() = default;
 
 void World::step() {
-  impl_->world.Step(static_cast<float>(impl_->def.timeStepSeconds), impl_->def.velocityIterations,
-                    impl_->def.positionIterations);
+  impl_->world.Step(static_cast<float>(impl_->problem->physics.timeStepSeconds),
+                    impl_->def.velocityIterations, impl_->def.positionIterations);
   ++impl_->steps;
 }
 
 double World::time() const {
-  return static_cast<double>(impl_->steps) * impl_->def.timeStepSeconds;
+  return static_cast<double>(impl_->steps) * impl_->problem->physics.timeStepSeconds;
 }
 
 double World::timeStep() const {
-  return impl_->def.timeStepSeconds;
+  return impl_->problem->physics.timeStepSeconds;
 }
 
 Vec World::robotPosition(core::RobotId r) const {
@@ -161,10 +163,10 @@ void World::drive(core::RobotId r, const Vec& v) {
   const double speed = std::hypot(vel.x(), vel.y());
   if (speed > ph.maxSpeed) vel *= ph.maxSpeed / speed;
   const double m = robotMass(r);
-  const double dt = w.def.timeStepSeconds;
+  const double dt = ph.timeStepSeconds;
   Vec force = m * (vel - toVec(b->GetLinearVelocity())) / dt;
   // The floor's rolling resistance is compensated on top of the acceleration limit.
-  const double limit = m * (ph.maxAccel + w.def.robotRollingResistance * 9.81);
+  const double limit = m * (ph.maxAccel + ph.robotFriction * 9.81);
   const double f = std::hypot(force.x(), force.y());
   if (f > limit) force *= limit / f;
   // A robot at rest asked to stay at rest is left alone, so that Box2D can put it to sleep
@@ -204,7 +206,7 @@ void World::release(core::RobotId r) {
   for (b2JointEdge* je = ob->GetJointList(); je; je = je->next)
     if (je->joint->GetType() == e_frictionJoint)
       static_cast<b2FrictionJoint*>(je->joint)->SetMaxForce(
-          static_cast<float>(w.def.objectFriction * ob->GetMass() * 9.81));
+          static_cast<float>(w.problem->physics.objectFriction * ob->GetMass() * 9.81));
 }
 
 void World::setActive(core::RobotId r, bool active) {

@@ -8,18 +8,15 @@
 namespace lockstep::physics {
 
 /// How the Box2D world is built and stepped. Units in the names.
+/// The time step, masses and floor friction are the scenario's (core::PhysicsParams, the
+/// `physics:` block); these are the solver's settings.
 struct WorldDef {
-  double timeStepSeconds = 1.0 / 60.0;
   int velocityIterations = 8;
   int positionIterations = 3;
-  double robotMassKg = 10.0;
-  double objectMassKg = 2.0;
-  double robotRollingResistance = 0.05;  ///< friction coefficient of robots on the floor
-  double objectFriction = 0.6;           ///< friction coefficient of objects on the floor
-  double lockedWheelFriction = 0.8;      ///< friction coefficient of a robot whose drive failed
+  double lockedWheelFriction = 0.8;  ///< friction coefficient of a robot whose drive failed
 };
 
-/// Default world: 1/60 s steps, 8 velocity and 3 position iterations.
+/// Default world: 8 velocity and 3 position iterations.
 inline WorldDef defaultWorldDef() {
   return {};
 }

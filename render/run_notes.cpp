@@ -6,8 +6,15 @@ namespace lockstep::render {
 
 RunNotes::RunNotes(const core::Problem& problem, const std::vector<core::Event>& events,
                    const std::vector<double>& times)
-    : problem_(&problem), events_(events) {
+    : problem_(&problem), events_(events), times_(times) {
   const std::size_t nr = problem.robots.size();
+  constexpr std::size_t kNever = static_cast<std::size_t>(-1);
+  stalledFrom_.assign(nr, kNever);
+  leftFrom_.assign(nr, kNever);
+  for (const core::Disturbance& d : problem.disturbances) {
+    if (d.kind == core::Disturbance::Kind::Stall) stalledFrom_[d.robot.index()] = d.after;
+    if (d.kind == core::Disturbance::Kind::Leave) leftFrom_[d.robot.index()] = d.after;
+  }
   ofRobot_.assign(nr, {});
   timesOf_.assign(nr, {});
   for (std::size_t k = 0; k < events.size(); ++k) {
@@ -27,16 +34,22 @@ RunNotes::RunNotes(const core::Problem& problem, const std::vector<core::Event>&
 }
 
 // `next`: position in ofRobot_[r] of the robot's next event.
-void RunNotes::fill(SceneState& s, std::size_t r, std::size_t next, bool moving) const {
+void RunNotes::fill(SceneState& s, std::size_t r, std::size_t next, bool moving,
+                    std::size_t done) const {
   const std::vector<std::size_t>& mine = ofRobot_[r];
   std::vector<Eigen::Vector2d>& path = s.robotPath[r];
   path.clear();
+  std::string& st = s.robotStatus[r];
+  // Out of the team: a stalled robot's body stays where its drive failed.
+  if (done >= stalledFrom_[r] || done >= leftFrom_[r]) {
+    st = done >= stalledFrom_[r] ? "stalled" : "left";
+    return;
+  }
   // The moves up to its next pick or drop: where it is heading now.
   for (std::size_t i = next; i < mine.size() && path.size() < 120; ++i) {
     if (events_[mine[i]].kind != core::ActionKind::Move) break;
     path.push_back(problem_->workspace.centre(events_[mine[i]].to));
   }
-  std::string& st = s.robotStatus[r];
   const bool satisfied = r < s.robotSatisfied.size() && s.robotSatisfied[r];
   for (std::size_t o = 0; o < s.holder.size(); ++o)
     if (s.holder[o] == static_cast<int>(r)) {
@@ -65,13 +78,16 @@ void RunNotes::annotate(SceneState& s, const SceneState* before) const {
   const std::size_t nr = ofRobot_.size();
   s.robotStatus.assign(nr, {});
   s.robotPath.assign(nr, {});
+  const auto done = static_cast<std::size_t>(
+      std::upper_bound(times_.begin(), times_.end(), s.time) - times_.begin());
   for (std::size_t r = 0; r < nr; ++r) {
     const auto& t = timesOf_[r];
-    const auto next = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), s.time) - t.begin());
+    const auto next =
+        static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), s.time) - t.begin());
     bool moving = next < t.size() && events_[ofRobot_[r][next]].kind == core::ActionKind::Move;
     if (moving && before && r < before->robotAt.size())
       moving = (s.robotAt[r] - before->robotAt[r]).norm() > 1e-4;
-    fill(s, r, next, moving);
+    fill(s, r, next, moving, done);
   }
 }
 
@@ -81,8 +97,9 @@ void RunNotes::annotateAfter(SceneState& s, std::size_t k) const {
   s.robotPath.assign(nr, {});
   for (std::size_t r = 0; r < nr; ++r) {
     const auto& mine = ofRobot_[r];
-    const auto next = static_cast<std::size_t>(std::lower_bound(mine.begin(), mine.end(), k) - mine.begin());
-    fill(s, r, next, next < mine.size() && events_[mine[next]].kind == core::ActionKind::Move);
+    const auto next =
+        static_cast<std::size_t>(std::lower_bound(mine.begin(), mine.end(), k) - mine.begin());
+    fill(s, r, next, next < mine.size() && events_[mine[next]].kind == core::ActionKind::Move, k);
   }
 }
 

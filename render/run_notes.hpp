@@ -27,13 +27,17 @@ class RunNotes {
   void annotateAfter(SceneState& s, std::size_t k) const;
 
  private:
-  void fill(SceneState& s, std::size_t r, std::size_t next, bool moving) const;
+  // `done`: events of the run taken effect so far (disturbances due by then apply).
+  void fill(SceneState& s, std::size_t r, std::size_t next, bool moving, std::size_t done) const;
 
   const core::Problem* problem_;
   std::vector<core::Event> events_;
   std::vector<std::vector<std::size_t>> ofRobot_;  // per robot: its events, in order
   std::vector<std::vector<double>> timesOf_;       // per robot: their times
   std::vector<std::vector<std::size_t>> owners_;   // per object: robots whose spec names it
+  std::vector<double> times_;                      // of every event, in effect order
+  // Per robot: the event count from which it stalled (its drive failed) or left, if it did.
+  std::vector<std::size_t> stalledFrom_, leftFrom_;
 };
 
 /// Where each robot was over the last `seconds`, one point per `step` seconds, for the trails

@@ -21,10 +21,15 @@ struct Costs {
 
 /// Physical parameters from the scenario (used by physics/ and render/).
 struct PhysicsParams {
-  double robotRadius = 0.2;    ///< metres
-  double objectRadius = 0.12;  ///< metres
-  double maxSpeed = 1.0;       ///< m/s
-  double maxAccel = 2.0;       ///< m/s^2
+  double robotRadius = 0.2;             ///< metres
+  double objectRadius = 0.12;           ///< metres
+  double maxSpeed = 1.0;                ///< m/s
+  double maxAccel = 2.0;                ///< m/s^2
+  double robotMassKg = 10.0;            ///< kg, a robot's body without its load
+  double objectMassKg = 2.0;            ///< kg
+  double robotFriction = 0.05;          ///< rolling resistance of robots on the floor (coefficient)
+  double objectFriction = 0.6;          ///< friction coefficient of objects on the floor
+  double timeStepSeconds = 1.0 / 60.0;  ///< s, the fixed step of the physics engine
 };
 
 /// Room (a fraction of the cell size) the physics layer keeps between a robot's disc and the

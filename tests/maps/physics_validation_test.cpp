@@ -195,5 +195,30 @@ TEST(PhysicsValidation, EveryLibraryScenarioAndTestVectorStillLoads) {
   }
 }
 
+TEST(PhysicsValidation, MassesFrictionAndTheTimeStepAreScenarioKeysWithRanges) {
+  const core::PhysicsParams ph = physicsOf(scenario(
+      "  robot_mass: 25\n  object_mass: 0.5\n  robot_friction: 0.1\n  object_friction: 0\n"
+      "  time_step: 0.01\n"));
+  EXPECT_EQ(ph.robotMassKg, 25.0);
+  EXPECT_EQ(ph.objectMassKg, 0.5);
+  EXPECT_EQ(ph.robotFriction, 0.1);
+  EXPECT_EQ(ph.objectFriction, 0.0);
+  EXPECT_EQ(ph.timeStepSeconds, 0.01);
+  const core::PhysicsParams defaults = physicsOf(scenario(""));
+  EXPECT_EQ(defaults.robotMassKg, 10.0);
+  EXPECT_DOUBLE_EQ(defaults.timeStepSeconds, 1.0 / 60.0);
+  EXPECT_EQ(errorOf(scenario("  robot_mass: 0\n")),
+            "s.yaml:4:15: error: robot_mass 0 kg is below the lower limit: at least 0.1 kg "
+            "(allowed 0.1 to 2000 kg)");
+  EXPECT_EQ(errorOf(scenario("  object_friction: 3\n")),
+            "s.yaml:4:20: error: object_friction 3 is above the upper limit: at most 2 "
+            "(allowed 0 to 2)");
+  EXPECT_EQ(errorOf(scenario("  time_step: 0.5\n")),
+            "s.yaml:4:14: error: time_step 0.5 s is above the upper limit: at most 0.05 s "
+            "(allowed 0.001 to 0.05 s)");
+  EXPECT_EQ(errorOf(scenario("  time_step: .nan\n")),
+            "s.yaml:4:14: error: time_step .nan is not a finite number: allowed 0.001 to 0.05 s");
+}
+
 }  // namespace
 }  // namespace lockstep::maps

@@ -99,7 +99,8 @@ TEST(ScenarioLoader, RejectsUnknownKeysAtTheKey) {
   EXPECT_EQ(
       errorOf("map: {grid: '..'}\nrobots: [{name: r1, start: p1}]\nphysics: {gravity: 9.8}\n"),
       "s.yaml:3:11: error: unknown key 'gravity' in physics (expected robot_radius, object_radius, "
-      "max_speed, max_accel)");
+      "max_speed, max_accel, robot_mass, object_mass, robot_friction, object_friction, "
+      "time_step)");
 }
 
 TEST(ScenarioLoader, RejectsDuplicateKeys) {

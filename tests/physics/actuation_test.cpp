@@ -70,14 +70,32 @@ TEST(Actuation, TheTimeLimitGrowsWithTheEventsUnlessMaxTimeIsSet) {
 TEST(Actuation, StepsAreSampledEverySampleSeconds) {
   const core::Problem p = exampleOne();
   SimulationDef def;
-  def.sampleSeconds = 3 * def.world.timeStepSeconds;
+  def.sampleSeconds = 3 * p.physics.timeStepSeconds;
   Actuator act(p, def);
   const std::vector<std::uint8_t> present(p.robots.size(), 1);
   for (int i = 0; i < 10; ++i) act.step(present);
   const SimulationResult r = act.result(present);
   ASSERT_EQ(r.samples.size(), 4u) << "after steps 3, 6 and 9, and the last one";
-  EXPECT_DOUBLE_EQ(r.samples[0].t, 3 * def.world.timeStepSeconds);
-  EXPECT_DOUBLE_EQ(r.simulatedSeconds, 10 * def.world.timeStepSeconds);
+  EXPECT_DOUBLE_EQ(r.samples[0].t, 3 * p.physics.timeStepSeconds);
+  EXPECT_DOUBLE_EQ(r.simulatedSeconds, 10 * p.physics.timeStepSeconds);
+}
+
+TEST(Actuation, TheScenarioSetsTheTimeStepAndTheMasses) {
+  const core::Problem p = testing::scenarioFromText(R"yaml(
+map: {grid: "...\n"}
+robots: [{name: r1, start: p1, spec: "F at(p3)"}]
+objects: [{name: o1, start: p1}]
+physics: {time_step: 0.01, robot_mass: 30, object_mass: 5}
+)yaml");
+  Actuator act(p, SimulationDef{});
+  EXPECT_EQ(act.world().timeStep(), 0.01);
+  const std::vector<std::uint8_t> present(1, 1);
+  for (int i = 0; i < 7; ++i) act.step(present);
+  EXPECT_DOUBLE_EQ(act.world().time(), 0.07);
+  const core::RobotId r1 = core::RobotId::fromIndex(0);
+  EXPECT_NEAR(act.world().robotMass(r1), 30.0, 1e-3);
+  act.pick(r1, core::ObjectId::fromIndex(0));
+  EXPECT_NEAR(act.world().robotMass(r1), 35.0, 1e-3);
 }
 
 }  // namespace

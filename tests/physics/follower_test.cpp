@@ -63,7 +63,7 @@ TEST(Physics, ACarriedObjectsMassCounts) {
   const core::RobotId r1 = core::RobotId::fromIndex(0);
   const double before = w.robotMass(r1);
   w.attach(r1, core::ObjectId::fromIndex(0));
-  EXPECT_NEAR(w.robotMass(r1) - before, defaultWorldDef().objectMassKg, 1e-3);
+  EXPECT_NEAR(w.robotMass(r1) - before, p.physics.objectMassKg, 1e-3);
   w.release(r1);
   EXPECT_NEAR(w.robotMass(r1), before, 1e-6);
 }
