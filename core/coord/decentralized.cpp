@@ -12,12 +12,18 @@
 namespace lockstep::core::coord {
 namespace {
 
+// The problem everyone plans on: the live copy when there is one. Both operands are const
+// lvalues, so the reference is to one of them, never to a temporary copy.
+const Problem& planned(const std::optional<Problem>& live, const Problem& p) {
+  return live ? *live : p;
+}
+
 class Executor {
  public:
   Executor(const Problem& p, const DecentralizedOptions& opt, ActionWorld* world)
       : original_(p),
         live_(world && !p.faults.empty() ? std::optional<Problem>(p) : std::nullopt),
-        p_(live_ ? *live_ : p),
+        p_(planned(live_, p)),
         opt_(opt),
         dist_(p_.workspace),
         physical_(world),
