@@ -51,11 +51,11 @@ TEST(Check, TheLibraryScenariosPassAndTheJunitFileSaysSo) {
   EXPECT_NE(r.out.find("SKIP " + libraryFile("corridor.yaml").string() + ": no expect: block\n"),
             std::string::npos)
       << r.out;
-  EXPECT_NE(r.out.find("check: 5 passed, 0 failed, 0 bad input, 2 skipped (no expect: block)\n"),
+  EXPECT_NE(r.out.find("check: 6 passed, 0 failed, 0 bad input, 2 skipped (no expect: block)\n"),
             std::string::npos)
       << r.out;
   const std::string x = readText(xml);
-  EXPECT_NE(x.find("<testsuites tests=\"7\" failures=\"0\" errors=\"0\" skipped=\"2\">"),
+  EXPECT_NE(x.find("<testsuites tests=\"8\" failures=\"0\" errors=\"0\" skipped=\"2\">"),
             std::string::npos)
       << x;
   EXPECT_EQ(x.find("<failure"), std::string::npos) << x;
