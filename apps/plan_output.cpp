@@ -91,14 +91,14 @@ std::string planJson(const core::Problem& p, const core::PlanResult& r,
     w.key("noticed").beginArray();
     for (const core::Disturbance& d : r.noticed) {
       w.beginObject();
-      if (d.kind == core::Disturbance::Kind::Stall) {
-        w.key("kind").value("stall");
+      if (d.kind == core::Disturbance::Kind::Stall || d.kind == core::Disturbance::Kind::Leave) {
+        w.key("kind").value(d.kind == core::Disturbance::Kind::Stall ? "stall" : "left");
         w.key("robot").value(p.robot(d.robot).name);
       } else {
         w.key("kind").value("displaced");
         w.key("object").value(p.object(d.object).name);
       }
-      w.key("region").value(p.workspace.regionName(d.to));
+      if (d.to.valid()) w.key("region").value(p.workspace.regionName(d.to));
       w.key("after").value(d.after);
       w.endObject();
     }

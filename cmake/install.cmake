@@ -22,8 +22,15 @@ foreach(module core maps physics render)
 endforeach()
 
 # The scenario library (the thesis examples and their maps, with their expect: blocks and records).
+# The tree keeps the source layout (maps/library next to data/), so that the library's
+# relative map paths (../../data/movingai/...) resolve in the installed tree too.
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/maps/library/"
-        DESTINATION "${CMAKE_INSTALL_DATADIR}/lockstep/library")
+        DESTINATION "${CMAKE_INSTALL_DATADIR}/lockstep/maps/library")
+# The public benchmark map the library uses (its source and licence: data/README.md).
+install(FILES "${PROJECT_SOURCE_DIR}/data/movingai/warehouse-10-20-10-2-1.map"
+        DESTINATION "${CMAKE_INSTALL_DATADIR}/lockstep/data/movingai")
+install(FILES "${PROJECT_SOURCE_DIR}/data/README.md"
+        DESTINATION "${CMAKE_INSTALL_DATADIR}/lockstep/data")
 
 install(EXPORT lockstepTargets NAMESPACE lockstep:: DESTINATION "${LOCKSTEP_CMAKE_DIR}")
 configure_package_config_file("${CMAKE_CURRENT_LIST_DIR}/lockstepConfig.cmake.in"

@@ -47,6 +47,7 @@ class Executor {
     PlanResult res;
     res.planner = "decentralized";
     std::string reason = execute();
+    if (!failures_.empty()) reason = reason.empty() ? failures_ : failures_ + "; " + reason;
     res.events = events_;
     res.noticed = noticed_;
     res.blocked = blocked_;
@@ -282,7 +283,7 @@ class Executor {
       if (std::chrono::steady_clock::now() >= opt_.search.deadline)
         return "the time limit was reached after " + std::to_string(events_.size()) +
                " events (--time-limit)";
-      if (auto why = failure()) return *why;
+      if (retireFailed()) reorder();
       const bool moving = physical_ && physical_->busy();
       if (allDone() && !moving && nextDisturbance_ >= p_.disturbances.size()) return {};
       bool acted = false;
@@ -346,13 +347,27 @@ class Executor {
     return "the run stopped after " + std::to_string(maxRounds) + " rounds";
   }
 
-  std::optional<std::string> failure() const {
-    std::string why;
-    for (const auto& a : agents_)
-      if (a && a->status() == RobotAgent::Status::Failed)
-        why += (why.empty() ? "" : "; ") + a->failure();
-    if (why.empty()) return std::nullopt;
-    return why;
+  // A robot whose spec can no longer hold leaves the team (it puts down what it carries, as a
+  // robot that leaves does) so that the others finish theirs; the run ends unsatisfied with
+  // its reason. True when one left.
+  bool retireFailed() {
+    bool any = false;
+    for (std::size_t r = 0; r < agents_.size(); ++r) {
+      RobotAgent* a = agents_[r].get();
+      if (!a || a->status() != RobotAgent::Status::Failed) continue;
+      failures_ += (failures_.empty() ? "" : "; ") + a->failure();
+      Disturbance d;
+      d.kind = Disturbance::Kind::Leave;
+      d.robot = RobotId::fromIndex(r);
+      d.to = world_.robotAt[r];  // where it was when it left
+      d.after = events_.size();
+      noticed_.push_back(d);
+      applyDisturbance(world_, d);
+      if (physical_) physical_->disturbed(d, world_);
+      leave(d.robot);
+      any = true;
+    }
+    return any;
   }
 
   const Problem& original_;
@@ -373,6 +388,7 @@ class Executor {
   std::size_t retiredExpanded_ = 0;
   std::vector<Disturbance> noticed_;  // what the world noticed, with event counts
   std::vector<RegionId> blocked_;
+  std::string failures_;  // why robots whose specs could no longer hold left
   std::vector<std::string> planOrder_;  // per robot, once some plan was not searched
 
   void notePlanOrder(std::size_t robot, plan::RobotPlan::Order order) {

@@ -18,9 +18,10 @@ struct PlanResult {
   std::vector<bool> robotSatisfied;  ///< per robot
   std::vector<bool> robotPresent;    ///< per robot: still in the team at the end
   std::string reason;                ///< when !satisfied: names robots/objects and why
-  /// Changes the executor noticed in a physical world during the run (a stalled robot, a
-  /// load that slipped off), each with the event count it took effect at; a replay of
-  /// `events` needs them: see withNoticed().
+  /// Changes during the run that the scenario did not list, each with the event count it took
+  /// effect at: what the executor noticed in a physical world (a stalled robot, a load that
+  /// slipped off) and robots that left because their specs could no longer hold (Leave). A
+  /// replay of `events` needs them: see withNoticed().
   std::vector<Disturbance> noticed;
   std::vector<RegionId> blocked;   ///< regions closed by stalled robots, in the order closed
   /// Per robot (may be empty): why its spec cannot hold, for a robot left out of the team.

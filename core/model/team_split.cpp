@@ -181,7 +181,7 @@ PlanResult widenResult(const Problem& whole, const TeamSplit& split, PlanResult 
   PlanResult w = std::move(result);
   for (Event& e : w.events) e.robot = split.keptIds[e.robot.index()];
   for (Disturbance& d : w.noticed)
-    if (d.kind == Disturbance::Kind::Stall) d.robot = split.keptIds[d.robot.index()];
+    if (d.kind != Disturbance::Kind::Displace) d.robot = split.keptIds[d.robot.index()];
   auto spread = [&](const auto& values, auto fill) {
     std::vector<std::decay_t<decltype(fill)>> out(n, fill);
     for (std::size_t k = 0; k < values.size() && k < split.keptIds.size(); ++k)

@@ -18,7 +18,7 @@ for f in bin/lockstep include/lockstep/core/model/problem.hpp include/lockstep/m
 done
 
 cmake -S "$src/examples/embed" -B "$work/build" -DCMAKE_PREFIX_PATH="$prefix" \
-  -DEMBED_SCENARIOS="$prefix/share/lockstep/library" -DCMAKE_BUILD_TYPE=Release ${CMAKE_GENERATOR:+-G "$CMAKE_GENERATOR"} >/dev/null
+  -DEMBED_SCENARIOS="$prefix/share/lockstep/maps/library" -DCMAKE_BUILD_TYPE=Release ${CMAKE_GENERATOR:+-G "$CMAKE_GENERATOR"} >/dev/null
 cmake --build "$work/build" >/dev/null
 out=$("$work/build/embed" "$scenario")
 echo "find_package(lockstep): $out"
@@ -37,9 +37,10 @@ echo "pkg-config lockstep: $out"
 (cd "$work/build" && ctest --output-on-failure) >"$work/ctest.log" 2>&1 ||
   { cat "$work/ctest.log"; exit 1; }
 grep -q "scenario/example-2.yaml .* Passed" "$work/ctest.log" || { cat "$work/ctest.log"; exit 1; }
-grep -q "100% tests passed, 0 tests failed out of 4" "$work/ctest.log" ||
+expected=$(grep -l '^expect:' "$src"/maps/library/*.yaml | wc -l)
+grep -q "100% tests passed, 0 tests failed out of $expected\$" "$work/ctest.log" ||
   { cat "$work/ctest.log"; exit 1; }
-echo "lockstep_add_scenario_tests: 4 library scenarios passed"
+echo "lockstep_add_scenario_tests: $expected library scenarios passed"
 
 # The Debian package: the command, the libraries, the headers, the CMake and pkg-config files,
 # and the -dev packages it depends on.
