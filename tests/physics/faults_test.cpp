@@ -106,6 +106,28 @@ TEST(PhysicalFaults, RobotWhoseWayIsClosedGoesAround) {
   EXPECT_GE(r.plan.robotCost[r1], 4.0 + 8.0);
 }
 
+TEST(PhysicalFaults, ASpecThatNeedsAClosedCellFailsAndTheOthersFinish) {
+  // tote_1 lies in shelf_1, where r3 stalls: r4's delivery can no longer be made. r4 leaves
+  // the team with the reason; r1 and r2 finish theirs.
+  const core::Problem p = testing::scenarioFromText(std::string(kWarehouse) + R"yaml(
+robots:
+  - {name: r1, start: p5, spec: "F at(p37)"}
+  - {name: r2, start: dock_b, spec: "F in(tote_2, pack)"}
+  - {name: r3, start: p4, spec: "F at(p70)"}
+  - {name: r4, start: p43, spec: "F in(tote_1, pack)"}
+disturbances:
+  - {time: 1.5, stall: r3}
+)yaml");
+  const ClosedLoopResult r = runClosedLoop(p, core::coord::defaultDecentralizedOptions());
+  EXPECT_FALSE(r.plan.satisfied);
+  EXPECT_NE(r.plan.reason.find("r4"), std::string::npos) << r.plan.reason;
+  EXPECT_TRUE(r.plan.robotSatisfied[robotIndex(p, "r1")]) << r.plan.reason;
+  EXPECT_TRUE(r.plan.robotSatisfied[robotIndex(p, "r2")]) << r.plan.reason;
+  EXPECT_FALSE(r.plan.robotSatisfied[robotIndex(p, "r4")]);
+  const core::RunReport rep = core::replay(core::withNoticed(p, r.plan.noticed), r.plan.events);
+  EXPECT_TRUE(rep.legal) << rep.error;
+}
+
 TEST(PhysicalFaults, SlippedLoadIsNoticedAndPickedUpAgain) {
   const auto r = closedLoop(R"yaml(
 robots:
