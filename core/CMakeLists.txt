@@ -4,6 +4,7 @@ add_library(lockstep_core
   ltl/formula.cpp
   ltl/translate.cpp
   ltl/dfa.cpp
+  ltl/buchi.cpp
   model/workspace.cpp
   model/problem.cpp
   model/run.cpp

@@ -110,7 +110,7 @@ std::string identifier(const YamlSource& src, const YAML::Node& node, std::strin
 }  // namespace
 
 core::Problem loadScenarioFromString(const std::string& text, const std::string& displayName,
-                                     const std::filesystem::path& baseDir) {
+                                     const std::filesystem::path& baseDir, LoadOptions options) {
   YamlSource src(displayName, text, "scenario");
   const YAML::Node& root = src.root();
   src.checkMapping(root, "the scenario",
@@ -164,7 +164,8 @@ core::Problem loadScenarioFromString(const std::string& text, const std::string&
     def.specText = "true";
     const YAML::Node spec = YamlSource::get(r, "spec");
     if (spec.IsDefined()) def.specText = src.scalar(spec, "a specification string");
-    auto compiled = core::ltl::compileSpec(def.specText, p.formulas, names);
+    auto compiled =
+        core::ltl::compileSpec(def.specText, p.formulas, names, {.fullLtl = options.fullLtl});
     if (!compiled.ok()) {
       const auto& e = compiled.errors.front();
       const auto [line, col] = src.positionInScalar(spec, e.offset);
@@ -250,8 +251,9 @@ core::Problem loadScenarioFromString(const std::string& text, const std::string&
   return p;
 }
 
-core::Problem loadScenario(const std::filesystem::path& file) {
-  return loadScenarioFromString(readInputFile(file, "scenario"), file.string(), file.parent_path());
+core::Problem loadScenario(const std::filesystem::path& file, LoadOptions options) {
+  return loadScenarioFromString(readInputFile(file, "scenario"), file.string(), file.parent_path(),
+                                options);
 }
 
 }  // namespace lockstep::maps

@@ -220,6 +220,21 @@ FormulaId FormulaStore::finally(FormulaId a) {
   return intern(Op::Finally, AtomId(), kids);
 }
 
+FormulaId FormulaStore::release(FormulaId a, FormulaId b) {
+  if (b == true_ || b == false_) return b;
+  if (a == true_) return b;
+  if (a == b) return a;
+  const FormulaId kids[2] = {a, b};
+  return intern(Op::Release, AtomId(), kids);
+}
+
+bool FormulaStore::coSafe(FormulaId f) const {
+  if (op(f) == Op::Release) return false;
+  for (FormulaId k : kids(f))
+    if (!coSafe(k)) return false;
+  return true;
+}
+
 const std::vector<AtomId>& FormulaStore::atomsOf(FormulaId f) const {
   auto it = atomsOf_.find(f.value);
   if (it != atomsOf_.end()) return it->second;
@@ -270,6 +285,12 @@ FormulaId FormulaStore::progress(FormulaId f, const std::function<bool(AtomId)>&
       const FormulaId pa = progress(a, holds);
       return orOf(pb, andOf(pa, f));
     }
+    case Op::Release: {
+      const FormulaId a = kids(f)[0], b = kids(f)[1];
+      const FormulaId pb = progress(b, holds);
+      const FormulaId pa = progress(a, holds);
+      return andOf(pb, orOf(pa, f));
+    }
   }
   assert(false && "unknown operator");
   return false_;
@@ -280,7 +301,7 @@ std::string FormulaStore::toString(FormulaId f,
   auto paren = [&](FormulaId k) {
     const Op o = op(k);
     std::string s = toString(k, name);
-    if (o == Op::And || o == Op::Or || o == Op::Until) return "(" + s + ")";
+    if (o == Op::And || o == Op::Or || o == Op::Until || o == Op::Release) return "(" + s + ")";
     return s;
   };
   switch (op(f)) {
@@ -305,6 +326,9 @@ std::string FormulaStore::toString(FormulaId f,
       return paren(kids(f)[0]) + " U " + paren(kids(f)[1]);
     case Op::Finally:
       return "F " + paren(kids(f)[0]);
+    case Op::Release:
+      if (kids(f)[0] == false_) return "G " + paren(kids(f)[1]);
+      return paren(kids(f)[0]) + " R " + paren(kids(f)[1]);
   }
   return "?";
 }

@@ -34,9 +34,11 @@ struct Atom {
 bool mutuallyExclusive(const Atom& a, const Atom& b);
 
 /// Operators of the normal form: negation only on atoms, no implication.
-enum class Op : std::uint8_t { False, True, Atom, NotAtom, And, Or, Until, Finally };
+/// `Release` (a R b: b holds until and including the first a, or forever) makes a formula not
+/// co-safe; `G a` is `false R a`.
+enum class Op : std::uint8_t { False, True, Atom, NotAtom, And, Or, Until, Finally, Release };
 
-/// Owner of immutable, hash-consed co-safe formulas in negation normal form.
+/// Owner of immutable, hash-consed LTL formulas (without next) in negation normal form.
 ///
 /// Every constructor returns the canonical id of its result: `&`/`|` are flattened, sorted by
 /// id, deduplicated and constant-folded, `p & !p` is false, two mutually exclusive atoms in a
@@ -63,9 +65,13 @@ class FormulaStore {
   }
   FormulaId until(FormulaId a, FormulaId b);
   FormulaId finally(FormulaId a);
+  /// `a R b`; `release(falseF(), b)` is `G b`.
+  FormulaId release(FormulaId a, FormulaId b);
+  /// True when the formula has no Release: syntactically co-safe.
+  [[nodiscard]] bool coSafe(FormulaId f) const;
 
   [[nodiscard]] Op op(FormulaId f) const { return nodes_[f.index()].op; }
-  /// Operands: the conjuncts/disjuncts of And/Or, {a, b} of `a U b`, {a} of `F a`.
+  /// Operands: the conjuncts/disjuncts of And/Or, {a, b} of `a U b` and `a R b`, {a} of `F a`.
   [[nodiscard]] std::span<const FormulaId> kids(FormulaId f) const {
     const Node& n = nodes_[f.index()];
     return {kids_.data() + n.first, n.count};
@@ -84,7 +90,7 @@ class FormulaStore {
 
   /// One progression step: the formula that the rest of the word must satisfy after a letter
   /// in which exactly the atoms with `holds(atom) == true` are true.
-  /// `F a -> a' | F a`, `a U b -> b' | (a' & (a U b))`.
+  /// `F a -> a' | F a`, `a U b -> b' | (a' & (a U b))`, `a R b -> b' & (a' | (a R b))`.
   FormulaId progress(FormulaId f, const std::function<bool(AtomId)>& holds);
 
   /// Text in the contract's syntax; `name(atom)` prints an atom.

@@ -8,8 +8,8 @@
 
 namespace lockstep::core::ltl {
 
-/// Operators of the surface syntax, including the ones that are parsed only to be rejected
-/// (G, X, R, W are not co-safe).
+/// Operators of the surface syntax, including X, which is parsed only to be rejected
+/// (G, R, W are accepted only when full LTL is allowed, see translate).
 enum class SyntaxOp : std::uint8_t {
   True,
   False,
@@ -56,9 +56,9 @@ struct SyntaxTree {
   [[nodiscard]] const SyntaxNode& node(int i) const { return nodes[static_cast<std::size_t>(i)]; }
 };
 
-/// Parses the contract's grammar (loosest first): `->` (right assoc.), `|`, `&`, `U` (right
-/// assoc.), prefix `!`, `F`, `<>`; atoms `at(R)`, `in(O, R)`, `carry(O)`, `true`, `false`.
-/// `G`, `[]`, `X`, `R`, `W` are parsed too so that the co-safety check can point at them.
+/// Parses the contract's grammar (loosest first): `->` (right assoc.), `|`, `&`, `U`, `R`, `W`
+/// (right assoc.), prefix `!`, `F`, `<>`, `G`, `[]`; atoms `at(R)`, `in(O, R)`, `carry(O)`,
+/// `true`, `false`. `X` is parsed too so that translate can point at it.
 /// Never throws; errors are collected in the result.
 SyntaxTree parseLtl(std::string_view text);
 

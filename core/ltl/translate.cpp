@@ -7,8 +7,9 @@ namespace {
 
 class Translator {
  public:
-  Translator(const SyntaxTree& tree, FormulaStore& store, const NameResolver& names)
-      : tree_(tree), store_(store), names_(names) {}
+  Translator(const SyntaxTree& tree, FormulaStore& store, const NameResolver& names,
+             CompileOptions options)
+      : tree_(tree), store_(store), names_(names), full_(options.fullLtl) {}
 
   CompileResult run() {
     CompileResult r;
@@ -94,29 +95,52 @@ class Translator {
         return positive ? store_.orOf(l, r) : store_.andOf(l, r);
       }
       case SyntaxOp::Until: {
-        if (!positive)
+        if (!positive && !full_)
           return fail(n.pos,
                       "negated 'U' is not co-safe (it becomes a release); "
                       "specifications must be co-safe");
-        FormulaId l = nnf(n.left, true);
-        FormulaId r = nnf(n.right, true);
-        return store_.until(l, r);
+        FormulaId l = nnf(n.left, positive);
+        FormulaId r = nnf(n.right, positive);
+        // !(a U b) == !a R !b
+        return positive ? store_.until(l, r) : store_.release(l, r);
       }
       case SyntaxOp::Finally: {
-        if (!positive)
+        if (!positive && !full_)
           return fail(n.pos,
                       "negated 'F' is not co-safe (it means 'always not'); "
                       "specifications must be co-safe");
-        return store_.finally(nnf(n.left, true));
+        FormulaId a = nnf(n.left, positive);
+        return positive ? store_.finally(a) : store_.release(store_.falseF(), a);
       }
-      case SyntaxOp::Globally:
-        return fail(n.pos, "'G' (always) is not allowed: specifications must be co-safe");
+      case SyntaxOp::Globally: {
+        if (!full_)
+          return fail(n.pos, "'G' (always) is not allowed: specifications must be co-safe");
+        FormulaId a = nnf(n.left, positive);
+        return positive ? store_.release(store_.falseF(), a) : store_.finally(a);
+      }
       case SyntaxOp::Next:
-        return fail(n.pos, "'X' (next) is not allowed: specifications are LTL without next");
-      case SyntaxOp::Release:
-        return fail(n.pos, "'R' (release) is not allowed: specifications must be co-safe");
-      case SyntaxOp::WeakUntil:
-        return fail(n.pos, "'W' (weak until) is not allowed: specifications must be co-safe");
+        if (!full_)
+          return fail(n.pos, "'X' (next) is not allowed: specifications are LTL without next");
+        return fail(n.pos,
+                    "'X' (next) is not allowed: the team's run serializes robots, so 'next' has "
+                    "no meaning that survives stuttering (specifications are LTL without next)");
+      case SyntaxOp::Release: {
+        if (!full_)
+          return fail(n.pos, "'R' (release) is not allowed: specifications must be co-safe");
+        FormulaId l = nnf(n.left, positive);
+        FormulaId r = nnf(n.right, positive);
+        // !(a R b) == !a U !b
+        return positive ? store_.release(l, r) : store_.until(l, r);
+      }
+      case SyntaxOp::WeakUntil: {
+        if (!full_)
+          return fail(n.pos, "'W' (weak until) is not allowed: specifications must be co-safe");
+        // a W b == b R (a | b);  !(a W b) == !b U (!a & !b)
+        FormulaId l = nnf(n.left, positive);
+        FormulaId r = nnf(n.right, positive);
+        return positive ? store_.release(r, store_.orOf(l, r))
+                        : store_.until(r, store_.andOf(l, r));
+      }
     }
     return fail(n.pos, "unknown operator");
   }
@@ -124,22 +148,25 @@ class Translator {
   const SyntaxTree& tree_;
   FormulaStore& store_;
   const NameResolver& names_;
+  bool full_;
   std::vector<LtlError> errors_;
 };
 
 }  // namespace
 
-CompileResult translate(const SyntaxTree& tree, FormulaStore& store, const NameResolver& names) {
+CompileResult translate(const SyntaxTree& tree, FormulaStore& store, const NameResolver& names,
+                        CompileOptions options) {
   if (!tree.ok()) {
     CompileResult r;
     r.formula = store.falseF();
     r.errors = tree.errors.empty() ? std::vector<LtlError>{{0, "empty formula"}} : tree.errors;
     return r;
   }
-  return Translator(tree, store, names).run();
+  return Translator(tree, store, names, options).run();
 }
 
-CompileResult compileSpec(std::string_view text, FormulaStore& store, const NameResolver& names) {
+CompileResult compileSpec(std::string_view text, FormulaStore& store, const NameResolver& names,
+                          CompileOptions options) {
   if (text.size() > kMaxSpecLength) {
     CompileResult r;
     r.formula = store.falseF();
@@ -155,7 +182,7 @@ CompileResult compileSpec(std::string_view text, FormulaStore& store, const Name
                                " operators and atoms"});
     return r;
   }
-  return translate(tree, store, names);
+  return translate(tree, store, names, options);
 }
 
 }  // namespace lockstep::core::ltl

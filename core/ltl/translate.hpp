@@ -28,12 +28,21 @@ struct CompileResult {
 inline constexpr std::size_t kMaxSpecLength = 64 * 1024;
 inline constexpr std::size_t kMaxSpecNodes = 4096;
 
-/// Pushes negations inward (NNF), rejects what is not syntactically co-safe (`G`, `[]`, `X`,
-/// `R`, `W`, a negated `U` or `F`) with the operator's position, resolves names, and builds
-/// the hash-consed normal form in `store`.
-CompileResult translate(const SyntaxTree& tree, FormulaStore& store, const NameResolver& names);
+/// Which specifications translate accepts.
+struct CompileOptions {
+  /// False: only syntactically co-safe specs (the thesis' problem). True: full LTL without
+  /// next (`G`, `R`, `W`, negated `U` and `F` become releases); `X` is rejected either way.
+  bool fullLtl = false;
+};
+
+/// Pushes negations inward (NNF), rejects what is not allowed (unless `options.fullLtl`: what
+/// is not syntactically co-safe, `G`, `[]`, `R`, `W`, a negated `U` or `F`; always `X`) with the
+/// operator's position, resolves names, and builds the hash-consed normal form in `store`.
+CompileResult translate(const SyntaxTree& tree, FormulaStore& store, const NameResolver& names,
+                        CompileOptions options = {});
 
 /// parseLtl + translate.
-CompileResult compileSpec(std::string_view text, FormulaStore& store, const NameResolver& names);
+CompileResult compileSpec(std::string_view text, FormulaStore& store, const NameResolver& names,
+                          CompileOptions options = {});
 
 }  // namespace lockstep::core::ltl

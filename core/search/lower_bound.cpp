@@ -44,6 +44,8 @@ typename V::Value fold(const ltl::FormulaStore& store, ltl::FormulaId f, V& v) {
       const ltl::FormulaId g = store.kids(f)[1];
       return v.eventually(g, fold(store, g, v));
     }
+    case Op::Release:  // not co-safe: these bounds are for co-safe specs; nothing is required
+      return v.truth();
   }
   return v.truth();
 }
