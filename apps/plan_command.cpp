@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <optional>
 
 #include "apps/commands.hpp"
 #include "apps/options.hpp"
@@ -114,6 +115,30 @@ OptionParser planParser(PlanArgs& a) {
       });
 }
 
+// The scenario, with specs in full LTL when the planner plans them (the centralized one, as
+// lasso plans) and --strict-thesis is not given. For the other planners a spec that is only
+// not co-safe gets the co-safety error with the planner that plans it; --strict-thesis keeps
+// the thesis' error as it is.
+core::Problem loadForPlanner(const std::string& file, const Planner& planner, bool strict) {
+  const bool lassoPlanner = planner.name == "centralized";
+  if (lassoPlanner && !strict) return maps::loadScenario(file, {.fullLtl = true});
+  std::optional<maps::Diagnostic> coSafety;
+  try {
+    return maps::loadScenario(file);
+  } catch (const maps::LoadError& e) {
+    if (strict) throw;
+    try {
+      (void)maps::loadScenario(file, {.fullLtl = true});
+    } catch (const maps::LoadError&) {
+      throw e;
+    }
+    coSafety = e.diagnostic();
+  }
+  coSafety->message += " for --planner " + std::string(planner.name) +
+                       "; --planner centralized plans full LTL (as lasso plans)";
+  throw maps::LoadError(*coSafety);
+}
+
 }  // namespace
 
 const std::string& planHelp() {
@@ -126,7 +151,8 @@ ExitCode runPlan(const std::vector<std::string>& args) {
   if (const auto stop = planParser(a).parse(args)) return *stop;
   if (a.scenario.empty()) return usageError("plan needs a SCENARIO file", planHelp());
   try {
-    const core::Problem problem = maps::loadScenario(a.scenario);
+    const core::Problem problem =
+        loadForPlanner(a.scenario, *a.planner, a.options.decentralized.strictThesis);
     if (const std::string why = plannerRefusal(problem, *a.planner); !why.empty())
       return usageError(why, planHelp());
     if (!problem.faults.empty())
@@ -143,8 +169,13 @@ ExitCode runPlan(const std::vector<std::string>& args) {
                                 std::chrono::duration<double>(a.timeLimitSeconds));
       a.options.search.deadline = a.options.decentralized.search.deadline = deadline;
     }
+    const bool coSafe = std::all_of(problem.robots.begin(), problem.robots.end(), [&](auto& r) {
+      return problem.formulas.coSafe(r.spec);
+    });
+    // The team split's checks are co-safe ones: a lasso plan takes the whole team.
     const core::PlanResult result =
-        planTeam(problem, core::splitTeam(problem), *a.planner, a.options);
+        coSafe ? planTeam(problem, core::splitTeam(problem), *a.planner, a.options)
+               : a.planner->run(problem, a.options);
     std::cout << (a.json ? planJson(problem, result) : planText(problem, result));
     return successIf(result.satisfied);
   } catch (const maps::LoadError& e) {

@@ -19,35 +19,11 @@ std::string robotReason(const core::PlanResult& r, std::size_t i) {
   return r.satisfied ? std::string() : r.reason;
 }
 
-}  // namespace
-
-std::string planJson(const core::Problem& p, const core::PlanResult& r,
-                     const std::vector<double>* eventTimes) {
-  JsonWriter w;
-  w.beginObject();
-  w.key("scenario").value(p.name);
-  w.key("planner").value(r.planner);
-  w.key("satisfied").value(r.satisfied);
-  w.key("cost").value(r.cost);
-  if (!r.satisfied) w.key("reason").value(r.reason);
-  w.key("robots").beginArray();
-  for (std::size_t i = 0; i < p.robots.size(); ++i) {
-    w.beginObject();
-    w.key("name").value(p.robots[i].name);
-    w.key("cost").value(i < r.robotCost.size() ? r.robotCost[i] : 0.0);
-    const bool satisfied = i < r.robotSatisfied.size() && r.robotSatisfied[i];
-    w.key("satisfied").value(satisfied);
-    if (const std::string why = robotReason(r, i); !satisfied && !why.empty())
-      w.key("reason").value(why);
-    if (i < r.robotPresent.size() && !r.robotPresent[i]) w.key("present").value(false);
-    w.key("start").value(p.workspace.regionName(p.robots[i].start));
-    w.key("spec").value(p.robots[i].specText);
-    w.endObject();
-  }
-  w.endArray();
-  w.key("events").beginArray();
-  for (std::size_t k = 0; k < r.events.size(); ++k) {
-    const core::Event& e = r.events[k];
+void writeEvents(JsonWriter& w, const core::Problem& p, const std::vector<core::Event>& events,
+                 const std::vector<double>* eventTimes) {
+  w.beginArray();
+  for (std::size_t k = 0; k < events.size(); ++k) {
+    const core::Event& e = events[k];
     w.beginObject();
     w.key("robot").value(p.robot(e.robot).name);
     w.key("action").value(actionName(e.kind));
@@ -63,6 +39,43 @@ std::string planJson(const core::Problem& p, const core::PlanResult& r,
     w.endObject();
   }
   w.endArray();
+}
+
+}  // namespace
+
+std::string planJson(const core::Problem& p, const core::PlanResult& r,
+                     const std::vector<double>* eventTimes) {
+  JsonWriter w;
+  w.beginObject();
+  w.key("scenario").value(p.name);
+  w.key("planner").value(r.planner);
+  w.key("satisfied").value(r.satisfied);
+  w.key("cost").value(r.cost);
+  if (r.lasso) w.key("cycle_cost").value(r.cycleCost);  // extension: lasso plans
+  if (!r.satisfied) w.key("reason").value(r.reason);
+  w.key("robots").beginArray();
+  for (std::size_t i = 0; i < p.robots.size(); ++i) {
+    w.beginObject();
+    w.key("name").value(p.robots[i].name);
+    w.key("cost").value(i < r.robotCost.size() ? r.robotCost[i] : 0.0);
+    if (r.lasso) w.key("cycle_cost").value(i < r.robotCycleCost.size() ? r.robotCycleCost[i] : 0.0);
+    const bool satisfied = i < r.robotSatisfied.size() && r.robotSatisfied[i];
+    w.key("satisfied").value(satisfied);
+    if (const std::string why = robotReason(r, i); !satisfied && !why.empty())
+      w.key("reason").value(why);
+    if (i < r.robotPresent.size() && !r.robotPresent[i]) w.key("present").value(false);
+    w.key("start").value(p.workspace.regionName(p.robots[i].start));
+    w.key("spec").value(p.robots[i].specText);
+    w.endObject();
+  }
+  w.endArray();
+  w.key("events");
+  writeEvents(w, p, r.events, eventTimes);
+  if (r.lasso) {
+    // Extension: the events repeated forever after `events` (docs/scenario-format.md).
+    w.key("cycle");
+    writeEvents(w, p, r.cycle, nullptr);
+  }
   if (!r.noticed.empty()) {
     // Extension: what a physical run noticed by itself (docs/scenario-format.md, faults).
     w.key("noticed").beginArray();
@@ -96,8 +109,9 @@ std::string planJson(const core::Problem& p, const core::PlanResult& r,
 std::string planText(const core::Problem& p, const core::PlanResult& r) {
   std::ostringstream o;
   o << "scenario " << p.name << "  planner " << r.planner << "  "
-    << (r.satisfied ? "satisfied" : "NOT satisfied") << "  team cost " << JsonWriter::number(r.cost)
-    << "\n";
+    << (r.satisfied ? "satisfied" : "NOT satisfied") << "  team cost " << JsonWriter::number(r.cost);
+  if (r.lasso) o << "  cycle cost " << JsonWriter::number(r.cycleCost);
+  o << "\n";
   if (!r.satisfied) o << "reason: " << r.reason << "\n";
   o << "\n";
   std::size_t nameW = 5, specW = 4;
@@ -111,11 +125,13 @@ std::string planText(const core::Problem& p, const core::PlanResult& r) {
     return s + std::string(w - s.size() + 2, ' ');
   };
   o << pad("robot", nameW) << pad("start", 8) << pad("spec", specW) << pad("cost", 6)
-    << "satisfied\n";
+    << (r.lasso ? pad("cycle", 6) : "") << "satisfied\n";
   for (std::size_t i = 0; i < p.robots.size(); ++i) {
     const auto& rb = p.robots[i];
     o << pad(rb.name, nameW) << pad(p.workspace.regionName(rb.start), 8) << pad(rb.specText, specW)
       << pad(JsonWriter::number(i < r.robotCost.size() ? r.robotCost[i] : 0.0), 6)
+      << (r.lasso ? pad(JsonWriter::number(i < r.robotCycleCost.size() ? r.robotCycleCost[i] : 0.0), 6)
+                  : "")
       << (i < r.robotSatisfied.size() && r.robotSatisfied[i] ? "yes" : "no") << "\n";
   }
   o << "\nevents (" << r.events.size() << "):\n";
@@ -123,6 +139,15 @@ std::string planText(const core::Problem& p, const core::PlanResult& r) {
     char num[32];
     std::snprintf(num, sizeof num, "%4zu  ", k + 1);
     o << num << core::describe(p, r.events[k]) << "\n";
+  }
+  if (r.lasso) {
+    o << "\ncycle (" << r.cycle.size() << " events, repeated forever";
+    o << (r.cycle.empty() ? ": the team stays where the events leave it):\n" : "):\n");
+    for (std::size_t k = 0; k < r.cycle.size(); ++k) {
+      char num[32];
+      std::snprintf(num, sizeof num, "%4zu  ", k + 1);
+      o << num << core::describe(p, r.cycle[k]) << "\n";
+    }
   }
   char stats[160];
   std::snprintf(stats, sizeof stats, "\nsearch: %zu states expanded, %zu stored, %.3f s\n",

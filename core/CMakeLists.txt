@@ -15,6 +15,8 @@ add_library(lockstep_core
   search/joint_search.cpp
   search/lower_bound.cpp
   search/task_tables.cpp
+  search/team_graph.cpp
+  search/lasso_search.cpp
   baseline/centralized.cpp
   plan/robot_plan.cpp
   coord/ordering.cpp

@@ -9,6 +9,7 @@ add_library(lockstep_test_support STATIC
   support/random_scenario.cpp
   support/planner_checks.cpp
   support/lasso_eval.cpp
+  support/lasso_checker.cpp
 )
 target_include_directories(lockstep_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lockstep_test_support PUBLIC lockstep::core lockstep::maps GTest::gtest
@@ -40,6 +41,7 @@ add_executable(core_tests
   core/suggest_test.cpp
   core/team_split_test.cpp
   core/buchi_test.cpp
+  core/lasso_plan_test.cpp
 )
 target_link_libraries(core_tests PRIVATE lockstep_test_support GTest::gtest_main lockstep_warnings)
 gtest_discover_tests(core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/model/run_replay.hpp"
+#include "core/search/lasso_search.hpp"
 #include "core/search/lower_bound.hpp"
 
 namespace lockstep::core::baseline {
@@ -88,10 +89,54 @@ std::string namesBefore(const Problem& p, std::size_t i) {
   return names;
 }
 
+bool allCoSafe(const Problem& p) {
+  return std::all_of(p.robots.begin(), p.robots.end(),
+                     [&](const RobotDef& r) { return p.formulas.coSafe(r.spec); });
+}
+
+// The least lasso (search::searchLasso) when some spec is not co-safe.
+PlanResult planLasso(const Problem& p, const search::SearchOptions& options,
+                     std::chrono::steady_clock::time_point t0) {
+  PlanResult res;
+  res.planner = "centralized";
+  res.lasso = true;
+  const auto everyone = allRobots(p);
+  search::LassoResult lr = search::searchLasso(p, everyone, options);
+  res.statesExpanded = lr.stats.expanded;
+  res.statesStored = lr.stats.stored;
+  auto fail = [&](std::string reason) { return failed(p, std::move(res), std::move(reason), t0); };
+  if (lr.status == search::SearchStatus::Exhausted) {
+    for (RobotId r : everyone) {
+      search::SearchOptions small = options;
+      small.maxStates = std::min<std::size_t>(options.maxStates, 2'000'000);
+      if (search::searchLasso(p, {r}, small).status == search::SearchStatus::Exhausted)
+        return fail("the spec of " + p.robot(r).name +
+                    " cannot be satisfied by any lasso of the team (\"" + p.robot(r).specText +
+                    "\")");
+    }
+    return fail("the specs of " + namesBefore(p, p.robots.size()) +
+                " cannot all hold on one lasso (" + lr.reason + ")");
+  }
+  if (lr.status != search::SearchStatus::Found) return fail(lr.reason);
+  res.events = std::move(lr.prefix);
+  scoreRun(p, res);  // the prefix's costs; satisfaction is the lasso's, below
+  res.cycle = std::move(lr.cycle);
+  res.robotCycleCost.assign(p.robots.size(), 0.0);
+  for (const Event& e : res.cycle)
+    res.robotCycleCost[e.robot.index()] += actionCost(p.robot(e.robot).costs, e.kind);
+  res.cycleCost = lr.cycleCost;
+  res.satisfied = true;
+  res.robotSatisfied.assign(p.robots.size(), true);
+  res.reason.clear();
+  res.seconds = since(t0);
+  return res;
+}
+
 }  // namespace
 
 PlanResult planCentralized(const Problem& p, const search::SearchOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
+  if (!allCoSafe(p)) return planLasso(p, options, t0);
   PlanResult res;
   res.planner = "centralized";
   RunReplay a(p);

@@ -24,6 +24,14 @@ struct PlanResult {
   std::vector<RegionId> blocked;   ///< regions closed by stalled robots, in the order closed
   /// Per robot (may be empty): why its spec cannot hold, for a robot left out of the team.
   std::vector<std::string> robotReason;
+  /// True for a lasso plan (some spec is not co-safe): `events` is the prefix, `cycle` is
+  /// repeated forever after it and brings the team back exactly to the state the prefix ends
+  /// in (empty: the team stays there), and `satisfied` means every spec holds on the infinite
+  /// run. `cost`/`robotCost` are the prefix's.
+  bool lasso = false;
+  std::vector<Event> cycle;
+  double cycleCost = 0.0;              ///< team cost of one lap of `cycle`
+  std::vector<double> robotCycleCost;  ///< per robot, one lap
   std::size_t statesExpanded = 0;  ///< search effort, summed over all searches
   std::size_t statesStored = 0;
   double seconds = 0.0;  ///< planning wall time
