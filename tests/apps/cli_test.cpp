@@ -59,9 +59,50 @@ TEST(Cli, BadInputExitsTwoWithOneLine) {
   std::ofstream(f) << "map: {grid: '...'}\nrobots: [{name: r1, start: p1, spec: 'G at(p2)'}]\n";
   const CliRun r = run("plan " + f.string());
   EXPECT_EQ(r.status, 2);
+  // The default planner plans only co-safe specs; the line names the planner that plans them.
   EXPECT_EQ(r.out, f.string() +
                        ":2:39: error: in the spec of r1, column 1: 'G' (always) is not allowed: "
-                       "specifications must be co-safe\n");
+                       "specifications must be co-safe for --planner decentralized; --planner "
+                       "centralized plans full LTL (as lasso plans)\n");
+}
+
+TEST(Cli, StrictThesisKeepsRejectingSpecsThatAreNotCoSafe) {
+  const auto f = std::filesystem::temp_directory_path() / "lockstep-cli-bad-strict.yaml";
+  std::ofstream(f) << "map: {grid: '...'}\nrobots: [{name: r1, start: p1, spec: 'G at(p2)'}]\n";
+  for (const char* planner : {"decentralized", "centralized"}) {
+    const CliRun r = run("plan " + f.string() + " --strict-thesis --planner " + planner);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.out, f.string() +
+                         ":2:39: error: in the spec of r1, column 1: 'G' (always) is not allowed: "
+                         "specifications must be co-safe\n");
+  }
+}
+
+TEST(Cli, SelfishRefusesSpecsThatAreNotCoSafeNamingTheCentralizedPlanner) {
+  const CliRun r = run("plan " + lib("keepout.yaml") + " --planner selfish");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("for --planner selfish; --planner centralized plans full LTL"),
+            std::string::npos)
+      << r.out;
+}
+
+TEST(Cli, CentralizedPlansAPatrolAsALassoWithCycleAndCycleCost) {
+  const CliRun json = run("plan " + lib("patrol.yaml") + " --planner centralized --json");
+  EXPECT_EQ(json.status, 0) << json.out;
+  EXPECT_NE(json.out.find("\"cost\": 4,\n  \"cycle_cost\": 8,"), std::string::npos) << json.out;
+  EXPECT_NE(json.out.find("{\"name\": \"r1\", \"cost\": 0, \"cycle_cost\": 8,"),
+            std::string::npos)
+      << json.out;
+  EXPECT_NE(json.out.find("\"cycle\": [\n    {\"robot\": \"r1\", \"action\": \"move\""),
+            std::string::npos)
+      << json.out;
+  const CliRun text = run("plan " + lib("patrol.yaml") + " --planner centralized");
+  EXPECT_EQ(text.status, 0) << text.out;
+  EXPECT_NE(text.out.find("team cost 4  cycle cost 8"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("cycle (8 events, repeated forever):"), std::string::npos) << text.out;
+  // A co-safe scenario's output has no cycle at all.
+  const CliRun plain = run("plan " + lib("example-1.yaml") + " --planner centralized --json");
+  EXPECT_EQ(plain.out.find("cycle"), std::string::npos) << plain.out;
 }
 
 TEST(Cli, UsageErrorsExitTwo) {

@@ -191,7 +191,8 @@ TEST(PhysicsValidation, EveryLibraryScenarioAndTestVectorStillLoads) {
   }
   for (const auto& f : files) {
     SCOPED_TRACE(f.string());
-    EXPECT_NO_THROW(loadScenario(f));
+    // Library scenarios may use full LTL (patrol.yaml, keepout.yaml: lasso plans).
+    EXPECT_NO_THROW(loadScenario(f, {.fullLtl = true}));
   }
 }
 

@@ -1,0 +1,15 @@
+# Full LTL (lasso plan): r1 patrols both ends of the corridor forever, r2 delivers o1 once.
+# Exact optimum (lockstep plan --planner centralized): cycle cost 8 (r1: p1 -> p5 -> p1, twice
+# the distance 4), prefix cost 4 (r2 picks o1 in p2, carries it to p4 and drops it: 1 + 2 + 1).
+name: patrol
+map: corridor.yaml
+robots:
+  - name: r1
+    start: p1
+    spec: "G F at(p1) & G F at(p5)"
+  - name: r2
+    start: p2
+    spec: "F in(o1, p4)"
+objects:
+  - name: o1
+    start: p2
