@@ -185,25 +185,39 @@ class LassoSearch {
 
 using Queue = std::priority_queue<std::pair<double, std::uint32_t>,
                                   std::vector<std::pair<double, std::uint32_t>>, std::greater<>>;
+using NodeIndex = std::unordered_map<Key, std::uint32_t, KeyHash>;
+
+// Dijkstra's relaxation, shared by both phases: adds the node of `key` (made by `make`) or
+// lowers its cost, and queues it.
+template <class Node, class Make>
+void relax(std::vector<Node>& nodes, NodeIndex& index, Queue& open, Key key, double cost,
+           std::int64_t parent, const Move& via, Make make) {
+  auto [it, fresh] = index.emplace(std::move(key), static_cast<std::uint32_t>(nodes.size()));
+  if (fresh) {
+    nodes.push_back(make());
+  } else if (nodes[it->second].settled || nodes[it->second].cost <= cost) {
+    return;
+  }
+  Node& n = nodes[it->second];
+  n.cost = cost;
+  n.parent = parent;
+  n.via = via;
+  open.emplace(cost, it->second);
+}
 
 bool LassoSearch::prefixPhase(LassoResult& res) {
-  std::unordered_map<Key, std::uint32_t, KeyHash> index;
+  NodeIndex index;
   Queue open;
   auto reach = [&](Index team, std::vector<Buchi::State> q, double cost, std::int64_t parent,
                    const Move& via) {
     Key key{team};
     key.insert(key.end(), q.begin(), q.end());
-    auto [it, fresh] = index.emplace(std::move(key), static_cast<std::uint32_t>(prefix_.size()));
-    if (fresh) {
-      prefix_.push_back({team, std::move(q), cost, parent, via, false});
-    } else {
-      PrefixNode& n = prefix_[it->second];
-      if (n.settled || n.cost <= cost) return;
-      n.cost = cost;
-      n.parent = parent;
-      n.via = via;
-    }
-    open.emplace(cost, it->second);
+    relax(prefix_, index, open, std::move(key), cost, parent, via, [&] {
+      PrefixNode n;
+      n.team = team;
+      n.q = std::move(q);
+      return n;
+    });
   };
   reach(graph_.intern(TeamState::initial(p_)), std::vector<Buchi::State>(tracked_.size(), 0), 0.0,
         kNone, Move{});
@@ -328,7 +342,7 @@ void LassoSearch::closeLap(std::int64_t lap, const Move& m, const std::vector<Ke
 }
 
 bool LassoSearch::lapPhase(LassoResult& res) {
-  std::unordered_map<Key, std::uint32_t, KeyHash> index;
+  NodeIndex index;
   Queue open;
   auto reach = [&](Index origin, Index at, std::vector<Key> rel, double cost, std::int64_t parent,
                    const Move& via) {
@@ -337,17 +351,13 @@ bool LassoSearch::lapPhase(LassoResult& res) {
       key.push_back(r.size());
       key.insert(key.end(), r.begin(), r.end());
     }
-    auto [it, fresh] = index.emplace(std::move(key), static_cast<std::uint32_t>(laps_.size()));
-    if (fresh) {
-      laps_.push_back({origin, at, std::move(rel), cost, parent, via, false});
-    } else {
-      LapNode& n = laps_[it->second];
-      if (n.settled || n.cost <= cost) return;
-      n.cost = cost;
-      n.parent = parent;
-      n.via = via;
-    }
-    open.emplace(cost, it->second);
+    relax(laps_, index, open, std::move(key), cost, parent, via, [&] {
+      LapNode n;
+      n.origin = origin;
+      n.at = at;
+      n.rel = std::move(rel);
+      return n;
+    });
   };
   for (Index t = 0; t < graph_.size(); ++t) {
     if (t >= entries_.size() || entries_[t].empty()) continue;

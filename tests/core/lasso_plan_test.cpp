@@ -2,11 +2,15 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdio>
+#include <functional>
+#include <random>
 #include <string>
 
 #include "core/baseline/centralized.hpp"
 #include "maps/scenario_loader.hpp"
 #include "tests/support/lasso_checker.hpp"
+#include "tests/support/lasso_eval.hpp"
 
 namespace lockstep::core {
 namespace {
@@ -170,6 +174,82 @@ TEST(LassoPlan, JointlyUnsatisfiableSpecsSayTheyCannotAllHold) {
   const PlanResult r = baseline::planCentralized(p);
   EXPECT_FALSE(r.satisfied);
   EXPECT_EQ(r.reason.rfind("the specs of r1, r2 cannot all hold on one lasso", 0), 0u) << r.reason;
+}
+
+std::string randomSpec(std::mt19937& rng, int depth) {
+  auto pick = [&](int n) { return static_cast<int>(rng() % static_cast<unsigned>(n)); };
+  if (depth == 0 || pick(4) == 0) return "at(p" + std::to_string(1 + pick(4)) + ")";
+  static const char* unary[] = {"!", "F ", "G "};
+  static const char* binary[] = {" & ", " | ", " U ", " W ", " R "};
+  if (pick(2) == 0) return std::string(unary[pick(3)]) + "(" + randomSpec(rng, depth - 1) + ")";
+  return "(" + randomSpec(rng, depth - 1) + ")" + binary[pick(5)] + "(" +
+         randomSpec(rng, depth - 1) + ")";
+}
+
+TEST(LassoPlan, LeastLassoMatchesBruteForceOverAllShortLassosOnRandomSpecs) {
+  // One robot on the line p1 - p2 - p3 - p4 from p2, moves cost 1. Brute force: every walk of at
+  // most 5 moves as the prefix, then every closed walk of at most 4 moves back to where it ends
+  // as the cycle, each lasso judged by the lasso evaluator; the least (cycle, prefix) found
+  // must be the planner's (whose plan the checker accepts) whenever the planner's lies within
+  // those bounds, and the planner's may never be worse than it.
+  std::mt19937 rng(7151);
+  int compared = 0, found = 0;
+  for (int round = 0; round < 200; ++round) {
+    const std::string spec = randomSpec(rng, 3);
+    const Problem p = load("map: {grid: '....'}\nrobots: [{name: r1, start: p2, spec: '" + spec +
+                           "'}]\n");
+    if (p.formulas.coSafe(p.robots[0].spec)) continue;  // the lasso planner's case only
+    const ltl::SyntaxTree tree = ltl::parseLtl(spec);
+    std::pair<int, int> brute{99, 99};
+    std::vector<int> walk{1};  // region indices; p2 is 1
+    std::function<void(std::size_t, int)> cycles;
+    std::function<void(int)> prefixes = [&](int depth) {
+      const std::size_t k = walk.size() - 1;
+      cycles(k, 0);
+      if (depth == 5) return;
+      for (int d : {-1, 1}) {
+        const int n = walk.back() + d;
+        if (n < 0 || n > 3) continue;
+        walk.push_back(n);
+        prefixes(depth + 1);
+        walk.pop_back();
+      }
+    };
+    cycles = [&](std::size_t k, int len) {
+      if (walk.back() == walk[k]) {  // len 0: the empty cycle, s_k forever
+        const std::size_t cycle = len == 0 ? 1 : static_cast<std::size_t>(len);
+        const bool ok = testing::holdsOnLasso(tree, k, cycle, [&](const ltl::SyntaxNode& a,
+                                                                  std::size_t i) {
+          return a.name1 == "p" + std::to_string(walk[i] + 1);
+        });
+        if (ok) brute = std::min(brute, std::make_pair(len, static_cast<int>(k)));
+      }
+      if (len == 4) return;
+      for (int d : {-1, 1}) {
+        const int n = walk.back() + d;
+        if (n < 0 || n > 3) continue;
+        walk.push_back(n);
+        cycles(k, len + 1);
+        walk.pop_back();
+      }
+    };
+    prefixes(0);
+    const PlanResult r = planChecked(p);
+    ++compared;
+    if (!r.satisfied) {
+      EXPECT_EQ(brute.first, 99) << spec << ": brute force found a lasso";
+      continue;
+    }
+    ++found;
+    const std::pair<int, int> planned{static_cast<int>(r.cycleCost), static_cast<int>(r.cost)};
+    EXPECT_LE(planned, brute) << spec;
+    if (planned.first <= 4 && planned.second <= 5) {
+      EXPECT_EQ(planned, brute) << spec;
+    }
+  }
+  EXPECT_GE(compared, 60);
+  EXPECT_GE(found, 25);
+  std::printf("%d random full-LTL specs compared with brute force, %d with a lasso\n", compared, found);
 }
 
 }  // namespace
