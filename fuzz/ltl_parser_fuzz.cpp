@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <string_view>
 
+#include "core/ltl/buchi.hpp"
 #include "core/ltl/dfa.hpp"
 #include "core/ltl/translate.hpp"
 
@@ -31,6 +32,21 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (std::size_t i = 0; i < size && i < 64; ++i)
       q = dfa.step(q, data[i] * 0x9e3779b97f4a7c15ull);
     (void)dfa.accepting(q);
+  }
+  // Full LTL: the same positioned errors; the Büchi automaton of short specs (its size is
+  // exponential in the spec's, so long inputs would only measure that).
+  ltl::FormulaStore full;
+  const ltl::CompileResult f = ltl::compileSpec(text, full, names, {.fullLtl = true});
+  for (const auto& e : f.errors)
+    if (e.offset > text.size()) std::abort();
+  if (f.ok() && size <= 96) {
+    ltl::Buchi b(full, f.formula);
+    ltl::Buchi::State q = ltl::Buchi::kInitial;
+    for (std::size_t i = 0; i < size && i < 16; ++i) {
+      const auto& edges = b.step(q, data[i] * 0x9e3779b97f4a7c15ull);
+      if (edges.empty()) break;
+      q = edges[data[i] % edges.size()].to;
+    }
   }
   return 0;
 }

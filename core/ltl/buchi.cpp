@@ -18,14 +18,39 @@ Buchi::Buchi(FormulaStore& store, FormulaId spec) : store_(&store) {
     stateOf({spec});
 }
 
-// Bits in depth-first order of first occurrence: the same for the same formula.
-void Buchi::numberMarks(FormulaId f) {
-  const Op o = store_->op(f);
-  if ((o == Op::Until || o == Op::Finally) && !bit_.contains(f.value)) {
-    bit_.emplace(f.value, marked_.size());
-    marked_.push_back(f);
+std::size_t Buchi::markCountOf(const FormulaStore& store, FormulaId spec) {
+  std::vector<bool> visited(store.size(), false);
+  std::size_t marks = 0;
+  std::vector<FormulaId> stack{spec};
+  while (!stack.empty()) {
+    const FormulaId f = stack.back();
+    stack.pop_back();
+    if (visited[f.index()]) continue;
+    visited[f.index()] = true;
+    const Op o = store.op(f);
+    if (o == Op::Until || o == Op::Finally) ++marks;
+    for (FormulaId k : store.kids(f)) stack.push_back(k);
   }
-  for (FormulaId k : store_->kids(f)) numberMarks(k);
+  return marks;
+}
+
+// Bits in depth-first (left first) order of first visit: the same for the same formula.
+void Buchi::numberMarks(FormulaId f) {
+  std::vector<bool> visited(store_->size(), false);
+  std::vector<FormulaId> stack{f};
+  while (!stack.empty()) {
+    const FormulaId g = stack.back();
+    stack.pop_back();
+    if (visited[g.index()]) continue;
+    visited[g.index()] = true;
+    const Op o = store_->op(g);
+    if (o == Op::Until || o == Op::Finally) {
+      bit_.emplace(g.value, marked_.size());
+      marked_.push_back(g);
+    }
+    const auto kids = store_->kids(g);
+    for (std::size_t i = kids.size(); i-- > 0;) stack.push_back(kids[i]);  // left first
+  }
 }
 
 Buchi::State Buchi::stateOf(std::vector<FormulaId> obligations) {

@@ -36,8 +36,11 @@ class Buchi {
     bool operator==(const Edge&) const = default;
   };
 
-  /// `spec` must have at most 64 atoms and 64 Until/F subformulas.
+  /// `spec` must have at most 64 atoms and kMaxMarks distinct Until/F subformulas (markCountOf).
   Buchi(FormulaStore& store, FormulaId spec);
+
+  /// The number of acceptance sets the automaton of `spec` would have.
+  static std::size_t markCountOf(const FormulaStore& store, FormulaId spec);
 
   /// The atoms of the formula, sorted by id; bit i of a letter is atoms()[i].
   [[nodiscard]] std::span<const AtomId> atoms() const { return atoms_; }

@@ -93,8 +93,6 @@ class LassoSearch {
 
   LassoResult run() {
     LassoResult res;
-    for (const Buchi& b : automata_)
-      if (b.markCount() > 32) return unsupported("a spec has more than 32 until/eventually parts");
     if (!prefixPhase(res) || !closeAutomata(res) || !lapPhase(res)) return res;
     res.stats.stored = prefix_.size() + laps_.size();
     if (!best_.found) {
@@ -405,6 +403,15 @@ LassoResult searchLasso(const Problem& problem, const std::vector<RobotId>& trac
     r.status = SearchStatus::Unsupported;
     r.reason = "lasso plans do not support disturbances yet";
     return r;
+  }
+  for (RobotId r : tracked) {
+    if (ltl::Buchi::markCountOf(problem.formulas, problem.robot(r).spec) > 32) {
+      LassoResult res;
+      res.status = SearchStatus::Unsupported;
+      res.reason = "the spec of " + problem.robot(r).name +
+                   " has more than 32 distinct 'U' and 'F' parts (lasso plans support 32)";
+      return res;
+    }
   }
   return LassoSearch(problem, tracked, options).run();
 }

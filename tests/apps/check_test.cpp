@@ -51,11 +51,13 @@ TEST(Check, TheLibraryScenariosPassAndTheJunitFileSaysSo) {
   EXPECT_NE(r.out.find("SKIP " + libraryFile("corridor.yaml").string() + ": no expect: block\n"),
             std::string::npos)
       << r.out;
-  EXPECT_NE(r.out.find("check: 4 passed, 0 failed, 0 bad input, 2 skipped (no expect: block)\n"),
+  // Skipped: corridor.yaml, the map warehouse-small.map.yaml, and the full-LTL patrol.yaml and
+  // keepout.yaml (lasso plans have no expect: block yet).
+  EXPECT_NE(r.out.find("check: 4 passed, 0 failed, 0 bad input, 4 skipped (no expect: block)\n"),
             std::string::npos)
       << r.out;
   const std::string x = readText(xml);
-  EXPECT_NE(x.find("<testsuites tests=\"6\" failures=\"0\" errors=\"0\" skipped=\"2\">"),
+  EXPECT_NE(x.find("<testsuites tests=\"8\" failures=\"0\" errors=\"0\" skipped=\"4\">"),
             std::string::npos)
       << x;
   EXPECT_EQ(x.find("<failure"), std::string::npos) << x;
