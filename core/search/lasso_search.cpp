@@ -87,7 +87,7 @@ void normalize(Key& rel) {
 class LassoSearch {
  public:
   LassoSearch(const Problem& p, const std::vector<RobotId>& tracked, const SearchOptions& o)
-      : p_(p), tracked_(tracked), options_(o), store_(p.formulas), graph_(p) {
+      : p_(p), tracked_(tracked), options_(o), store_(p.formulas), graph_(p), dist_(p.workspace) {
     for (RobotId r : tracked) automata_.emplace_back(store_, p.robot(r).spec);
   }
 
@@ -154,6 +154,21 @@ class LassoSearch {
     return out;
   }
 
+  // A lower bound on the cost of getting from team state `at` back to `origin`: every robot
+  // must walk back to its region there (consistent: a move changes it by at most its cost).
+  double homeBound(Index at, Index origin) {
+    const TeamState& a = graph_.state(at);
+    const TeamState& o = graph_.state(origin);
+    double h = 0.0;
+    for (std::size_t r = 0; r < a.robotAt.size(); ++r) {
+      if (a.robotAt[r] == o.robotAt[r]) continue;
+      const std::uint32_t d = dist_.distance(a.robotAt[r], o.robotAt[r]);
+      if (d == Workspace::kUnreachable) return std::numeric_limits<double>::infinity();
+      h += d * p_.robots[r].costs.move;
+    }
+    return h;
+  }
+
   bool prefixPhase(LassoResult& res);
   bool closeAutomata(LassoResult& res);
   bool lapPhase(LassoResult& res);
@@ -167,6 +182,7 @@ class LassoSearch {
   SearchOptions options_;
   ltl::FormulaStore store_;
   TeamGraph graph_;
+  DistanceCache dist_;
   std::vector<Buchi> automata_;
   std::vector<std::uint64_t> letters_;  // per (team state, robot)
   std::vector<PrefixNode> prefix_;
@@ -189,7 +205,7 @@ using NodeIndex = std::unordered_map<Key, std::uint32_t, KeyHash>;
 // lowers its cost, and queues it.
 template <class Node, class Make>
 void relax(std::vector<Node>& nodes, NodeIndex& index, Queue& open, Key key, double cost,
-           std::int64_t parent, const Move& via, Make make) {
+           std::int64_t parent, const Move& via, Make make, double bound = 0.0) {
   auto [it, fresh] = index.emplace(std::move(key), static_cast<std::uint32_t>(nodes.size()));
   if (fresh) {
     nodes.push_back(make());
@@ -200,7 +216,7 @@ void relax(std::vector<Node>& nodes, NodeIndex& index, Queue& open, Key key, dou
   n.cost = cost;
   n.parent = parent;
   n.via = via;
-  open.emplace(cost, it->second);
+  open.emplace(cost + bound, it->second);
 }
 
 bool LassoSearch::prefixPhase(LassoResult& res) {
@@ -349,13 +365,18 @@ bool LassoSearch::lapPhase(LassoResult& res) {
       key.push_back(r.size());
       key.insert(key.end(), r.begin(), r.end());
     }
-    relax(laps_, index, open, std::move(key), cost, parent, via, [&] {
-      LapNode n;
-      n.origin = origin;
-      n.at = at;
-      n.rel = std::move(rel);
-      return n;
-    });
+    const double h = homeBound(at, origin);
+    if (h == std::numeric_limits<double>::infinity()) return;
+    relax(
+        laps_, index, open, std::move(key), cost, parent, via,
+        [&] {
+          LapNode n;
+          n.origin = origin;
+          n.at = at;
+          n.rel = std::move(rel);
+          return n;
+        },
+        h);
   };
   for (Index t = 0; t < graph_.size(); ++t) {
     if (t >= entries_.size() || entries_[t].empty()) continue;
@@ -366,10 +387,11 @@ bool LassoSearch::lapPhase(LassoResult& res) {
   }
   std::size_t expanded = 0;
   while (!open.empty()) {
-    const auto [cost, id] = open.top();
+    const auto [f, id] = open.top();  // A*: cost so far + homeBound
     open.pop();
-    if (laps_[id].settled || cost > laps_[id].cost) continue;
-    if (best_.found && cost > best_.cycle) break;
+    const double cost = laps_[id].cost;
+    if (laps_[id].settled || f > cost + homeBound(laps_[id].at, laps_[id].origin)) continue;
+    if (best_.found && f > best_.cycle) break;
     laps_[id].settled = true;
     if (limit(res, ++expanded)) return false;
     const Index at = laps_[id].at, origin = laps_[id].origin;

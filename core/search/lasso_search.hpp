@@ -27,7 +27,8 @@ struct LassoResult {
 /// word of its labels in s0, s1, ... Robot i's word is read in every team state.
 ///
 /// Phase 1 is Dijkstra over (team state, automaton states) from the initial state: the least
-/// prefix cost of every product state. Phase 2 is Dijkstra over laps: (s_k, current team
+/// prefix cost of every product state. Phase 2 is A* over laps (the bound: every robot walks
+/// back to its region in s_k), from every s_k at once: (s_k, current team
 /// state, and per robot the relation "from automaton state q at the lap's start, state q' is
 /// reachable now, having seen acceptance sets M"). A lap that closes at s_k is accepted for a
 /// robot that entered s_k in state q when the graph of its lap relation has, reachable from
