@@ -18,39 +18,43 @@ Buchi::Buchi(FormulaStore& store, FormulaId spec) : store_(&store) {
     stateOf({spec});
 }
 
-std::size_t Buchi::markCountOf(const FormulaStore& store, FormulaId spec) {
-  std::vector<bool> visited(store.size(), false);
-  std::size_t marks = 0;
-  std::vector<FormulaId> stack{spec};
-  while (!stack.empty()) {
-    const FormulaId f = stack.back();
-    stack.pop_back();
-    if (visited[f.index()]) continue;
-    visited[f.index()] = true;
-    const Op o = store.op(f);
-    if (o == Op::Until || o == Op::Finally) ++marks;
-    for (FormulaId k : store.kids(f)) stack.push_back(k);
-  }
-  return marks;
-}
+namespace {
 
-// Bits in depth-first (left first) order of first visit: the same for the same formula.
-void Buchi::numberMarks(FormulaId f) {
-  std::vector<bool> visited(store_->size(), false);
+// Calls `visit` once on every distinct subformula of f, depth first, left operands first: the
+// same order for the same formula.
+template <class Visit>
+void eachSubformula(const FormulaStore& store, FormulaId f, Visit visit) {
+  std::vector<bool> visited(store.size(), false);
   std::vector<FormulaId> stack{f};
   while (!stack.empty()) {
     const FormulaId g = stack.back();
     stack.pop_back();
     if (visited[g.index()]) continue;
     visited[g.index()] = true;
-    const Op o = store_->op(g);
-    if (o == Op::Until || o == Op::Finally) {
-      bit_.emplace(g.value, marked_.size());
-      marked_.push_back(g);
-    }
-    const auto kids = store_->kids(g);
-    for (std::size_t i = kids.size(); i-- > 0;) stack.push_back(kids[i]);  // left first
+    visit(g);
+    const auto kids = store.kids(g);
+    for (std::size_t i = kids.size(); i-- > 0;) stack.push_back(kids[i]);
   }
+}
+
+bool ownsMark(const FormulaStore& store, FormulaId f) {
+  return store.op(f) == Op::Until || store.op(f) == Op::Finally;
+}
+
+}  // namespace
+
+std::size_t Buchi::markCountOf(const FormulaStore& store, FormulaId spec) {
+  std::size_t marks = 0;
+  eachSubformula(store, spec, [&](FormulaId g) { marks += ownsMark(store, g) ? 1 : 0; });
+  return marks;
+}
+
+void Buchi::numberMarks(FormulaId f) {
+  eachSubformula(*store_, f, [&](FormulaId g) {
+    if (!ownsMark(*store_, g)) return;
+    bit_.emplace(g.value, marked_.size());
+    marked_.push_back(g);
+  });
 }
 
 Buchi::State Buchi::stateOf(std::vector<FormulaId> obligations) {

@@ -99,7 +99,7 @@ TEST(LassoPlan, RecurrencesInAnyOrderNeedOneLapNotSeveral) {
   // several laps when the order is not the ring's (e.g. p1, p4, p2, p3 in either direction)
   // and would report 8 or 12: the lap relation must give 4 for all 24 orders.
   std::array<int, 4> order{1, 2, 3, 4};
-  int orders = 0;
+  int orders = 0, maxCounterLaps = 0;
   do {
     std::string spec;
     for (int c : order) spec += (spec.empty() ? "" : " & ") + std::string("G F at(p") +
@@ -110,9 +110,24 @@ TEST(LassoPlan, RecurrencesInAnyOrderNeedOneLapNotSeveral) {
     ASSERT_TRUE(r.satisfied) << spec << ": " << r.reason;
     EXPECT_EQ(r.cycleCost, 4.0) << spec;
     EXPECT_EQ(r.cost, 0.0) << spec;
+    // How many laps of this cycle a counter in spec order needs to see all four (from p1).
+    std::vector<std::string> lap{"p1"};
+    for (const Event& e : r.cycle) lap.push_back(p.workspace.regionName(e.to));
+    lap.pop_back();  // back in p1: the next lap's first letter
+    std::size_t seen = 0;
+    int laps = 0;
+    while (seen < order.size() && laps < 10) {
+      ++laps;
+      for (const std::string& region : lap)
+        if (seen < order.size() && region == "p" + std::to_string(order[seen])) ++seen;
+    }
+    maxCounterLaps = std::max(maxCounterLaps, laps);
     ++orders;
   } while (std::next_permutation(order.begin(), order.end()));
   EXPECT_EQ(orders, 24);
+  // The case the test is about: for some orders a counter would have needed more than one lap
+  // of the very cycle planned (so a counter-based product would have reported 8 or 12).
+  EXPECT_GT(maxCounterLaps, 1);
 }
 
 TEST(LassoPlan, ObjectShuttleCarriesBackAndForth) {
