@@ -124,13 +124,14 @@ class LassoSearch {
   }
 
   bool limit(LassoResult& res, std::size_t expanded) {
-    const bool states = prefix_.size() + laps_.size() > options_.maxStates;
+    const std::size_t cap = std::min(options_.maxStates, kMaxLassoStates);
+    const bool states = prefix_.size() + laps_.size() > cap;
     const bool late = (expanded & 1023u) == 0 && std::chrono::steady_clock::now() > options_.deadline;
     if (!states && !late) return false;
     res.status = SearchStatus::LimitReached;
+    res.stats.expanded += expanded;
     res.stats.stored = prefix_.size() + laps_.size();
-    res.reason = states ? "the lasso search stopped at " + std::to_string(options_.maxStates) +
-                              " product states"
+    res.reason = states ? "the lasso search stopped at " + std::to_string(cap) + " product states"
                         : "the lasso search ran out of time";
     return true;
   }

@@ -9,6 +9,9 @@
 
 namespace lockstep::core::search {
 
+/// The most product states one lasso search stores (see searchLasso).
+inline constexpr std::size_t kMaxLassoStates = 1'000'000;
+
 /// A least lasso: `prefix` from the initial state to s_k, then `cycle`, which brings the team
 /// back exactly to s_k, repeated forever (empty: the team stays in s_k).
 struct LassoResult {
@@ -35,7 +38,9 @@ struct LassoResult {
 /// q, a strongly connected part whose laps see every acceptance set: one lap of the team's
 /// cycle suffices whatever order the recurrences come in (no counter over acceptance sets,
 /// which would need several laps). Exponential in the team: for small problems.
-/// No disturbances (status Unsupported).
+/// No disturbances (status Unsupported). Stops (LimitReached) at options.maxStates or
+/// kMaxLassoStates product states, whichever is less (a lap state holds its relations on the
+/// heap: about 450 bytes each with its index entry), or at options.deadline.
 LassoResult searchLasso(const Problem& problem, const std::vector<RobotId>& tracked,
                         const SearchOptions& options = defaultSearchOptions());
 
