@@ -13,6 +13,7 @@
 #include "apps/options.hpp"
 #include "apps/plan_output.hpp"
 #include "apps/planning.hpp"
+#include "core/search/team_bound.hpp"
 #include "maps/scenario_loader.hpp"
 
 namespace lockstep::apps {
@@ -172,10 +173,18 @@ ExitCode runPlan(const std::vector<std::string>& args) {
     const bool coSafe = std::all_of(problem.robots.begin(), problem.robots.end(), [&](auto& r) {
       return problem.formulas.coSafe(r.spec);
     });
-    // The team split's checks are co-safe ones: a lasso plan takes the whole team.
-    const core::PlanResult result =
-        coSafe ? planTeam(problem, core::splitTeam(problem), *a.planner, a.options)
-               : a.planner->run(problem, a.options);
+    core::PlanResult result;
+    if (coSafe) {
+      const core::TeamSplit split = core::splitTeam(problem);
+      result = planTeam(problem, split, *a.planner, a.options);
+      // A bound on the optimum of the robots planned (those whose specs can hold).
+      core::DistanceCache distances(problem.workspace);
+      result.lowerBound = core::search::teamLowerBound(split.planned(problem), distances);
+    } else {
+      // The team split's checks and the lower bound are co-safe ones: a lasso plan takes the
+      // whole team.
+      result = a.planner->run(problem, a.options);
+    }
     std::cout << (a.json ? planJson(problem, result) : planText(problem, result));
     return successIf(result.satisfied);
   } catch (const maps::LoadError& e) {

@@ -1,6 +1,7 @@
 #include "apps/plan_output.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -17,6 +18,25 @@ namespace {
 std::string robotReason(const core::PlanResult& r, std::size_t i) {
   if (i < r.robotReason.size() && !r.robotReason[i].empty()) return r.robotReason[i];
   return r.satisfied ? std::string() : r.reason;
+}
+
+// Which robots' batches of deliveries were ordered instead of searched (empty when none).
+std::string planOrderNote(const core::Problem& p, const core::PlanResult& r) {
+  std::string heuristic, subsets;
+  for (std::size_t i = 0; i < r.robotPlanOrder.size(); ++i) {
+    std::string& list = r.robotPlanOrder[i] == "heuristic" ? heuristic : subsets;
+    if (r.robotPlanOrder[i].empty()) continue;
+    list += (list.empty() ? "" : ", ") + p.robots[i].name;
+  }
+  std::string out;
+  if (!heuristic.empty())
+    out += "note: too many deliveries to search the plans of " + heuristic +
+           ": their deliveries were ordered by a heuristic (cheapest insertion, 2-opt, or-opt), "
+           "not proven cheapest\n";
+  if (!subsets.empty())
+    out += "note: the deliveries of " + subsets +
+           " were ordered by dynamic programming over subsets instead of a search (as cheap)\n";
+  return out;
 }
 
 void writeEvents(JsonWriter& w, const core::Problem& p, const std::vector<core::Event>& events,
@@ -51,6 +71,7 @@ std::string planJson(const core::Problem& p, const core::PlanResult& r,
   w.key("planner").value(r.planner);
   w.key("satisfied").value(r.satisfied);
   w.key("cost").value(r.cost);
+  if (r.lowerBound) w.key("lower_bound").value(*r.lowerBound);
   if (r.lasso) w.key("cycle_cost").value(r.cycleCost);  // extension: lasso plans
   if (!r.satisfied) w.key("reason").value(r.reason);
   w.key("robots").beginArray();
@@ -66,6 +87,8 @@ std::string planJson(const core::Problem& p, const core::PlanResult& r,
     if (i < r.robotPresent.size() && !r.robotPresent[i]) w.key("present").value(false);
     w.key("start").value(p.workspace.regionName(p.robots[i].start));
     w.key("spec").value(p.robots[i].specText);
+    if (i < r.robotPlanOrder.size() && !r.robotPlanOrder[i].empty())
+      w.key("plan_order").value(r.robotPlanOrder[i]);
     w.endObject();
   }
   w.endArray();
@@ -113,6 +136,8 @@ std::string planText(const core::Problem& p, const core::PlanResult& r) {
   if (r.lasso) o << "  cycle cost " << JsonWriter::number(r.cycleCost);
   o << "\n";
   if (!r.satisfied) o << "reason: " << r.reason << "\n";
+  if (r.lowerBound) o << boundLine(r.cost, *r.lowerBound, r.satisfied) << "\n";
+  o << planOrderNote(p, r);
   o << "\n";
   std::size_t nameW = 5, specW = 4;
   for (const auto& rb : p.robots) {
@@ -154,6 +179,16 @@ std::string planText(const core::Problem& p, const core::PlanResult& r) {
                 r.statesExpanded, r.statesStored, r.seconds);
   o << stats;
   return o.str();
+}
+
+std::string boundLine(double cost, double lowerBound, bool satisfied) {
+  if (std::isinf(lowerBound)) return "lower bound infinite (no run can satisfy every spec)";
+  std::string line = "lower bound " + JsonWriter::number(lowerBound);
+  if (!satisfied) return line;
+  if (lowerBound <= 0.0) return line + (cost <= 0.0 ? "  gap 1 (optimal)" : "");
+  char gap[64];
+  std::snprintf(gap, sizeof gap, "  gap %.3f (cost / lower bound)", cost / lowerBound);
+  return line + gap + (cost <= lowerBound ? ", optimal" : "");
 }
 
 }  // namespace lockstep::apps

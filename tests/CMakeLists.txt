@@ -40,6 +40,8 @@ add_executable(core_tests
   core/planner_findings_test.cpp
   core/suggest_test.cpp
   core/team_split_test.cpp
+  core/team_bound_test.cpp
+  core/batch_plan_test.cpp
   core/buchi_test.cpp
   core/lasso_plan_test.cpp
 )
@@ -65,9 +67,11 @@ add_executable(render_tests
   render/map_image_test.cpp
   render/scene_test.cpp
   render/verdicts_test.cpp
+  render/drawing_test.cpp
+  render/outputs_test.cpp
 )
 target_link_libraries(render_tests PRIVATE lockstep::render lockstep_test_support GTest::gtest_main
-                      lockstep_warnings)
+                      PkgConfig::STB lockstep_warnings)
 target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR})
 gtest_discover_tests(render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)
 

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -209,6 +210,40 @@ TEST(Cli, BadMapExitsTwo) {
   EXPECT_EQ(r.out, f.string() + ":5:2: error: row has 1 cells, header says width 2\n");
 }
 
+TEST(Cli, PlanReportsACertifiedLowerBoundAndTheGap) {
+  const CliRun j = run("plan " + lib("example-2.yaml") + " --json");
+  EXPECT_EQ(j.status, 0) << j.out;
+  EXPECT_NE(j.out.find("\"lower_bound\": 6,"), std::string::npos) << j.out;
+  const CliRun t = run("plan " + lib("example-1.yaml") + " --planner centralized");
+  EXPECT_NE(t.out.find("\nlower bound 6  gap 1.000 (cost / lower bound), optimal\n"),
+            std::string::npos)
+      << t.out;
+  const auto f = std::filesystem::temp_directory_path() / "lockstep-cli-bound-infeasible.yaml";
+  std::ofstream(f) << "map: {grid: '..#..'}\nrobots: [{name: r1, start: p1, spec: 'F at(p5)'}]\n";
+  EXPECT_NE(run("plan " + f.string() + " --json").out.find("\"lower_bound\": null,"),
+            std::string::npos);
+  EXPECT_NE(run("plan " + f.string()).out.find("\nlower bound infinite"), std::string::npos);
+}
+
+TEST(Cli, PlanSaysWhenDeliveriesWereOrderedByAHeuristic) {
+  const auto dir = lockstep::testing::dataDir() / "mapd";
+  const auto f = std::filesystem::temp_directory_path() / "lockstep-cli-kiva-140.yaml";
+  const CliRun g = run("import-kiva " + (dir / "kiva-10-500-5.map").string() + " " +
+                       (dir / "kiva-1.task").string() + " --tasks 140 --out " + f.string());
+  ASSERT_EQ(g.status, 0) << g.out;
+  const CliRun t = run("plan " + f.string());
+  EXPECT_EQ(t.status, 0) << t.out;
+  EXPECT_NE(t.out.find("note: too many deliveries to search the plans of r0, r1,"),
+            std::string::npos)
+      << t.out.substr(0, 2000);
+  const CliRun j = run("plan " + f.string() + " --json");
+  EXPECT_NE(j.out.find("{\"name\": \"r0\", \"cost\": "), std::string::npos);
+  EXPECT_NE(j.out.find("\"satisfied\": true, \"start\": \"park0\""), std::string::npos);
+  EXPECT_NE(j.out.find(", \"plan_order\": \"heuristic\"}"),
+            std::string::npos)
+      << j.out.substr(0, 2000);
+}
+
 TEST(Cli, GenerateWritesAScenarioThatPlans) {
   const auto f = std::filesystem::temp_directory_path() / "lockstep-cli-generated.yaml";
   const CliRun g = run("generate --map " + lib("warehouse-small.map.yaml") +
@@ -268,6 +303,22 @@ TEST(Cli, RenderWritesFiguresAndNeedsAnOutputFolder) {
   EXPECT_TRUE(std::filesystem::exists(dir / "figures" / "contact-sheet.png"));
   EXPECT_EQ(run("render " + lib("example-1.yaml")).status, 2) << "--out is required";
   EXPECT_EQ(run("render " + lib("example-1.yaml") + " --out x --size 9x9").status, 2);
+}
+
+TEST(Cli, RenderVideoAloneNeedsNoOutputFolderAndWritesNoFrames) {
+  if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) GTEST_SKIP() << "no ffmpeg";
+  const auto dir = std::filesystem::temp_directory_path() / "lockstep-cli-video-alone";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto video = dir / "e1.mp4";
+  const CliRun r = run("render " + lib("example-1.yaml") + " --video " + video.string() +
+                       " --size 320x180 --speed 4");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_GT(std::filesystem::file_size(video), 0u);
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), 1) << "only the video";
+  EXPECT_EQ(run("render " + lib("example-1.yaml") + " --figures").status, 2) << "figures need --out";
+  EXPECT_EQ(run("render " + lib("example-1.yaml") + " --out x --frames --no-frames").status, 2);
+  EXPECT_EQ(run("render " + lib("example-1.yaml") + " --out x --format gif").status, 2);
 }
 
 // Physical validation at load: a robot wider than its cell is bad input, reported at the value
