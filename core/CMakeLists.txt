@@ -4,6 +4,7 @@ add_library(lockstep_core
   ltl/formula.cpp
   ltl/translate.cpp
   ltl/dfa.cpp
+  ltl/buchi.cpp
   model/workspace.cpp
   model/problem.cpp
   model/run.cpp
@@ -15,6 +16,8 @@ add_library(lockstep_core
   search/lower_bound.cpp
   search/team_bound.cpp
   search/task_tables.cpp
+  search/team_graph.cpp
+  search/lasso_search.cpp
   baseline/centralized.cpp
   plan/robot_plan.cpp
   plan/delivery_order.cpp

@@ -31,6 +31,14 @@ struct PlanResult {
   /// dynamic programming, as cheap as the search) or "heuristic" (ordered by a heuristic,
   /// not proven cheapest); empty when every plan was searched.
   std::vector<std::string> robotPlanOrder;
+  /// True for a lasso plan (some spec is not co-safe): `events` is the prefix, `cycle` is
+  /// repeated forever after it and brings the team back exactly to the state the prefix ends
+  /// in (empty: the team stays there), and `satisfied` means every spec holds on the infinite
+  /// run. `cost`/`robotCost` are the prefix's.
+  bool lasso = false;
+  std::vector<Event> cycle;
+  double cycleCost = 0.0;              ///< team cost of one lap of `cycle`
+  std::vector<double> robotCycleCost;  ///< per robot, one lap
   std::size_t statesExpanded = 0;  ///< search effort, summed over all searches
   std::size_t statesStored = 0;
   double seconds = 0.0;  ///< planning wall time
