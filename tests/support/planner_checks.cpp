@@ -85,10 +85,10 @@ CheckReport checkScenario(const core::Problem& p, const CheckOptions& o) {
   ReferenceResult ref;
   if (!disturbed && o.reference) {
     stage(kReferenceStage);
-    // The oracle gets half of the scenario's time; the planners keep the rest.
+    // The oracle gives up before its time is up (each search has CheckOptions's budget).
     ReferenceOptions ro{o.referenceStates};
     ro.deadline = std::chrono::steady_clock::now() +
-                  std::chrono::milliseconds(500 * static_cast<long long>(o.secondsPerScenario));
+                  std::chrono::milliseconds(900 * static_cast<long long>(o.secondsPerScenario));
     ref = referenceOptimum(p, ro);
     if (ref.status == ReferenceStatus::Inconsistent)
       add({"reference search: its own run fails the replay: " + ref.detail});
@@ -188,9 +188,11 @@ std::vector<std::string> isolatedProblemsOf(const RandomScenario& s, const Check
     ::close(fds[0]);
     ::alarm(static_cast<unsigned>(o.secondsPerScenario));
     CheckOptions staged = o;
-    staged.onStage = [fd = fds[1]](const std::string& name) {
+    // Each search gets the whole budget: "no answer" names the one that took it all.
+    staged.onStage = [fd = fds[1], budget = o.secondsPerScenario](const std::string& name) {
       const std::string line = std::string(kStageMark) + name + "\n";
       [[maybe_unused]] const ssize_t k = ::write(fd, line.data(), line.size());
+      ::alarm(static_cast<unsigned>(budget));
     };
     CheckReport r;
     std::string out;

@@ -22,7 +22,9 @@ struct CheckOptions {
   bool everyPlanner = false;
   std::size_t referenceStates = 200'000;  ///< ReferenceOptions::maxStates
   std::size_t exactStates = 400'000;      ///< SearchOptions::maxStates of the exact planner
-  /// A scenario whose checks take longer is a finding (checkGenerated runs each in a child).
+  /// A search of a scenario's checks that takes longer is a finding (checkGenerated runs each
+  /// scenario in a child; every search starts with this budget, the reference search gives up
+  /// undecided at 90% of it).
   std::size_t secondsPerScenario = 60;
   /// Told the name of each search before it starts ("the reference search", "the exact
   /// planner (A*)", ...), when set: a scenario that takes too long is charged to the search
