@@ -170,9 +170,8 @@ ExitCode runPlan(const std::vector<std::string>& args) {
                                 std::chrono::duration<double>(a.timeLimitSeconds));
       a.options.search.deadline = a.options.decentralized.search.deadline = deadline;
     }
-    const bool coSafe = std::all_of(problem.robots.begin(), problem.robots.end(), [&](auto& r) {
-      return problem.formulas.coSafe(r.spec);
-    });
+    const bool coSafe = std::all_of(problem.robots.begin(), problem.robots.end(),
+                                    [&](auto& r) { return problem.formulas.coSafe(r.spec); });
     core::PlanResult result;
     if (coSafe) {
       const core::TeamSplit split = core::splitTeam(problem);

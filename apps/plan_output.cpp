@@ -132,7 +132,8 @@ std::string planJson(const core::Problem& p, const core::PlanResult& r,
 std::string planText(const core::Problem& p, const core::PlanResult& r) {
   std::ostringstream o;
   o << "scenario " << p.name << "  planner " << r.planner << "  "
-    << (r.satisfied ? "satisfied" : "NOT satisfied") << "  team cost " << JsonWriter::number(r.cost);
+    << (r.satisfied ? "satisfied" : "NOT satisfied") << "  team cost "
+    << JsonWriter::number(r.cost);
   if (r.lasso) o << "  cycle cost " << JsonWriter::number(r.cycleCost);
   o << "\n";
   if (!r.satisfied) o << "reason: " << r.reason << "\n";
@@ -155,8 +156,9 @@ std::string planText(const core::Problem& p, const core::PlanResult& r) {
     const auto& rb = p.robots[i];
     o << pad(rb.name, nameW) << pad(p.workspace.regionName(rb.start), 8) << pad(rb.specText, specW)
       << pad(JsonWriter::number(i < r.robotCost.size() ? r.robotCost[i] : 0.0), 6)
-      << (r.lasso ? pad(JsonWriter::number(i < r.robotCycleCost.size() ? r.robotCycleCost[i] : 0.0), 6)
-                  : "")
+      << (r.lasso
+              ? pad(JsonWriter::number(i < r.robotCycleCost.size() ? r.robotCycleCost[i] : 0.0), 6)
+              : "")
       << (i < r.robotSatisfied.size() && r.robotSatisfied[i] ? "yes" : "no") << "\n";
   }
   o << "\nevents (" << r.events.size() << "):\n";

@@ -17,7 +17,8 @@
 
 namespace lockstep::apps {
 
-const char* const kRenderHelp = R"(usage: lockstep render SCENARIO [--out DIR] [--video FILE.mp4] [options]
+const char* const kRenderHelp =
+    R"(usage: lockstep render SCENARIO [--out DIR] [--video FILE.mp4] [options]
 
 Runs the scenario with Box2D bodies (as `simulate` does: the decentralized agents in closed
 loop with the physics, other planners' plans carried out by dependencies) and renders the
@@ -136,7 +137,8 @@ OptionParser renderParser(RenderArgs& a) {
 // A progress bar with the time left, estimated from the pace so far.
 void showProgress(double f) {
   static const auto start = std::chrono::steady_clock::now();
-  const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double spent =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const int done = static_cast<int>(f * 40);
   std::fprintf(stderr, "\r[%-40.*s] %3d%%", done, "########################################",
                static_cast<int>(f * 100));
@@ -164,8 +166,8 @@ void printSummary(const RenderArgs& a, const render::RenderReport& rep,
                   const core::PlanResult& plan, const std::string& physicalFailure) {
   const render::RenderDef& def = a.def;
   if (rep.frames > 0)
-    std::cout << "rendered " << rep.frames << " frames (" << rep.width << "x" << rep.height
-              << ", " << def.fps << " fps, " << rep.backend << ") in " << rep.seconds << " s";
+    std::cout << "rendered " << rep.frames << " frames (" << rep.width << "x" << rep.height << ", "
+              << def.fps << " fps, " << rep.backend << ") in " << rep.seconds << " s";
   else
     std::cout << "rendered " << rep.figures << " figures (" << rep.width << "x" << rep.height
               << ", " << rep.backend << ") in " << rep.seconds << " s";

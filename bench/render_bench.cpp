@@ -136,6 +136,11 @@ void BM_Encode60Seconds(benchmark::State& state) {
   }
   state.SetLabel(render ? "render + encode" : "encoder alone");
 }
-BENCHMARK(BM_Encode60Seconds)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_Encode60Seconds)
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
 
 }  // namespace

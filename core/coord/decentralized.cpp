@@ -388,7 +388,7 @@ class Executor {
   std::size_t retiredExpanded_ = 0;
   std::vector<Disturbance> noticed_;  // what the world noticed, with event counts
   std::vector<RegionId> blocked_;
-  std::string failures_;  // why robots whose specs could no longer hold left
+  std::string failures_;                // why robots whose specs could no longer hold left
   std::vector<std::string> planOrder_;  // per robot, once some plan was not searched
 
   void notePlanOrder(std::size_t robot, plan::RobotPlan::Order order) {
