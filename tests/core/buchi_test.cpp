@@ -9,17 +9,13 @@
 #include "core/ltl/buchi.hpp"
 #include "core/ltl/translate.hpp"
 #include "tests/support/lasso_eval.hpp"
+#include "tests/support/numbered_names.hpp"
 
 namespace lockstep::core::ltl {
 namespace {
 
 NameResolver names() {
-  return {[](std::string_view r) -> std::optional<RegionId> {
-            return RegionId(static_cast<unsigned>(std::stoi(std::string(r.substr(1))) - 1));
-          },
-          [](std::string_view o) -> std::optional<ObjectId> {
-            return ObjectId(static_cast<unsigned>(std::stoi(std::string(o.substr(1))) - 1));
-          }};
+  return testing::numberedNames();
 }
 
 // A letter of one robot: the region it is in (p1..p3) and whether it carries o1.
@@ -115,8 +111,8 @@ TEST(Buchi, AgreesWithDirectLassoSemanticsOnRandomFormulasAndWords) {
       const std::size_t prefix = rng() % 4, cycle = 1 + rng() % 4;
       std::vector<Letter> word(prefix + cycle);
       for (Letter& l : word) l = {static_cast<unsigned>(rng() % 3), rng() % 2 == 0};
-      const bool direct = testing::holdsOnLasso(
-          tree, prefix, cycle, [&](const SyntaxNode& a, std::size_t i) {
+      const bool direct =
+          testing::holdsOnLasso(tree, prefix, cycle, [&](const SyntaxNode& a, std::size_t i) {
             if (a.op == SyntaxOp::At) return "p" + std::to_string(word[i].region + 1) == a.name1;
             return a.op == SyntaxOp::Carry && word[i].carry;
           });
@@ -125,8 +121,8 @@ TEST(Buchi, AgreesWithDirectLassoSemanticsOnRandomFormulasAndWords) {
       accepted += direct ? 1 : 0;
       if (direct != automaton) {
         ++mismatches;
-        ADD_FAILURE() << text << " prefix " << prefix << " cycle " << cycle << ": direct "
-                      << direct << ", automaton " << automaton;
+        ADD_FAILURE() << text << " prefix " << prefix << " cycle " << cycle << ": direct " << direct
+                      << ", automaton " << automaton;
       }
     }
   }

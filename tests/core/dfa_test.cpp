@@ -2,17 +2,13 @@
 
 #include "core/ltl/dfa.hpp"
 #include "core/ltl/translate.hpp"
+#include "tests/support/numbered_names.hpp"
 
 namespace lockstep::core::ltl {
 namespace {
 
 NameResolver names() {
-  return {[](std::string_view r) -> std::optional<RegionId> {
-            return RegionId(static_cast<unsigned>(std::stoi(std::string(r.substr(1))) - 1));
-          },
-          [](std::string_view o) -> std::optional<ObjectId> {
-            return ObjectId(static_cast<unsigned>(std::stoi(std::string(o.substr(1))) - 1));
-          }};
+  return testing::numberedNames();
 }
 
 Dfa build(FormulaStore& store, const char* text) {

@@ -5,6 +5,7 @@
 
 #include "core/ltl/dfa.hpp"
 #include "core/ltl/translate.hpp"
+#include "tests/support/numbered_names.hpp"
 #include "tests/support/trace_semantics.hpp"
 
 namespace lockstep::core::ltl {
@@ -102,12 +103,7 @@ class RandomSpecs {
 };
 
 NameResolver names() {
-  return {[](std::string_view r) -> std::optional<RegionId> {
-            return RegionId(static_cast<unsigned>(std::stoi(std::string(r.substr(1))) - 1));
-          },
-          [](std::string_view o) -> std::optional<ObjectId> {
-            return ObjectId(static_cast<unsigned>(std::stoi(std::string(o.substr(1))) - 1));
-          }};
+  return testing::numberedNames();
 }
 
 bool holdsAtom(const Atom& a, const Letter& l) {
