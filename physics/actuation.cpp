@@ -186,6 +186,7 @@ void Actuator::injectFaults() {
 // A drive that responds gets a commanded robot moving within a fraction of a second (at
 // max_accel); one touching a wall or a robot may be held back and is not judged.
 void Actuator::watchDrives() {
+  if (problem_.faults.empty()) return;  // nothing can fail a drive: keep the step lean
   const double fast = def_.actuation.stillSpeed;
   for (std::size_t r = 0; r < commanded_.size(); ++r) {
     const core::RobotId id = core::RobotId::fromIndex(r);
