@@ -116,6 +116,8 @@ OptionParser planParser(PlanArgs& a) {
       });
 }
 
+}  // namespace
+
 // The scenario, with specs in full LTL when the planner plans them (the centralized one, as
 // lasso plans) and --strict-thesis is not given. For the other planners a spec that is only
 // not co-safe gets the co-safety error with the planner that plans it; --strict-thesis keeps
@@ -139,8 +141,6 @@ core::Problem loadForPlanner(const std::string& file, const Planner& planner, bo
                        "; --planner centralized plans full LTL (as lasso plans)";
   throw maps::LoadError(*coSafety);
 }
-
-}  // namespace
 
 const std::string& planHelp() {
   static const std::string help = kPlanUsage + plannerLines() + kPlanOptions;

@@ -40,7 +40,8 @@ std::string planOrderNote(const core::Problem& p, const core::PlanResult& r) {
 }
 
 void writeEvents(JsonWriter& w, const core::Problem& p, const std::vector<core::Event>& events,
-                 const std::vector<double>* eventTimes) {
+                 const std::vector<double>* eventTimes,
+                 const std::vector<std::uint32_t>* eventLaps = nullptr) {
   w.beginArray();
   for (std::size_t k = 0; k < events.size(); ++k) {
     const core::Event& e = events[k];
@@ -56,6 +57,7 @@ void writeEvents(JsonWriter& w, const core::Problem& p, const std::vector<core::
     }
     w.key("step").value(k + 1);
     if (eventTimes && k < eventTimes->size()) w.key("t").value((*eventTimes)[k]);
+    if (eventLaps && k < eventLaps->size()) w.key("cycle").value(std::size_t{(*eventLaps)[k]});
     w.endObject();
   }
   w.endArray();
@@ -64,7 +66,8 @@ void writeEvents(JsonWriter& w, const core::Problem& p, const std::vector<core::
 }  // namespace
 
 std::string planJson(const core::Problem& p, const core::PlanResult& r,
-                     const std::vector<double>* eventTimes) {
+                     const std::vector<double>* eventTimes,
+                     const std::vector<std::uint32_t>* eventLaps, std::size_t cycles) {
   JsonWriter w;
   w.beginObject();
   w.key("scenario").value(p.name);
@@ -73,6 +76,7 @@ std::string planJson(const core::Problem& p, const core::PlanResult& r,
   w.key("cost").value(r.cost);
   if (r.lowerBound) w.key("lower_bound").value(*r.lowerBound);
   if (r.lasso) w.key("cycle_cost").value(r.cycleCost);  // extension: lasso plans
+  if (eventLaps) w.key("cycles").value(cycles);         // extension: a lasso run's laps
   if (!r.satisfied) w.key("reason").value(r.reason);
   w.key("robots").beginArray();
   for (std::size_t i = 0; i < p.robots.size(); ++i) {
@@ -93,7 +97,7 @@ std::string planJson(const core::Problem& p, const core::PlanResult& r,
   }
   w.endArray();
   w.key("events");
-  writeEvents(w, p, r.events, eventTimes);
+  writeEvents(w, p, r.events, eventTimes, eventLaps);
   if (r.lasso) {
     // Extension: the events repeated forever after `events` (docs/scenario-format.md).
     w.key("cycle");

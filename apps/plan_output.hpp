@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -11,8 +12,12 @@ namespace lockstep::apps {
 /// The contract's JSON object for a plan (scenario, planner, satisfied, cost, robots, events,
 /// and `reason` when unsatisfied), plus a `stats` object.
 /// `eventTimes`, when given, adds each event's time in seconds as `"t"` (for `simulate`).
+/// `eventLaps`, when given (a lasso run of `simulate`), adds each event's lap as `"cycle"` (0
+/// in the prefix, k in the k-th lap of the cycle) and `"cycles": cycles` (laps carried out).
 std::string planJson(const core::Problem& p, const core::PlanResult& r,
-                     const std::vector<double>* eventTimes = nullptr);
+                     const std::vector<double>* eventTimes = nullptr,
+                     const std::vector<std::uint32_t>* eventLaps = nullptr,
+                     std::size_t cycles = 0);
 
 /// The text line of a plan's certified lower bound: "lower bound 9  gap 1.111 (cost / lower
 /// bound)", or without the gap when the plan is not satisfied; infinite bounds say so.

@@ -1,5 +1,6 @@
 #include "apps/planning.hpp"
 
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -77,6 +78,20 @@ std::string plannerRefusal(const core::Problem& problem, const Planner& planner)
          (able.size() == 1 ? " handles them" : " handle them");
 }
 
+bool allCoSafe(const core::Problem& problem) {
+  return std::all_of(problem.robots.begin(), problem.robots.end(),
+                     [&](const core::RobotDef& r) { return problem.formulas.coSafe(r.spec); });
+}
+
+core::TeamSplit splitForPlanning(const core::Problem& problem) {
+  if (allCoSafe(problem)) return core::splitTeam(problem);
+  core::TeamSplit whole;
+  whole.leftOut.resize(problem.robots.size());
+  for (std::size_t i = 0; i < problem.robots.size(); ++i)
+    whole.keptIds.push_back(core::RobotId::fromIndex(i));
+  return whole;
+}
+
 core::PlanResult planTeam(const core::Problem& problem, const core::TeamSplit& split,
                           const Planner& planner, const PlannerOptions& options) {
   if (split.keptIds.empty()) {
@@ -87,10 +102,47 @@ core::PlanResult planTeam(const core::Problem& problem, const core::TeamSplit& s
   return core::widenResult(problem, split, planner.run(split.planned(problem), options));
 }
 
+namespace {
+
+// A lasso plan's prefix and `cycles` laps: in closed loop (unless `openLoop`), falling back to
+// the run by dependencies when the closed loop does not finish and that one does.
+PhysicalRun runLasso(const core::Problem& problem, core::PlanResult plan,
+                     const physics::SimulationDef& def, bool openLoop,
+                     const physics::TrafficDef& traffic, std::size_t cycles) {
+  PhysicalRun run;
+  run.plan = std::move(plan);
+  run.schedule = physics::unrollLasso(run.plan, cycles);
+  if (!run.plan.satisfied) run.schedule = {};  // nothing to carry out
+  if (!openLoop) {
+    physics::ClosedLoopResult r = physics::runLassoClosedLoop(problem, run.schedule, def, traffic);
+    run.simulation = std::move(r.simulation);
+    run.closedLoop = true;
+    if (!r.plan.satisfied) {
+      physics::SimulationResult sim = physics::simulatePlan(problem, run.schedule.events, def);
+      if (sim.finished) {
+        run.fallbackFrom = r.plan.reason;
+        run.simulation = std::move(sim);
+        run.closedLoop = false;
+      }
+    }
+  } else {
+    run.simulation = physics::simulatePlan(problem, run.schedule.events, def);
+  }
+  run.laps = physics::lapsOf(run.schedule, run.simulation.events);
+  return run;
+}
+
+}  // namespace
+
 PhysicalRun runPhysical(const core::Problem& problem, const Planner& planner,
                         const core::coord::DecentralizedOptions& decentralized,
                         const physics::SimulationDef& def, bool openLoop,
-                        const physics::TrafficDef& traffic) {
+                        const physics::TrafficDef& traffic, std::size_t cycles) {
+  if (!allCoSafe(problem)) {
+    PlannerOptions options;
+    options.decentralized = decentralized;
+    return runLasso(problem, planner.run(problem, options), def, openLoop, traffic, cycles);
+  }
   PhysicalRun run;
   run.closedLoop = planner.closedLoop && !openLoop;
   PlannerOptions options;
@@ -123,6 +175,21 @@ core::PlanResult scorePhysical(const core::Problem& problem, const PhysicalRun& 
   core::PlanResult physical;
   physical.planner = plan.planner;
   physical.events = sim.events;
+  if (plan.lasso) {
+    core::scoreRun(problem, physical);  // the cost of what was carried out
+    physical.lasso = true;
+    physical.cycle = plan.cycle;
+    physical.cycleCost = plan.cycleCost;
+    physical.robotCycleCost = plan.robotCycleCost;
+    physical.seconds = sim.wallSeconds;
+    physical.satisfied = plan.satisfied && sim.finished;
+    physical.robotSatisfied.assign(problem.robots.size(), physical.satisfied);
+    if (!plan.satisfied)
+      physical.reason = "the plan does not satisfy every spec: " + plan.reason;
+    else if (!sim.finished)
+      physical.reason = sim.reason;
+    return physical;
+  }
   if (run.closedLoop) {
     physical.noticed = plan.noticed;
     physical.blocked = plan.blocked;

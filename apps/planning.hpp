@@ -12,6 +12,7 @@
 #include "core/search/joint_search.hpp"
 #include "physics/closed_loop.hpp"
 #include "physics/follower.hpp"
+#include "physics/lasso_run.hpp"
 
 namespace lockstep::apps {
 
@@ -49,6 +50,18 @@ Option plannerOption(const Planner*& target);
 /// empty string.
 std::string plannerRefusal(const core::Problem& problem, const Planner& planner);
 
+/// The scenario `file` loaded for `planner` (plan_command.cpp): specs in full LTL when the
+/// planner plans lasso plans and `strict` (--strict-thesis) is not given; otherwise a spec
+/// that is not co-safe is an error naming the planner that plans it. Throws maps::LoadError.
+core::Problem loadForPlanner(const std::string& file, const Planner& planner, bool strict);
+
+/// Whether every robot's spec is co-safe (the plan is a finite run, not a lasso).
+bool allCoSafe(const core::Problem& problem);
+
+/// core::splitTeam for a co-safe team; a team with a spec that is not co-safe is planned
+/// whole (the split's checks are co-safe ones; a lasso plan takes the whole team).
+core::TeamSplit splitForPlanning(const core::Problem& problem);
+
 /// Plans the team of `split.planned(problem)` (the robots whose specs can hold, see
 /// core::splitTeam) with `planner`; the result is for the whole `problem` (core::widenResult).
 /// With nobody left to plan, the result has no events.
@@ -59,6 +72,11 @@ core::PlanResult planTeam(const core::Problem& problem, const core::TeamSplit& s
 /// `openLoop`), other planners' plans carried out by dependencies. A closed loop that ends
 /// blocked or deadlocked is followed by the open-loop run of the discrete plan; the result is
 /// that one when it finishes (see fallbackFrom).
+///
+/// A team with a spec that is not co-safe is planned first (a lasso plan, any planner), and
+/// its prefix and `cycles` laps of its cycle (physics::unrollLasso) are carried out in closed
+/// loop (physics::runLassoClosedLoop: standoffs resolved, the specs' safety parts kept), or by
+/// dependencies with `openLoop`; a closed loop that does not finish falls back as above.
 struct PhysicalRun {
   core::PlanResult plan;  ///< closed loop: the run as it happened; else the discrete plan
   physics::SimulationResult simulation;
@@ -66,15 +84,22 @@ struct PhysicalRun {
   /// When the closed loop did not finish and the planned run carried out by dependencies did:
   /// why the closed loop stopped (the run is then the open-loop one).
   std::string fallbackFrom;
+  /// A lasso plan's: what was carried out (plan.events and the laps of plan.cycle).
+  physics::LassoSchedule schedule;
+  /// A lasso plan's: per event of simulation.events, its lap (0 in the prefix, see lapsOf).
+  std::vector<std::uint32_t> laps;
 };
 PhysicalRun runPhysical(const core::Problem& problem, const Planner& planner,
                         const core::coord::DecentralizedOptions& decentralized,
                         const physics::SimulationDef& def, bool openLoop,
-                        const physics::TrafficDef& traffic = physics::defaultTrafficDef());
+                        const physics::TrafficDef& traffic = physics::defaultTrafficDef(),
+                        std::size_t cycles = physics::kDefaultCycles);
 
 /// The physical run scored as a plan: its events in effect order and their cost, satisfied
 /// only when the run ended with every spec held (closed loop) or carried out a satisfying plan
-/// to the end; `reason` says why not.
+/// to the end; `reason` says why not. For a lasso plan: `events` are the prefix and the laps
+/// as carried out (`cost` theirs), `cycle`/`cycleCost` the plan's cycle (one lap), satisfied
+/// when the plan is and every scheduled event took effect.
 core::PlanResult scorePhysical(const core::Problem& problem, const PhysicalRun& run);
 
 }  // namespace lockstep::apps

@@ -29,6 +29,12 @@ how many specs hold; each robot's goal regions and remaining path are drawn in i
 With --discrete, the discrete run is drawn on a timeline instead (robots gliding from cell
 centre to cell centre).
 
+Full LTL (a spec that is not co-safe, --planner centralized): the lasso plan's prefix and
+--cycles laps of its cycle are carried out as `simulate` does; the legend shows "prefix" or
+"cycle k/K", a robot whose spec is not co-safe is "patrolling" while it moves in a lap and
+"holds" when its part is over, and keep-out regions (a spec's invariant G ... that entering
+them breaks, e.g. G !at(p2)) are hatched in the robot's colour.
+
 options:
   --out DIR          where frames and figures go (needed by --frames and --figures)
   --video FILE.mp4   encode an H.264 MP4 (needs ffmpeg); works without --out
@@ -45,7 +51,9 @@ options:
   --strict-thesis    decentralized planner as in the thesis
   --discrete         draw the discrete run, without physics
   --open-loop        decentralized: plan first, then carry the plan out by dependencies
-                     (default: the agents run in closed loop with the physics)
+                     (default: the agents run in closed loop with the physics; a lasso
+                     plan: by dependencies instead of in closed loop)
+  --cycles K         laps of a lasso plan's cycle after its prefix, 1 to 1000 (default 2)
   --gl NAME          auto (default), osmesa or egl
   -h, --help         show this help
 
@@ -61,6 +69,7 @@ struct RenderArgs {
   render::RenderDef def;
   bool haveOut = false, strict = false, discrete = false, openLoop = false;
   bool noFrames = false, framesAsked = false;
+  std::size_t cycles = physics::kDefaultCycles;
 };
 
 std::string parseSize(const std::string& v, render::RenderDef& def) {
@@ -114,6 +123,8 @@ OptionParser renderParser(RenderArgs& a) {
           flagOption("--strict-thesis", a.strict),
           flagOption("--open-loop", a.openLoop),
           flagOption("--discrete", a.discrete),
+          integerOption("--cycles", 1, 1000, "a number of laps from 1 to 1000", QuoteValue::Yes,
+                        [&a](long long n) { a.cycles = static_cast<std::size_t>(n); }),
           valueOption("--out",
                       [&a](const std::string& v) {
                         a.def.outDir = v;
@@ -184,7 +195,7 @@ void printSummary(const RenderArgs& a, const render::RenderReport& rep,
 }
 
 ExitCode renderScenario(RenderArgs& a) {
-  const core::Problem problem = maps::loadScenario(a.scenario);
+  const core::Problem problem = loadForPlanner(a.scenario, *a.planner, a.strict);
   if (const std::string why = plannerRefusal(problem, *a.planner); !why.empty())
     return usageError(why, kRenderHelp);
   PlannerOptions options;
@@ -194,7 +205,7 @@ ExitCode renderScenario(RenderArgs& a) {
   render::RenderReport rep;
   core::PlanResult plan;
   // Robots whose specs cannot hold are left out (not drawn); the others run as usual.
-  const core::TeamSplit split = core::splitTeam(problem);
+  const core::TeamSplit split = splitForPlanning(problem);
   const core::Problem& planned = split.planned(problem);
   if (split.keptIds.empty()) {
     std::cout << "nothing to render: " << planTeam(problem, split, *a.planner, options).reason
@@ -203,11 +214,17 @@ ExitCode renderScenario(RenderArgs& a) {
   }
   if (a.discrete) {
     plan = a.planner->run(planned, options);
-    rep = render::renderRun(planned, plan.events, a.def);
+    const physics::LassoSchedule schedule = physics::unrollLasso(plan, a.cycles);
+    a.def.eventLaps = schedule.lap;
+    a.def.cycles = schedule.cycles;
+    rep = render::renderRun(planned, schedule.events, a.def);
   } else {
-    const PhysicalRun run = runPhysical(planned, *a.planner, options.decentralized,
-                                        physics::defaultSimulationDef(), a.openLoop);
+    const PhysicalRun run =
+        runPhysical(planned, *a.planner, options.decentralized, physics::defaultSimulationDef(),
+                    a.openLoop, physics::defaultTrafficDef(), a.cycles);
     plan = run.plan;
+    a.def.eventLaps = run.laps;
+    a.def.cycles = run.schedule.cycles;
     if (!run.simulation.finished && plan.satisfied) physicalFailure = run.simulation.reason;
     // What the run noticed by itself (a stalled robot, a load that slipped off) is part of it.
     const core::Problem seen = core::withNoticed(

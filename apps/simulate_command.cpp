@@ -39,11 +39,22 @@ in the plan's order). Writes DIR/events.json (the contract's JSON, each event wi
 (t,kind,name,x,y,holder every 0.1 s and at the final state), and prints a summary. Robots
 whose specs cannot hold are left out (see lockstep help plan).
 
+Full LTL (a spec that is not co-safe, --planner centralized): the lasso plan's prefix, then
+--cycles laps of its cycle are carried out in closed loop with the physics (each robot's
+events in the plan's order, standoffs resolved as above; a move made to get out of the way
+never enters a region where some spec forbids the robot, e.g. G !at(p2)), or by dependencies
+with --open-loop. In events.json each event then has "cycle" (0 in the prefix, k in the k-th
+lap), "cycles" is the number of laps, "cost" the cost of every event carried out and
+"cycle_cost" that of one lap of the planned cycle (listed under "cycle").
+
 options:
   --out DIR          where events.json and trajectory.csv go (required)
   --planner NAME     decentralized (default), centralized or selfish
   --strict-thesis    decentralized planner as in the thesis
   --open-loop        decentralized: plan first, then carry the plan out by dependencies
+                     (a lasso plan: by dependencies instead of in closed loop)
+  --cycles K         laps of a lasso plan's cycle to carry out after its prefix, 1 to 1000
+                     (default 2; a plan without a cycle has none)
   --traffic-log FILE closed loop: write one line per standoff and how it was resolved
   --trace FILE       decentralized: write every message between agents to FILE (JSON lines)
   --max-time S       stop after S simulated seconds (default: 30 s + 3 s per planned event;
@@ -69,6 +80,7 @@ struct SimulateArgs {
   std::string tracePath;
   double tolerance = 0.001;  // metres
   bool strict = false, openLoop = false;
+  std::size_t cycles = physics::kDefaultCycles;
   physics::SimulationDef def;
 };
 
@@ -83,6 +95,8 @@ OptionParser simulateParser(SimulateArgs& a) {
           integerOption("--max-time", 1, std::numeric_limits<long long>::max(), "whole seconds",
                         QuoteValue::Yes,
                         [&a](long long n) { a.def.maxTimeSeconds = static_cast<double>(n); }),
+          integerOption("--cycles", 1, 1000, "a number of laps from 1 to 1000", QuoteValue::Yes,
+                        [&a](long long n) { a.cycles = static_cast<std::size_t>(n); }),
           textOption("--record", a.record),
           textOption("--compare", a.compare),
           numberOption("--tolerance", 0.0, "metres", [&a](double m) { a.tolerance = m; }),
@@ -165,27 +179,35 @@ void writeTrajectory(std::ostream& tr, const core::Problem& problem,
 // summary.
 ExitCode writeRun(const std::filesystem::path& out, const core::Problem& whole,
                   const core::Problem& planned, const core::PlanResult& physical,
-                  const physics::SimulationResult& sim, double gridSeconds) {
+                  const PhysicalRun& run, double gridSeconds) {
+  const physics::SimulationResult& sim = run.simulation;
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
   errno = 0;
   std::ofstream ev(out / "events.json");
-  ev << planJson(whole, physical, &sim.eventTimes);
+  ev << (physical.lasso ? planJson(whole, physical, &sim.eventTimes, &run.laps, run.schedule.cycles)
+                        : planJson(whole, physical, &sim.eventTimes));
   std::ofstream tr(out / "trajectory.csv");
   writeTrajectory(tr, planned, sim, gridSeconds);
   if (!ev || !tr) return inputError("cannot write to " + out.string() + systemReason());
   for (const auto& [t, what] : sim.faultLog) std::printf("%7.2f s  %s\n", t, what.c_str());
   const double rtf = sim.wallSeconds > 0 ? sim.simulatedSeconds / sim.wallSeconds : 0.0;
+  std::string laps;
+  if (physical.lasso)
+    laps = run.schedule.cycles == 0 ? " (no cycle: the team stays)"
+                                    : " (prefix and " + std::to_string(run.schedule.cycles) +
+                                          " laps of the cycle, " + std::to_string(physical.cycle.size()) +
+                                          " events a lap)";
   std::printf(
-      "simulated %.1f s in %.3f s wall time (%.0fx real time); %zu events, team cost %g%s\n",
-      sim.simulatedSeconds, sim.wallSeconds, rtf, sim.events.size(), physical.cost,
+      "simulated %.1f s in %.3f s wall time (%.0fx real time); %zu events%s, team cost %g%s\n",
+      sim.simulatedSeconds, sim.wallSeconds, rtf, sim.events.size(), laps.c_str(), physical.cost,
       physical.satisfied ? "" : ("; NOT satisfied: " + physical.reason).c_str());
   std::printf("wrote %s and %s\n", (out / "events.json").c_str(), (out / "trajectory.csv").c_str());
   return successIf(physical.satisfied);
 }
 
 ExitCode simulateScenario(const SimulateArgs& a) {
-  const core::Problem problem = maps::loadScenario(a.scenario);
+  const core::Problem problem = loadForPlanner(a.scenario, *a.planner, a.strict);
   if (const std::string why = plannerRefusal(problem, *a.planner); !why.empty())
     return usageError(why, kSimulateHelp);
   core::coord::DecentralizedOptions dopt;
@@ -202,11 +224,11 @@ ExitCode simulateScenario(const SimulateArgs& a) {
     traffic.log = [&trafficOut](const std::string& line) { trafficOut << line << "\n"; };
   }
   // Robots whose specs cannot hold are left out; the others run as usual.
-  const core::TeamSplit split = core::splitTeam(problem);
+  const core::TeamSplit split = splitForPlanning(problem);
   const core::Problem& planned = split.planned(problem);
   PhysicalRun run;
   if (!split.keptIds.empty())
-    run = runPhysical(planned, *a.planner, dopt, a.def, a.openLoop, traffic);
+    run = runPhysical(planned, *a.planner, dopt, a.def, a.openLoop, traffic, a.cycles);
   if (!run.fallbackFrom.empty())
     std::printf("closed loop stopped (%s); carried out the planned run instead\n",
                 run.fallbackFrom.c_str());
@@ -222,7 +244,7 @@ ExitCode simulateScenario(const SimulateArgs& a) {
     std::printf("recorded the run in %s\n", a.record.c_str());
   }
   if (a.out.empty()) return successIf(physical.satisfied);
-  return writeRun(a.out, problem, planned, physical, run.simulation, a.def.sampleSeconds);
+  return writeRun(a.out, problem, planned, physical, run, a.def.sampleSeconds);
 }
 
 }  // namespace

@@ -12,6 +12,8 @@ add_library(lockstep_physics
   follower.cpp
   traffic.cpp
   closed_loop.cpp
+  keep_out.cpp
+  lasso_run.cpp
   record.cpp
 )
 add_library(lockstep::physics ALIAS lockstep_physics)

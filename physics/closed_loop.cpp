@@ -4,6 +4,7 @@
 #include <cassert>
 
 #include "physics/controller.hpp"
+#include "physics/keep_out.hpp"
 
 namespace lockstep::physics {
 namespace {
@@ -18,7 +19,11 @@ using core::coord::WorldProgress;
 
 struct PhysicalWorld::Impl {
   Impl(const core::Problem& problem, const SimulationDef& d, const TrafficDef& t)
-      : p(problem), act(problem, d), traffic(problem, t, act) {
+      : p(problem),
+        act(problem, d),
+        traffic(problem, t, act),
+        seen(core::TeamState::initial(problem)),
+        guard(problem, seen) {
     stalled.assign(p.robots.size(), 0);
     for (std::size_t r = 0; r < p.robots.size(); ++r) {
       traffic.present[r] = p.robots[r].initiallyPresent ? 1 : 0;
@@ -33,6 +38,8 @@ struct PhysicalWorld::Impl {
   Actuator act;
   Traffic traffic;
   double maxTime = 0.0;
+  core::TeamState seen;  // the run's state as committed, for the guard (when it is active)
+  KeepOutGuard guard;    // the safety parts of specs that are not co-safe
   std::vector<std::uint8_t> stalled;   // per robot: noticed with a failed drive
   std::vector<core::ObjectId> fallen;  // noticed slipped off, not yet taken by the executor
 
@@ -95,8 +102,14 @@ struct PhysicalWorld::Impl {
     traffic.aborts.clear();
   }
 
-  WorldProgress advance(const core::TeamState& st, const core::coord::DetourCheck& mayDetour) {
+  WorldProgress advance(const core::TeamState& st, const core::coord::DetourCheck& executorCheck) {
     traffic.state = &st;
+    // A move the world makes on its own must keep every spec's safety parts (keep-out regions)
+    // as well as what the executor asks.
+    const core::coord::DetourCheck guarded = [this, &st, &executorCheck](RobotId r, RegionId to) {
+      return guard.allows(st, r, to) && executorCheck(r, to);
+    };
+    const core::coord::DetourCheck& mayDetour = guard.active() ? guarded : executorCheck;
     WorldProgress out;
     World& world = act.world();
     while (true) {
@@ -172,6 +185,11 @@ void PhysicalWorld::commit(const Event& e) {
   }
   w.act.record(e);
   w.act.sample(w.traffic.present);
+  if (w.guard.active()) {
+    [[maybe_unused]] const auto err = core::applyEvent(w.p, w.seen, e);
+    assert(!err && "the executor commits legal events");
+    w.guard.advance(w.seen);
+  }
 }
 
 void PhysicalWorld::reject(const Event& e) {
@@ -212,6 +230,10 @@ void PhysicalWorld::disturbed(const core::Disturbance& d, const core::TeamState&
     w.act.place(d.object, d.to);
   }
   w.act.sample(w.traffic.present);
+  if (w.guard.active()) {
+    w.seen = state;
+    w.guard.advance(w.seen);
+  }
 }
 
 bool PhysicalWorld::busy() const {

@@ -12,6 +12,7 @@ add_library(lockstep_render
   layout.cpp
   labels.cpp
   legend.cpp
+  keep_out_regions.cpp
   run_notes.cpp
   image_ops.cpp
   svg.cpp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 
 #include "render/font.hpp"
 #include "render/scene.hpp"
@@ -12,6 +13,12 @@ namespace {
 constexpr Rgba kInk{40, 40, 40, 255};
 constexpr Rgba kMuted{100, 100, 100, 255};
 constexpr Rgba kDone{0, 110, 60, 255};
+
+// A robot with nothing left to do: "done" (a co-safe spec held), "holds" (a spec that is not
+// co-safe holds on the run from here on: the last lap is over, the team stays).
+bool finished(const std::string& status) {
+  return status == "done" || status == "holds";
+}
 
 // Geometry shared by both halves of the legend.
 struct Grid {
@@ -63,7 +70,8 @@ LegendMetrics legendMetrics(const core::Problem& p, int fontPx) {
   }
   for (const auto& o : p.objects)
     if (f.width(o.name) > f.width(object)) object = o.name;
-  m.status = std::max(f.width("carrying " + object), f.width("helping " + robot));
+  m.status = std::max({f.width("carrying " + object), f.width("helping " + robot),
+                       f.width("patrolling")});
   return m;
 }
 
@@ -104,6 +112,14 @@ void legendBodies(const core::Problem& p, const Layout& L, const SceneState& s, 
   for (std::size_t r = 0; r < n && r < s.robotSatisfied.size(); ++r) done += s.robotSatisfied[r];
   char line[128];
   std::snprintf(line, sizeof line, "t %.1f s    team cost %g", s.time, s.cost);
+  if (s.cycles > 0) {
+    // A lasso run: the prefix, then the laps of the cycle.
+    const std::size_t len = std::strlen(line);
+    if (s.cycle == 0)
+      std::snprintf(line + len, sizeof line - len, "    prefix");
+    else
+      std::snprintf(line + len, sizeof line - len, "    cycle %zu/%zu", s.cycle, s.cycles);
+  }
   const int x0 = L.legend.x0 + g.pad, width = L.legend.x1 - L.legend.x0 - 2 * g.pad;
   out.text(x0, L.legend.y0 + g.pad, g.face->px, shorten(*g.face, line, width), kInk);
   std::snprintf(line, sizeof line, "specs satisfied %zu/%zu", done, n);
@@ -116,14 +132,14 @@ void legendBodies(const core::Problem& p, const Layout& L, const SceneState& s, 
       const int x = g.x(L, col) + g.nameW + g.pad, y = g.y(static_cast<int>(r) % rows);
       const std::string st = statusOf(p, s, r);
       if (!st.empty())
-        out.text(x, y, g.face->px, shorten(*g.face, st, g.statusW), st == "done" ? kDone : kInk);
+        out.text(x, y, g.face->px, shorten(*g.face, st, g.statusW), finished(st) ? kDone : kInk);
     }
     return;
   }
   // Not every robot fits: the ones still at work, then how many are left out.
   std::vector<std::size_t> active;
   for (std::size_t r = 0; r < n; ++r)
-    if (r < s.robotPresent.size() && s.robotPresent[r] && statusOf(p, s, r) != "done")
+    if (r < s.robotPresent.size() && s.robotPresent[r] && !finished(statusOf(p, s, r)))
       active.push_back(r);
   const std::size_t slots = static_cast<std::size_t>(rows) * L.legendColumns;
   const std::size_t shown = active.size() <= slots ? active.size() : slots - 1;

@@ -121,7 +121,8 @@ RenderReport renderRun(const core::Problem& problem, const Motion& timeline, con
     }
   }
   Scene scene(problem, width, height, def.scene);
-  const RunNotes notes(problem, timeline.events(), timeline.eventTimes());
+  const RunNotes notes(problem, timeline.events(), timeline.eventTimes(), def.eventLaps,
+                       def.cycles);
   Trails trails(problem.robots.size(), def.scene.trailSeconds,
                 std::max(0.2, def.scene.trailSeconds / 25));
   Image frame;

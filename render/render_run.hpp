@@ -37,6 +37,10 @@ struct RenderDef {
   FigureFormat figureFormat = FigureFormat::Png;
   SceneDef scene = defaultSceneDef();
   TimelineDef timeline = defaultTimelineDef();
+  /// A lasso run (prefix, then `cycles` laps of the cycle; 0: not one): the lap of each event
+  /// of the motion (0 in the prefix), for the legend ("cycle 1/2") and the robots' statuses.
+  std::vector<std::uint32_t> eventLaps;
+  std::size_t cycles = 0;
   /// Called after each frame with the fraction done (0..1), when set.
   std::function<void(double)> progress;
 };

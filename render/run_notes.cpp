@@ -5,8 +5,15 @@
 namespace lockstep::render {
 
 RunNotes::RunNotes(const core::Problem& problem, const std::vector<core::Event>& events,
-                   const std::vector<double>& times)
-    : problem_(&problem), events_(events), times_(times) {
+                   const std::vector<double>& times, std::vector<std::uint32_t> laps,
+                   std::size_t cycles)
+    : problem_(&problem), events_(events), times_(times), laps_(std::move(laps)), cycles_(cycles) {
+  if (cycles_ == 0 || laps_.size() != events_.size()) {
+    laps_.clear();
+    cycles_ = 0;
+  }
+  for (const auto& r : problem.robots)
+    lassoSpec_.push_back(cycles_ > 0 && !problem.formulas.coSafe(r.spec) ? 1 : 0);
   const std::size_t nr = problem.robots.size();
   constexpr std::size_t kNever = static_cast<std::size_t>(-1);
   stalledFrom_.assign(nr, kNever);
@@ -57,7 +64,11 @@ void RunNotes::fill(SceneState& s, std::size_t r, std::size_t next, bool moving,
       return;
     }
   if (next >= mine.size()) {
-    st = satisfied ? "done" : "waiting";
+    st = lassoSpec_[r] ? "holds" : satisfied ? "done" : "waiting";
+    return;
+  }
+  if (lassoSpec_[r] && moving && laps_[mine[next]] > 0) {
+    st = "patrolling";
     return;
   }
   // Helping: the next pick or drop is of an object only another robot's spec names.
@@ -74,12 +85,26 @@ void RunNotes::fill(SceneState& s, std::size_t r, std::size_t next, bool moving,
   st = moving ? "moving" : "waiting";
 }
 
+void RunNotes::lapNotes(SceneState& s, std::size_t done) const {
+  if (cycles_ == 0) return;
+  s.cycles = cycles_;
+  s.cycle = done < laps_.size() ? laps_[done] : cycles_;
+  // A spec that is not co-safe holds on the infinite run: counted once its robot's part of
+  // the run (prefix and every lap) is over.
+  for (std::size_t r = 0; r < lassoSpec_.size() && r < s.robotSatisfied.size(); ++r)
+    if (lassoSpec_[r]) {
+      const auto& mine = ofRobot_[r];
+      s.robotSatisfied[r] = mine.empty() || mine.back() < done ? 1 : 0;
+    }
+}
+
 void RunNotes::annotate(SceneState& s, const SceneState* before) const {
   const std::size_t nr = ofRobot_.size();
   s.robotStatus.assign(nr, {});
   s.robotPath.assign(nr, {});
   const auto done = static_cast<std::size_t>(
       std::upper_bound(times_.begin(), times_.end(), s.time) - times_.begin());
+  lapNotes(s, done);
   for (std::size_t r = 0; r < nr; ++r) {
     const auto& t = timesOf_[r];
     const auto next =
@@ -95,6 +120,7 @@ void RunNotes::annotateAfter(SceneState& s, std::size_t k) const {
   const std::size_t nr = ofRobot_.size();
   s.robotStatus.assign(nr, {});
   s.robotPath.assign(nr, {});
+  lapNotes(s, k);
   for (std::size_t r = 0; r < nr; ++r) {
     const auto& mine = ofRobot_[r];
     const auto next =

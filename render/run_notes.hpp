@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <deque>
 #include <utility>
 #include <vector>
@@ -16,9 +17,13 @@ namespace lockstep::render {
 class RunNotes {
  public:
   /// `events` in effect order, `times` (seconds) when each takes effect; per robot the times
-  /// do not decrease.
+  /// do not decrease. A lasso run (`cycles` > 0) gives each event's lap in `laps` (0 in the
+  /// prefix): the notes then set SceneState::cycle, a robot whose spec is not co-safe is
+  /// "patrolling" while it moves in a lap, and "holds" (its spec satisfied) once it has
+  /// nothing left to do.
   RunNotes(const core::Problem& problem, const std::vector<core::Event>& events,
-           const std::vector<double>& times);
+           const std::vector<double>& times, std::vector<std::uint32_t> laps = {},
+           std::size_t cycles = 0);
 
   /// Sets `s.robotStatus` and `s.robotPath` for time `s.time`; `before` (the frame before, or
   /// null) tells a robot that moves from one that waits.
@@ -38,6 +43,11 @@ class RunNotes {
   std::vector<double> times_;                      // of every event, in effect order
   // Per robot: the event count from which it stalled (its drive failed) or left, if it did.
   std::vector<std::size_t> stalledFrom_, leftFrom_;
+  std::vector<std::uint32_t> laps_;  // a lasso run's: per event, its lap
+  std::size_t cycles_ = 0;
+  std::vector<std::uint8_t> lassoSpec_;  // per robot: its spec is not co-safe
+  // A lasso run: sets the lap under way and the satisfaction of specs that are not co-safe.
+  void lapNotes(SceneState& s, std::size_t done) const;
 };
 
 /// Where each robot was over the last `seconds`, one point per `step` seconds, for the trails

@@ -7,6 +7,7 @@
 #include <map>
 
 #include "render/font.hpp"
+#include "render/keep_out_regions.hpp"
 #include "render/labels.hpp"
 #include "render/legend.hpp"
 
@@ -96,6 +97,10 @@ Scene::Scene(const core::Problem& problem, int width, int height, const SceneDef
       auto& g = goals_[atom.region.index()];
       if (std::find(g.begin(), g.end(), r) == g.end()) g.push_back(r);
     }
+  // A region a robot must keep out of is hatched, not marked as its goal.
+  keepOut_ = keepOutRegions(problem);
+  for (std::size_t i = 0; i < keepOut_.size(); ++i)
+    for (std::size_t r : keepOut_[i]) std::erase(goals_[i], r);
   buildBackground();
 }
 
@@ -143,6 +148,7 @@ void Scene::buildBackground() {
     if (line > 0) bg.rect(x0, y0, x1, y1, kGrid);
     bg.rect(x0 + line, y0 + line, x1, y1, goals_[i].empty() ? kFloor : kGoalFloor);
   }
+  hatchKeepOut(bg);
   // Goal marks: a frame per robot naming the region, nested, in the robot's colour.
   for (std::size_t i = 0; i < ws.regionCount(); ++i) {
     if (goals_[i].empty()) continue;
@@ -169,6 +175,32 @@ void Scene::buildBackground() {
         ws, layout_, [this](const Eigen::Vector2d& w) { return px(w); }, bg, staticLabels_,
         plainLabels_, [this](std::size_t i) { return goals_[i].empty() ? kFloor : Rgba{0, 0, 0, 0}; });
   if (def_.header) legendBackground(*problem_, layout_, bg);
+}
+
+// Keep-out regions: diagonal stripes (lower left to upper right) in the colours of the robots
+// kept out, over a light tint, clipped to the cell.
+void Scene::hatchKeepOut(DrawList& bg) const {
+  const core::Workspace& ws = problem_->workspace;
+  const double cell = ws.cellSize() * layout_.scale;
+  const double step = std::max(4.0, std::round(cell / 6)), lw = std::clamp(cell / 18, 1.0, 3.0);
+  for (std::size_t i = 0; i < keepOut_.size(); ++i) {
+    const std::vector<std::size_t>& who = keepOut_[i];
+    if (who.empty()) continue;
+    const Eigen::Vector2d c = px(ws.centre(core::RegionId::fromIndex(i)));
+    const double x0 = std::round(c.x() - cell / 2) + 1, y0 = std::round(c.y() - cell / 2) + 1;
+    const double x1 = std::round(c.x() + cell / 2), y1 = std::round(c.y() + cell / 2);
+    bg.rect(x0, y0, x1, y1, withAlpha(robotColour(who[0]), 40));
+    std::size_t n = 0;
+    for (double k = x0 + y0 + step / 2; k < x1 + y1; k += step, ++n) {
+      // The line x + y = k inside the cell, inset by half the line width.
+      const double ax = std::max(x0 + lw / 2, k - (y1 - lw / 2)), bx = std::min(x1 - lw / 2, k - (y0 + lw / 2));
+      if (bx <= ax) continue;
+      const Rgba col = withAlpha(robotColour(who[n % who.size()]), 220);
+      bg.polyline({static_cast<float>(ax), static_cast<float>(k - ax), static_cast<float>(bx),
+                   static_cast<float>(k - bx)},
+                  lw, col);
+    }
+  }
 }
 
 DrawList Scene::bodies(const SceneState& s) const {

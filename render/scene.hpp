@@ -29,10 +29,15 @@ struct SceneState {
   std::vector<std::vector<Eigen::Vector2d>> robotPath;
   /// Per robot, when set: where it was lately, oldest first (the trail).
   std::vector<std::vector<Eigen::Vector2d>> robotTrail;
+  /// A lasso run (prefix, then `cycles` laps of the cycle; 0: not one): the lap under way (0
+  /// in the prefix), for the legend's "cycle 1/2".
+  std::size_t cycle = 0;
+  std::size_t cycles = 0;
 };
 
 /// The thesis' figures as a scene: the grid of regions (walls and shelves dark) with the named
-/// ones labelled, each robot's goal regions marked in its colour, robots as gray squares
+/// ones labelled, each robot's goal regions marked in its colour, its keep-out regions
+/// (keepOutRegions) hatched in its colour, robots as gray squares
 /// inscribed in their physical discs (ringed in their colour), objects as circles (blue on the
 /// floor, red while carried) with their names, and a legend panel (time, team cost, each
 /// robot's spec and status). The scene is a DrawList in pixels: painted with OpenGL into the
@@ -70,6 +75,7 @@ class Scene {
 
  private:
   void buildBackground();
+  void hatchKeepOut(DrawList& bg) const;
   [[nodiscard]] DrawList mapBodies(const SceneState& s) const;
   void drawRobots(const SceneState& s, DrawList& out, std::vector<PixelRect>& taken) const;
   void drawObjects(const SceneState& s, DrawList& out, std::vector<PixelRect>& taken) const;
@@ -80,6 +86,7 @@ class Scene {
   SceneDef def_;
   Layout layout_;
   std::vector<std::vector<std::size_t>> goals_;  // per region: robots whose spec names it
+  std::vector<std::vector<std::size_t>> keepOut_;  // per region: robots kept out (hatched)
   DrawList background_;
   std::vector<PixelRect> staticLabels_;  // named regions' labels, which bodies' labels avoid
   PlainLabels plainLabels_;              // default region names, which robots' names may hide
