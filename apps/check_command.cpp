@@ -23,12 +23,18 @@ and below, in path order) whose `expect:` block says what its run must give, e.g
   expect:
     planner: decentralized    # default: the default planner
     satisfied: true
-    cost: 8                   # or {max: 10}
+    cost: 8                   # or {max: 10}; of a lasso plan: its prefix
+    cycle_cost: 8             # one lap of a lasso plan's cycle (0: none); or {max: N}
+    robots:                   # per robot, the same two keys
+      r1: {cost: 0, cycle_cost: 8}
     physics:                  # also run it on Box2D in closed loop (as lockstep simulate)
       max_time: 30            # simulated seconds, at most
       min_separation: 0.35    # metres between robot centres, at least
       record: example-2.run   # golden run next to the file (lockstep simulate --record)...
       tolerance: 0.01         # ...poses within this many metres (default 0.001)
+
+A scenario with a spec that is not co-safe is planned as a lasso (expect planner: centralized);
+its physics run carries out the prefix and 2 laps of the cycle (as lockstep simulate).
 
 Files without `expect:` (maps, other scenarios) are skipped and counted. Prints one line per
 file (PASS, FAIL with each expectation that failed, expected and got, SKIP, ERROR) and a

@@ -42,16 +42,38 @@ double minSeparation(const physics::SimulationResult& sim) {
   return best;
 }
 
-void checkPlan(const maps::ScenarioExpect& e, const core::PlanResult& plan,
-               std::vector<std::string>& failures) {
+// `label: expected N, got M` when `got` breaks `exact` / `max`.
+void checkCost(const std::string& label, double got, const std::optional<double>& exact,
+               const std::optional<double>& max, std::vector<std::string>& failures) {
+  if (exact && got != *exact)
+    failures.push_back(label + ": expected " + num(*exact) + ", got " + num(got));
+  if (max && got > *max)
+    failures.push_back(label + ": expected at most " + num(*max) + ", got " + num(got));
+}
+
+// A per-robot value of a plan (0 when the plan has none, e.g. the cycle cost of a finite run).
+double robotValue(const std::vector<double>& values, std::size_t r) {
+  return r < values.size() ? values[r] : 0.0;
+}
+
+void checkPlan(const maps::ScenarioExpect& e, const core::Problem& problem,
+               const core::PlanResult& plan, std::vector<std::string>& failures) {
   if (e.satisfied && *e.satisfied != plan.satisfied)
     failures.push_back("satisfied: expected " + yesNo(*e.satisfied) + ", got " +
                        yesNo(plan.satisfied) +
                        (plan.reason.empty() ? "" : " (" + plan.reason + ")"));
-  if (e.cost && plan.cost != *e.cost)
-    failures.push_back("cost: expected " + num(*e.cost) + ", got " + num(plan.cost));
-  if (e.costMax && plan.cost > *e.costMax)
-    failures.push_back("cost: expected at most " + num(*e.costMax) + ", got " + num(plan.cost));
+  checkCost("cost", plan.cost, e.cost, e.costMax, failures);
+  // A plan that is not a lasso is one with an empty cycle: cycle cost 0.
+  checkCost("cycle_cost", plan.lasso ? plan.cycleCost : 0.0, e.cycleCost, e.cycleCostMax,
+            failures);
+  for (const maps::RobotExpect& re : e.robots) {
+    std::size_t r = 0;
+    while (r < problem.robots.size() && problem.robots[r].name != re.robot) ++r;
+    checkCost("robots: " + re.robot + " cost", robotValue(plan.robotCost, r), re.cost,
+              re.costMax, failures);
+    checkCost("robots: " + re.robot + " cycle_cost", robotValue(plan.robotCycleCost, r),
+              re.cycleCost, re.cycleCostMax, failures);
+  }
 }
 
 // The golden record: compared with the run, or rewritten with `update`.
@@ -114,15 +136,15 @@ void runChecks(const std::filesystem::path& file, bool update, CheckOutcome& out
     out.message = "no expect: block";
     return;
   }
-  const core::Problem problem = maps::loadScenario(file);
   const Planner& planner = e->planner ? *findPlanner(*e->planner) : defaultPlanner();
+  const core::Problem problem = loadForPlanner(file.string(), planner, false);
   if (const std::string why = plannerRefusal(problem, planner); !why.empty()) {
     out.status = Status::BadInput;
     out.message =
         file.string() + ":1:1: error: expect: planner " + std::string(planner.name) + ": " + why;
     return;
   }
-  checkPlan(*e, planner.run(problem, PlannerOptions{}), out.failures);
+  checkPlan(*e, problem, planner.run(problem, PlannerOptions{}), out.failures);
   if (e->physics) checkPhysics(*e, problem, planner, update, out);
   out.status = out.failures.empty() ? Status::Passed : Status::Failed;
 }

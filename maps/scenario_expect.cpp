@@ -1,5 +1,6 @@
 #include "maps/scenario_expect.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -37,16 +38,53 @@ bool boolean(const YamlSource& src, const YAML::Node& node, std::string_view key
   src.fail(node, what + " must be true or false");
 }
 
-void readCost(const YamlSource& src, const YAML::Node& node, ScenarioExpect& e) {
+// `key: N` (exactly) or `key: {max: N}` (at most); `key` names it in messages ("cost",
+// "robots: r1: cycle_cost").
+void readCost(const YamlSource& src, const YAML::Node& node, const std::string& key,
+              std::optional<double>& exact, std::optional<double>& max) {
   if (node.IsMap()) {
-    src.checkMapping(node, "expect: cost", {"max"});
-    const YAML::Node max = YamlSource::get(node, "max");
-    if (!max.IsDefined()) src.fail(node, "expect: cost needs 'max' (cost: {max: N})");
-    e.costMax = atLeast(src, max, "cost max", 0.0, false, "");
+    src.checkMapping(node, "expect: " + key, {"max"});
+    const YAML::Node m = YamlSource::get(node, "max");
+    if (!m.IsDefined()) src.fail(node, "expect: " + key + " needs 'max' (" + key + ": {max: N})");
+    max = atLeast(src, m, key + " max", 0.0, false, "");
     return;
   }
-  if (!node.IsScalar()) src.fail(node, "expect: cost must be a number or {max: N}");
-  e.cost = atLeast(src, node, "cost", 0.0, false, "");
+  if (!node.IsScalar()) src.fail(node, "expect: " + key + " must be a number or {max: N}");
+  exact = atLeast(src, node, key, 0.0, false, "");
+}
+
+// `robots: {NAME: {cost: ..., cycle_cost: ...}}`: every NAME one of the scenario's robots.
+std::vector<RobotExpect> readRobots(const YamlSource& src, const YAML::Node& node) {
+  if (!node.IsMap()) src.fail(node, "expect: robots must map robot names to {cost, cycle_cost}");
+  std::vector<std::string> names;
+  const YAML::Node robots = YamlSource::get(src.root(), "robots");
+  if (robots.IsSequence())
+    for (const YAML::Node& r : robots)
+      if (r.IsMap() && YamlSource::get(r, "name").IsScalar())
+        names.push_back(YamlSource::get(r, "name").Scalar());
+  std::vector<RobotExpect> out;
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    const std::string name = src.scalar(it->first, "expect: robots, a robot name");
+    if (std::find(names.begin(), names.end(), name) == names.end()) {
+      std::string list;
+      for (std::size_t i = 0; i < names.size(); ++i)
+        list += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+      src.fail(it->first, "unknown robot '" + name + "' in expect: robots" +
+                              (list.empty() ? std::string() : " (expected " + list + ")"));
+    }
+    for (const RobotExpect& seen : out)
+      if (seen.robot == name) src.fail(it->first, "robot '" + name + "' twice in expect: robots");
+    const std::string what = "robots: " + name;
+    src.checkMapping(it->second, "expect: " + what, {"cost", "cycle_cost"});
+    RobotExpect r;
+    r.robot = name;
+    if (auto v = YamlSource::get(it->second, "cost"); v.IsDefined())
+      readCost(src, v, what + " cost", r.cost, r.costMax);
+    if (auto v = YamlSource::get(it->second, "cycle_cost"); v.IsDefined())
+      readCost(src, v, what + " cycle_cost", r.cycleCost, r.cycleCostMax);
+    out.push_back(std::move(r));
+  }
+  return out;
 }
 
 PhysicsExpect readPhysics(const YamlSource& src, const YAML::Node& node,
@@ -83,7 +121,8 @@ std::optional<ScenarioExpect> loadExpectFromString(const std::string& text,
   const YamlSource src(displayName, text, "scenario");
   const YAML::Node node = YamlSource::get(src.root(), "expect");
   if (!node.IsDefined()) return std::nullopt;
-  src.checkMapping(node, "expect", {"planner", "satisfied", "cost", "physics"});
+  src.checkMapping(node, "expect",
+                   {"planner", "satisfied", "cost", "cycle_cost", "robots", "physics"});
   ScenarioExpect e;
   if (auto v = YamlSource::get(node, "planner"); v.IsDefined()) {
     const std::string name = src.scalar(v, "expect: planner, a planner name");
@@ -96,7 +135,11 @@ std::optional<ScenarioExpect> loadExpectFromString(const std::string& text,
   }
   if (auto v = YamlSource::get(node, "satisfied"); v.IsDefined())
     e.satisfied = boolean(src, v, "satisfied");
-  if (auto v = YamlSource::get(node, "cost"); v.IsDefined()) readCost(src, v, e);
+  if (auto v = YamlSource::get(node, "cost"); v.IsDefined())
+    readCost(src, v, "cost", e.cost, e.costMax);
+  if (auto v = YamlSource::get(node, "cycle_cost"); v.IsDefined())
+    readCost(src, v, "cycle_cost", e.cycleCost, e.cycleCostMax);
+  if (auto v = YamlSource::get(node, "robots"); v.IsDefined()) e.robots = readRobots(src, v);
   if (auto v = YamlSource::get(node, "physics"); v.IsDefined())
     e.physics = readPhysics(src, v, baseDir);
   return e;

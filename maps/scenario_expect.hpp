@@ -5,6 +5,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "maps/diagnostic.hpp"
 
@@ -21,6 +22,13 @@ struct PhysicsExpect {
   double toleranceM = 0.001;  ///< metres: how far poses may stray from the record
 };
 
+/// `expect: robots: NAME:` of a scenario: one robot's costs (as `cost:` and `cycle_cost:`).
+struct RobotExpect {
+  std::string robot;  ///< its name, one of the scenario's robots
+  std::optional<double> cost, costMax;            ///< its prefix cost, exactly / at most
+  std::optional<double> cycleCost, cycleCostMax;  ///< one lap of the cycle, exactly / at most
+};
+
 /// The `expect:` block of a scenario (a compatible extension of the scenario format, see
 /// docs/scenario-format.md): what `lockstep check` requires of the scenario's run. Every field
 /// left out is not checked.
@@ -29,6 +37,10 @@ struct ScenarioExpect {
   std::optional<bool> satisfied;       ///< every spec holds at the end of the run
   std::optional<double> cost;          ///< the team cost, exactly
   std::optional<double> costMax;       ///< the team cost, at most
+  /// The team cost of one lap of a lasso plan's cycle (0 for a plan without one), exactly /
+  /// at most.
+  std::optional<double> cycleCost, cycleCostMax;
+  std::vector<RobotExpect> robots;  ///< per robot named under `robots:`, in file order
   std::optional<PhysicsExpect> physics;
 };
 

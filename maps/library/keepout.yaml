@@ -1,7 +1,8 @@
-# Full LTL (lasso plan): r1 must reach p3 and never enter the keep-out cell p2, so it goes
-# around the bottom row; then it stays (empty cycle).
-# Exact optimum (lockstep plan --planner centralized): prefix cost 4 (p1 -> p4 -> p5 -> p6 ->
-# p3), cycle cost 0.
+# Full LTL (lasso plan): a keep-out delivery. r1 takes the fragile tote o1 from p1 to p3 and
+# must never carry it through p2 (G (carry(o1) -> !at(p2))), so it goes around the bottom row;
+# then it stays (empty cycle).
+# Exact optimum (lockstep plan --planner centralized): prefix cost 6 (pick o1 in p1, p1 -> p4 ->
+# p5 -> p6 -> p3, drop: 1 + 4 + 1), cycle cost 0.
 name: keepout
 map:
   grid: |
@@ -10,4 +11,15 @@ map:
 robots:
   - name: r1
     start: p1
-    spec: "F at(p3) & [] !at(p2)"
+    spec: "F in(o1, p3) & [] (carry(o1) -> !at(p2))"
+objects:
+  - name: o1
+    start: p1
+# lockstep check (docs/scenario-format.md, expect:).
+expect:
+  planner: centralized
+  satisfied: true
+  cost: 6
+  cycle_cost: 0
+  physics:
+    max_time: 60

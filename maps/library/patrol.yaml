@@ -13,3 +13,15 @@ robots:
 objects:
   - name: o1
     start: p2
+# lockstep check (docs/scenario-format.md, expect:); physics: the prefix and 2 laps.
+expect:
+  planner: centralized
+  satisfied: true
+  cost: 4
+  cycle_cost: 8
+  robots:
+    r1: {cost: 0, cycle_cost: 8}
+    r2: {cost: 4, cycle_cost: 0}
+  physics:
+    max_time: 60
+    min_separation: 0.4  # two robot radii: r1 passes r2 in p4 without touching it
