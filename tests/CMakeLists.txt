@@ -69,6 +69,7 @@ add_executable(render_tests
   render/verdicts_test.cpp
   render/drawing_test.cpp
   render/outputs_test.cpp
+  render/lasso_frames_test.cpp
 )
 target_link_libraries(render_tests PRIVATE lockstep::render lockstep_test_support GTest::gtest_main
                       PkgConfig::STB lockstep_warnings)
@@ -81,6 +82,7 @@ add_executable(physics_tests
   physics/follower_test.cpp
   physics/closed_loop_test.cpp
   physics/faults_test.cpp
+  physics/lasso_run_test.cpp
 )
 target_link_libraries(physics_tests PRIVATE lockstep::physics lockstep_test_support GTest::gtest_main
                       lockstep_warnings)
@@ -90,6 +92,7 @@ add_executable(apps_tests
   apps/cli_test.cpp
   apps/check_test.cpp
   apps/cli_messages_test.cpp
+  apps/lasso_cli_test.cpp
 )
 target_link_libraries(apps_tests PRIVATE lockstep_test_support GTest::gtest_main lockstep_warnings)
 target_compile_definitions(apps_tests PRIVATE LOCKSTEP_CLI="$<TARGET_FILE:lockstep>")

@@ -53,11 +53,11 @@ TEST(Check, TheLibraryScenariosPassAndTheJunitFileSaysSo) {
       << r.out;
   // Skipped: corridor.yaml, the map warehouse-small.map.yaml, and the full-LTL patrol.yaml and
   // keepout.yaml (lasso plans have no expect: block yet).
-  EXPECT_NE(r.out.find("check: 6 passed, 0 failed, 0 bad input, 4 skipped (no expect: block)\n"),
+  EXPECT_NE(r.out.find("check: 10 passed, 0 failed, 0 bad input, 2 skipped (no expect: block)\n"),
             std::string::npos)
       << r.out;
   const std::string x = readText(xml);
-  EXPECT_NE(x.find("<testsuites tests=\"10\" failures=\"0\" errors=\"0\" skipped=\"4\">"),
+  EXPECT_NE(x.find("<testsuites tests=\"12\" failures=\"0\" errors=\"0\" skipped=\"2\">"),
             std::string::npos)
       << x;
   EXPECT_EQ(x.find("<failure"), std::string::npos) << x;

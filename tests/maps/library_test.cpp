@@ -55,7 +55,9 @@ TEST_P(LassoLibrary, PlansTheLeastLassoItsCommentDerives) {
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, LassoLibrary,
                          ::testing::Values(LassoCase{"patrol.yaml", 4.0, 8.0},
-                                           LassoCase{"keepout.yaml", 4.0, 0.0}));
+                                           LassoCase{"keepout.yaml", 6.0, 0.0},
+                                           LassoCase{"shuttle.yaml", 2.0, 12.0},
+                                           LassoCase{"mixed.yaml", 4.0, 8.0}));
 
 }  // namespace
 }  // namespace lockstep

@@ -70,7 +70,7 @@ TEST(ScenarioExpect, LeftOutKeysAreNotChecked) {
 TEST(ScenarioExpect, BadValuesAreReportedAtTheValue) {
   EXPECT_EQ(errorOf("expect:\n  colour: red\n"),
             "s.yaml:6:3: error: unknown key 'colour' in expect (expected planner, satisfied, cost, "
-            "physics)");
+            "cycle_cost, robots, physics)");
   EXPECT_EQ(errorOf("expect:\n  planner: fastest\n"),
             "s.yaml:6:12: error: unknown planner 'fastest' in expect (expected decentralized or "
             "centralized)");
@@ -95,6 +95,36 @@ TEST(ScenarioExpect, BadValuesAreReportedAtTheValue) {
   EXPECT_EQ(errorOf("expect:\n  physics:\n    speed: 2\n"),
             "s.yaml:7:5: error: unknown key 'speed' in expect: physics (expected max_time, "
             "min_separation, record, tolerance)");
+}
+
+TEST(ScenarioExpect, ReadsTheCycleCostAndEachRobotsCosts) {
+  const auto e = expectOf(
+      "expect:\n  cycle_cost: 8\n  robots:\n    r1: {cost: {max: 3}, cycle_cost: 8}\n");
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->cycleCost, 8.0);
+  EXPECT_FALSE(e->cycleCostMax);
+  ASSERT_EQ(e->robots.size(), 1u);
+  EXPECT_EQ(e->robots[0].robot, "r1");
+  EXPECT_FALSE(e->robots[0].cost);
+  EXPECT_EQ(e->robots[0].costMax, 3.0);
+  EXPECT_EQ(e->robots[0].cycleCost, 8.0);
+  EXPECT_EQ(expectOf("expect: {cycle_cost: {max: 12}}\n")->cycleCostMax, 12.0);
+}
+
+TEST(ScenarioExpect, BadCycleCostsAndRobotsAreReportedWhereTheyAre) {
+  EXPECT_EQ(errorOf("expect:\n  cycle_cost: -2\n"),
+            "s.yaml:6:15: error: expect: cycle_cost -2 is out of range: at least 0");
+  EXPECT_EQ(errorOf("expect:\n  cycle_cost: {least: 2}\n"),
+            "s.yaml:6:16: error: unknown key 'least' in expect: cycle_cost (expected max)");
+  EXPECT_EQ(errorOf("expect:\n  robots:\n    r7: {cost: 1}\n"),
+            "s.yaml:7:5: error: unknown robot 'r7' in expect: robots (expected r1)");
+  EXPECT_EQ(errorOf("expect:\n  robots:\n    r1: {cycle: 1}\n"),
+            "s.yaml:7:10: error: unknown key 'cycle' in expect: robots: r1 (expected cost, "
+            "cycle_cost)");
+  EXPECT_EQ(errorOf("expect:\n  robots:\n    r1: {cycle_cost: lots}\n"),
+            "s.yaml:7:22: error: expect: robots: r1 cycle_cost must be a number, not 'lots'");
+  EXPECT_EQ(errorOf("expect:\n  robots: [r1]\n"),
+            "s.yaml:6:11: error: expect: robots must map robot names to {cost, cycle_cost}");
 }
 
 TEST(ScenarioExpect, TheScenarioLoaderIgnoresTheBlock) {

@@ -29,6 +29,17 @@ void expectValidPhysicalRun(const core::Problem& p, const SimulationResult& r) {
   const auto v = testing::checkReplay(p, testing::toNamed(p, r.events));
   ASSERT_TRUE(v.legal) << v.error;
   EXPECT_TRUE(v.allSatisfied());
+  expectPhysicallySound(p, r);
+}
+
+void expectValidPhysicalLassoRun(const core::Problem& p, const SimulationResult& r) {
+  ASSERT_TRUE(r.finished) << r.reason;
+  const auto v = testing::checkReplay(p, testing::toNamed(p, r.events));
+  ASSERT_TRUE(v.legal) << v.error;
+  expectPhysicallySound(p, r);
+}
+
+void expectPhysicallySound(const core::Problem& p, const SimulationResult& r) {
   const core::Box b = p.workspace.bounds();
   const double s = p.workspace.cellSize();
   for (const Sample& smp : r.samples) {

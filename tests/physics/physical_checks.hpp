@@ -15,4 +15,13 @@ std::uint64_t hashOf(const SimulationResult& r);
 /// robots never closer than 90% of two radii; a carried object stays with its holder.
 void expectValidPhysicalRun(const core::Problem& p, const SimulationResult& r);
 
+/// The same for a finite run of a lasso plan (prefix and laps), whose specs hold on the infinite
+/// run, not at its end: finished, legal, physically sound; the specs are the caller's to check
+/// (testing::checkLasso).
+void expectValidPhysicalLassoRun(const core::Problem& p, const SimulationResult& r);
+
+/// No robot centre ever in a wall cell, robots never closer than 90% of two radii, a carried
+/// object stays with its holder.
+void expectPhysicallySound(const core::Problem& p, const SimulationResult& r);
+
 }  // namespace lockstep::physics
