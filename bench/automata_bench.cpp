@@ -16,7 +16,7 @@ namespace {
 using namespace lockstep;
 namespace ltl = lockstep::core::ltl;
 
-// Three specs of 8 to 10 temporal operators over 10 atoms each (regions of a 3x4 grid, two
+// Three specs of 10 temporal operators (G F counts two) over 9 to 12 atoms (regions of a 3x4 grid, two
 // totes): patrols, keep-out regions, a fragile tote, a delivery, a response, weak and strong
 // untils.
 const char* kSpecs = R"yaml(
@@ -118,11 +118,11 @@ void BM_LassoPlanLibrary(benchmark::State& state) {
   core::PlanResult r;
   for (auto _ : state) {
     r = core::baseline::planCentralized(p);
-    benchmark::DoNotOptimize(r.cycleCost);
+    benchmark::DoNotOptimize(r.cycle.data());
   }
   if (!r.satisfied) state.SkipWithError(r.reason.c_str());
-  state.counters["prefix"] = r.cost;
-  state.counters["cycle"] = r.cycleCost;
+  state.counters["prefix_cost"] = r.cost;
+  state.counters["cycle_cost"] = r.cycleCost;
   state.counters["expanded"] = static_cast<double>(r.statesExpanded);
   state.counters["stored"] = static_cast<double>(r.statesStored);
 }
