@@ -10,6 +10,7 @@
 #include "apps/commands.hpp"
 #include "apps/options.hpp"
 #include "apps/planning.hpp"
+#include "core/io/json_writer.hpp"
 #include "maps/scenario_loader.hpp"
 #include "physics/follower.hpp"
 #include "render/render_run.hpp"
@@ -188,7 +189,11 @@ void printSummary(const RenderArgs& a, const render::RenderReport& rep,
     std::cout << "; " << rep.figures << " figures in " << (def.outDir / "figures").string();
   else if (def.figures)
     std::cout << " to " << (def.outDir / "figures").string();
-  std::cout << "\nplan: " << a.planner->name << ", team cost " << plan.cost
+  std::string lasso;
+  if (plan.lasso)
+    lasso = ", cycle cost " + core::JsonWriter::number(plan.cycleCost) + " (" +
+            std::to_string(def.cycles) + (def.cycles == 1 ? " lap" : " laps") + " shown)";
+  std::cout << "\nplan: " << a.planner->name << ", team cost " << plan.cost << lasso
             << (plan.satisfied ? "" : ", NOT satisfied: " + plan.reason)
             << (physicalFailure.empty() ? "" : "; physical run stopped: " + physicalFailure)
             << "\n";
