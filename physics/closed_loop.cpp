@@ -248,9 +248,14 @@ ClosedLoopResult runClosedLoop(const core::Problem& problem,
                                const core::coord::DecentralizedOptions& options,
                                const SimulationDef& def, const TrafficDef& traffic) {
   PhysicalWorld world(problem, def, traffic);
+  core::PlanResult plan = core::coord::runDecentralized(problem, world, options);
+  plan.planner = "decentralized";
+  return closedLoopResult(std::move(plan), world);
+}
+
+ClosedLoopResult closedLoopResult(core::PlanResult run, const PhysicalWorld& world) {
   ClosedLoopResult out;
-  out.plan = core::coord::runDecentralized(problem, world, options);
-  out.plan.planner = "decentralized";
+  out.plan = std::move(run);
   out.simulation = world.result();
   out.simulation.finished = out.plan.satisfied;
   out.simulation.reason = out.plan.reason;

@@ -55,4 +55,8 @@ ClosedLoopResult runClosedLoop(const core::Problem& problem,
                                const SimulationDef& def = defaultSimulationDef(),
                                const TrafficDef& traffic = defaultTrafficDef());
 
+/// An executor's run on `world` with the world's record of it: `run` as the plan, the world's
+/// result as the simulation, finished when the run is satisfied (its reason otherwise).
+ClosedLoopResult closedLoopResult(core::PlanResult run, const PhysicalWorld& world);
+
 }  // namespace lockstep::physics

@@ -1,7 +1,6 @@
 #include "physics/lasso_run.hpp"
 
 #include <algorithm>
-#include <cassert>
 #include <optional>
 #include <string>
 
@@ -185,13 +184,7 @@ ClosedLoopResult runLassoClosedLoop(const core::Problem& problem, const LassoSch
                        d.actuation.timeLimitSecondsPerEvent *
                            static_cast<double>(schedule.events.size() + problem.robots.size());
   PhysicalWorld world(problem, d, traffic);
-  ClosedLoopResult out;
-  out.plan = LassoExecutor(problem, schedule, world).run();
-  out.simulation = world.result();
-  out.simulation.finished = out.plan.satisfied;
-  out.simulation.reason = out.plan.reason;
-  assert(out.simulation.events == out.plan.events && "the world saw every event of the run");
-  return out;
+  return closedLoopResult(LassoExecutor(problem, schedule, world).run(), world);
 }
 
 }  // namespace lockstep::physics

@@ -35,6 +35,18 @@ core::TeamState after(const core::Problem& p, const std::vector<core::Event>& ev
   return s;
 }
 
+// The independent checker on `run` (what happened physically) followed by the cycle of `plan`
+// forever: legal, the cycle closes, every spec holds; empty when all do.
+std::string checkRunThenCycle(const core::Problem& p, const core::PlanResult& plan,
+                              const std::vector<core::Event>& run) {
+  core::PlanResult lasso = plan;
+  lasso.events = run;
+  core::scoreRun(p, lasso);
+  lasso.satisfied = true;
+  lasso.robotSatisfied.assign(p.robots.size(), true);
+  return testing::checkLasso(p, lasso);
+}
+
 TEST(LassoSchedule, UnrollsThePrefixThenTheLapsEachEventWithItsLap) {
   const core::Problem p = library("patrol.yaml");
   const core::PlanResult plan = core::baseline::planCentralized(p);
@@ -103,12 +115,7 @@ TEST(LassoClosedLoop, ThePatrolRunsThePrefixAndEveryLapAndEndsWhereThePrefixDid)
     EXPECT_EQ(done, planned) << p.robots[robot].name;
   }
   EXPECT_EQ(after(p, r.plan.events), after(p, plan.events)) << "two laps end at s_k";
-  core::PlanResult physical = plan;
-  physical.events = r.plan.events;
-  core::scoreRun(p, physical);
-  physical.satisfied = true;
-  physical.robotSatisfied.assign(p.robots.size(), true);
-  EXPECT_EQ(testing::checkLasso(p, physical), "") << "the run, then the cycle forever";
+  EXPECT_EQ(checkRunThenCycle(p, plan, r.plan.events), "");
   const std::vector<std::uint32_t> laps = lapsOf(s, r.simulation.events);
   EXPECT_EQ(std::count(laps.begin(), laps.end(), 1u), 8);
   EXPECT_EQ(std::count(laps.begin(), laps.end(), 2u), 8);
@@ -149,14 +156,7 @@ TEST(LassoClosedLoop, ARobotSteppingAsideNeverEntersItsKeepOutRegion) {
     EXPECT_EQ(entries(p, r.plan, out), 0) << "r2 entered its keep-out region";
     EXPECT_GE(entries(p, r.plan, other), 2) << "r2 steps aside once per pass of r1";
     EXPECT_EQ(after(p, r.plan.events), after(p, plan.events)) << "r2 is back in p8 at the end";
-    // The run as it happened followed by the cycle forever is a lasso that satisfies every
-    // spec (independent checker).
-    core::PlanResult physical = plan;
-    physical.events = r.plan.events;
-    core::scoreRun(p, physical);
-    physical.satisfied = true;
-    physical.robotSatisfied.assign(p.robots.size(), true);
-    EXPECT_EQ(testing::checkLasso(p, physical), "");
+    EXPECT_EQ(checkRunThenCycle(p, plan, r.plan.events), "");
   }
 }
 
