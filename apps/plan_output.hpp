@@ -16,8 +16,7 @@ namespace lockstep::apps {
 /// in the prefix, k in the k-th lap of the cycle) and `"cycles": cycles` (laps carried out).
 std::string planJson(const core::Problem& p, const core::PlanResult& r,
                      const std::vector<double>* eventTimes = nullptr,
-                     const std::vector<std::uint32_t>* eventLaps = nullptr,
-                     std::size_t cycles = 0);
+                     const std::vector<std::uint32_t>* eventLaps = nullptr, std::size_t cycles = 0);
 
 /// The text line of a plan's certified lower bound: "lower bound 9  gap 1.111 (cost / lower
 /// bound)", or without the gap when the plan is not satisfied; infinite bounds say so.

@@ -190,7 +190,7 @@ void printSummary(const RenderArgs& a, const render::RenderReport& rep,
   else if (def.figures)
     std::cout << " to " << (def.outDir / "figures").string();
   std::string lasso;
-  if (plan.lasso)
+  if (plan.lasso && plan.satisfied)
     lasso = ", cycle cost " + core::JsonWriter::number(plan.cycleCost) + " (" +
             std::to_string(def.cycles) + (def.cycles == 1 ? " lap" : " laps") + " shown)";
   std::cout << "\nplan: " << a.planner->name << ", team cost " << plan.cost << lasso

@@ -64,13 +64,12 @@ void checkPlan(const maps::ScenarioExpect& e, const core::Problem& problem,
                        (plan.reason.empty() ? "" : " (" + plan.reason + ")"));
   checkCost("cost", plan.cost, e.cost, e.costMax, failures);
   // A plan that is not a lasso is one with an empty cycle: cycle cost 0.
-  checkCost("cycle_cost", plan.lasso ? plan.cycleCost : 0.0, e.cycleCost, e.cycleCostMax,
-            failures);
+  checkCost("cycle_cost", plan.lasso ? plan.cycleCost : 0.0, e.cycleCost, e.cycleCostMax, failures);
   for (const maps::RobotExpect& re : e.robots) {
     std::size_t r = 0;
     while (r < problem.robots.size() && problem.robots[r].name != re.robot) ++r;
-    checkCost("robots: " + re.robot + " cost", robotValue(plan.robotCost, r), re.cost,
-              re.costMax, failures);
+    checkCost("robots: " + re.robot + " cost", robotValue(plan.robotCost, r), re.cost, re.costMax,
+              failures);
     checkCost("robots: " + re.robot + " cycle_cost", robotValue(plan.robotCycleCost, r),
               re.cycleCost, re.cycleCostMax, failures);
   }

@@ -193,11 +193,11 @@ ExitCode writeRun(const std::filesystem::path& out, const core::Problem& whole,
   for (const auto& [t, what] : sim.faultLog) std::printf("%7.2f s  %s\n", t, what.c_str());
   const double rtf = sim.wallSeconds > 0 ? sim.simulatedSeconds / sim.wallSeconds : 0.0;
   std::string laps;
-  if (physical.lasso)
-    laps = run.schedule.cycles == 0 ? " (no cycle: the team stays)"
-                                    : " (prefix and " + std::to_string(run.schedule.cycles) +
-                                          " laps of the cycle, " + std::to_string(physical.cycle.size()) +
-                                          " events a lap)";
+  if (physical.lasso && run.plan.satisfied)
+    laps = run.schedule.cycles == 0
+               ? " (no cycle: the team stays)"
+               : " (prefix and " + std::to_string(run.schedule.cycles) + " laps of the cycle, " +
+                     std::to_string(physical.cycle.size()) + " events a lap)";
   std::printf(
       "simulated %.1f s in %.3f s wall time (%.0fx real time); %zu events%s, team cost %g%s\n",
       sim.simulatedSeconds, sim.wallSeconds, rtf, sim.events.size(), laps.c_str(), physical.cost,

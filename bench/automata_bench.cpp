@@ -16,8 +16,8 @@ namespace {
 using namespace lockstep;
 namespace ltl = lockstep::core::ltl;
 
-// Three specs of 10 temporal operators (G F counts two) over 9 to 12 atoms (regions of a 3x4 grid, two
-// totes): patrols, keep-out regions, a fragile tote, a delivery, a response, weak and strong
+// Three specs of 10 temporal operators (G F counts two) over 9 to 12 atoms (regions of a 3x4 grid,
+// two totes): patrols, keep-out regions, a fragile tote, a delivery, a response, weak and strong
 // untils.
 const char* kSpecs = R"yaml(
 name: bench-automata
@@ -75,7 +75,8 @@ std::size_t explore(ltl::Buchi& b, const std::vector<std::uint64_t>& letters, st
 }
 
 void buildBuchi(benchmark::State& state, bool everyMask) {
-  const core::Problem p = maps::loadScenarioFromString(kSpecs, "bench.yaml", ".", {.fullLtl = true});
+  const core::Problem p =
+      maps::loadScenarioFromString(kSpecs, "bench.yaml", ".", {.fullLtl = true});
   const auto r = static_cast<std::size_t>(state.range(0));
   std::size_t states = 0, edges = 0, atoms = 0, letters = 0;
   for (auto _ : state) {
@@ -106,15 +107,14 @@ void BM_BuchiEveryLetter(benchmark::State& state) {
 }
 BENCHMARK(BM_BuchiEveryLetter)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
-const char* const kLassoScenarios[] = {"patrol.yaml", "keepout.yaml", "shuttle.yaml",
-                                       "mixed.yaml"};
+const char* const kLassoScenarios[] = {"patrol.yaml", "keepout.yaml", "shuttle.yaml", "mixed.yaml"};
 
 // The exact least lasso (planCentralized on a team with specs that are not co-safe).
 void BM_LassoPlanLibrary(benchmark::State& state) {
   const char* file = kLassoScenarios[state.range(0)];
   state.SetLabel(file);
-  const core::Problem p = maps::loadScenario(
-      std::filesystem::path(LOCKSTEP_LIBRARY_DIR) / file, {.fullLtl = true});
+  const core::Problem p =
+      maps::loadScenario(std::filesystem::path(LOCKSTEP_LIBRARY_DIR) / file, {.fullLtl = true});
   core::PlanResult r;
   for (auto _ : state) {
     r = core::baseline::planCentralized(p);

@@ -24,7 +24,7 @@ struct PhysicsExpect {
 
 /// `expect: robots: NAME:` of a scenario: one robot's costs (as `cost:` and `cycle_cost:`).
 struct RobotExpect {
-  std::string robot;  ///< its name, one of the scenario's robots
+  std::string robot;                              ///< its name, one of the scenario's robots
   std::optional<double> cost, costMax;            ///< its prefix cost, exactly / at most
   std::optional<double> cycleCost, cycleCostMax;  ///< one lap of the cycle, exactly / at most
 };

@@ -70,8 +70,8 @@ LegendMetrics legendMetrics(const core::Problem& p, int fontPx) {
   }
   for (const auto& o : p.objects)
     if (f.width(o.name) > f.width(object)) object = o.name;
-  m.status = std::max({f.width("carrying " + object), f.width("helping " + robot),
-                       f.width("patrolling")});
+  m.status =
+      std::max({f.width("carrying " + object), f.width("helping " + robot), f.width("patrolling")});
   return m;
 }
 

@@ -182,7 +182,8 @@ void Scene::buildBackground() {
 void Scene::hatchKeepOut(DrawList& bg) const {
   const core::Workspace& ws = problem_->workspace;
   const double cell = ws.cellSize() * layout_.scale;
-  const double step = std::max(4.0, std::round(cell / 6)), lw = std::clamp(cell / 18, 1.0, 3.0);
+  const double step = std::max(4.0, std::round(cell / 6));
+  const double lw = std::clamp(cell / 18, 1.0, 3.0);
   for (std::size_t i = 0; i < keepOut_.size(); ++i) {
     const std::vector<std::size_t>& who = keepOut_[i];
     if (who.empty()) continue;
@@ -193,7 +194,8 @@ void Scene::hatchKeepOut(DrawList& bg) const {
     std::size_t n = 0;
     for (double k = x0 + y0 + step / 2; k < x1 + y1; k += step, ++n) {
       // The line x + y = k inside the cell, inset by half the line width.
-      const double ax = std::max(x0 + lw / 2, k - (y1 - lw / 2)), bx = std::min(x1 - lw / 2, k - (y0 + lw / 2));
+      const double ax = std::max(x0 + lw / 2, k - (y1 - lw / 2)),
+                   bx = std::min(x1 - lw / 2, k - (y0 + lw / 2));
       if (bx <= ax) continue;
       const Rgba col = withAlpha(robotColour(who[n % who.size()]), 220);
       bg.polyline({static_cast<float>(ax), static_cast<float>(k - ax), static_cast<float>(bx),

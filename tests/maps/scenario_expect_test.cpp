@@ -98,8 +98,8 @@ TEST(ScenarioExpect, BadValuesAreReportedAtTheValue) {
 }
 
 TEST(ScenarioExpect, ReadsTheCycleCostAndEachRobotsCosts) {
-  const auto e = expectOf(
-      "expect:\n  cycle_cost: 8\n  robots:\n    r1: {cost: {max: 3}, cycle_cost: 8}\n");
+  const auto e =
+      expectOf("expect:\n  cycle_cost: 8\n  robots:\n    r1: {cost: {max: 3}, cycle_cost: 8}\n");
   ASSERT_TRUE(e);
   EXPECT_EQ(e->cycleCost, 8.0);
   EXPECT_FALSE(e->cycleCostMax);

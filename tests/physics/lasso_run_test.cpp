@@ -81,8 +81,8 @@ TEST(LassoSchedule, ExtraMovesTakeTheLapTheRunIsIn) {
   const LassoSchedule s = unrollLasso(plan, 2);
   // r2 (done after the prefix) steps from p4 to p5 and back during r1's first lap.
   std::vector<core::Event> run(s.events.begin(), s.events.begin() + 6);
-  const core::Event aside{core::RobotId::fromIndex(1), core::ActionKind::Move, region(p, "p4"),
-                          region(p, "p5"), {}};
+  const core::Event aside{
+      core::RobotId::fromIndex(1), core::ActionKind::Move, region(p, "p4"), region(p, "p5"), {}};
   run.push_back(aside);
   run.push_back({aside.robot, core::ActionKind::Move, aside.to, aside.from, {}});
   run.insert(run.end(), s.events.begin() + 6, s.events.end());
