@@ -116,28 +116,11 @@ OptionParser planParser(PlanArgs& a) {
       });
 }
 
-// The scenario, with specs in full LTL when the planner plans them (the centralized one, as
-// lasso plans) and --strict-thesis is not given. For the other planners a spec that is only
-// not co-safe gets the co-safety error with the planner that plans it; --strict-thesis keeps
-// the thesis' error as it is.
-core::Problem loadForPlanner(const std::string& file, const Planner& planner, bool strict) {
-  const bool lassoPlanner = planner.name == "centralized";
-  if (lassoPlanner && !strict) return maps::loadScenario(file, {.fullLtl = true});
-  std::optional<maps::Diagnostic> coSafety;
-  try {
-    return maps::loadScenario(file);
-  } catch (const maps::LoadError& e) {
-    if (strict) throw;
-    try {
-      (void)maps::loadScenario(file, {.fullLtl = true});
-    } catch (const maps::LoadError&) {
-      throw e;
-    }
-    coSafety = e.diagnostic();
-  }
-  coSafety->message += " for --planner " + std::string(planner.name) +
-                       "; --planner centralized plans full LTL (as lasso plans)";
-  throw maps::LoadError(*coSafety);
+// The scenario, with specs in full LTL (every planner plans them, as lasso plans) unless
+// --strict-thesis is given: then the thesis' co-safety error stays as it is.
+core::Problem loadForPlanner(const std::string& file, bool strict) {
+  if (strict) return maps::loadScenario(file);
+  return maps::loadScenario(file, {.fullLtl = true});
 }
 
 }  // namespace
@@ -153,7 +136,7 @@ ExitCode runPlan(const std::vector<std::string>& args) {
   if (a.scenario.empty()) return usageError("plan needs a SCENARIO file", planHelp());
   try {
     const core::Problem problem =
-        loadForPlanner(a.scenario, *a.planner, a.options.decentralized.strictThesis);
+        loadForPlanner(a.scenario, a.options.decentralized.strictThesis);
     if (const std::string why = plannerRefusal(problem, *a.planner); !why.empty())
       return usageError(why, planHelp());
     if (!problem.faults.empty())

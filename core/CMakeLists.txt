@@ -19,9 +19,13 @@ add_library(lockstep_core
   search/team_graph.cpp
   search/lasso_search.cpp
   baseline/centralized.cpp
+  baseline/selfish_lasso.cpp
   plan/robot_plan.cpp
   plan/delivery_order.cpp
   plan/batch_plan.cpp
+  plan/sub_problem.cpp
+  plan/robot_lasso.cpp
+  plan/lasso_score.cpp
   coord/ordering.cpp
   coord/messages.cpp
   coord/bus.cpp
@@ -30,6 +34,7 @@ add_library(lockstep_core
   coord/run_execution.cpp
   coord/agent.cpp
   coord/decentralized.cpp
+  coord/lasso_team.cpp
 )
 add_library(lockstep::core ALIAS lockstep_core)
 target_include_directories(lockstep_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "core/baseline/selfish_lasso.hpp"
 #include "core/model/run_replay.hpp"
 #include "core/search/lasso_search.hpp"
 #include "core/search/lower_bound.hpp"
@@ -179,6 +180,7 @@ PlanResult planCentralized(const Problem& p, const search::SearchOptions& option
 }
 
 PlanResult planSelfish(const Problem& p, const search::SearchOptions& options) {
+  if (!allCoSafe(p)) return planSelfishLasso(p, options);
   const auto t0 = std::chrono::steady_clock::now();
   PlanResult res;
   res.planner = "selfish";

@@ -8,6 +8,7 @@
 
 #include "core/coord/agent.hpp"
 #include "core/coord/bus.hpp"
+#include "core/coord/lasso_team.hpp"
 
 namespace lockstep::core::coord {
 namespace {
@@ -402,6 +403,9 @@ class Executor {
 }  // namespace
 
 PlanResult planDecentralized(const Problem& problem, const DecentralizedOptions& options) {
+  const bool coSafe = std::all_of(problem.robots.begin(), problem.robots.end(),
+                                  [&](const RobotDef& r) { return problem.formulas.coSafe(r.spec); });
+  if (!coSafe) return planLassoTeam(problem, options);
   return Executor(problem, options, nullptr).run();
 }
 

@@ -28,7 +28,8 @@ inline DecentralizedOptions defaultDecentralizedOptions() {
 /// The thesis pipeline: robot plans on T', locks, per-object ordering, deadlock removal, then
 /// execution by agents that talk only through a deterministic in-process message bus, with
 /// cooperation. Handles the problem's disturbances (robots leaving and joining, displaced
-/// objects). Deterministic: the same problem and options give the same run.
+/// objects). Deterministic: the same problem and options give the same run. A team with specs
+/// that are not all co-safe gets a lasso plan (planLassoTeam).
 PlanResult planDecentralized(const Problem& problem,
                              const DecentralizedOptions& options = defaultDecentralizedOptions());
 

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "core/model/problem.hpp"
@@ -32,6 +33,12 @@ class TeamGraph {
   [[nodiscard]] std::size_t size() const { return states_.size(); }
   /// The steps out of state i, in robot order, then move/pick/drop, then region/object order.
   const std::vector<Step>& steps(Index i);
+  /// Drops only in the regions r with allowed[r.index()] (empty, the default: anywhere).
+  /// Set before the first call to steps().
+  void restrictDrops(std::vector<bool> allowed) { dropAllowed_ = std::move(allowed); }
+  /// Picks only of the objects o with movable[o.index()] (empty, the default: any object).
+  /// Set before the first call to steps().
+  void restrictPicks(std::vector<bool> movable) { movable_ = std::move(movable); }
 
  private:
   struct KeyHash {
@@ -43,6 +50,8 @@ class TeamGraph {
   std::unordered_map<std::vector<std::uint32_t>, Index, KeyHash> index_;
   std::vector<std::vector<Step>> steps_;
   std::vector<bool> expanded_;
+  std::vector<bool> dropAllowed_;
+  std::vector<bool> movable_;
 };
 
 }  // namespace lockstep::core::search
