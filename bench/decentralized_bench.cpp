@@ -95,3 +95,45 @@ void BM_ClosedLoopWarehouse(benchmark::State& state) {
 BENCHMARK(BM_ClosedLoopWarehouse)->Arg(20)->Arg(50)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
+
+namespace {
+
+// The 50-robot warehouse with a quarter of the robots on patrols and shuttles with keep-out
+// regions (bench::warehouseLassoScenario): the decentralized lasso plan (each robot's own
+// lasso, the executor for the co-safe rest) and, for comparison, the selfish one.
+void BM_DecentralizedLassoWarehouse(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const core::Problem p = bench::warehouseLassoScenario("warehouse-10-20-10-2-1.map", n, 1);
+  core::PlanResult r;
+  for (auto _ : state) {
+    r = core::coord::planDecentralized(p);
+    const double cycle = r.cycleCost;
+    benchmark::DoNotOptimize(cycle);
+  }
+  std::size_t lassoRobots = 0;
+  for (const core::RobotDef& robot : p.robots) lassoRobots += !p.formulas.coSafe(robot.spec);
+  state.counters["satisfied"] = r.satisfied ? 1 : 0;
+  state.counters["lasso_robots"] = static_cast<double>(lassoRobots);
+  state.counters["team_cost"] = benchmark::Counter(r.cost);
+  state.counters["cycle_cost"] = benchmark::Counter(r.cycleCost);
+  state.counters["cycle_events"] = static_cast<double>(r.cycle.size());
+  state.counters["expanded"] = static_cast<double>(r.statesExpanded);
+}
+BENCHMARK(BM_DecentralizedLassoWarehouse)->Arg(50)->Unit(benchmark::kSecond)->Iterations(1);
+
+void BM_SelfishLassoWarehouse(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const core::Problem p = bench::warehouseLassoScenario("warehouse-10-20-10-2-1.map", n, 1);
+  core::PlanResult r;
+  for (auto _ : state) {
+    r = core::baseline::planSelfish(p);
+    const double cycle = r.cycleCost;
+    benchmark::DoNotOptimize(cycle);
+  }
+  state.counters["satisfied"] = r.satisfied ? 1 : 0;
+  state.counters["team_cost"] = benchmark::Counter(r.cost);
+  state.counters["cycle_cost"] = benchmark::Counter(r.cycleCost);
+}
+BENCHMARK(BM_SelfishLassoWarehouse)->Arg(50)->Unit(benchmark::kSecond)->Iterations(1);
+
+}  // namespace

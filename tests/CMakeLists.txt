@@ -44,6 +44,8 @@ add_executable(core_tests
   core/batch_plan_test.cpp
   core/buchi_test.cpp
   core/lasso_plan_test.cpp
+  core/lasso_team_test.cpp
+  core/lasso_generated_test.cpp
 )
 target_link_libraries(core_tests PRIVATE lockstep_test_support GTest::gtest_main lockstep_warnings)
 gtest_discover_tests(core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)

@@ -150,6 +150,7 @@ Layout layout(const Problem& p, const std::vector<SpecParts>& parts) {
 // The plan of one lasso part.
 struct PartPlan {
   bool found = false;
+  bool exhausted = false;  // no lasso exists (else a bound stopped the search)
   std::vector<Event> prefix, cycle;
   std::size_t expanded = 0, stored = 0;
   std::string reason;
@@ -163,9 +164,52 @@ struct Planning {
   DistanceCache& dist;
 };
 
+// A group too large for its joint search, planned robot by robot: each plans its own lasso
+// over the objects its spec names from where the earlier ones' prefixes left the group, and
+// the group's cycle is their cycles in turn. Found only when that lasso of the group replays,
+// closes and satisfies every spec of `group` (plan::scoreLasso).
+PartPlan oneAfterAnother(const Planning& c, const Problem& group) {
+  PartPlan out;
+  TeamState now = TeamState::initial(group);
+  PlanResult lasso;
+  for (std::size_t i = 0; i < group.robots.size(); ++i) {
+    const RobotId id = RobotId::fromIndex(i);
+    const FormulaId spec = group.robots[i].spec;
+    const std::vector<ObjectId> objects = plan::objectsOf(group.formulas, spec);
+    for (ObjectId o : objects)
+      if (!now.objectAt[o.index()].valid()) {
+        out.reason = group.object(o).name + " is still carried after an earlier prefix";
+        return out;
+      }
+    const plan::SubProblem one = plan::subProblem(group, group.formulas, {&id, 1}, {&spec, 1}, objects, now);
+    plan::RobotLassoOptions o;
+    o.maxStates = c.opt.search.maxStates;
+    o.deadline = c.opt.search.deadline;
+    o.distances = &c.dist;
+    const plan::RobotLasso l = plan::planRobotLasso(one.problem, o);
+    out.expanded += l.expanded;
+    out.stored += l.stored;
+    if (l.status != search::SearchStatus::Found) {
+      out.reason = l.reason;
+      return out;
+    }
+    for (const Event& e : l.prefix) {
+      lasso.events.push_back(one.widen(e));
+      [[maybe_unused]] auto err = applyEvent(group, now, lasso.events.back());
+    }
+    for (const Event& e : l.cycle) lasso.cycle.push_back(one.widen(e));
+  }
+  plan::scoreLasso(group, lasso);
+  out.found = lasso.satisfied;
+  out.reason = lasso.reason;
+  out.prefix = std::move(lasso.events);
+  out.cycle = std::move(lasso.cycle);
+  return out;
+}
+
 // The lasso of one part with `imports` kept (the first robot's spec carries them).
 PartPlan planPart(const Planning& c, const std::vector<RobotId>& robots,
-                  const std::vector<Import>& imports) {
+                  const std::vector<Import>& imports, std::size_t maxStates) {
   std::vector<FormulaId> specs;
   std::vector<ObjectId> objects;
   std::vector<bool> moves(c.p.objects.size(), false);
@@ -185,7 +229,7 @@ PartPlan planPart(const Planning& c, const std::vector<RobotId>& robots,
   std::vector<Event> prefix, cycle;
   if (robots.size() == 1) {
     plan::RobotLassoOptions o;
-    o.maxStates = c.opt.search.maxStates;
+    o.maxStates = maxStates;
     o.deadline = c.opt.search.deadline;
     o.distances = &c.dist;
     for (ObjectId obj : objects) o.movable.push_back(moves[obj.index()]);
@@ -199,21 +243,36 @@ PartPlan planPart(const Planning& c, const std::vector<RobotId>& robots,
   } else {
     std::vector<RobotId> all;
     for (std::size_t i = 0; i < robots.size(); ++i) all.push_back(RobotId::fromIndex(i));
-    search::LassoResult l = search::searchLasso(sub.problem, all, c.opt.search);
+    search::SearchOptions o = c.opt.search;
+    o.maxStates = maxStates;
+    search::LassoResult l = search::searchLasso(sub.problem, all, o);
     status = l.status;
     prefix = std::move(l.prefix);
     cycle = std::move(l.cycle);
     out.expanded = l.stats.expanded;
     out.stored = l.stats.stored;
     out.reason = std::move(l.reason);
+    if (status == search::SearchStatus::LimitReached) {
+      PartPlan one = oneAfterAnother(c, sub.problem);
+      out.expanded += one.expanded;
+      out.stored += one.stored;
+      if (one.found) {
+        status = search::SearchStatus::Found;
+        prefix = std::move(one.prefix);
+        cycle = std::move(one.cycle);
+      } else {
+        out.reason += "; planned one after the other: " + one.reason;
+      }
+    }
   }
   out.found = status == search::SearchStatus::Found;
   for (const Event& e : prefix) out.prefix.push_back(sub.widen(e));
   for (const Event& e : cycle) out.cycle.push_back(sub.widen(e));
-  if (status != search::SearchStatus::Exhausted) return out;
+  out.exhausted = status == search::SearchStatus::Exhausted;
+  if (!out.exhausted) return out;
   std::string names;
   for (RobotId r : robots) names += (names.empty() ? "" : ", ") + c.p.robot(r).name;
-  if (imports.empty() || !planPart(c, robots, {}).found) {
+  if (imports.empty() || !planPart(c, robots, {}, maxStates).found) {
     out.reason = (robots.size() == 1 ? "the spec of " + names + " (\"" +
                                            c.p.robot(robots.front()).specText + "\")"
                                      : "the specs of " + names) +
@@ -230,11 +289,45 @@ PartPlan planPart(const Planning& c, const std::vector<RobotId>& robots,
   return out;
 }
 
+// The most states a search for help may store: help is tried for small parts of a map.
+constexpr std::size_t kHelpStates = 200'000;
+
+// Help: a part with no lasso of its own is planned together with another part (one robot may
+// carry what the other may not carry, or fetch what it cannot reach), the first one in team
+// order whose joint lasso is found; the pair's plan replaces both.
+void askForHelp(const Planning& c, Layout& l, std::vector<PartPlan>& plans) {
+  for (std::size_t i = 0; i < plans.size(); ++i) {
+    if (plans[i].found || !plans[i].exhausted) continue;
+    for (std::size_t j = 0; j < plans.size(); ++j) {
+      if (j == i || !plans[j].found) continue;
+      std::vector<RobotId> robots = l.parts[i];
+      robots.insert(robots.end(), l.parts[j].begin(), l.parts[j].end());
+      std::sort(robots.begin(), robots.end());
+      std::vector<Import> imports;
+      for (std::size_t k : {i, j})
+        for (const Import& imp : l.imports[k])
+          if (std::find(robots.begin(), robots.end(), imp.owner) == robots.end())
+            imports.push_back(imp);
+      PartPlan joint = planPart(c, robots, imports, std::min(kHelpStates, c.opt.search.maxStates));
+      if (!joint.found) continue;
+      const std::size_t first = std::min(i, j), second = std::max(i, j);
+      plans[first] = std::move(joint);
+      plans[second] = PartPlan{};
+      plans[second].found = true;  // planned with the first
+      l.parts[first] = robots;
+      l.parts[second].clear();
+      l.imports[first] = imports;
+      l.imports[second].clear();
+      break;
+    }
+  }
+}
+
 PlanResult unsatisfied(const Problem& p, std::string reason) {
   PlanResult res;
   res.planner = "decentralized";
-  res.reason = std::move(reason);
   plan::scoreLasso(p, res);
+  res.reason = std::move(reason);
   res.satisfied = false;
   res.robotSatisfied.assign(p.robots.size(), false);
   return res;
@@ -250,7 +343,7 @@ PlanResult planLassoTeam(const Problem& p, const DecentralizedOptions& opt) {
     return unsatisfied(p, "specs that are not co-safe are planned for runs without disturbances");
   std::vector<SpecParts> parts;
   for (const RobotDef& r : p.robots) parts.push_back(partsOf(p.formulas, r.spec));
-  const Layout l = layout(p, parts);
+  Layout l = layout(p, parts);
   DistanceCache own(p.workspace);
   ltl::FormulaStore store = p.formulas;
   const Planning c{p, opt, parts, store, opt.distances ? *opt.distances : own};
@@ -275,8 +368,11 @@ PlanResult planLassoTeam(const Problem& p, const DecentralizedOptions& opt) {
     res.statesStored += run.statesStored;
     if (!run.satisfied) note(run.reason);
   }
-  for (std::size_t i = 0; i < l.parts.size(); ++i) {
-    const PartPlan part = planPart(c, l.parts[i], l.imports[i]);
+  std::vector<PartPlan> plans;
+  for (std::size_t i = 0; i < l.parts.size(); ++i)
+    plans.push_back(planPart(c, l.parts[i], l.imports[i], opt.search.maxStates));
+  askForHelp(c, l, plans);
+  for (const PartPlan& part : plans) {
     res.statesExpanded += part.expanded;
     res.statesStored += part.stored;
     if (!part.found) {

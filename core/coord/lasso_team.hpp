@@ -17,7 +17,10 @@ namespace lockstep::core::coord {
 /// with them as part of its own spec (the locks' idea for the whole infinite run). Robots whose
 /// specs move the same object otherwise (two shuttles of one tote) cannot order their laps
 /// alone: they form a group whose lasso is planned jointly (search::searchLasso), so one may
-/// bring back what the other needs in the cycle. Co-safe robots whose objects no other spec
+/// bring back what the other needs in the cycle. A robot (or group) with no lasso of its own
+/// asks for help: it is planned jointly with another part, the first in team order for which
+/// that joint lasso exists (e.g. another robot carries an object it may not carry through a
+/// region); on large maps that joint search is bounded and may not find one. Co-safe robots whose objects no other spec
 /// names are planned and executed by the thesis executor (planDecentralized), as today.
 ///
 /// The team's prefix is the executor's run, then each robot's (or group's) prefix; the team's
