@@ -56,7 +56,7 @@ inline core::Problem warehouseLassoScenario(const std::string& mapFile, std::siz
     return std::make_pair(at, text.find('\n', at));
   };
   const std::string k1 = objectStart(n), k2 = objectStart(n - 1);
-  for (std::size_t r = 4; r + 1 <= n && r + 2 < n; r += 4) {
+  for (std::size_t r = 4; r + 1 < n; r += 4) {
     const auto [begin, end] = lineOf(r);
     const std::string line = text.substr(begin, end - begin);
     const std::string o = "o" + std::to_string(r), next = "o" + std::to_string(r + 1);

@@ -19,6 +19,7 @@ using search::SearchStatus;
 using search::TeamGraph;
 
 constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // A product state: team state (one robot and its objects) and automaton state before reading
 // the team state's letter.
@@ -85,13 +86,20 @@ class RobotLassoSearch {
         graph_(p),
         own_(o.distances ? std::nullopt : std::optional<DistanceCache>(p.workspace)),
         dist_(o.distances ? *o.distances : *own_) {
-    std::vector<bool> key(p.workspace.regionCount(), false);
-    key[p.robots.front().start.index()] = true;
-    for (const ObjectDef& obj : p.objects) key[obj.start.index()] = true;
-    for (ltl::AtomId a : buchi_.atoms())
-      if (store_.atomInfo(a).region.valid()) key[store_.atomInfo(a).region.index()] = true;
-    key_ = key;
-    graph_.restrictDrops(std::move(key));
+    // Drops where the spec names an object's place and where the robot and its objects
+    // start; laps start where the letter can change: there and where the spec names a region.
+    std::vector<bool> drops(p.workspace.regionCount(), false);
+    drops[p.robots.front().start.index()] = true;
+    for (std::size_t i = 0; i < p.objects.size(); ++i)
+      if (o.movable.empty() || o.movable[i]) drops[p.objects[i].start.index()] = true;
+    key_ = drops;
+    for (ltl::AtomId a : buchi_.atoms()) {
+      const ltl::Atom& atom = store_.atomInfo(a);
+      if (!atom.region.valid()) continue;
+      key_[atom.region.index()] = true;
+      if (atom.kind == ltl::AtomKind::In) drops[atom.region.index()] = true;
+    }
+    graph_.restrictDrops(std::move(drops));
     graph_.restrictPicks(o.movable);
   }
 
@@ -191,7 +199,7 @@ class RobotLassoSearch {
         probe.cand = cur.cand;
         probe.node = s.to;
         const double h = heuristic(probe);
-        if (h == std::numeric_limits<double>::infinity()) continue;
+        if (h == kInfinity) continue;
         const std::uint32_t l = lap({cur.cand, s.to, marks});
         Lap& next = laps_[l];
         if (next.settled || g >= next.g) continue;
@@ -229,10 +237,38 @@ class RobotLassoSearch {
     res.cycleCost = *best;
   }
 
+  // A lower bound on the rest of a lap: the robot walks back to the lap's start, and first
+  // brings every object that is not where the start has it there (the largest such errand).
+  // Consistent: one step changes no term by more than its cost.
   double heuristic(const Lap& l) {
-    const std::uint32_t d = dist_.distance(regionOf(l.node), regionOf(cands_[l.cand]));
-    if (d == Workspace::kUnreachable) return std::numeric_limits<double>::infinity();
-    return d * p_.robots.front().costs.move;
+    const TeamState& now = graph_.state(nodes_[l.node].team);
+    const TeamState& goal = graph_.state(nodes_[cands_[l.cand]].team);
+    const Costs& w = p_.robots.front().costs;
+    const RegionId at = now.robotAt.front(), back = goal.robotAt.front();
+    double h = moves(at, back);
+    for (std::size_t o = 0; o < now.objectAt.size() && h != kInfinity; ++o) {
+      const ObjectId obj = ObjectId::fromIndex(o);
+      const bool carried = now.carrying.front() == obj, kept = goal.carrying.front() == obj;
+      if (carried == kept && now.objectAt[o] == goal.objectAt[o]) continue;
+      // To the object (unless carried), then to its place at the start (unless kept), then back.
+      double errand = 0.0;
+      RegionId from = at;
+      if (!carried) {
+        errand += moves(from, now.objectAt[o]) + w.pick;
+        from = now.objectAt[o];
+      }
+      if (!kept) {
+        errand += moves(from, goal.objectAt[o]) + w.drop;
+        from = goal.objectAt[o];
+      }
+      h = std::max(h, errand + moves(from, back));
+    }
+    return h;
+  }
+
+  double moves(RegionId from, RegionId to) {
+    const std::uint32_t d = dist_.distance(from, to);
+    return d == Workspace::kUnreachable ? kInfinity : d * p_.robots.front().costs.move;
   }
 
   RegionId regionOf(std::uint32_t n) { return graph_.state(nodes_[n].team).robotAt.front(); }

@@ -38,13 +38,15 @@ struct RobotLasso {
 /// (SubProblem), over its own product: its region graph x the places of its objects x the
 /// generalized Büchi automaton of its spec, with a zero-cost step where it does not act.
 ///
-/// The robot drops objects only in the regions its spec names and where it and its objects
-/// start: the product stays (regions x a few places per object), whatever the map's size.
+/// The robot drops objects only in the regions its spec names in in(o, R) atoms and where it
+/// and its objects start: the product stays (regions x a few places per object), whatever the
+/// map's size.
 /// First the least prefix to a state where staying forever satisfies the spec (cycle cost 0:
 /// optimal), found by Dijkstra. Otherwise an A* over laps (per lap: where it started, the
 /// product state now, the acceptance sets seen) from every product state in which the robot
 /// stands in a region its spec names or an object may lie (every lap that changes the robot's
-/// letter passes one), the bound being the walk back to the lap's start: the least lap through
+/// letter passes one), the bound being the walk back to the lap's start after the largest
+/// errand that brings an object back to its place there: the least lap through
 /// such a state, which is then started at its state of least prefix cost. Exact for the cycle
 /// cost up to the drop restriction; the prefix is the least one to the lap found.
 RobotLasso planRobotLasso(const Problem& problem, const RobotLassoOptions& options = {});
