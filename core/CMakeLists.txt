@@ -25,6 +25,7 @@ add_library(lockstep_core
   plan/batch_plan.cpp
   plan/sub_problem.cpp
   plan/robot_lasso.cpp
+  plan/lassos_in_turn.cpp
   plan/lasso_score.cpp
   coord/ordering.cpp
   coord/messages.cpp

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/plan/lasso_score.hpp"
+#include "core/plan/lassos_in_turn.hpp"
 #include "core/plan/robot_lasso.hpp"
 #include "core/plan/sub_problem.hpp"
 #include "core/search/lasso_search.hpp"
@@ -169,36 +170,19 @@ struct Planning {
 // the group's cycle is their cycles in turn. Found only when that lasso of the group replays,
 // closes and satisfies every spec of `group` (plan::scoreLasso).
 PartPlan oneAfterAnother(const Planning& c, const Problem& group) {
+  plan::RobotLassoOptions o;
+  o.maxStates = c.opt.search.maxStates;
+  o.deadline = c.opt.search.deadline;
+  o.distances = &c.dist;
+  const plan::LassosInTurn turns = plan::lassosInTurn(group, o);
   PartPlan out;
-  TeamState now = TeamState::initial(group);
+  out.expanded = turns.expanded;
+  out.stored = turns.stored;
+  out.reason = turns.reason;
+  if (!turns.found) return out;
   PlanResult lasso;
-  for (std::size_t i = 0; i < group.robots.size(); ++i) {
-    const RobotId id = RobotId::fromIndex(i);
-    const FormulaId spec = group.robots[i].spec;
-    const std::vector<ObjectId> objects = plan::objectsOf(group.formulas, spec);
-    for (ObjectId o : objects)
-      if (!now.objectAt[o.index()].valid()) {
-        out.reason = group.object(o).name + " is still carried after an earlier prefix";
-        return out;
-      }
-    const plan::SubProblem one = plan::subProblem(group, group.formulas, {&id, 1}, {&spec, 1}, objects, now);
-    plan::RobotLassoOptions o;
-    o.maxStates = c.opt.search.maxStates;
-    o.deadline = c.opt.search.deadline;
-    o.distances = &c.dist;
-    const plan::RobotLasso l = plan::planRobotLasso(one.problem, o);
-    out.expanded += l.expanded;
-    out.stored += l.stored;
-    if (l.status != search::SearchStatus::Found) {
-      out.reason = l.reason;
-      return out;
-    }
-    for (const Event& e : l.prefix) {
-      lasso.events.push_back(one.widen(e));
-      [[maybe_unused]] auto err = applyEvent(group, now, lasso.events.back());
-    }
-    for (const Event& e : l.cycle) lasso.cycle.push_back(one.widen(e));
-  }
+  lasso.events = turns.prefix;
+  lasso.cycle = turns.cycle;
   plan::scoreLasso(group, lasso);
   out.found = lasso.satisfied;
   out.reason = lasso.reason;
@@ -382,9 +366,11 @@ PlanResult planLassoTeam(const Problem& p, const DecentralizedOptions& opt) {
     res.events.insert(res.events.end(), part.prefix.begin(), part.prefix.end());
     res.cycle.insert(res.cycle.end(), part.cycle.begin(), part.cycle.end());
   }
-  res.reason = reasons;
   plan::scoreLasso(p, res);
-  if (!reasons.empty()) res.satisfied = false;
+  if (!reasons.empty()) {
+    res.satisfied = false;
+    res.reason = reasons;  // what the parts said; the score's reason only repeats it
+  }
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;
 }

@@ -57,14 +57,31 @@ TEST(Cli, InfeasibleScenarioExitsOneWithAReason) {
 
 TEST(Cli, BadInputExitsTwoWithOneLine) {
   const auto f = std::filesystem::temp_directory_path() / "lockstep-cli-bad.yaml";
-  std::ofstream(f) << "map: {grid: '...'}\nrobots: [{name: r1, start: p1, spec: 'G at(p2)'}]\n";
+  std::ofstream(f) << "map: {grid: '...'}\nrobots: [{name: r1, start: p1, spec: 'F X at(p2)'}]\n";
   const CliRun r = run("plan " + f.string());
   EXPECT_EQ(r.status, 2);
-  // The default planner plans only co-safe specs; the line names the planner that plans them.
   EXPECT_EQ(r.out, f.string() +
-                       ":2:39: error: in the spec of r1, column 1: 'G' (always) is not allowed: "
-                       "specifications must be co-safe for --planner decentralized; --planner "
-                       "centralized plans full LTL (as lasso plans)\n");
+                       ":2:41: error: in the spec of r1, column 3: 'X' (next) is not allowed: the "
+                       "team's run serializes robots, so 'next' has no meaning that survives "
+                       "stuttering (specifications are LTL without next)\n");
+}
+
+TEST(Cli, EveryPlannerPlansASpecThatIsNotCoSafe) {
+  // The default planner (decentralized) and selfish plan full LTL too; an unsatisfiable spec
+  // exits 1 with the reason.
+  const auto f = std::filesystem::temp_directory_path() / "lockstep-cli-always.yaml";
+  std::ofstream(f) << "map: {grid: '...'}\nrobots: [{name: r1, start: p1, spec: 'G at(p2)'}]\n";
+  const CliRun r = run("plan " + f.string() + " --json");
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("\"reason\": \"the spec of r1 (\\\"G at(p2)\\\") cannot be satisfied by "
+                       "any lasso of the robot\""),
+            std::string::npos)
+      << r.out;
+  for (const char* planner : {"decentralized", "selfish"}) {
+    const CliRun ok = run("plan " + lib("patrol.yaml") + " --json --planner " + planner);
+    EXPECT_EQ(ok.status, 0) << ok.out;
+    EXPECT_NE(ok.out.find("\"cost\": 4,\n  \"cycle_cost\": 8,"), std::string::npos) << ok.out;
+  }
 }
 
 TEST(Cli, StrictThesisKeepsRejectingSpecsThatAreNotCoSafe) {
@@ -77,14 +94,6 @@ TEST(Cli, StrictThesisKeepsRejectingSpecsThatAreNotCoSafe) {
                          ":2:39: error: in the spec of r1, column 1: 'G' (always) is not allowed: "
                          "specifications must be co-safe\n");
   }
-}
-
-TEST(Cli, SelfishRefusesSpecsThatAreNotCoSafeNamingTheCentralizedPlanner) {
-  const CliRun r = run("plan " + lib("keepout.yaml") + " --planner selfish");
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.out.find("for --planner selfish; --planner centralized plans full LTL"),
-            std::string::npos)
-      << r.out;
 }
 
 TEST(Cli, CentralizedPlansAPatrolAsALassoWithCycleAndCycleCost) {
