@@ -50,9 +50,9 @@ Option plannerOption(const Planner*& target);
 /// empty string.
 std::string plannerRefusal(const core::Problem& problem, const Planner& planner);
 
-/// The scenario `file` loaded for `planner` (plan_command.cpp): specs in full LTL when the
-/// planner plans lasso plans and `strict` (--strict-thesis) is not given; otherwise a spec
-/// that is not co-safe is an error naming the planner that plans it. Throws maps::LoadError.
+/// The scenario `file` loaded for `planner` (plan_command.cpp): specs in full LTL (every
+/// planner plans lasso plans) unless `strict` (--strict-thesis) is given, which keeps the
+/// thesis' co-safety error. Throws maps::LoadError.
 core::Problem loadForPlanner(const std::string& file, const Planner& planner, bool strict);
 
 /// Whether every robot's spec is co-safe (the plan is a finite run, not a lasso).

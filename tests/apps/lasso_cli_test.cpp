@@ -93,10 +93,15 @@ TEST(LassoCli, CoSafeRunsHaveNoLapFields) {
   EXPECT_EQ(json.find("\"cycle"), std::string::npos) << "the contract's JSON, unchanged";
 }
 
-TEST(LassoCli, TheDecentralizedPlannerNamesThePlannerThatPlansFullLtl) {
-  const CliRun r = run("simulate " + lib("patrol.yaml") + " --out " + scratch("dec").string());
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.out.find("--planner centralized plans full LTL"), std::string::npos) << r.out;
+TEST(LassoCli, TheDefaultPlannerCarriesOutFullLtlAndStrictThesisRefusesIt) {
+  const fs::path d = scratch("dec");
+  const CliRun r = run("simulate " + lib("patrol.yaml") + " --out " + d.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(readText(d / "events.json").find("\"cycles\": 2"), std::string::npos);
+  const CliRun strict =
+      run("simulate " + lib("patrol.yaml") + " --strict-thesis --out " + scratch("strict").string());
+  EXPECT_EQ(strict.status, 2);
+  EXPECT_NE(strict.out.find("specifications must be co-safe"), std::string::npos) << strict.out;
 }
 
 TEST(LassoCli, RenderShowsTwoLapsInItsFrames) {
