@@ -29,6 +29,7 @@ add_library(lockstep_core
   coord/help_protocol.cpp
   coord/run_execution.cpp
   coord/agent.cpp
+  coord/team.cpp
   coord/decentralized.cpp
 )
 add_library(lockstep::core ALIAS lockstep_core)

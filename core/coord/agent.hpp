@@ -14,6 +14,7 @@
 #include "core/coord/messages.hpp"
 #include "core/coord/ordering_rounds.hpp"
 #include "core/coord/run_execution.hpp"
+#include "core/coord/team.hpp"
 #include "core/ltl/dfa.hpp"
 #include "core/model/problem.hpp"
 #include "core/model/run.hpp"
@@ -27,9 +28,9 @@ namespace lockstep::core::coord {
 /// bus; it shares no state with other agents. The agent keeps the robot's plan, locks and
 /// automaton, and routes what it hears to its parts: the ordering rounds (OrderingRounds), the
 /// help protocol (HelpProtocol) and the execution of its run (RunExecution).
-class RobotAgent final : public Endpoint {
+class RobotAgent final : public Endpoint, public AgentLink {
  public:
-  enum class Status : std::uint8_t { Active, Idle, ShutDown, Failed, Gone };
+  using Status = AgentStatus;
 
   /// `problem`, `bus` and (if set) config.distances must outlive the agent; `world` is copied.
   RobotAgent(const Problem& problem, RobotId robot, const AgentConfig& config, MessageBus& bus,
@@ -38,55 +39,55 @@ class RobotAgent final : public Endpoint {
   RobotAgent& operator=(const RobotAgent&) = delete;
 
   /// Plans (Def. 12, Prop. 3) and locks (Alg. 1) from the current view.
-  void plan();
+  void plan() override;
   /// Ordering round `epoch` among `members`, phase 1: announce the remaining actions.
-  void announce(std::uint32_t epoch, const std::vector<RobotId>& members);
+  void announce(std::uint32_t epoch, const std::vector<RobotId>& members) override;
   /// Phase 2: send the cost of each own request after every other request to the leaders.
-  void sendPairCosts() { ordering_.sendPairCosts(); }
+  void sendPairCosts() override { ordering_.sendPairCosts(); }
   /// Phase 3: as leader of objects, order their requests (Alg. 2).
-  void lead() { ordering_.lead(); }
+  void lead() override { ordering_.lead(); }
   /// Phase 4: as coordinator, remove deadlocks (Alg. 3) and publish the final order.
-  void coordinate();
+  void coordinate() override;
 
   /// Alg. 5, requester side: when the next action on an object may start, ask the team for
   /// help once and accept the best offer. Called for every robot at the start of a round.
-  void solicit();
+  void solicit() override;
   /// One turn of execution (Alg. 4): does at most one event. True when it acted.
-  bool step(const ActFn& act);
+  bool step(const ActFn& act) override;
   /// The robot leaves the team (it has already dropped what it carried).
-  void leave();
+  void leave() override;
 
   /// An event of this robot took effect in the world: the action it started, or a move it
   /// made only to get out of someone's way. The agent updates its view and automaton, tells
   /// the team (a synchronized transition) and goes on from there.
-  void completed(const Event& e);
+  void completed(const Event& e) override;
   /// The action it started was given up (e.g. to resolve a standoff); it did not take effect.
   /// When `avoid` is valid, the robot's next run keeps out of that region if it can (a way
   /// around the robot it gave way to).
-  void aborted(const std::string& why, RegionId avoid = RegionId());
+  void aborted(const std::string& why, RegionId avoid = RegionId()) override;
   /// Gives up every help arrangement (help promised to others, help awaited from others),
   /// tells the robots concerned, and puts down what it carries at its next turn; used to break
   /// a standstill of the whole team.
-  void dropCooperation();
+  void dropCooperation() override;
   /// The event under way, if any.
-  [[nodiscard]] const std::optional<Event>& inFlight() const { return run_.inFlight(); }
+  [[nodiscard]] const std::optional<Event>& inFlight() const override { return run_.inFlight(); }
   /// Whether a move to neighbouring region `to`, made only to get out of the way, keeps the
   /// robot's spec satisfiable.
-  [[nodiscard]] bool acceptsDetour(RegionId to);
+  [[nodiscard]] bool acceptsDetour(RegionId to) override;
 
   void onMessage(const Message& m) override;
 
-  [[nodiscard]] Status status() const { return status_; }
-  [[nodiscard]] bool satisfied() const { return dfa_.accepting(q_); }
-  [[nodiscard]] bool wantsReorder() const { return wantsReorder_; }
-  void clearReorder() { wantsReorder_ = false; }
-  [[nodiscard]] const std::string& failure() const { return failure_; }
+  [[nodiscard]] Status status() const override { return status_; }
+  [[nodiscard]] bool satisfied() const override { return dfa_.accepting(q_); }
+  [[nodiscard]] bool wantsReorder() const override { return wantsReorder_; }
+  void clearReorder() override { wantsReorder_ = false; }
+  [[nodiscard]] const std::string& failure() const override { return failure_; }
   /// What the robot waits for, when it did not act in its last turn.
-  [[nodiscard]] const std::string& waiting() const { return waiting_; }
-  [[nodiscard]] bool busy() const { return help_.busy() || run_.inFlight().has_value(); }
-  [[nodiscard]] std::size_t statesExpanded() const { return expanded_; }
+  [[nodiscard]] const std::string& waiting() const override { return waiting_; }
+  [[nodiscard]] bool busy() const override { return help_.busy() || run_.inFlight().has_value(); }
+  [[nodiscard]] std::size_t statesExpanded() const override { return expanded_; }
   /// The least exact way any of the robot's plans was made so far (see RobotPlan::order).
-  [[nodiscard]] plan::RobotPlan::Order planOrder() const { return planOrder_; }
+  [[nodiscard]] plan::RobotPlan::Order planOrder() const override { return planOrder_; }
 
  private:
   void see(const Event& e);  // updates the view and the automaton

@@ -8,6 +8,7 @@
 
 #include "core/coord/agent.hpp"
 #include "core/coord/bus.hpp"
+#include "core/coord/team.hpp"
 
 namespace lockstep::core::coord {
 namespace {
@@ -27,19 +28,15 @@ class Executor {
         opt_(opt),
         dist_(p_.workspace),
         physical_(world),
-        world_(TeamState::initial(p)),
-        agents_(p.robots.size()),
-        bus_(
-            [this](RobotId r) -> Endpoint* {
-              return r.index() < agents_.size() ? agents_[r.index()].get() : nullptr;
-            },
-            p.robots.size(),
-            opt.trace ? std::function<void(const Message&)>([this](const Message& m) {
-              opt_.trace(toJson(p_, m, traced_++, events_.size()));
-            })
-                      : std::function<void(const Message&)>()) {
+        world_(TeamState::initial(p)) {
     // Regions closed during the run change distances: the agents then share this cache.
     if (!opt_.distances || live_) opt_.distances = &dist_;
+    std::function<void(const Message&)> trace;
+    if (opt_.trace)
+      trace = [this](const Message& m) { opt_.trace(toJson(p_, m, traced_++, events_.size())); };
+    team_ = opt_.team ? opt_.team(p_, opt_, std::move(trace))
+                      : makeLocalTeam(p_, opt_, std::move(trace));
+    bus_ = &team_->bus();
   }
 
   PlanResult run() {
@@ -52,10 +49,11 @@ class Executor {
     res.noticed = noticed_;
     res.blocked = blocked_;
     scoreRun(original_, res);  // the events replay on the map as it was when they happened
-    for (const auto& a : agents_)
-      if (a) res.statesExpanded += a->statesExpanded();
-    for (std::size_t r = 0; r < agents_.size(); ++r)
-      if (agents_[r]) notePlanOrder(r, agents_[r]->planOrder());
+    for (std::size_t r = 0; r < p_.robots.size(); ++r)
+      if (const AgentLink* a = agent(r)) {
+        res.statesExpanded += a->statesExpanded();
+        notePlanOrder(r, a->planOrder());
+      }
     if (!planOrder_.empty()) res.robotPlanOrder = planOrder_;
     res.statesExpanded += retiredExpanded_;
     if (!reason.empty()) {
@@ -69,31 +67,36 @@ class Executor {
   }
 
  private:
-  std::vector<RobotId> members() const {
+  AgentLink* agent(std::size_t r) const { return team_->agent(RobotId::fromIndex(r)); }
+
+  // The robots whose agents are in the team, in robot order; `active`: only the active ones.
+  std::vector<RobotId> present(bool active = false) const {
     std::vector<RobotId> m;
-    for (std::size_t r = 0; r < agents_.size(); ++r)
-      if (agents_[r] && agents_[r]->status() != RobotAgent::Status::Gone)
+    for (std::size_t r = 0; r < p_.robots.size(); ++r)
+      if (const AgentLink* a = agent(r); a && (!active || a->status() == AgentStatus::Active))
         m.push_back(RobotId::fromIndex(r));
     return m;
   }
 
-  void addAgent(RobotId r) {
-    agents_[r.index()] = std::make_unique<RobotAgent>(p_, r, opt_, bus_, world_);
+  std::vector<RobotId> members() const {
+    std::vector<RobotId> m;
+    for (std::size_t r = 0; r < p_.robots.size(); ++r)
+      if (const AgentLink* a = agent(r); a && a->status() != AgentStatus::Gone)
+        m.push_back(RobotId::fromIndex(r));
+    return m;
   }
+
+  void addAgent(RobotId r) { team_->add(r, world_); }
 
   // One ordering round: every phase is a round of messages.
   void reorder() {
     ++epoch_;
     const std::vector<RobotId> m = members();
-    for (RobotId r : m) agents_[r.index()]->announce(epoch_, m);
-    bus_.flush();
-    for (RobotId r : m) agents_[r.index()]->sendPairCosts();
-    bus_.flush();
-    for (RobotId r : m) agents_[r.index()]->lead();
-    bus_.flush();
-    for (RobotId r : m) agents_[r.index()]->coordinate();
-    bus_.flush();
-    for (RobotId r : m) agents_[r.index()]->clearReorder();
+    team_->each(Phase::Announce, m, epoch_, m);
+    team_->each(Phase::PairCosts, m);
+    team_->each(Phase::Lead, m);
+    team_->each(Phase::Coordinate, m);
+    team_->each(Phase::ClearReorder, m);
   }
 
   ActResult act(const Event& e) {
@@ -109,21 +112,21 @@ class Executor {
   }
 
   bool reorderWanted() const {
-    for (const auto& b : agents_)
-      if (b && b->wantsReorder()) return true;
+    for (std::size_t r = 0; r < p_.robots.size(); ++r)
+      if (const AgentLink* b = agent(r); b && b->wantsReorder()) return true;
     return false;
   }
 
   // Closed loop: waits for the world and takes what happened into the discrete state.
   std::optional<std::string> await() {
     const WorldProgress prog = physical_->advance(world_, [this](RobotId r, RegionId to) {
-      RobotAgent* a = r.index() < agents_.size() ? agents_[r.index()].get() : nullptr;
+      AgentLink* a = team_->agent(r);
       return a != nullptr && a->acceptsDetour(to);
     });
     for (const WorldProgress::Abort& ab : prog.aborted)
-      if (RobotAgent* a = agents_[ab.robot.index()].get()) a->aborted(ab.why, ab.avoid);
+      if (AgentLink* a = team_->agent(ab.robot)) a->aborted(ab.why, ab.avoid);
     for (const Event& e : prog.ready) {
-      RobotAgent* a = agents_[e.robot.index()].get();
+      AgentLink* a = team_->agent(e.robot);
       if (!a) {
         physical_->reject(e);
         continue;
@@ -137,7 +140,7 @@ class Executor {
       events_.push_back(e);
       physical_->commit(e);
       a->completed(e);
-      bus_.flush();
+      bus_->flush();
       if (disturb() || reorderWanted()) reorder();
     }
     if (!prog.noticed.empty()) {
@@ -160,6 +163,7 @@ class Executor {
       blocked_.push_back(b);
     }
     if (!prog.blocked.empty()) dist_ = DistanceCache(live_->workspace);
+    for (RegionId b : prog.blocked) team_->closed(b);
     std::vector<RobotId> leaving;
     for (Disturbance d : prog.noticed) {
       d.after = events_.size();
@@ -170,20 +174,19 @@ class Executor {
         leaving.push_back(d.robot);
       else
         announce(d);
-      bus_.flush();
+      bus_->flush();
     }
     for (RobotId r : leaving) leave(r);
-    for (const auto& a : agents_) {
-      if (!a || !a->inFlight()) continue;
+    for (RobotId r : present()) {
+      AgentLink* a = team_->agent(r);
+      if (!a->inFlight()) continue;
       const Event e = *a->inFlight();
       if (e.kind != ActionKind::Move || !live_->workspace.blocked(e.to)) continue;
       physical_->reject(e);
       a->aborted(p_.workspace.regionName(e.to) + " is closed (a stalled robot stands in it)", e.to);
     }
     if (prog.blocked.empty()) return;
-    for (const auto& a : agents_)
-      if (a && a->status() == RobotAgent::Status::Active) a->plan();
-    bus_.flush();
+    team_->each(Phase::Plan, present(true));
   }
 
   // Applies the disturbances due after the events so far; true when the team must reorder.
@@ -205,7 +208,7 @@ class Executor {
           leaving.push_back(d.robot);
         else
           announce(d);
-        bus_.flush();
+        bus_->flush();
       }
       for (RobotId r : leaving) leave(r);
     }
@@ -214,7 +217,7 @@ class Executor {
 
   // A robot leaves: it puts down what it carries in its region, and its agent is gone.
   void leave(RobotId robot) {
-    RobotAgent* a = agents_[robot.index()].get();
+    AgentLink* a = team_->agent(robot);
     const ObjectId held = world_.carrying[robot.index()];
     if (held.valid()) {
       const RegionId here = world_.robotAt[robot.index()];
@@ -226,15 +229,15 @@ class Executor {
       m.kind = Message::Kind::Transition;
       m.from = robot;
       m.event = drop;
-      bus_.publish(std::move(m));
+      bus_->publish(std::move(m));
     }
     world_.present[robot.index()] = 0;
     if (a) a->leave();
-    bus_.flush();
+    bus_->flush();
     if (a) retiredExpanded_ += a->statesExpanded();
     if (a) notePlanOrder(robot.index(), a->planOrder());
-    agents_[robot.index()].reset();
-    bus_.flush();
+    if (a) team_->remove(robot);
+    bus_->flush();
   }
 
   // Tells the team of a robot that joined or an object displaced.
@@ -245,22 +248,22 @@ class Executor {
       m.kind = Message::Kind::Joined;
       m.from = d.robot;
       m.region = world_.robotAt[d.robot.index()];
-      bus_.publish(std::move(m));
-      bus_.flush();
-      agents_[d.robot.index()]->plan();
+      bus_->publish(std::move(m));
+      bus_->flush();
+      team_->agent(d.robot)->plan();
       return;
     }
     m.kind = Message::Kind::Displaced;
     m.object = d.object;
     m.region = d.to;
-    bus_.publish(std::move(m));
-    bus_.flush();
+    bus_->publish(std::move(m));
+    bus_->flush();
   }
 
   bool allDone() const {
-    for (const auto& a : agents_) {
-      if (!a) continue;
-      if (a->status() == RobotAgent::Status::Gone) continue;
+    for (RobotId r : present()) {
+      const AgentLink* a = team_->agent(r);
+      if (a->status() == AgentStatus::Gone) continue;
       if (!a->satisfied() || a->busy()) return false;
     }
     return true;
@@ -269,9 +272,7 @@ class Executor {
   std::string execute() {
     for (std::size_t r = 0; r < p_.robots.size(); ++r)
       if (p_.robots[r].initiallyPresent) addAgent(RobotId::fromIndex(r));
-    for (auto& a : agents_)
-      if (a) a->plan();
-    bus_.flush();
+    team_->each(Phase::Plan, present());
     disturb();  // those due before the first event (a joining robot plans when it joins)
     reorder();
     std::size_t maxRounds = opt_.maxRounds;
@@ -287,18 +288,17 @@ class Executor {
       const bool moving = physical_ && physical_->busy();
       if (allDone() && !moving && nextDisturbance_ >= p_.disturbances.size()) return {};
       bool acted = false;
-      for (auto& a : agents_)
-        if (a) {
-          a->solicit();
-          bus_.flush();
-        }
-      for (std::size_t r = 0; r < agents_.size(); ++r) {
+      for (RobotId r : present()) {
+        team_->agent(r)->solicit();
+        bus_->flush();
+      }
+      for (std::size_t r = 0; r < p_.robots.size(); ++r) {
         if (disturb()) reorder();
-        RobotAgent* a = agents_[r].get();
+        AgentLink* a = agent(r);
         if (!a) continue;
         const std::size_t before = events_.size();
         a->step([this](const Event& e) { return act(e); });
-        bus_.flush();
+        bus_->flush();
         if (events_.size() != before) acted = true;
         if (reorderWanted()) reorder();
       }
@@ -322,20 +322,14 @@ class Executor {
       if (stalls <= 2) {
         // Nobody can act: replan from the current state and order again; the second time
         // after giving up every help arrangement (a cycle of robots waiting for help).
-        if (stalls == 2) {
-          for (auto& a : agents_)
-            if (a) a->dropCooperation();
-          bus_.flush();
-        }
-        for (auto& a : agents_)
-          if (a && a->status() == RobotAgent::Status::Active) a->plan();
-        bus_.flush();
+        if (stalls == 2) team_->each(Phase::DropCooperation, present());
+        team_->each(Phase::Plan, present(true));
         reorder();
         continue;
       }
       std::string why = "no robot can act:";
-      for (std::size_t r = 0; r < agents_.size(); ++r) {
-        const RobotAgent* a = agents_[r].get();
+      for (std::size_t r = 0; r < p_.robots.size(); ++r) {
+        const AgentLink* a = agent(r);
         if (!a || a->satisfied()) continue;
         std::string what = a->waiting().empty() ? "has nothing left to do" : a->waiting();
         if (a->inFlight()) what = "is still carrying out " + describe(p_, *a->inFlight());
@@ -352,9 +346,9 @@ class Executor {
   // its reason. True when one left.
   bool retireFailed() {
     bool any = false;
-    for (std::size_t r = 0; r < agents_.size(); ++r) {
-      RobotAgent* a = agents_[r].get();
-      if (!a || a->status() != RobotAgent::Status::Failed) continue;
+    for (std::size_t r = 0; r < p_.robots.size(); ++r) {
+      AgentLink* a = agent(r);
+      if (!a || a->status() != AgentStatus::Failed) continue;
       failures_ += (failures_.empty() ? "" : "; ") + a->failure();
       Disturbance d;
       d.kind = Disturbance::Kind::Leave;
@@ -379,10 +373,10 @@ class Executor {
   DistanceCache dist_;     // shared by the agents unless the options bring their own
   ActionWorld* physical_;  // null: events take effect at once
   TeamState world_;
-  std::vector<std::unique_ptr<RobotAgent>> agents_;
   std::vector<Event> events_;
   std::size_t traced_ = 0;
-  InProcessBus bus_;
+  std::unique_ptr<Team> team_;
+  MessageBus* bus_ = nullptr;  // the team's
   std::uint32_t epoch_ = 0;
   std::size_t nextDisturbance_ = 0;
   std::size_t retiredExpanded_ = 0;

@@ -6,6 +6,7 @@
 
 #include "core/coord/action_world.hpp"
 #include "core/coord/agent.hpp"
+#include "core/coord/team.hpp"
 #include "core/model/plan_result.hpp"
 #include "core/model/problem.hpp"
 
@@ -18,6 +19,10 @@ struct DecentralizedOptions : AgentConfig {
   std::size_t maxRounds = 0;
   /// Receives every message on the bus as one JSON object per line (see docs), when set.
   std::function<void(const std::string&)> trace;
+  /// Where the agents run: in this process on the in-process bus when empty (deterministic),
+  /// else the team this makes (e.g. agents in other processes behind a message broker, see
+  /// net/). Either way the executor here is the one authority that commits events.
+  TeamFactory team;
 };
 
 /// Defaults: the improved pipeline, horizon 4, seed 1, no trace.
