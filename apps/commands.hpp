@@ -27,6 +27,8 @@ ExitCode runCheck(const std::vector<std::string>& args);
 
 /// The help of `plan` (its planner lines come from the planner registry). Static lifetime.
 const std::string& planHelp();
+/// The help of `simulate` (with the bus options). Static lifetime.
+const std::string& simulateHelp();
 extern const char* const kMapHelp;
 extern const char* const kGenerateHelp;
 extern const char* const kImportKivaHelp;

@@ -5,6 +5,7 @@
 #include <string_view>
 #include <vector>
 
+#include "apps/bus_team.hpp"
 #include "apps/commands.hpp"
 #include "apps/options.hpp"
 #include "core/base/suggest.hpp"
@@ -26,6 +27,7 @@ commands:
   simulate SCENARIO     plan, then carry the plan out with Box2D bodies (events, trajectory)
   render SCENARIO       plan and render the run: PNG frames, MP4 (--video), figures
   check PATH...         run regression scenarios (their expect: blocks), --junit FILE
+  agent SCENARIO        one robot's agent as a process, for plan/simulate --bus URL
   help [COMMAND]        show help for a command
 
 options:
@@ -42,15 +44,16 @@ struct Command {
   std::string_view help;
 };
 
-const std::array<Command, 7>& commands() {
-  static const std::array<Command, 7> table{{
+const std::array<Command, 8>& commands() {
+  static const std::array<Command, 8> table{{
       {"plan", runPlan, planHelp()},
       {"map", runMap, kMapHelp},
       {"generate", runGenerate, kGenerateHelp},
       {"import-kiva", runImportKiva, kImportKivaHelp},
-      {"simulate", runSimulate, kSimulateHelp},
+      {"simulate", runSimulate, simulateHelp()},
       {"render", runRender, kRenderHelp},
       {"check", runCheck, kCheckHelp},
+      {"agent", runAgent, kAgentHelp},
   }};
   return table;
 }

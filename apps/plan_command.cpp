@@ -9,6 +9,7 @@
 #include <limits>
 #include <optional>
 
+#include "apps/bus_team.hpp"
 #include "apps/commands.hpp"
 #include "apps/options.hpp"
 #include "apps/plan_output.hpp"
@@ -70,14 +71,13 @@ struct PlanArgs {
   std::string tracePath;
   PlannerOptions options;
   double timeLimitSeconds = 0.0;  // 0: none
+  BusArgs bus;
 };
 
 OptionParser planParser(PlanArgs& a) {
   constexpr long long kMax = std::numeric_limits<long long>::max();
   const std::string positive = "a positive integer";
-  return OptionParser(
-      planHelp(),
-      {
+  std::vector<Option> options{
           plannerOption(a.planner),
           flagOption("--json", a.json),
           flagOption("--no-heuristic",
@@ -107,7 +107,10 @@ OptionParser planParser(PlanArgs& a) {
           integerOption(
               "--seed", 0, kMax, positive, QuoteValue::Yes,
               [&a](long long n) { a.options.decentralized.seed = static_cast<std::uint64_t>(n); }),
-      },
+  };
+  for (Option& o : busOptions(a.bus, true)) options.push_back(std::move(o));
+  return OptionParser(
+      planHelp(), std::move(options),
       [&a](const std::string& arg) -> std::string {
         if (!a.scenario.empty())
           return "more than one scenario given ('" + a.scenario + "' and '" + arg + "')";
@@ -143,7 +146,8 @@ core::Problem loadForPlanner(const std::string& file, const Planner& planner, bo
 }  // namespace
 
 const std::string& planHelp() {
-  static const std::string help = kPlanUsage + plannerLines() + kPlanOptions;
+  static const std::string help = kPlanUsage + plannerLines() + kPlanOptions +
+                                 "\nbus options (docs/bus.md):\n" + kBusOptionsHelp;
   return help;
 }
 
@@ -151,6 +155,13 @@ ExitCode runPlan(const std::vector<std::string>& args) {
   PlanArgs a;
   if (const auto stop = planParser(a).parse(args)) return *stop;
   if (a.scenario.empty()) return usageError("plan needs a SCENARIO file", planHelp());
+  net::BusSettings bus;
+  if (const std::string why = busSettings(a.bus, bus); !why.empty())
+    return usageError(why, planHelp());
+  if (!a.bus.url.empty() && a.planner->name != "decentralized")
+    return usageError("--bus needs the decentralized planner", planHelp());
+  if (!a.bus.url.empty())
+    a.options.decentralized.team = busTeamFactory(a.bus, bus, a.scenario);
   try {
     const core::Problem problem =
         loadForPlanner(a.scenario, *a.planner, a.options.decentralized.strictThesis);
@@ -188,6 +199,8 @@ ExitCode runPlan(const std::vector<std::string>& args) {
     return successIf(result.satisfied);
   } catch (const maps::LoadError& e) {
     return loadFailure(e);
+  } catch (const std::runtime_error& e) {
+    return inputError(std::string("bus: ") + e.what());
   }
 }
 

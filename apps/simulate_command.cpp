@@ -11,6 +11,7 @@
 #include <string>
 #include <string_view>
 
+#include "apps/bus_team.hpp"
 #include "apps/commands.hpp"
 #include "apps/options.hpp"
 #include "apps/plan_output.hpp"
@@ -70,12 +71,21 @@ struct SimulateArgs {
   double tolerance = 0.001;  // metres
   bool strict = false, openLoop = false;
   physics::SimulationDef def;
+  BusArgs bus;
 };
 
+}  // namespace
+
+const std::string& simulateHelp() {
+  static const std::string help =
+      std::string(kSimulateHelp) + "\nbus options (docs/bus.md):\n" + kBusOptionsHelp;
+  return help;
+}
+
+namespace {
+
 OptionParser simulateParser(SimulateArgs& a) {
-  return OptionParser(
-      kSimulateHelp,
-      {
+  std::vector<Option> options{
           flagOption("--strict-thesis", a.strict),
           flagOption("--open-loop", a.openLoop),
           textOption("--out", a.out),
@@ -88,7 +98,10 @@ OptionParser simulateParser(SimulateArgs& a) {
           numberOption("--tolerance", 0.0, "metres", [&a](double m) { a.tolerance = m; }),
           textOption("--traffic-log", a.trafficLog),
           textOption("--trace", a.tracePath),
-      },
+  };
+  for (Option& o : busOptions(a.bus, true)) options.push_back(std::move(o));
+  return OptionParser(
+      simulateHelp(), std::move(options),
       [&a](const std::string& arg) -> std::string {
         if (!a.scenario.empty()) return "more than one scenario given";
         a.scenario = arg;
@@ -187,9 +200,15 @@ ExitCode writeRun(const std::filesystem::path& out, const core::Problem& whole,
 ExitCode simulateScenario(const SimulateArgs& a) {
   const core::Problem problem = maps::loadScenario(a.scenario);
   if (const std::string why = plannerRefusal(problem, *a.planner); !why.empty())
-    return usageError(why, kSimulateHelp);
+    return usageError(why, simulateHelp());
   core::coord::DecentralizedOptions dopt;
   dopt.strictThesis = a.strict;
+  net::BusSettings bus;
+  if (const std::string why = busSettings(a.bus, bus); !why.empty())
+    return usageError(why, simulateHelp());
+  if (!a.bus.url.empty() && (a.planner->name != "decentralized" || a.openLoop))
+    return usageError("--bus needs the decentralized planner in closed loop", simulateHelp());
+  if (!a.bus.url.empty()) dopt.team = busTeamFactory(a.bus, bus, a.scenario);
   std::ofstream traceFile;
   if (!a.tracePath.empty() && !openTrace(a.tracePath, traceFile, dopt))
     return inputError("cannot write " + a.tracePath + systemReason());
@@ -230,13 +249,15 @@ ExitCode simulateScenario(const SimulateArgs& a) {
 ExitCode runSimulate(const std::vector<std::string>& args) {
   SimulateArgs a;
   if (const auto stop = simulateParser(a).parse(args)) return *stop;
-  if (a.scenario.empty()) return usageError("simulate needs a SCENARIO file", kSimulateHelp);
+  if (a.scenario.empty()) return usageError("simulate needs a SCENARIO file", simulateHelp());
   if (a.out.empty() && a.record.empty() && a.compare.empty())
-    return usageError("simulate needs --out DIR (or --record / --compare FILE)", kSimulateHelp);
+    return usageError("simulate needs --out DIR (or --record / --compare FILE)", simulateHelp());
   try {
     return simulateScenario(a);
   } catch (const maps::LoadError& e) {
     return loadFailure(e);
+  } catch (const std::runtime_error& e) {
+    return inputError(std::string("bus: ") + e.what());
   }
 }
 

@@ -1,0 +1,425 @@
+#include "net/remote_team.hpp"
+
+#include <iostream>
+
+namespace lockstep::net {
+
+using core::RobotId;
+using core::coord::ActResult;
+using core::coord::AgentStatus;
+using core::coord::Message;
+using Clock = std::chrono::steady_clock;
+
+/// The executor's handle on one remote agent: calls become requests, queries answer from the
+/// agent's last report.
+class RemoteAgent final : public core::coord::AgentLink {
+ public:
+  RemoteAgent(RemoteTeam& team, RobotId r) : team_(team), r_(r) {}
+
+  void plan() override { team_.call(r_, "plan"); }
+  void announce(std::uint32_t epoch, const std::vector<RobotId>& members) override {
+    team_.call(r_, "announce",
+               ",\"epoch\":" + std::to_string(epoch) + ",\"members\":" + team_.robotList(members));
+  }
+  void sendPairCosts() override { team_.call(r_, "pair_costs"); }
+  void lead() override { team_.call(r_, "lead"); }
+  void coordinate() override { team_.call(r_, "coordinate"); }
+  void clearReorder() override { team_.call(r_, "clear_reorder"); }
+  void solicit() override { team_.call(r_, "solicit"); }
+  bool step(const core::coord::ActFn& act) override {
+    team_.act_ = &act;
+    const Json reply = team_.call(r_, "step");
+    team_.act_ = nullptr;
+    return flagAt(reply, "result");
+  }
+  void leave() override {
+    if (!gone_.empty()) {
+      // Its process is gone: the team hears it left (what the agent would have said).
+      Message m;
+      m.kind = Message::Kind::Left;
+      m.from = r_;
+      team_.bus_.publish(std::move(m));
+      report_.status = AgentStatus::Gone;
+      return;
+    }
+    team_.call(r_, "leave");
+  }
+  void completed(const core::Event& e) override {
+    team_.call(r_, "completed", ",\"event\":" + encodeEvent(team_.names_, e));
+  }
+  void aborted(const std::string& why, core::RegionId avoid) override {
+    team_.call(r_, "aborted",
+               ",\"why\":" + jsonQuote(why) + ",\"avoid\":" + team_.names_.region(avoid));
+  }
+  void dropCooperation() override { team_.call(r_, "drop_cooperation"); }
+  bool acceptsDetour(core::RegionId to) override {
+    return flagAt(team_.call(r_, "accepts_detour", ",\"region\":" + team_.names_.region(to)),
+                  "result");
+  }
+
+  AgentStatus status() const override {
+    return gone_.empty() || report_.status == AgentStatus::Gone ? report_.status
+                                                                : AgentStatus::Failed;
+  }
+  bool satisfied() const override { return report_.satisfied; }
+  bool wantsReorder() const override { return gone_.empty() && report_.wantsReorder; }
+  bool busy() const override { return gone_.empty() && report_.busy; }
+  const std::optional<core::Event>& inFlight() const override { return report_.inFlight; }
+  const std::string& failure() const override { return gone_.empty() ? report_.failure : gone_; }
+  const std::string& waiting() const override { return report_.waiting; }
+  std::size_t statesExpanded() const override { return report_.statesExpanded; }
+  core::plan::RobotPlan::Order planOrder() const override { return report_.planOrder; }
+
+  AgentReport report_;
+  std::string gone_;  // why its process left the team, when it did
+
+ private:
+  RemoteTeam& team_;
+  RobotId r_;
+};
+
+void RemoteTeam::RoutingBus::publish(Message m) {
+  if (m.kind == Message::Kind::Transition) ++team_.traffic_.transitions;
+  if (team_.trace_) team_.trace_(m);
+  team_.queue_.push_back(std::move(m));
+}
+
+void RemoteTeam::RoutingBus::flush() { team_.flushQueue(); }
+
+RemoteTeam::RemoteTeam(const core::Problem& problem, const core::coord::AgentConfig& config,
+                       std::function<void(const Message&)> trace,
+                       std::unique_ptr<MqttClient> client, RemoteTeamOptions options)
+    : problem_(problem),
+      config_(config),
+      trace_(std::move(trace)),
+      client_(std::move(client)),
+      options_(std::move(options)),
+      topics_(options_.runId),
+      names_(problem),
+      bus_(*this),
+      agents_(problem.robots.size()),
+      joined_(problem.robots.size(), 0),
+      nested_(problem.robots.size()),
+      unannounced_(problem.robots.size()) {
+  if (!options_.log) options_.log = [](const std::string& s) { std::cerr << "lockstep: bus: " << s << "\n"; };
+  client_->subscribe(topics_.executor());
+  client_->subscribe(topics_.members());
+}
+
+RemoteTeam::~RemoteTeam() { finish(); }
+
+void RemoteTeam::finish() {
+  if (finished_) return;
+  finished_ = true;
+  const std::string stop = envelope(options_.runId, "stop") + "}";
+  for (int k = 0; k < 2; ++k) client_->publish(topics_.team(), stop, false, true);
+  client_->disconnect();
+}
+
+bool RemoteTeam::awaitMembers(std::chrono::milliseconds timeout, std::string* why) {
+  const auto until = Clock::now() + timeout;
+  auto missing = [this] {
+    std::string s;
+    for (std::size_t r = 0; r < joined_.size(); ++r)
+      if (!joined_[r]) s += (s.empty() ? "" : ", ") + problem_.robots[r].name;
+    return s;
+  };
+  while (!missing().empty()) {
+    const auto now = Clock::now();
+    if (now >= until) {
+      if (why) *why = "no agent joined for " + missing();
+      return false;
+    }
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(until - now);
+    if (auto in = client_->poll(std::min(left, std::chrono::milliseconds(100)))) handle(*in);
+  }
+  return true;
+}
+
+std::string RemoteTeam::robotList(const std::vector<RobotId>& robots) const {
+  std::string s = "[";
+  for (std::size_t i = 0; i < robots.size(); ++i) s += (i ? "," : "") + names_.robot(robots[i]);
+  return s + "]";
+}
+
+bool RemoteTeam::alive(RobotId r) const {
+  return r.index() < agents_.size() && agents_[r.index()] && agents_[r.index()]->gone_.empty();
+}
+
+void RemoteTeam::send(const std::string& topic, const std::string& payload) {
+  ++traffic_.sent;
+  traffic_.sentBytes += payload.size();
+  client_->publish(topic, payload);
+}
+
+void RemoteTeam::ignore(const std::string& why) {
+  ++traffic_.ignored;
+  options_.log("ignored " + why);
+}
+
+std::map<RobotId, Json> RemoteTeam::exchange(const std::string& topic, std::string body,
+                                             const std::vector<RobotId>& robots) {
+  Exchange ex;
+  ex.seq = ++seq_;
+  for (RobotId r : robots)
+    if (alive(r)) ex.missing.insert(r);
+  if (ex.missing.empty()) return {};
+  const std::string payload = body + ",\"seq\":" + std::to_string(ex.seq) + "}";
+  open_.push_back(&ex);
+  send(topic, payload);
+  auto last = Clock::now();
+  while (!ex.missing.empty()) {
+    const auto wait = options_.retransmit - (Clock::now() - last);
+    if (auto in = client_->poll(std::max(std::chrono::milliseconds(1),
+                                         std::chrono::duration_cast<std::chrono::milliseconds>(wait))))
+      handle(*in);
+    for (auto it = ex.missing.begin(); it != ex.missing.end();)
+      it = alive(*it) ? std::next(it) : ex.missing.erase(it);
+    if (!ex.missing.empty() && Clock::now() - last >= options_.retransmit) {
+      ++traffic_.retransmitted;
+      send(topic, payload);
+      last = Clock::now();
+    }
+  }
+  open_.pop_back();
+  return std::move(ex.replies);
+}
+
+Json RemoteTeam::call(RobotId r, const std::string& op, const std::string& args) {
+  std::string body = envelope(options_.runId, "call") + ",\"op\":\"" + op +
+                     "\",\"robots\":" + robotList({r}) + args;
+  auto replies = exchange(topics_.agent(problem_.robot(r).name), std::move(body), {r});
+  const auto it = replies.find(r);
+  if (it == replies.end()) return {};
+  publishOutputs(r, it->second.find("out"));
+  takeReply(r, it->second);
+  return it->second;
+}
+
+void RemoteTeam::takeReply(RobotId from, const Json& reply) {
+  RemoteAgent* a = agents_[from.index()].get();
+  if (a == nullptr) return;
+  if (const Json* rep = reply.find("report")) {
+    if (auto r = decodeReport(names_, *rep))
+      a->report_ = std::move(*r);
+    else
+      ignore("a bad report from " + problem_.robot(from).name);
+  }
+}
+
+void RemoteTeam::publishOutputs(RobotId from, const Json* out) {
+  if (out == nullptr) return;
+  for (const Json& item : out->items()) {
+    std::string why;
+    auto m = decodeMessage(names_, item, &why);
+    if (!m || m->from != from) {
+      ignore("a message of " + problem_.robot(from).name + ": " +
+             (m ? std::string("it names another sender") : why));
+      continue;
+    }
+    if (m->kind == Message::Kind::Transition && unannounced_[from.index()] == m->event)
+      unannounced_[from.index()].reset();
+    bus_.publish(std::move(*m));
+  }
+}
+
+void RemoteTeam::markGone(RobotId r, const std::string& why) {
+  RemoteAgent* a = agents_[r.index()].get();
+  if (a == nullptr || !a->gone_.empty()) return;
+  a->gone_ = why;
+  options_.log(why);
+  // An event it did that the team has not heard of yet: the executor committed it, so the
+  // team hears it now, as the agent would have told it.
+  if (auto& e = unannounced_[r.index()]) {
+    Message m;
+    m.kind = Message::Kind::Transition;
+    m.from = r;
+    m.event = *e;
+    e.reset();
+    bus_.publish(std::move(m));
+  }
+}
+
+void RemoteTeam::handleMember(const std::string& robot, const std::string& payload) {
+  if (robot == "executor") return;
+  const Json name = *Json::parse(jsonQuote(robot));
+  const std::optional<RobotId> r = names_.robot(&name);
+  if (!r || !r->valid()) {
+    ignore("membership of unknown robot '" + robot + "'");
+    return;
+  }
+  if (payload.empty()) return;  // cleared at the end of a run
+  const auto v = Json::parse(payload);
+  const auto state = v ? stringAt(*v, "state") : std::nullopt;
+  if (!state || stringAt(*v, "run") != options_.runId) {
+    ignore("a malformed membership message of " + robot);
+    return;
+  }
+  if (*state == "joined") joined_[r->index()] = 1;
+  if (*state == "left") {
+    joined_[r->index()] = 0;
+    markGone(*r, "the agent of " + robot + " left the team (its last will: connection lost)");
+  }
+}
+
+void RemoteTeam::handle(const Incoming& in) {
+  const std::string memberPrefix = topics_.root + "/members/";
+  if (in.topic.starts_with(memberPrefix)) {
+    handleMember(in.topic.substr(memberPrefix.size()), in.payload);
+    return;
+  }
+  ++traffic_.received;
+  traffic_.receivedBytes += in.payload.size();
+  std::string err;
+  const auto v = Json::parse(in.payload, &err);
+  if (!v || v->type() != Json::Type::Object) {
+    ignore("malformed JSON (" + (v ? std::string("not an object") : err) + ")");
+    return;
+  }
+  if (countAt(*v, "v") != std::optional<std::uint64_t>(kWireVersion) ||
+      stringAt(*v, "run") != options_.runId) {
+    ignore("a message of another run or wire version");
+    return;
+  }
+  const auto from = names_.robot(v->find("from"));
+  const auto type = stringAt(*v, "type");
+  if (!from || !from->valid() || !type || agents_[from->index()] == nullptr) {
+    ignore("a message from an unknown robot or of no type");
+    return;
+  }
+  if (*type == "reply") {
+    const auto seq = countAt(*v, "seq");
+    for (Exchange* ex : open_)
+      if (seq && *seq == ex->seq && ex->missing.erase(*from)) {
+        ex->replies[*from] = *v;
+        return;
+      }
+    return;  // a duplicate or a late answer
+  }
+  if (*type == "act" || *type == "flush") {
+    handleNested(*from, *v, *type);
+    return;
+  }
+  ignore("a message of unknown type '" + *type + "'");
+}
+
+void RemoteTeam::handleNested(RobotId from, const Json& v, const std::string& type) {
+  Nested& n = nested_[from.index()];
+  const auto aseq = countAt(v, "aseq");
+  if (!aseq) {
+    ignore("a request without aseq");
+    return;
+  }
+  const std::string to = topics_.agent(problem_.robot(from).name);
+  if (*aseq == n.last) {
+    if (!n.busy) send(to, n.answer);  // its answer was lost
+    return;
+  }
+  if (*aseq < n.last) return;
+  n.last = *aseq;
+  n.busy = true;
+  publishOutputs(from, v.find("out"));
+  std::string answer = envelope(options_.runId, "answer") + ",\"to\":" + names_.robot(from) +
+                       ",\"aseq\":" + std::to_string(*aseq);
+  if (type == "act") {
+    const Json* ev = v.find("event");
+    const auto e = ev ? decodeEvent(names_, *ev) : std::nullopt;
+    ActResult r{ActResult::Kind::Refused, "no event"};
+    if (e && e->robot == from && act_ != nullptr) r = (*act_)(*e);
+    if (r.kind == ActResult::Kind::Done) unannounced_[from.index()] = *e;
+    const char* kind = r.kind == ActResult::Kind::Done      ? "done"
+                       : r.kind == ActResult::Kind::Started ? "started"
+                                                            : "refused";
+    answer += std::string(",\"result\":\"") + kind + "\",\"why\":" + jsonQuote(r.why);
+  } else {
+    flushQueue();  // returns at once inside a flush, as the in-process bus does
+  }
+  answer += "}";
+  n.answer = answer;
+  n.busy = false;
+  send(to, answer);
+}
+
+void RemoteTeam::flushQueue() {
+  if (flushing_) return;
+  flushing_ = true;
+  while (!queue_.empty()) {
+    std::vector<Message> batch(std::make_move_iterator(queue_.begin()),
+                               std::make_move_iterator(queue_.end()));
+    queue_.clear();
+    std::vector<RobotId> to;
+    for (std::size_t r = 0; r < agents_.size(); ++r) {
+      const RobotId id = RobotId::fromIndex(r);
+      if (!alive(id)) continue;
+      for (const Message& m : batch)
+        if (m.to == id || (!m.to.valid() && m.from != id)) {
+          to.push_back(id);
+          break;
+        }
+    }
+    if (to.empty()) continue;
+    std::string body = envelope(options_.runId, "deliver") + ",\"robots\":" + robotList(to) +
+                       ",\"messages\":[";
+    for (std::size_t i = 0; i < batch.size(); ++i)
+      body += (i ? "," : "") + encodeMessage(names_, batch[i]);
+    body += "]";
+    const auto replies = exchange(topics_.team(), std::move(body), to);
+    // The in-process order: per message, the receivers' answers in robot order.
+    for (std::size_t i = 0; i < batch.size(); ++i)
+      for (RobotId r : to) {
+        const auto it = replies.find(r);
+        if (it == replies.end()) continue;
+        const Json* out = it->second.find("out");
+        if (out && i < out->items().size()) publishOutputs(r, &out->items()[i]);
+      }
+    for (const auto& [r, reply] : replies) takeReply(r, reply);
+  }
+  flushing_ = false;
+}
+
+void RemoteTeam::add(RobotId r, const core::TeamState& world) {
+  agents_[r.index()] = std::make_unique<RemoteAgent>(*this, r);
+  call(r, "create",
+       ",\"fingerprint\":" + jsonQuote(problemFingerprint(problem_)) +
+           ",\"config\":" + encodeConfig(config_) + ",\"state\":" + encodeState(names_, world));
+}
+
+void RemoteTeam::remove(RobotId r) {
+  if (alive(r)) call(r, "remove");
+  agents_[r.index()].reset();
+}
+
+core::coord::AgentLink* RemoteTeam::agent(RobotId r) {
+  return r.index() < agents_.size() ? agents_[r.index()].get() : nullptr;
+}
+
+void RemoteTeam::each(core::coord::Phase phase, const std::vector<RobotId>& robots,
+                      std::uint32_t epoch, const std::vector<RobotId>& members) {
+  static const char* const ops[] = {"plan",       "announce",      "pair_costs",      "lead",
+                                    "coordinate", "clear_reorder", "drop_cooperation"};
+  std::string body = envelope(options_.runId, "call") + ",\"op\":\"" +
+                     ops[static_cast<int>(phase)] + "\",\"robots\":" + robotList(robots);
+  if (phase == core::coord::Phase::Announce)
+    body += ",\"epoch\":" + std::to_string(epoch) + ",\"members\":" + robotList(members);
+  const auto replies = exchange(topics_.team(), std::move(body), robots);
+  for (RobotId r : robots)
+    if (const auto it = replies.find(r); it != replies.end()) {
+      publishOutputs(r, it->second.find("out"));
+      takeReply(r, it->second);
+    }
+  flushQueue();
+}
+
+void RemoteTeam::closed(core::RegionId b) {
+  std::vector<RobotId> all;
+  for (std::size_t r = 0; r < agents_.size(); ++r)
+    if (alive(RobotId::fromIndex(r))) all.push_back(RobotId::fromIndex(r));
+  const auto replies =
+      exchange(topics_.team(),
+               envelope(options_.runId, "call") + ",\"op\":\"close\",\"robots\":" + robotList(all) +
+                   ",\"region\":" + names_.region(b),
+               all);
+  for (const auto& [r, reply] : replies) takeReply(r, reply);
+}
+
+}  // namespace lockstep::net

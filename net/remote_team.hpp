@@ -1,0 +1,138 @@
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "core/coord/team.hpp"
+#include "net/json.hpp"
+#include "net/mqtt_client.hpp"
+#include "net/protocol.hpp"
+#include "net/wire.hpp"
+
+namespace lockstep::net {
+
+/// What the executor's side of a run sent and received through the broker.
+struct TeamTraffic {
+  std::uint64_t sent = 0, sentBytes = 0;          ///< the executor's publications
+  std::uint64_t received = 0, receivedBytes = 0;  ///< what reached it from agents
+  std::uint64_t retransmitted = 0;                ///< requests sent again (no answer in time)
+  std::uint64_t ignored = 0;                      ///< malformed, unknown or stale messages
+  std::uint64_t transitions = 0;  ///< synchronized transitions on the bus (committed events)
+};
+
+/// How the executor's side behaves.
+struct RemoteTeamOptions {
+  std::string runId;
+  /// A request without its answer is sent again after this long (lost messages).
+  std::chrono::milliseconds retransmit{200};
+  /// Receives one line per message it ignores and per agent that leaves (stderr by default).
+  std::function<void(const std::string&)> log;
+};
+
+class RemoteAgent;
+
+/// The executor's side of a team whose agents run in other processes (`lockstep agent`),
+/// reached through an MQTT broker. The agents' messages all pass here and are delivered in
+/// the in-process bus' order: each flush delivers the pending messages to every receiver at
+/// once and takes their answers in a canonical order (per message, receivers in robot
+/// order), so the run is the same as in-process whatever the order of arrival. Every request
+/// carries a sequence number, is sent again until answered, and is carried out once; an
+/// agent whose last will says it left counts as failed from then on (the executor retires it
+/// as it does a robot whose spec can no longer hold).
+class RemoteTeam final : public core::coord::Team {
+ public:
+  /// `problem` and `config` outlive the team; `client` is connected.
+  RemoteTeam(const core::Problem& problem, const core::coord::AgentConfig& config,
+             std::function<void(const core::coord::Message&)> trace,
+             std::unique_ptr<MqttClient> client, RemoteTeamOptions options);
+  ~RemoteTeam() override;
+
+  /// Waits until every robot of the problem has announced itself on its membership topic;
+  /// false and the robots missing in `why` after `timeout`.
+  bool awaitMembers(std::chrono::milliseconds timeout, std::string* why);
+
+  core::coord::MessageBus& bus() override { return bus_; }
+  void add(core::RobotId r, const core::TeamState& world) override;
+  void remove(core::RobotId r) override;
+  core::coord::AgentLink* agent(core::RobotId r) override;
+  void each(core::coord::Phase phase, const std::vector<core::RobotId>& robots,
+            std::uint32_t epoch, const std::vector<core::RobotId>& members) override;
+  void closed(core::RegionId b) override;
+
+  /// Tells the agents the run is over (they disconnect and exit).
+  void finish();
+  [[nodiscard]] const TeamTraffic& traffic() const { return traffic_; }
+
+ private:
+  friend class RemoteAgent;
+  class RoutingBus final : public core::coord::MessageBus {
+   public:
+    explicit RoutingBus(RemoteTeam& t) : team_(t) {}
+    void publish(core::coord::Message m) override;
+    void flush() override;
+
+   private:
+    RemoteTeam& team_;
+  };
+
+  struct Exchange {
+    std::uint64_t seq = 0;
+    std::set<core::RobotId> missing;
+    std::map<core::RobotId, Json> replies;
+  };
+
+  /// Sends request `body` (an envelope without its end) to `robots` and waits for each
+  /// one's reply (or its leaving); retransmits the request meanwhile.
+  std::map<core::RobotId, Json> exchange(const std::string& topic, std::string body,
+                                         const std::vector<core::RobotId>& robots);
+  /// One call on one agent; its outputs are published; returns its reply (null if it left).
+  Json call(core::RobotId r, const std::string& op, const std::string& args = {});
+  void handle(const Incoming& in);
+  void handleMember(const std::string& robot, const std::string& payload);
+  void handleNested(core::RobotId from, const Json& v, const std::string& type);
+  void publishOutputs(core::RobotId from, const Json* out);
+  void takeReply(core::RobotId from, const Json& reply);
+  void markGone(core::RobotId r, const std::string& why);
+  void flushQueue();
+  void ignore(const std::string& why);
+  void send(const std::string& topic, const std::string& payload);
+  std::string robotList(const std::vector<core::RobotId>& robots) const;
+  [[nodiscard]] bool alive(core::RobotId r) const;
+
+  const core::Problem& problem_;
+  const core::coord::AgentConfig& config_;
+  std::function<void(const core::coord::Message&)> trace_;
+  std::unique_ptr<MqttClient> client_;
+  RemoteTeamOptions options_;
+  Topics topics_;
+  WireNames names_;
+  RoutingBus bus_;
+  std::vector<std::unique_ptr<RemoteAgent>> agents_;
+  std::vector<std::uint8_t> joined_;  // per robot: its membership says it is there
+  std::deque<core::coord::Message> queue_;
+  bool flushing_ = false;
+  std::uint64_t seq_ = 0;
+  std::vector<Exchange*> open_;  // exchanges waiting for replies, innermost last
+  const core::coord::ActFn* act_ = nullptr;  // during a step
+  // Per robot: the last nested request (act, flush) carried out, its answer, and whether it
+  // is still being carried out.
+  struct Nested {
+    std::uint64_t last = 0;
+    std::string answer;
+    bool busy = false;
+  };
+  std::vector<Nested> nested_;
+  std::vector<std::optional<core::Event>> unannounced_;  // committed, not yet heard of
+  TeamTraffic traffic_;
+  bool finished_ = false;
+};
+
+}  // namespace lockstep::net
