@@ -26,7 +26,11 @@ options:
   --run-id ID        the run to join (required)
   --bus-password-file FILE  the broker password (else LOCKSTEP_BUS_PASSWORD)
   --bus-ca FILE      mqtts: the CA certificate that signed the broker's
-  --bus-faults SPEC  inject faults into what this agent sends (drop=P,dup=P,delay=MIN-MAXms,seed=S)
+  --join-timeout S   give up (exit 1) when no executor takes this agent within S seconds
+                     (default: wait for ever)
+  --bus-faults SPEC  inject faults into what this agent sends (drop=P,dup=P,delay=MIN-MAXms,
+                     seed=S; kill=ROBOT@N: robot ROBOT's agent SIGKILLs itself after N
+                     requests)
   -h, --help         show this help
 
 Exit status: 0 the run ended, 1 the executor went away, 2 bad input or no broker.
@@ -37,6 +41,9 @@ ExitCode runAgent(const std::vector<std::string>& args) {
   std::string scenario, robot;
   std::vector<Option> options = busOptions(bus, false);
   options.push_back(textOption("--robot", robot));
+  double joinTimeout = 0.0;
+  options.push_back(numberOption("--join-timeout", 0.1, "seconds (at least 0.1)",
+                                 [&joinTimeout](double s) { joinTimeout = s; }));
   const OptionParser parser(kAgentHelp, options, [&scenario](const std::string& arg) {
     if (!scenario.empty()) return "more than one scenario given ('" + scenario + "' and '" + arg + "')";
     scenario = arg;
@@ -67,6 +74,9 @@ ExitCode runAgent(const std::vector<std::string>& args) {
     net::AgentHostOptions o;
     o.runId = bus.runId;
     o.robot = robot;
+    if (joinTimeout > 0)
+      o.joinTimeout = std::chrono::milliseconds(static_cast<long long>(joinTimeout * 1000));
+    if (settings.faults.killRobot == robot) o.dieAfter = settings.faults.killAfter;
     net::AgentHost host(std::move(candidates), std::move(client), o);
     return host.run() == 0 ? ExitCode::Success : ExitCode::Failure;
   } catch (const maps::LoadError& e) {

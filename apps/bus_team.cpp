@@ -29,7 +29,8 @@ const char* const kBusOptionsHelp =
   --bus-password-file FILE  the broker password (else LOCKSTEP_BUS_PASSWORD, never a flag)
   --bus-ca FILE      mqtts: the CA certificate that signed the broker's
   --bus-faults SPEC  inject faults into what every client sends, for tests:
-                     drop=P,dup=P,delay=MIN-MAXms,seed=S
+                     drop=P,dup=P,delay=MIN-MAXms,seed=S; kill=ROBOT@N: robot ROBOT's
+                     agent SIGKILLs itself after answering N requests (a computer that dies)
 )";
 
 std::vector<Option> busOptions(BusArgs& a, bool executor) {

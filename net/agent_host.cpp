@@ -1,5 +1,6 @@
 #include "net/agent_host.hpp"
 
+#include <csignal>
 #include <iostream>
 
 namespace lockstep::net {
@@ -40,10 +41,17 @@ int AgentHost::run() {
   client_->subscribe(topics_.agent(options_.robot));
   client_->subscribe(topics_.member("executor"));
   publishMembership("joined");
-  while (!stop_ && !executorGone_)
+  const auto start = Clock::now();
+  while (!stop_ && !executorGone_) {
     if (auto in = client_->poll(std::chrono::milliseconds(500))) handle(*in);
+    if (!problem_ && options_.joinTimeout.count() > 0 && Clock::now() - start > options_.joinTimeout) {
+      options_.log("no executor created this agent in time; leaving");
+      executorGone_ = true;
+    }
+  }
   if (executorGone_) {
     options_.log("the executor left the run");
+    publishMembership("left");
   } else {
     // Gone for good: no retained membership of this run stays behind.
     client_->publish(topics_.member(options_.robot), "", true, true);
@@ -100,6 +108,7 @@ void AgentHost::request(const Json& v) {
   std::string reply = serve(v, type, op);
   reply = envelope(options_.runId, "reply") + ",\"from\":" + jsonQuote(options_.robot) +
           ",\"seq\":" + std::to_string(*seq) + reply + "}";
+  if (options_.dieAfter != 0 && ++served_ >= options_.dieAfter) std::raise(SIGKILL);
   answered_[*seq] = reply;
   while (answered_.size() > 64) answered_.erase(answered_.begin());
   send(reply);

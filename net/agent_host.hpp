@@ -25,6 +25,11 @@ struct AgentHostOptions {
   /// A request without its answer is sent again after this long.
   std::chrono::milliseconds retransmit{200};
   std::function<void(const std::string&)> log;  ///< diagnostics (stderr by default)
+  /// When not 0: the process kills itself (SIGKILL) once it answered this many requests
+  /// (fault injection: a robot whose computer dies mid-run).
+  std::uint64_t dieAfter = 0;
+  /// How long to wait for the executor to create the agent before giving up (exit 1).
+  std::chrono::milliseconds joinTimeout{0};  ///< 0: for ever
 };
 
 /// One robot's agent in a process of its own (`lockstep agent`): it joins the run's
@@ -77,6 +82,7 @@ class AgentHost {
   std::unique_ptr<core::coord::RobotAgent> agent_;
   std::vector<core::coord::Message> outbox_;
   std::uint64_t maxSeen_ = 0;
+  std::uint64_t served_ = 0;
   std::map<std::uint64_t, std::string> answered_;  // recent replies by request sequence number
   std::uint64_t aseq_ = 0;
   std::optional<Json> answer_;  // the executor's answer to the nested request aseq_

@@ -97,18 +97,17 @@ std::optional<BusFaults> parseBusFaults(std::string_view text, std::string* why)
       const auto s = whole(value);
       if (!s) return bad("seed needs a whole number");
       f.seed = static_cast<std::uint64_t>(*s);
+    } else if (key == "kill") {
+      const auto at = value.rfind('@');
+      const auto n = at == std::string_view::npos ? std::nullopt : whole(value.substr(at + 1));
+      if (!n || *n == 0 || at == 0) return bad("kill needs ROBOT@N (N requests answered)");
+      f.killRobot = std::string(value.substr(0, at));
+      f.killAfter = static_cast<std::uint64_t>(*n);
     } else {
-      return bad("unknown fault '" + std::string(key) + "' (drop, dup, delay, seed)");
+      return bad("unknown fault '" + std::string(key) + "' (drop, dup, delay, seed, kill)");
     }
   }
   return f;
-}
-
-std::string busFaultsText(const BusFaults& f) {
-  char buf[160];
-  std::snprintf(buf, sizeof buf, "drop=%.17g,dup=%.17g,delay=%d-%dms,seed=%llu", f.drop, f.dup,
-                f.delayMinMs, f.delayMaxMs, static_cast<unsigned long long>(f.seed));
-  return buf;
 }
 
 bool readBusPassword(const std::string& file, std::string& password, std::string* why) {

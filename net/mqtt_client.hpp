@@ -36,12 +36,15 @@ struct BusFaults {
   int delayMinMs = 0;
   int delayMaxMs = 0;
   std::uint64_t seed = 1;
+  /// kill=NAME@N: the agent of robot NAME kills itself (SIGKILL) once it has answered N
+  /// requests, as a robot's computer that dies mid-run.
+  std::string killRobot;
+  std::uint64_t killAfter = 0;
   [[nodiscard]] bool any() const { return drop > 0 || dup > 0 || delayMaxMs > 0; }
 };
-/// Parses "drop=0.05,dup=0.05,delay=0-50ms,seed=S" (any subset); nothing and `why` when bad.
+/// Parses "drop=0.05,dup=0.05,delay=0-50ms,seed=S,kill=NAME@N" (any subset); nothing and
+/// `why` when bad.
 std::optional<BusFaults> parseBusFaults(std::string_view text, std::string* why);
-/// The same faults as text for a child's command line.
-std::string busFaultsText(const BusFaults& f);
 
 /// How to reach the broker.
 struct BusSettings {

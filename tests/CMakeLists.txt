@@ -111,3 +111,16 @@ set_tests_properties(package.embed PROPERTIES LABELS package TIMEOUT 900)
 add_test(NAME scripts.verdict
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/verdict_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(scripts.verdict PROPERTIES LABELS package)
+
+# The team over a real MQTT broker: each test starts its own mosquitto on a free port of
+# 127.0.0.1; the agents run as `lockstep agent` processes.
+add_executable(net_tests
+  net/wire_test.cpp
+  net/same_answers_test.cpp
+  net/robustness_test.cpp
+)
+target_link_libraries(net_tests PRIVATE lockstep::net lockstep_test_support GTest::gtest_main
+                      lockstep_warnings)
+target_compile_definitions(net_tests PRIVATE LOCKSTEP_CLI="$<TARGET_FILE:lockstep>")
+add_dependencies(net_tests lockstep)
+gtest_discover_tests(net_tests PROPERTIES LABELS net DISCOVERY_TIMEOUT 60 TIMEOUT 600)

@@ -1,0 +1,128 @@
+// The team over a real mosquitto broker survives what networks and robots do: lost,
+// duplicated and late messages, an agent process killed mid-run, the broker restarted,
+// messages that do not belong to the run.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <regex>
+#include <string>
+#include <thread>
+
+#include "net/mqtt_client.hpp"
+#include "tests/net/broker.hpp"
+#include "tests/net/net_run.hpp"
+#include "tests/support/paths.hpp"
+
+namespace lockstep::testing {
+namespace {
+
+std::uint64_t counter(const std::string& err, const std::string& what) {
+  std::smatch m;
+  if (!std::regex_search(err, m, std::regex("([0-9]+) " + what))) return 0;
+  return std::stoull(m[1]);
+}
+
+TEST(MqttFaults, LostDuplicatedAndLateMessagesGiveTheFaultFreePlanAndCost) {
+  TestBroker broker;
+  ASSERT_TRUE(broker.running());
+  const auto dir = std::filesystem::temp_directory_path();
+  const std::string local = (dir / ("faults-local-" + std::to_string(getpid()))).string();
+  const std::string remote = (dir / ("faults-bus-" + std::to_string(getpid()))).string();
+  std::uint64_t resent = 0;
+  for (const auto& s : {libraryFile("example-2.yaml"), dataDir() / "testvectors" / "vector-02.yaml"}) {
+    SCOPED_TRACE(s.string());
+    const NetRun a = runLockstep("plan " + s.string() + " --json --trace " + local);
+    const NetRun b = runLockstep("plan " + s.string() + " --json --trace " + remote + " --bus " +
+                                 broker.url() + " --bus-faults drop=0.05,dup=0.05,delay=0-50ms,seed=3");
+    EXPECT_EQ(a.status, b.status) << b.err;
+    EXPECT_EQ(withoutTimes(a.out), withoutTimes(b.out));
+    EXPECT_EQ(slurp(local), slurp(remote));
+    resent += counter(b.err, "sent again");
+  }
+  // The faults did happen: requests were lost and sent again.
+  EXPECT_GT(resent, 0u);
+  std::filesystem::remove(local);
+  std::filesystem::remove(remote);
+}
+
+TEST(MqttFaults, AKilledAgentLeavesTheTeamByItsLastWillAndTheOthersFinish) {
+  TestBroker broker;
+  ASSERT_TRUE(broker.running());
+  const std::string scenario = (dataDir() / "testvectors" / "vector-02.yaml").string();
+  const NetRun r = runLockstep("plan " + scenario + " --json --bus " + broker.url() +
+                               " --bus-faults kill=r2@12");
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  EXPECT_NE(r.err.find("the agent of r2 left the team (its last will"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("\"reason\": \"the agent of r2 left the team"), std::string::npos) << r.out;
+  // The other robots' specs hold; r2's does not.
+  EXPECT_NE(r.out.find("{\"name\": \"r1\", \"cost\""), std::string::npos);
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("\"name\": \"r1\"[^}]*\"satisfied\": true"))) << r.out;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("\"name\": \"r3\"[^}]*\"satisfied\": true"))) << r.out;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("\"name\": \"r2\"[^}]*\"satisfied\": false"))) << r.out;
+}
+
+TEST(MqttFaults, BrokerRestartedMidRunLosesNoTransitionAndAppliesNoneTwice) {
+  TestBroker broker;
+  ASSERT_TRUE(broker.running());
+  const auto dir = std::filesystem::temp_directory_path();
+  const std::string local = (dir / ("restart-local-" + std::to_string(getpid()))).string();
+  const std::string remote = (dir / ("restart-bus-" + std::to_string(getpid()))).string();
+  const std::string scenario = libraryFile("example-2.yaml").string();
+  const NetRun a = runLockstep("plan " + scenario + " --json --trace " + local);
+  // Late messages stretch the run to several seconds; the broker dies in the middle of it.
+  NetRun b;
+  std::thread run([&] {
+    b = runLockstep("plan " + scenario + " --json --trace " + remote + " --bus " + broker.url() +
+                    " --bus-faults delay=20-40ms");
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  broker.stop();
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  ASSERT_TRUE(broker.start());
+  run.join();
+  EXPECT_EQ(b.status, 0) << b.err;
+  EXPECT_EQ(withoutTimes(a.out), withoutTimes(b.out));
+  // Every message of the run once, in order: nothing lost, nothing twice.
+  EXPECT_EQ(slurp(local), slurp(remote));
+  std::filesystem::remove(local);
+  std::filesystem::remove(remote);
+}
+
+TEST(MqttFaults, MessagesOfOtherRunsUnknownRobotsAndMalformedJsonAreLoggedAndIgnored) {
+  TestBroker broker;
+  ASSERT_TRUE(broker.running());
+  const std::string scenario = libraryFile("example-2.yaml").string();
+  const std::string run = "junk-test";
+  net::BusSettings settings;
+  settings.url = *net::parseBusUrl(broker.url(), nullptr);
+  net::MqttClient junk(settings, "junk-sender");
+  ASSERT_TRUE(junk.connect(std::chrono::seconds(5), nullptr));
+  std::atomic<bool> done{false};
+  std::thread sender([&] {
+    const std::string root = "lockstep/" + run;
+    while (!done) {
+      for (const std::string& topic : {root + "/executor", root + "/team", root + "/to/r1"}) {
+        junk.publish(topic, "{not json");
+        junk.publish(topic, R"({"v":1,"run":"another-run","type":"reply","from":"r1","seq":1})");
+        junk.publish(topic, R"({"v":1,"run":"junk-test","type":"reply","from":"r9","seq":1})");
+        junk.publish(topic, R"({"v":7,"run":"junk-test","type":"call","robots":["r1"],"seq":1})");
+        junk.publish(topic, R"([1,2,3])");
+      }
+      junk.poll(std::chrono::milliseconds(100));
+    }
+  });
+  const NetRun a = runLockstep("plan " + scenario + " --json");
+  const NetRun b = runLockstep("plan " + scenario + " --json --run-id " + run + " --bus " + broker.url());
+  done = true;
+  sender.join();
+  EXPECT_EQ(b.status, 0) << b.err;
+  EXPECT_EQ(withoutTimes(a.out), withoutTimes(b.out));
+  EXPECT_NE(b.err.find("ignored malformed JSON"), std::string::npos) << b.err;
+  EXPECT_NE(b.err.find("ignored a message of another run"), std::string::npos);
+  EXPECT_NE(b.err.find("ignored a message from an unknown robot"), std::string::npos);
+  EXPECT_GT(counter(b.err, "ignored"), 0u);
+}
+
+}  // namespace
+}  // namespace lockstep::testing
