@@ -51,7 +51,7 @@ fuzz: deps
 	@CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) $(CMAKE_GEN) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DLOCKSTEP_FUZZ=ON -DLOCKSTEP_BUILD_TESTS=OFF -DLOCKSTEP_BUILD_BENCH=OFF >/dev/null
 	@cmake --build $(FUZZ_BUILD) -j $(JOBS) --target ltl_parser_fuzz scenario_loader_fuzz map_server_fuzz \
-	  planner_fuzz planner_campaign
+	  planner_fuzz wire_decoder_fuzz planner_campaign
 	@bash scripts/fuzz $(FUZZ_BUILD) $(FUZZ_SECONDS)
 
 format:

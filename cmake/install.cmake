@@ -61,6 +61,6 @@ set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
-    "libeigen3-dev, libyaml-cpp-dev, libbox2d-dev, libosmesa6-dev, libegl-dev, libgl-dev, libstb-dev, pkg-config")
+    "libeigen3-dev, libyaml-cpp-dev, libbox2d-dev, libosmesa6-dev, libegl-dev, libgl-dev, libstb-dev, libmosquitto-dev, pkg-config")
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "ffmpeg")
 include(CPack)

@@ -28,3 +28,9 @@ target_link_options(planner_fuzz PRIVATE -fsanitize=fuzzer)
 
 add_executable(planner_campaign planner_campaign.cpp)
 target_link_libraries(planner_campaign PRIVATE lockstep_planner_checks lockstep_warnings)
+
+# The bus' message decoder (lockstep::net) on example-2's names.
+add_executable(wire_decoder_fuzz wire_decoder_fuzz.cpp)
+target_link_libraries(wire_decoder_fuzz PRIVATE lockstep::net lockstep::maps lockstep_warnings)
+target_link_options(wire_decoder_fuzz PRIVATE -fsanitize=fuzzer)
+target_compile_definitions(wire_decoder_fuzz PRIVATE LOCKSTEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
