@@ -1,8 +1,9 @@
 #include "net/json.hpp"
 
+#include "core/io/json_writer.hpp"
+
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 
 namespace lockstep::net {
@@ -304,44 +305,12 @@ std::optional<Json> Json::parse(std::string_view text, std::string* error, int m
   return JsonParser(text, maxDepth).document(error);
 }
 
-std::string jsonQuote(std::string_view s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\r':
-        out += "\\r";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
-          out += buf;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
-}
+std::string jsonQuote(std::string_view s) { return core::JsonWriter::quote(s); }
 
 std::string jsonExact(double d) {
   if (std::isnan(d)) return "null";
   if (std::isinf(d)) return d > 0 ? "1e999" : "-1e999";
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, d);
-  return std::string(buf, r.ptr);
+  return core::JsonWriter::number(d);  // the shortest text that reads back as d
 }
 
 }  // namespace lockstep::net

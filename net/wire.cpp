@@ -26,14 +26,6 @@ std::optional<Id> lookup(const std::unordered_map<std::string, std::uint32_t>& n
   return Id::fromIndex(it->second);
 }
 
-const char* wireAction(core::ActionKind k) {
-  return k == core::ActionKind::Move ? "move" : k == core::ActionKind::Pick ? "pick" : "drop";
-}
-
-const char* stepName(core::plan::StepKind k) {
-  return k == core::plan::StepKind::Go ? "go" : k == core::plan::StepKind::Deliver ? "deliver" : "pick";
-}
-
 std::optional<core::plan::StepKind> stepKind(std::string_view s) {
   if (s == "go") return core::plan::StepKind::Go;
   if (s == "deliver") return core::plan::StepKind::Deliver;
@@ -47,12 +39,6 @@ std::optional<Message::Kind> messageKind(std::string_view s) {
     if (s == core::coord::kindName(kind)) return kind;
   }
   return std::nullopt;
-}
-
-std::string objects(const WireNames& n, const std::vector<ObjectId>& v) {
-  std::string s = "[";
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? "," : "") + n.object(v[i]);
-  return s + "]";
 }
 
 std::optional<std::vector<ObjectId>> objectsAt(const WireNames& n, const Json& v,
@@ -70,14 +56,6 @@ std::optional<std::vector<ObjectId>> objectsAt(const WireNames& n, const Json& v
 
 using Order = std::vector<std::pair<RobotId, std::uint32_t>>;
 
-std::string order(const WireNames& n, const Order& v) {
-  std::string s = "[";
-  for (std::size_t i = 0; i < v.size(); ++i)
-    s += std::string(i ? "," : "") + "{\"robot\":" + n.robot(v[i].first) +
-         ",\"index\":" + std::to_string(v[i].second) + "}";
-  return s + "]";
-}
-
 std::optional<std::uint32_t> index32(const Json& v, std::string_view key) {
   const auto c = countAt(v, key);
   if (!c || *c > 0xFFFFFFFFu) return std::nullopt;
@@ -94,15 +72,6 @@ std::optional<Order> orderAt(const WireNames& n, const Json* a) {
     out.push_back({*r, *k});
   }
   return out;
-}
-
-std::string request(const WireNames& n, const RequestInfo& r) {
-  return "{\"index\":" + std::to_string(r.action.index) + ",\"kind\":\"" +
-         stepName(r.action.kind) + "\",\"object\":" + n.object(r.action.object) +
-         ",\"region\":" + n.region(r.action.region) + ",\"cost0\":" + jsonExact(r.cost0) +
-         ",\"locks_after\":" + objects(n, r.locksAfter) + ",\"robot\":" + n.robot(r.action.robot) +
-         ",\"robot_at\":" + n.region(r.robotAt) + ",\"carrying\":" + n.object(r.carrying) +
-         ",\"object_after\":" + n.region(r.objectAfter) + "}";
 }
 
 std::optional<RequestInfo> requestOf(const WireNames& n, const Json& v) {
@@ -129,82 +98,6 @@ std::optional<RequestInfo> requestOf(const WireNames& n, const Json& v) {
   r.carrying = *carrying;
   r.objectAfter = *after;
   return r;
-}
-
-// The fields of one kind of message (after the common ones).
-std::string fields(const WireNames& n, const Message& m) {
-  using K = Message::Kind;
-  std::string s;
-  switch (m.kind) {
-    case K::Transition: {
-      const core::Event& e = m.event;
-      s += std::string(",\"action\":\"") + wireAction(e.kind) + "\"";
-      if (e.kind == core::ActionKind::Move)
-        s += ",\"from_region\":" + n.region(e.from) + ",\"to_region\":" + n.region(e.to);
-      else
-        s += ",\"object\":" + n.object(e.object) + ",\"region\":" + n.region(e.from);
-      s += ",\"event\":" + encodeEvent(n, e);
-      break;
-    }
-    case K::Requests: {
-      s += ",\"requests\":[";
-      for (std::size_t i = 0; i < m.requests.size(); ++i)
-        s += (i ? "," : "") + request(n, m.requests[i]);
-      s += "],\"locks\":" + objects(n, m.objects);
-      break;
-    }
-    case K::PairCosts: {
-      s += ",\"object\":" + n.object(m.object) + ",\"costs\":[";
-      for (std::size_t i = 0; i < m.costs.size(); ++i) {
-        const auto& c = m.costs[i];
-        s += std::string(i ? "," : "") + "{\"after\":" + n.robot(c.before) +
-             ",\"after_index\":" + std::to_string(c.beforeIndex) +
-             ",\"index\":" + std::to_string(c.index) + ",\"cost\":" + jsonExact(c.cost) +
-             ",\"robot\":" + n.robot(c.robot) + "}";
-      }
-      s += "]";
-      break;
-    }
-    case K::Sequence:
-      s += ",\"object\":" + n.object(m.object) + ",\"order\":" + order(n, m.order) +
-           ",\"cost\":" + jsonExact(m.cost);
-      break;
-    case K::Order:
-      s += ",\"orders\":[";
-      for (std::size_t i = 0; i < m.orders.size(); ++i)
-        s += std::string(i ? "," : "") + "{\"object\":" + n.object(m.orders[i].first) +
-             ",\"order\":" + order(n, m.orders[i].second) + "}";
-      s += "]";
-      break;
-    case K::Deadlock:
-      s += ",\"reason\":" + jsonQuote(m.text);
-      break;
-    case K::Locks:
-      s += ",\"objects\":" + objects(n, m.objects);
-      break;
-    case K::ActionDone:
-      s += ",\"object\":" + n.object(m.object) + ",\"index\":" + std::to_string(m.index);
-      break;
-    case K::HelpRequest:
-    case K::HelpOffer:
-    case K::HelpAccept:
-    case K::HelpDone:
-      s += ",\"object\":" + n.object(m.object) + ",\"region\":" + n.region(m.region) +
-           ",\"cost\":" + jsonExact(m.cost) + ",\"extra\":" + jsonExact(m.extra) +
-           ",\"after_own\":" + (m.afterOwn ? "true" : "false") +
-           ",\"swap_object\":" + n.object(m.swapObject) +
-           ",\"swap_region\":" + n.region(m.swapRegion);
-      break;
-    case K::Joined:
-      s += ",\"region\":" + n.region(m.region);
-      break;
-    case K::Left:
-      break;
-    case K::Displaced:
-      s += ",\"object\":" + n.object(m.object) + ",\"region\":" + n.region(m.region);
-      break;
-  }
-  return s;
 }
 
 bool decodeRound(const WireNames& n, const Json& v, Message& m) {
@@ -371,10 +264,7 @@ std::optional<RegionId> WireNames::region(const Json* v) const {
 }
 
 std::string encodeMessage(const WireNames& n, const Message& m) {
-  const std::string from = m.from.valid() ? n.robot(m.from) : "\"world\"";
-  const std::string to = m.to.valid() ? n.robot(m.to) : "\"*\"";
-  return std::string("{\"type\":\"") + core::coord::kindName(m.kind) + "\",\"from\":" + from +
-         ",\"to\":" + to + ",\"epoch\":" + std::to_string(m.epoch) + fields(n, m) + "}";
+  return core::coord::toWireJson(n.problem(), m);
 }
 
 std::optional<Message> decodeMessage(const WireNames& n, const Json& v, std::string* why) {
@@ -413,9 +303,7 @@ std::optional<Message> decodeMessage(const WireNames& n, const Json& v, std::str
 }
 
 std::string encodeEvent(const WireNames& n, const core::Event& e) {
-  return "{\"robot\":" + n.robot(e.robot) + ",\"action\":\"" + wireAction(e.kind) +
-         "\",\"from\":" + n.region(e.from) + ",\"to\":" + n.region(e.to) +
-         ",\"object\":" + n.object(e.object) + "}";
+  return core::coord::eventJson(n.problem(), e);
 }
 
 std::optional<core::Event> decodeEvent(const WireNames& n, const Json& v) {

@@ -1,5 +1,7 @@
 #include "core/coord/messages.hpp"
 
+#include <cmath>
+
 #include "core/io/json_writer.hpp"
 
 namespace lockstep::core::coord {
@@ -9,6 +11,11 @@ std::string quote(const std::string& s) {
   return JsonWriter::quote(s);
 }
 std::string number(double v) {
+  return JsonWriter::number(v);
+}
+// A number that reads back as the same double; infinities as 1e999 / -1e999 (JSON has none).
+std::string exactNumber(double v) {
+  if (std::isinf(v)) return v > 0 ? "1e999" : "-1e999";
   return JsonWriter::number(v);
 }
 
@@ -68,6 +75,9 @@ namespace {
 // Names of a problem's robots, objects and regions as JSON values (null when invalid).
 struct JsonNames {
   const Problem& p;
+  bool wire = false;  // the bus' JSON: everything a receiver needs, numbers exact
+
+  [[nodiscard]] std::string num(double v) const { return wire ? exactNumber(v) : number(v); }
 
   [[nodiscard]] std::string robot(RobotId r) const {
     return r.valid() ? quote(p.robot(r).name) : std::string("null");
@@ -104,8 +114,13 @@ std::string roundFields(const JsonNames& n, const Message& m) {
         s += std::string(i ? "," : "") + "{\"index\":" + std::to_string(r.action.index) +
              ",\"kind\":\"" + stepKind(r.action.kind) +
              "\",\"object\":" + n.object(r.action.object) +
-             ",\"region\":" + n.region(r.action.region) + ",\"cost0\":" + number(r.cost0) +
-             ",\"locks_after\":" + n.objects(r.locksAfter) + "}";
+             ",\"region\":" + n.region(r.action.region) + ",\"cost0\":" + n.num(r.cost0) +
+             ",\"locks_after\":" + n.objects(r.locksAfter);
+        if (n.wire)
+          s += ",\"robot\":" + n.robot(r.action.robot) + ",\"robot_at\":" + n.region(r.robotAt) +
+               ",\"carrying\":" + n.object(r.carrying) +
+               ",\"object_after\":" + n.region(r.objectAfter);
+        s += "}";
       }
       s += "],\"locks\":" + n.objects(m.objects);
       break;
@@ -116,14 +131,15 @@ std::string roundFields(const JsonNames& n, const Message& m) {
         const auto& c = m.costs[i];
         s += std::string(i ? "," : "") + "{\"after\":" + n.robot(c.before) +
              ",\"after_index\":" + std::to_string(c.beforeIndex) +
-             ",\"index\":" + std::to_string(c.index) + ",\"cost\":" + number(c.cost) + "}";
+             ",\"index\":" + std::to_string(c.index) + ",\"cost\":" + n.num(c.cost) +
+             (n.wire ? ",\"robot\":" + n.robot(c.robot) : std::string()) + "}";
       }
       s += "]";
       break;
     }
     case K::Sequence:
       s += ",\"object\":" + n.object(m.object) + ",\"order\":" + n.order(m.order) +
-           ",\"cost\":" + number(m.cost);
+           ",\"cost\":" + n.num(m.cost);
       break;
     case K::Order: {
       s += ",\"orders\":[";
@@ -143,6 +159,11 @@ std::string roundFields(const JsonNames& n, const Message& m) {
 std::string helpFields(const JsonNames& n, const Message& m) {
   using K = Message::Kind;
   std::string s = ",\"object\":" + n.object(m.object) + ",\"region\":" + n.region(m.region);
+  if (n.wire)
+    return s + ",\"cost\":" + n.num(m.cost) + ",\"extra\":" + n.num(m.extra) +
+           ",\"after_own\":" + (m.afterOwn ? "true" : "false") +
+           ",\"swap_object\":" + n.object(m.swapObject) +
+           ",\"swap_region\":" + n.region(m.swapRegion);
   if (m.kind == K::HelpRequest || m.kind == K::HelpOffer) s += ",\"cost\":" + number(m.cost);
   if (m.kind == K::HelpOffer) s += ",\"extra\":" + number(m.extra);
   if (m.kind == K::HelpRequest) s += ",\"gain\":" + number(m.extra);
@@ -155,10 +176,11 @@ std::string helpFields(const JsonNames& n, const Message& m) {
 
 }  // namespace
 
-std::string toJson(const Problem& p, const Message& m, std::size_t seq, std::size_t step) {
-  const JsonNames n{p};
-  std::string s = "{\"seq\":" + std::to_string(seq) + ",\"step\":" + std::to_string(step) +
-                  ",\"type\":\"" + kindName(m.kind) +
+namespace {
+
+// The object of `m`; `head` comes first (the trace's seq and step).
+std::string messageJson(const JsonNames& n, const Message& m, const std::string& head) {
+  std::string s = "{" + head + "\"type\":\"" + kindName(m.kind) +
                   "\",\"from\":" + (m.from.valid() ? n.robot(m.from) : std::string("\"world\"")) +
                   ",\"to\":" + (m.to.valid() ? n.robot(m.to) : std::string("\"*\"")) +
                   ",\"epoch\":" + std::to_string(m.epoch);
@@ -174,6 +196,7 @@ std::string toJson(const Problem& p, const Message& m, std::size_t seq, std::siz
         s += ",\"from_region\":" + n.region(e.from) + ",\"to_region\":" + n.region(e.to);
       else
         s += ",\"object\":" + n.object(e.object) + ",\"region\":" + n.region(e.from);
+      if (n.wire) s += ",\"event\":" + eventJson(n.p, e);
       break;
     }
     case K::Requests:
@@ -207,6 +230,24 @@ std::string toJson(const Problem& p, const Message& m, std::size_t seq, std::siz
       break;
   }
   return s + "}";
+}
+
+}  // namespace
+
+std::string toJson(const Problem& p, const Message& m, std::size_t seq, std::size_t step) {
+  return messageJson(JsonNames{p}, m,
+                     "\"seq\":" + std::to_string(seq) + ",\"step\":" + std::to_string(step) + ",");
+}
+
+std::string toWireJson(const Problem& p, const Message& m) {
+  return messageJson(JsonNames{p, true}, m, "");
+}
+
+std::string eventJson(const Problem& p, const Event& e) {
+  const JsonNames n{p};
+  const char* a = e.kind == ActionKind::Move ? "move" : e.kind == ActionKind::Pick ? "pick" : "drop";
+  return "{\"robot\":" + n.robot(e.robot) + ",\"action\":\"" + a + "\",\"from\":" +
+         n.region(e.from) + ",\"to\":" + n.region(e.to) + ",\"object\":" + n.object(e.object) + "}";
 }
 
 }  // namespace lockstep::core::coord

@@ -79,5 +79,11 @@ const char* kindName(Message::Kind k);
 
 /// One JSON object (no newline) describing the message, for `--trace`.
 std::string toJson(const Problem& problem, const Message& m, std::size_t seq, std::size_t step);
+/// The message as a networked bus carries it (docs/bus.md): the `--trace` object without seq
+/// and step, plus what the trace leaves out and receivers need; numbers read back as the same
+/// double (infinities as 1e999).
+std::string toWireJson(const Problem& problem, const Message& m);
+/// An event as one JSON object: {"robot":..,"action":..,"from":..,"to":..,"object":..}.
+std::string eventJson(const Problem& problem, const Event& e);
 
 }  // namespace lockstep::core::coord
