@@ -18,7 +18,8 @@ AgentHost::AgentHost(std::vector<core::Problem> candidates, std::unique_ptr<Mqtt
       client_(std::move(client)),
       options_(std::move(options)),
       topics_(options_.runId),
-      bus_(*this) {
+      bus_(*this),
+      roundTrip_(options_.retransmit) {
   if (!options_.log)
     options_.log = [name = options_.robot](const std::string& s) {
       std::cerr << "lockstep: agent " << name << ": " << s << "\n";
@@ -262,17 +263,21 @@ Json AgentHost::ask(const std::string& type, const std::string& extra) {
                               ",\"aseq\":" + std::to_string(aseq_) + ",\"out\":" + takeOutbox() +
                               extra + "}";
   send(payload);
-  auto last = Clock::now();
+  const auto first = Clock::now();
+  auto last = first;
+  int repeats = 0;
   while (!answer_ && !executorGone_ && !stop_) {
-    const auto wait = options_.retransmit - (Clock::now() - last);
+    const auto wait = roundTrip_.timeout(repeats) - (Clock::now() - last);
     if (auto in = client_->poll(std::max(std::chrono::milliseconds(1),
                                          std::chrono::duration_cast<std::chrono::milliseconds>(wait))))
       handle(*in);
-    if (!answer_ && Clock::now() - last >= options_.retransmit) {
+    if (!answer_ && Clock::now() - last >= roundTrip_.timeout(repeats)) {
       send(payload);
+      ++repeats;
       last = Clock::now();
     }
   }
+  if (answer_ && repeats == 0) roundTrip_.sample(Clock::now() - first);
   return answer_ ? *answer_ : Json();
 }
 

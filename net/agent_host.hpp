@@ -89,6 +89,7 @@ class AgentHost {
   std::optional<AgentReport> lastReport_;
   bool stop_ = false;
   bool executorGone_ = false;
+  RoundTrip roundTrip_{std::chrono::milliseconds(200)};
 };
 
 }  // namespace lockstep::net

@@ -1,5 +1,8 @@
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+#include <chrono>
 #include <string>
 
 namespace lockstep::net {
@@ -20,6 +23,39 @@ struct Topics {
     return root + "/members/" + robot;
   }
   [[nodiscard]] std::string members() const { return root + "/members/+"; }
+};
+
+/// When to send an unanswered request again: a round-trip estimate from requests answered
+/// without a repeat (as TCP does, RFC 6298: smoothed time plus four deviations, at least
+/// `floor`), doubled at every repeat up to two seconds.
+class RoundTrip {
+ public:
+  explicit RoundTrip(std::chrono::milliseconds initial,
+                     std::chrono::milliseconds floor = std::chrono::milliseconds(5))
+      : rto_(std::chrono::duration<double>(initial).count()),
+        floor_(std::chrono::duration<double>(floor).count()) {}
+  /// How long to wait after the `repeats`-th sending.
+  [[nodiscard]] std::chrono::steady_clock::duration timeout(int repeats) const {
+    const double t = std::min(rto_ * static_cast<double>(1 << std::min(repeats, 10)), 2.0);
+    return std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(t));
+  }
+  /// A request sent once was answered after `rtt`.
+  void sample(std::chrono::steady_clock::duration rtt) {
+    const double r = std::chrono::duration<double>(rtt).count();
+    if (srtt_ < 0) {
+      srtt_ = r;
+      var_ = r / 2;
+    } else {
+      var_ = 0.75 * var_ + 0.25 * std::abs(srtt_ - r);
+      srtt_ = 0.875 * srtt_ + 0.125 * r;
+    }
+    rto_ = std::clamp(srtt_ + 4 * var_, floor_, 2.0);
+  }
+
+ private:
+  double rto_, floor_;  // seconds
+  double srtt_ = -1, var_ = 0;
 };
 
 /// The envelope's common start: {"v":1,"run":"<id>","type":"<type>"

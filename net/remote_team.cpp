@@ -102,6 +102,7 @@ RemoteTeam::RemoteTeam(const core::Problem& problem, const core::coord::AgentCon
       nested_(problem.robots.size()),
       unannounced_(problem.robots.size()) {
   if (!options_.log) options_.log = [](const std::string& s) { std::cerr << "lockstep: bus: " << s << "\n"; };
+  roundTrip_ = RoundTrip(options_.retransmit);
   client_->subscribe(topics_.executor());
   client_->subscribe(topics_.members());
 }
@@ -167,20 +168,27 @@ std::map<RobotId, Json> RemoteTeam::exchange(const std::string& topic, std::stri
   const std::string payload = body + ",\"seq\":" + std::to_string(ex.seq) + "}";
   open_.push_back(&ex);
   send(topic, payload);
-  auto last = Clock::now();
+  const auto first = Clock::now();
+  auto last = first;
+  int repeats = 0;
   while (!ex.missing.empty()) {
-    const auto wait = options_.retransmit - (Clock::now() - last);
+    const auto wait = roundTrip_.timeout(repeats) - (Clock::now() - last);
     if (auto in = client_->poll(std::max(std::chrono::milliseconds(1),
                                          std::chrono::duration_cast<std::chrono::milliseconds>(wait))))
       handle(*in);
     for (auto it = ex.missing.begin(); it != ex.missing.end();)
       it = alive(*it) ? std::next(it) : ex.missing.erase(it);
-    if (!ex.missing.empty() && Clock::now() - last >= options_.retransmit) {
-      ++traffic_.retransmitted;
-      send(topic, payload);
+    if (!ex.missing.empty() && Clock::now() - last >= roundTrip_.timeout(repeats)) {
+      // Again, to each robot still missing on its own topic (the others have answered).
+      for (RobotId r : ex.missing) {
+        ++traffic_.retransmitted;
+        send(topics_.agent(problem_.robot(r).name), payload);
+      }
+      ++repeats;
       last = Clock::now();
     }
   }
+  if (repeats == 0) roundTrip_.sample(Clock::now() - first);
   open_.pop_back();
   return std::move(ex.replies);
 }

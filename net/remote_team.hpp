@@ -31,7 +31,8 @@ struct TeamTraffic {
 /// How the executor's side behaves.
 struct RemoteTeamOptions {
   std::string runId;
-  /// A request without its answer is sent again after this long (lost messages).
+  /// A request without its answer is sent again after this long at first (lost messages);
+  /// then after the measured round trip (see RoundTrip).
   std::chrono::milliseconds retransmit{200};
   /// Receives one line per message it ignores and per agent that leaves (stderr by default).
   std::function<void(const std::string&)> log;
@@ -132,6 +133,7 @@ class RemoteTeam final : public core::coord::Team {
   std::vector<Nested> nested_;
   std::vector<std::optional<core::Event>> unannounced_;  // committed, not yet heard of
   TeamTraffic traffic_;
+  RoundTrip roundTrip_{std::chrono::milliseconds(200)};
   bool finished_ = false;
 };
 
