@@ -1,4 +1,6 @@
 // `lockstep agent SCENARIO --robot NAME --bus URL [--run-id ID]`: one robot's agent as a process.
+#include <unistd.h>
+
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -65,7 +67,8 @@ ExitCode runAgent(const std::vector<std::string>& args) {
     // The executor may plan the team without robots whose specs cannot hold.
     core::TeamSplit split = core::splitTeam(candidates.front());
     if (split.kept) candidates.push_back(std::move(*split.kept));
-    auto client = std::make_unique<net::MqttClient>(settings, "lockstep-" + bus.runId + "-" + robot);
+    auto client = std::make_unique<net::MqttClient>(
+        settings, "lockstep-" + bus.runId + "-" + robot + "-" + std::to_string(getpid()));
     const net::Topics topics(bus.runId);
     client->will(topics.member(robot), net::envelope(bus.runId, "member") + ",\"robot\":" +
                                            net::jsonQuote(robot) + ",\"state\":\"left\"}");

@@ -164,7 +164,8 @@ core::coord::TeamFactory busTeamFactory(const BusArgs& a, const net::BusSettings
              -> std::unique_ptr<core::coord::Team> {
     // A second run in the same command (simulate's fall-back plan) gets topics of its own.
     const std::string runId = ++*runs == 1 ? baseRun : baseRun + "-" + std::to_string(*runs);
-    auto client = std::make_unique<net::MqttClient>(settings, "lockstep-" + runId + "-executor");
+    auto client = std::make_unique<net::MqttClient>(
+        settings, "lockstep-" + runId + "-executor-" + std::to_string(getpid()));
     const net::Topics topics(runId);
     client->will(topics.member("executor"),
                  net::envelope(runId, "member") + ",\"robot\":\"executor\",\"state\":\"left\"}");

@@ -31,7 +31,7 @@ struct Topics {
 class RoundTrip {
  public:
   explicit RoundTrip(std::chrono::milliseconds initial,
-                     std::chrono::milliseconds floor = std::chrono::milliseconds(5))
+                     std::chrono::milliseconds floor = std::chrono::milliseconds(25))
       : rto_(std::chrono::duration<double>(initial).count()),
         floor_(std::chrono::duration<double>(floor).count()) {}
   /// How long to wait after the `repeats`-th sending.
