@@ -34,6 +34,7 @@ add_library(lockstep_core
   coord/help_protocol.cpp
   coord/run_execution.cpp
   coord/agent.cpp
+  coord/team.cpp
   coord/decentralized.cpp
   coord/lasso_team.cpp
 )
