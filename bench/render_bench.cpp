@@ -87,7 +87,7 @@ void BM_RenderFrame1280x720(benchmark::State& state) {
   Frames frames(f);
   for (auto _ : state) {
     scene.drawFrame(*ctx, frames.next());
-    // The frame as the encoder takes it (RGBA, bottom row first).
+    // The frame as the encoder takes it (RGBA, top row first).
     const std::uint8_t* pixels = ctx->finish();
     benchmark::DoNotOptimize(pixels);
   }

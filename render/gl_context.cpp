@@ -1,8 +1,10 @@
 #include "render/gl_context.hpp"
 
+#define GL_GLEXT_PROTOTYPES 1
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 #include <GL/gl.h>
+#include <GL/glext.h>
 #include <GL/osmesa.h>
 
 #include <algorithm>
@@ -12,13 +14,13 @@
 namespace lockstep::render {
 namespace {
 
-// Copies a bottom-up RGBA buffer into a top-down RGB image.
+// Copies a top-down RGBA buffer into an RGB image.
 void toImage(const std::uint8_t* rgba, int w, int h, Image& out) {
   out.width = w;
   out.height = h;
   out.rgb.resize(static_cast<std::size_t>(w) * h * 3);
   for (int y = 0; y < h; ++y) {
-    const std::uint8_t* src = rgba + static_cast<std::size_t>(h - 1 - y) * w * 4;
+    const std::uint8_t* src = rgba + static_cast<std::size_t>(y) * w * 4;
     std::uint8_t* dst = out.rgb.data() + static_cast<std::size_t>(y) * w * 3;
     for (int x = 0; x < w; ++x) {
       dst[3 * x] = src[4 * x];
@@ -28,25 +30,22 @@ void toImage(const std::uint8_t* rgba, int w, int h, Image& out) {
   }
 }
 
-// Mesa's off-screen library: renders into a buffer we own.
+// Mesa's off-screen library. Frames are drawn into the context's own texture (see
+// GlContext::makeTarget), so the library's window buffer is a single pixel.
 class OsmesaGl final : public GlContext {
  public:
-  OsmesaGl(int w, int h) : GlContext(w, h), buffer_(static_cast<std::size_t>(w) * h * 4, 0) {}
+  OsmesaGl(int w, int h) : GlContext(w, h), buffer_(4, 0) {}
   ~OsmesaGl() override {
     if (ctx_) OSMesaDestroyContext(ctx_);
   }
   bool init(std::string* why) {
     ctx_ = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, nullptr);
     if (!ctx_) return fail(why, "OSMesaCreateContextExt failed");
-    if (!OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, width(), height()))
+    if (!OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, 1, 1))
       return fail(why, "OSMesaMakeCurrent failed");
-    return true;
+    return makeTarget(why);
   }
   const char* name() const override { return "osmesa"; }
-  const std::uint8_t* finish() override {
-    glFinish();  // the rasterizer copies the frame into our buffer here
-    return buffer_.data();
-  }
 
  private:
   static bool fail(std::string* why, const char* what) {
@@ -100,21 +99,14 @@ class EglGl final : public GlContext {
     if (!eglBindAPI(EGL_OPENGL_API)) return fail(why, "eglBindAPI(OpenGL) failed");
     context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, nullptr);
     if (context_ == EGL_NO_CONTEXT) return fail(why, "eglCreateContext failed");
-    const EGLint pbuffer[] = {EGL_WIDTH, width(), EGL_HEIGHT, height(), EGL_NONE};
+    const EGLint pbuffer[] = {EGL_WIDTH, 1, EGL_HEIGHT, 1, EGL_NONE};  // frames go to a texture
     surface_ = eglCreatePbufferSurface(display_, config, pbuffer);
     if (surface_ == EGL_NO_SURFACE) return fail(why, "eglCreatePbufferSurface failed");
     if (!eglMakeCurrent(display_, surface_, surface_, context_))
       return fail(why, "eglMakeCurrent failed");
-    pixels_.assign(static_cast<std::size_t>(width()) * height() * 4, 0);
-    return true;
+    return makeTarget(why);
   }
   const char* name() const override { return "egl"; }
-  const std::uint8_t* finish() override {
-    glFinish();
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, width(), height(), GL_RGBA, GL_UNSIGNED_BYTE, pixels_.data());
-    return pixels_.data();
-  }
 
  private:
   static bool fail(std::string* why, const char* what) {
@@ -124,7 +116,6 @@ class EglGl final : public GlContext {
   EGLDisplay display_ = EGL_NO_DISPLAY;
   EGLContext context_ = EGL_NO_CONTEXT;
   EGLSurface surface_ = EGL_NO_SURFACE;
-  std::vector<std::uint8_t> pixels_;
 };
 
 template <class Backend>
@@ -136,53 +127,69 @@ std::unique_ptr<GlContext> make(int w, int h, std::string* why) {
 
 }  // namespace
 
+namespace {
+
+unsigned newTexture(int w, int h) {
+  GLuint tex = 0;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  // One level and nearest filtering: the texture is complete, as image copies require.
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  return tex;
+}
+
+}  // namespace
+
+// Both back-ends draw into a texture of the frame's size bound as the framebuffer: copies
+// between it and the saved background are plain memory copies in Mesa (glCopyImageSubData),
+// where a textured quad would shade every pixel, and reading it back is the same on both.
+// GlPainter::begin's projection puts the frame's top row in the texture's row 0, so the
+// texture holds the frame top-down, as a window's framebuffer is held (the rasterizer sees the
+// same coordinates as it did drawing into a window, so the pixels are the same).
+bool GlContext::makeTarget(std::string* why) {
+  target_ = newTexture(width_, height_);
+  GLuint fbo = 0;
+  glGenFramebuffers(1, &fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target_, 0);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    if (why) *why = "cannot draw into a texture (framebuffer incomplete)";
+    return false;
+  }
+  glViewport(0, 0, width_, height_);
+  pixels_.assign(static_cast<std::size_t>(width_) * height_ * 4, 0);
+  return true;
+}
+
+const std::uint8_t* GlContext::finish() {
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, pixels_.data());
+  return pixels_.data();
+}
+
 void GlContext::read(Image& out) {
   toImage(finish(), width_, height_, out);
 }
 
-// The copy is a texture of the framebuffer: putting parts back is one batch of textured quads,
-// sampled texel for texel (nearest, at pixel centres), so the pixels come back unchanged.
 void GlContext::saveFrame() {
-  GLuint tex = savedTexture_;
-  if (tex == 0) glGenTextures(1, &tex);
-  savedTexture_ = tex;
-  glBindTexture(GL_TEXTURE_2D, tex);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 0, 0, width_, height_, 0);
+  if (savedTexture_ == 0) savedTexture_ = newTexture(width_, height_);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glCopyImageSubData(target_, GL_TEXTURE_2D, 0, 0, 0, 0, savedTexture_, GL_TEXTURE_2D, 0, 0, 0, 0,
+                     width_, height_, 1);
 }
 
 void GlContext::restoreRects(const std::vector<PixelRect>& rects) {
   if (savedTexture_ == 0) return;
-  glViewport(0, 0, width_, height_);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrtho(0, width_, 0, height_, -1, 1);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-  glDisable(GL_BLEND);
-  glEnable(GL_TEXTURE_2D);
-  glBindTexture(GL_TEXTURE_2D, savedTexture_);
-  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
-  const double w = width_, h = height_;
-  glBegin(GL_QUADS);
   for (const PixelRect& r : rects) {
     const int x0 = std::max(r.x0, 0), x1 = std::min(r.x1, width_);
     const int y0 = std::max(r.y0, 0), y1 = std::min(r.y1, height_);
     if (x0 >= x1 || y0 >= y1) continue;
-    const int bottom = height_ - y1, top = height_ - y0;  // the copy is bottom-up
-    glTexCoord2d(x0 / w, bottom / h);
-    glVertex2i(x0, bottom);
-    glTexCoord2d(x1 / w, bottom / h);
-    glVertex2i(x1, bottom);
-    glTexCoord2d(x1 / w, top / h);
-    glVertex2i(x1, top);
-    glTexCoord2d(x0 / w, top / h);
-    glVertex2i(x0, top);
+    glCopyImageSubData(savedTexture_, GL_TEXTURE_2D, 0, x0, y0, 0, target_, GL_TEXTURE_2D, 0, x0,
+                       y0, 0, x1 - x0, y1 - y0, 1);
   }
-  glEnd();
-  glDisable(GL_TEXTURE_2D);
-  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
 }
 
 std::unique_ptr<GlContext> createGlContext(int width, int height, GlBackend backend,

@@ -34,23 +34,28 @@ class GlContext {
   [[nodiscard]] virtual const char* name() const = 0;
   [[nodiscard]] int width() const { return width_; }
   [[nodiscard]] int height() const { return height_; }
-  /// Finishes drawing and returns the framebuffer: width * height RGBA pixels, rows from the
-  /// bottom (GL's order), valid until the next drawing call.
-  virtual const std::uint8_t* finish() = 0;
+  /// Finishes drawing and returns the frame: width * height RGBA pixels, rows from the top,
+  /// valid until the next call.
+  const std::uint8_t* finish();
   /// finish() converted into `out` (RGB, rows from the top).
   void read(Image& out);
-  /// Keeps a copy of the framebuffer (e.g. a static background drawn once), as a texture.
+  /// Keeps a copy of the frame (e.g. a static background drawn once).
   void saveFrame();
-  /// Puts back only these parts of the copy (clipped to the frame; resets the projection).
+  /// Puts back only these parts of the copy (clipped to the frame), pixel for pixel.
   void restoreRects(const std::vector<PixelRect>& rects);
 
  protected:
   GlContext(int width, int height) : width_(width), height_(height) {}
+  /// Once the back-end's context is current: makes a texture of the frame's size the
+  /// framebuffer every drawing goes to. False (and `why`) when the driver cannot.
+  bool makeTarget(std::string* why);
 
  private:
   int width_;
   int height_;
+  unsigned target_ = 0;        // the texture frames are drawn into
   unsigned savedTexture_ = 0;  // the copy kept by saveFrame
+  std::vector<std::uint8_t> pixels_;  // the last frame read back
 };
 
 /// Creates a context of `width` x `height` pixels (each at least 1). Returns null and sets

@@ -238,7 +238,8 @@ void GlPainter::begin(int width, int height) {
   glViewport(0, 0, width, height);
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
-  glOrtho(0, width, height, 0, -1, 1);  // pixels, y down
+  // Pixels, y down: row 0 of the framebuffer (a texture, see GlContext) is the frame's top row.
+  glOrtho(0, width, 0, height, -1, 1);
   glMatrixMode(GL_MODELVIEW);
   glLoadIdentity();
   glDisable(GL_DEPTH_TEST);

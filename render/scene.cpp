@@ -382,7 +382,6 @@ void Scene::drawFrame(GlContext& ctx, const SceneState& state) {
     ctx.saveFrame();
     haveBackground_ = true;
   } else {
-    glDisable(GL_BLEND);
     ctx.restoreRects(restore);
   }
   DrawList again;

@@ -43,7 +43,7 @@ std::unique_ptr<VideoWriter> VideoWriter::open(const std::filesystem::path& file
   const std::string cmd =
       shellQuote(ffmpeg.string()) + " -loglevel error -y -f rawvideo -pix_fmt rgba -s " +
       std::to_string(width) + "x" + std::to_string(height) + " -r " + std::to_string(fps) +
-      " -i - -vf " + shellQuote("vflip,pad=ceil(iw/2)*2:ceil(ih/2)*2") +
+      " -i - -vf " + shellQuote("pad=ceil(iw/2)*2:ceil(ih/2)*2") +
       " -c:v libx264 -preset veryfast -crf 18 -tune animation"
       " -pix_fmt yuv420p -movflags +faststart " +
       shellQuote(file.string());
@@ -59,10 +59,10 @@ VideoWriter::~VideoWriter() {
   if (pipe_) ::pclose(pipe_);
 }
 
-bool VideoWriter::write(const std::uint8_t* rgbaBottomUp) {
+bool VideoWriter::write(const std::uint8_t* rgbaTopDown) {
   if (!pipe_) return false;
   const std::size_t bytes = static_cast<std::size_t>(width_) * height_ * 4;
-  return std::fwrite(rgbaBottomUp, 1, bytes, pipe_) == bytes;
+  return std::fwrite(rgbaTopDown, 1, bytes, pipe_) == bytes;
 }
 
 bool VideoWriter::close(std::string* why) {

@@ -13,7 +13,7 @@ namespace lockstep::render {
 std::filesystem::path findOnPath(const std::string& program);
 
 /// An MP4 (H.264, yuv420p) written by piping raw frames into `ffmpeg`: RGBA rows from the
-/// bottom, as GlContext::finish gives them (ffmpeg flips them, on its own core). Odd frame sizes
+/// top, as GlContext::finish gives them. Odd frame sizes
 /// are padded by one pixel (yuv420p needs even sizes).
 class VideoWriter {
  public:
@@ -24,8 +24,8 @@ class VideoWriter {
   VideoWriter(const VideoWriter&) = delete;
   VideoWriter& operator=(const VideoWriter&) = delete;
 
-  /// Appends one frame of the size given to open: width * height RGBA pixels, bottom row first.
-  bool write(const std::uint8_t* rgbaBottomUp);
+  /// Appends one frame of the size given to open: width * height RGBA pixels, top row first.
+  bool write(const std::uint8_t* rgbaTopDown);
   /// Waits for ffmpeg; false (and `why`) when it failed.
   bool close(std::string* why);
 
