@@ -55,20 +55,77 @@ std::unique_ptr<VideoWriter> VideoWriter::open(const std::filesystem::path& file
   return std::make_unique<VideoWriter>(Key{}, pipe, width, height);
 }
 
+namespace {
+constexpr std::size_t kQueuedFrames = 3;  // enough to ride out ffmpeg's uneven reads
+}  // namespace
+
+VideoWriter::VideoWriter(Key, std::FILE* pipe, int width, int height)
+    : pipe_(pipe), width_(width), height_(height), writer_([this] { pipeFrames(); }) {}
+
 VideoWriter::~VideoWriter() {
+  drain();
   if (pipe_) ::pclose(pipe_);
+}
+
+void VideoWriter::pipeFrames() {
+  for (;;) {
+    std::vector<std::uint8_t> frame;
+    {
+      std::unique_lock lock(mutex_);
+      queued_.wait(lock, [&] { return closing_ || !queue_.empty(); });
+      if (queue_.empty()) return;
+      frame = std::move(queue_.front());
+      queue_.pop_front();
+    }
+    const bool ok = std::fwrite(frame.data(), 1, frame.size(), pipe_) == frame.size();
+    std::lock_guard lock(mutex_);
+    if (!ok) broken_ = true;
+    spare_.push_back(std::move(frame));
+    room_.notify_one();
+  }
+}
+
+void VideoWriter::drain() {
+  {
+    std::lock_guard lock(mutex_);
+    closing_ = true;
+  }
+  queued_.notify_one();
+  if (writer_.joinable()) writer_.join();
 }
 
 bool VideoWriter::write(const std::uint8_t* rgbaTopDown) {
   if (!pipe_) return false;
   const std::size_t bytes = static_cast<std::size_t>(width_) * height_ * 4;
-  return std::fwrite(rgbaTopDown, 1, bytes, pipe_) == bytes;
+  std::vector<std::uint8_t> frame;
+  {
+    std::unique_lock lock(mutex_);
+    room_.wait(lock, [&] { return broken_ || queue_.size() < kQueuedFrames; });
+    if (broken_) return false;
+    if (!spare_.empty()) {
+      frame = std::move(spare_.back());
+      spare_.pop_back();
+    }
+  }
+  frame.assign(rgbaTopDown, rgbaTopDown + bytes);
+  {
+    std::lock_guard lock(mutex_);
+    queue_.push_back(std::move(frame));
+  }
+  queued_.notify_one();
+  return true;
 }
 
 bool VideoWriter::close(std::string* why) {
   if (!pipe_) return false;
+  drain();
+  const bool broken = broken_;
   const int status = ::pclose(pipe_);
   pipe_ = nullptr;
+  if (broken && status == 0) {
+    if (why) *why = "ffmpeg stopped taking frames";
+    return false;
+  }
   if (status != 0) {
     if (why) *why = "ffmpeg failed (exit status " + std::to_string(status) + ")";
     return false;
