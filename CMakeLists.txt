@@ -40,7 +40,7 @@ endif()
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)  # stb_image, stb_image_write, stb_easy_font
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)  # stb_image, stb_image_write, stb_truetype
 
 include(GNUInstallDirs)
 add_subdirectory(core)

@@ -53,8 +53,8 @@ class GlContext {
  private:
   int width_;
   int height_;
-  unsigned target_ = 0;        // the texture frames are drawn into
-  unsigned savedTexture_ = 0;  // the copy kept by saveFrame
+  unsigned target_ = 0;               // the texture frames are drawn into
+  unsigned savedTexture_ = 0;         // the copy kept by saveFrame
   std::vector<std::uint8_t> pixels_;  // the last frame read back
 };
 

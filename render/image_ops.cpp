@@ -43,7 +43,8 @@ Image downscaleArea(const Image& src, int w, int h) {
       for (int x = 0; x < w; ++x) {
         const Span& sx = xs[static_cast<std::size_t>(x)];
         for (std::size_t i = 0; i < sx.weights.size(); ++i) {
-          const std::uint8_t* p = line + static_cast<std::size_t>(sx.first + static_cast<int>(i)) * 3;
+          const std::uint8_t* p =
+              line + static_cast<std::size_t>(sx.first + static_cast<int>(i)) * 3;
           const double wgt = sx.weights[i] * sy.weights[j];
           for (int c = 0; c < 3; ++c) row[static_cast<std::size_t>(x) * 3 + c] += wgt * p[c];
         }
@@ -69,22 +70,30 @@ void paste(const Image& src, Image& dst, int x0, int y0) {
   }
 }
 
-void drawText(Image& img, int x, int y, const FontFace& face, const std::string& text, Rgba c) {
+void drawText(Image& img, int x, int y, const FontFace& face, const std::string& text, Rgba c,
+              Rgba halo) {
   const std::u32string codes = decodeUtf8(text);
   const std::vector<int> xs = face.layout(codes);
   const int base = y + face.ascent;
-  for (std::size_t i = 0; i < codes.size(); ++i) {
-    const Glyph& g = face.glyph(codes[i]);
-    for (int gy = 0; gy < g.h; ++gy)
-      for (int gx = 0; gx < g.w; ++gx) {
-        const int px = x + xs[i] + g.dx + gx, py = base + g.dy + gy;
-        if (px < 0 || py < 0 || px >= img.width || py >= img.height) continue;
-        const int a = face.ink[static_cast<std::size_t>(g.ay + gy) * face.atlasW + g.ax + gx] * c.a / 255;
-        if (a == 0) continue;
-        std::uint8_t* d = img.rgb.data() + (static_cast<std::size_t>(py) * img.width + px) * 3;
-        const int src[3] = {c.r, c.g, c.b};
-        for (int k = 0; k < 3; ++k) d[k] = static_cast<std::uint8_t>((src[k] * a + d[k] * (255 - a) + 127) / 255);
-      }
+  for (int pass = halo.a > 0 ? 0 : 1; pass < 2; ++pass) {
+    const Rgba col = pass == 0 ? halo : c;
+    const std::vector<std::uint8_t>& cover = pass == 0 ? face.glow : face.ink;
+    const int src[3] = {col.r, col.g, col.b};
+    for (std::size_t i = 0; i < codes.size(); ++i) {
+      const Glyph& g = face.glyph(codes[i]);
+      if (codes[i] == U' ') continue;
+      for (int gy = 0; gy < g.h; ++gy)
+        for (int gx = 0; gx < g.w; ++gx) {
+          const int px = x + xs[i] + g.dx + gx, py = base + g.dy + gy;
+          if (px < 0 || py < 0 || px >= img.width || py >= img.height) continue;
+          const int a =
+              cover[static_cast<std::size_t>(g.ay + gy) * face.atlasW + g.ax + gx] * col.a / 255;
+          if (a == 0) continue;
+          std::uint8_t* d = img.rgb.data() + (static_cast<std::size_t>(py) * img.width + px) * 3;
+          for (int k = 0; k < 3; ++k)
+            d[k] = static_cast<std::uint8_t>((src[k] * a + d[k] * (255 - a) + 127) / 255);
+        }
+    }
   }
 }
 

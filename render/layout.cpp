@@ -10,10 +10,6 @@ namespace {
 
 constexpr int kMargin = 4;  // pixels around the map
 
-int fontFor(int w, int h) {
-  return std::clamp(static_cast<int>(std::lround(std::max(w, h * 16 / 9) / 85.0)), 10, 24);
-}
-
 int even(double v) {
   return 2 * static_cast<int>(std::ceil(v / 2.0));
 }
@@ -40,10 +36,14 @@ core::Box viewOf(const core::Workspace& ws, bool crop) {
   return b;
 }
 
+int textPxFor(int w, int h) {
+  return std::clamp(static_cast<int>(std::lround(std::max(w, h * 16 / 9) / 85.0)), 10, 24);
+}
+
 Layout layoutFrame(const core::Problem& problem, int width, int height, const SceneDef& def) {
   Layout L;
   L.view = viewOf(problem.workspace, def.crop);
-  L.fontPx = fontFor(width, height);
+  L.fontPx = textPxFor(width, height);
   L.map = {0, 0, width, height};
   if (def.header) {
     const LegendMetrics c = legendMetrics(problem, L.fontPx);

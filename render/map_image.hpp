@@ -19,7 +19,7 @@ struct Image {
 /// How `drawMap` draws.
 struct MapImageDef {
   int cellPixels = 0;  ///< side of a cell in pixels; 0 picks one from the map size (8..48)
-  bool labels = true;  ///< region names, where they fit inside their cell
+  bool labels = true;  ///< region names, placed as in the frames (DejaVu Sans, no overlaps)
 };
 
 /// Default drawing: automatic cell size, labels on.
@@ -28,7 +28,9 @@ inline MapImageDef defaultMapImageDef() {
 }
 
 /// Draws a workspace like the thesis' figures, in software (no GL context needed): free
-/// regions light with thin grid lines, walls and shelves dark, each region's name in its cell.
+/// regions light with thin grid lines, walls and shelves dark, region names in DejaVu Sans by
+/// the frames' rules (named regions first, `p123` names only where they fit; no labels when
+/// the font is missing).
 Image drawMap(const core::Workspace& ws, const MapImageDef& def = defaultMapImageDef());
 
 /// Writes a PNG; false when the file cannot be written. `fast` trades size for speed (no row

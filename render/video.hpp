@@ -56,7 +56,7 @@ class VideoWriter {
   int width_, height_;
   std::mutex mutex_;
   std::condition_variable queued_, room_;
-  std::deque<std::vector<std::uint8_t>> queue_;  // frames waiting for the pipe
+  std::deque<std::vector<std::uint8_t>> queue_;   // frames waiting for the pipe
   std::vector<std::vector<std::uint8_t>> spare_;  // buffers to reuse
   bool closing_ = false;
   bool broken_ = false;  // a write to ffmpeg failed
