@@ -84,6 +84,46 @@ TEST(RenderRun, SpeedTenGivesAVideoATenthAsLong) {
   EXPECT_NEAR(lapse, real / 10.0, 0.25);
 }
 
+TEST(VideoWriter, FramesArriveInOrderTopRowFirst) {
+  if (findOnPath("ffmpeg").empty())
+    GTEST_SKIP() << "no ffmpeg on PATH; to run it, install ffmpeg (apt-get install ffmpeg)";
+  // Eight frames of 32 x 32 (more than the writer queues), each a shade of its index in its
+  // top half and white below; decoded back, they come out in order and the right way up.
+  constexpr int kW = 32, kH = 32, kFrames = 8;
+  const auto dir = scratch("lockstep-video-order");
+  std::filesystem::create_directories(dir);
+  std::string why;
+  auto video = VideoWriter::open(dir / "order.mp4", kW, kH, 4, &why);
+  ASSERT_TRUE(video) << why;
+  std::vector<std::uint8_t> frame(kW * kH * 4);
+  for (int k = 0; k < kFrames; ++k) {
+    for (int y = 0; y < kH; ++y)
+      for (int x = 0; x < kW; ++x) {
+        std::uint8_t* p = frame.data() + (y * kW + x) * 4;
+        const auto v = static_cast<std::uint8_t>(y < kH / 2 ? k * 30 : 255);
+        p[0] = p[1] = p[2] = v;
+        p[3] = 255;
+      }
+    ASSERT_TRUE(video->write(frame.data()));
+  }
+  ASSERT_TRUE(video->close(&why)) << why;
+  const auto gray = dir / "order.gray";
+  ASSERT_EQ(std::system(("ffmpeg -loglevel error -i '" + (dir / "order.mp4").string() +
+                         "' -f rawvideo -pix_fmt gray '" + gray.string() + "'")
+                            .c_str()),
+            0);
+  std::ifstream in(gray, std::ios::binary);
+  const std::string raw((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_EQ(raw.size(), static_cast<std::size_t>(kW * kH * kFrames));
+  for (int k = 0; k < kFrames; ++k) {
+    const auto at = [&](int x, int y) {
+      return static_cast<int>(static_cast<unsigned char>(raw[(k * kH + y) * kW + x]));
+    };
+    EXPECT_NEAR(at(16, 4), k * 30, 6) << "frame " << k << ", top half";
+    EXPECT_NEAR(at(16, 28), 255, 6) << "frame " << k << ", bottom half";
+  }
+}
+
 TEST(Figures, SvgFiguresParseAndRenderLikeThePngFigures) {
   if (findOnPath("rsvg-convert").empty())
     GTEST_SKIP() << "no rsvg-convert on PATH; to run it, install librsvg2-bin (apt-get install "
