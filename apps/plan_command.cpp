@@ -135,8 +135,7 @@ ExitCode runPlan(const std::vector<std::string>& args) {
   if (const auto stop = planParser(a).parse(args)) return *stop;
   if (a.scenario.empty()) return usageError("plan needs a SCENARIO file", planHelp());
   try {
-    const core::Problem problem =
-        loadForPlanner(a.scenario, a.options.decentralized.strictThesis);
+    const core::Problem problem = loadForPlanner(a.scenario, a.options.decentralized.strictThesis);
     if (const std::string why = plannerRefusal(problem, *a.planner); !why.empty())
       return usageError(why, planHelp());
     if (!problem.faults.empty())

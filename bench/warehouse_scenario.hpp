@@ -69,13 +69,13 @@ inline core::Problem warehouseLassoScenario(const std::string& mapFile, std::siz
       target = line.substr(from, line.find(')', from) - from);
       break;
     }
-    const std::string keepOut = "G !at(" + k1 + ") & G !at(" + k2 + ") & G !in(" + next + ", " +
-                                k1 + ")";
-    const std::string spec =
-        r % 8 == 4 ? "G F at(" + objectStart(r) + ") & G F at(" +
-                         objectStart((r + 10) % (n - 2) + 1) + ") & " + keepOut
-                   : "G F in(" + o + ", " + objectStart(r) + ") & G F in(" + o + ", " + target +
-                         ") & G (carry(" + o + ") -> !at(" + k1 + ")) & " + keepOut;
+    const std::string keepOut =
+        "G !at(" + k1 + ") & G !at(" + k2 + ") & G !in(" + next + ", " + k1 + ")";
+    const std::string spec = r % 8 == 4 ? "G F at(" + objectStart(r) + ") & G F at(" +
+                                              objectStart((r + 10) % (n - 2) + 1) + ") & " + keepOut
+                                        : "G F in(" + o + ", " + objectStart(r) + ") & G F in(" +
+                                              o + ", " + target + ") & G (carry(" + o +
+                                              ") -> !at(" + k1 + ")) & " + keepOut;
     const std::size_t s = line.find("spec: ");
     text.replace(begin + s, end - begin - s, "spec: \"" + spec + "\"}");
   }

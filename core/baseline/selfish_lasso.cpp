@@ -25,8 +25,9 @@ PlanResult planSelfishLasso(const Problem& p, const search::SearchOptions& optio
     return res;
   };
   if (!p.disturbances.empty())
-    return finish("selfish run: specs that are not co-safe are planned for runs without "
-                  "disturbances");
+    return finish(
+        "selfish run: specs that are not co-safe are planned for runs without "
+        "disturbances");
   plan::RobotLassoOptions o;
   o.maxStates = options.maxStates;
   o.deadline = options.deadline;
@@ -38,10 +39,11 @@ PlanResult planSelfishLasso(const Problem& p, const search::SearchOptions& optio
   cycles = turns.cycle;
   if (!turns.found) {
     return finish("selfish run: " +
-                  (turns.carried ? turns.reason
-                           : p.robots[turns.failed].name + " has no lasso alone" +
-                                 (turns.failed > 0 ? " after the earlier robots' prefixes" : "") +
-                                 " (" + turns.reason + ")"));
+                  (turns.carried
+                       ? turns.reason
+                       : p.robots[turns.failed].name + " has no lasso alone" +
+                             (turns.failed > 0 ? " after the earlier robots' prefixes" : "") +
+                             " (" + turns.reason + ")"));
   }
   return finish({});
 }

@@ -403,8 +403,9 @@ class Executor {
 }  // namespace
 
 PlanResult planDecentralized(const Problem& problem, const DecentralizedOptions& options) {
-  const bool coSafe = std::all_of(problem.robots.begin(), problem.robots.end(),
-                                  [&](const RobotDef& r) { return problem.formulas.coSafe(r.spec); });
+  const bool coSafe =
+      std::all_of(problem.robots.begin(), problem.robots.end(),
+                  [&](const RobotDef& r) { return problem.formulas.coSafe(r.spec); });
   if (!coSafe) return planLassoTeam(problem, options);
   return Executor(problem, options, nullptr).run();
 }

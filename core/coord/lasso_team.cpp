@@ -16,55 +16,6 @@ namespace lockstep::core::coord {
 namespace {
 
 using ltl::FormulaId;
-using ltl::Op;
-
-bool propositional(const ltl::FormulaStore& store, FormulaId f) {
-  switch (store.op(f)) {
-    case Op::False:
-    case Op::True:
-    case Op::Atom:
-    case Op::NotAtom:
-      return true;
-    case Op::And:
-    case Op::Or:
-      for (FormulaId k : store.kids(f))
-        if (!propositional(store, k)) return false;
-      return true;
-    default:
-      return false;
-  }
-}
-
-// An invariant over object places only, `G p`: what other robots' moves could break.
-bool placeInvariant(const ltl::FormulaStore& store, FormulaId f) {
-  if (store.op(f) != Op::Release || store.kids(f)[0] != store.falseF()) return false;
-  if (!propositional(store, store.kids(f)[1])) return false;
-  for (ltl::AtomId a : store.atomsOf(f))
-    if (store.atomInfo(a).kind != ltl::AtomKind::In) return false;
-  return true;
-}
-
-// A robot's spec split into what it keeps for others and what it does itself.
-struct SpecParts {
-  std::vector<FormulaId> invariants;  // place invariants (conjuncts)
-  std::vector<ObjectId> moved;        // objects of the other conjuncts
-};
-
-SpecParts partsOf(const ltl::FormulaStore& store, FormulaId spec) {
-  SpecParts parts;
-  std::vector<FormulaId> conjuncts{spec};
-  if (store.op(spec) == Op::And) conjuncts.assign(store.kids(spec).begin(), store.kids(spec).end());
-  for (FormulaId c : conjuncts) {
-    if (placeInvariant(store, c)) {
-      parts.invariants.push_back(c);
-      continue;
-    }
-    for (ObjectId o : plan::objectsOf(store, c)) parts.moved.push_back(o);
-  }
-  std::sort(parts.moved.begin(), parts.moved.end());
-  parts.moved.erase(std::unique(parts.moved.begin(), parts.moved.end()), parts.moved.end());
-  return parts;
-}
 
 // An invariant of `owner` that a part must keep.
 struct Import {
@@ -85,10 +36,12 @@ struct UnionFind {
   std::vector<std::size_t> up;
   explicit UnionFind(std::size_t n) : up(n) { std::iota(up.begin(), up.end(), 0); }
   std::size_t find(std::size_t i) { return up[i] == i ? i : up[i] = find(up[i]); }
-  void join(std::size_t a, std::size_t b) { up[std::max(find(a), find(b))] = std::min(find(a), find(b)); }
+  void join(std::size_t a, std::size_t b) {
+    up[std::max(find(a), find(b))] = std::min(find(a), find(b));
+  }
 };
 
-Layout layout(const Problem& p, const std::vector<SpecParts>& parts) {
+Layout layout(const Problem& p, const std::vector<plan::SpecParts>& parts) {
   const std::size_t n = p.robots.size();
   Layout l;
   l.lassoObject.assign(p.objects.size(), false);
@@ -99,7 +52,8 @@ Layout layout(const Problem& p, const std::vector<SpecParts>& parts) {
     grown = false;
     for (std::size_t r = 0; r < n; ++r)
       if (lasso[r])
-        for (ObjectId o : plan::objectsOf(p.formulas, p.robots[r].spec)) l.lassoObject[o.index()] = true;
+        for (ObjectId o : plan::objectsOf(p.formulas, p.robots[r].spec))
+          l.lassoObject[o.index()] = true;
     for (std::size_t r = 0; r < n; ++r) {
       if (lasso[r]) continue;
       for (ObjectId o : plan::objectsOf(p.formulas, p.robots[r].spec))
@@ -160,7 +114,7 @@ struct PartPlan {
 struct Planning {
   const Problem& p;
   const DecentralizedOptions& opt;
-  const std::vector<SpecParts>& parts;
+  const std::vector<plan::SpecParts>& parts;
   ltl::FormulaStore& store;  // a copy of p.formulas that imports extend
   DistanceCache& dist;
 };
@@ -257,9 +211,9 @@ PartPlan planPart(const Planning& c, const std::vector<RobotId>& robots,
   std::string names;
   for (RobotId r : robots) names += (names.empty() ? "" : ", ") + c.p.robot(r).name;
   if (imports.empty() || !planPart(c, robots, {}, maxStates).found) {
-    out.reason = (robots.size() == 1 ? "the spec of " + names + " (\"" +
-                                           c.p.robot(robots.front()).specText + "\")"
-                                     : "the specs of " + names) +
+    out.reason = (robots.size() == 1
+                      ? "the spec of " + names + " (\"" + c.p.robot(robots.front()).specText + "\")"
+                      : "the specs of " + names) +
                  " cannot be satisfied by any lasso" +
                  (robots.size() == 1 ? " of the robot" : " of these robots together");
     return out;
@@ -325,8 +279,8 @@ PlanResult planLassoTeam(const Problem& p, const DecentralizedOptions& opt) {
     return unsatisfied(p, "the thesis plans co-safe specs only (--strict-thesis)");
   if (!p.disturbances.empty())
     return unsatisfied(p, "specs that are not co-safe are planned for runs without disturbances");
-  std::vector<SpecParts> parts;
-  for (const RobotDef& r : p.robots) parts.push_back(partsOf(p.formulas, r.spec));
+  std::vector<plan::SpecParts> parts;
+  for (const RobotDef& r : p.robots) parts.push_back(plan::specParts(p.formulas, r.spec));
   Layout l = layout(p, parts);
   DistanceCache own(p.workspace);
   ltl::FormulaStore store = p.formulas;

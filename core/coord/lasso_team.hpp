@@ -20,8 +20,9 @@ namespace lockstep::core::coord {
 /// bring back what the other needs in the cycle. A robot (or group) with no lasso of its own
 /// asks for help: it is planned jointly with another part, the first in team order for which
 /// that joint lasso exists (e.g. another robot carries an object it may not carry through a
-/// region); on large maps that joint search is bounded and may not find one. Co-safe robots whose objects no other spec
-/// names are planned and executed by the thesis executor (planDecentralized), as today.
+/// region); on large maps that joint search is bounded and may not find one. Co-safe robots whose
+/// objects no other spec names are planned and executed by the thesis executor (planDecentralized),
+/// as today.
 ///
 /// The team's prefix is the executor's run, then each robot's (or group's) prefix; the team's
 /// cycle is each robot's (group's) cycle in turn. Regions hold any number of robots and the

@@ -1,5 +1,7 @@
 #include "core/plan/lassos_in_turn.hpp"
 
+#include <algorithm>
+
 #include "core/plan/sub_problem.hpp"
 
 namespace lockstep::core::plan {
@@ -22,7 +24,13 @@ LassosInTurn lassosInTurn(const Problem& p, const RobotLassoOptions& options) {
     const RobotId id = RobotId::fromIndex(i);
     const ltl::FormulaId spec = robot.spec;
     const SubProblem sub = subProblem(p, p.formulas, {&id, 1}, {&spec, 1}, objects, now);
-    const RobotLasso l = planRobotLasso(sub.problem, options);
+    // It moves only the objects its spec does not merely keep in (or out of) places.
+    RobotLassoOptions own = options;
+    own.movable.clear();
+    const std::vector<ObjectId> moved = specParts(p.formulas, robot.spec).moved;
+    for (ObjectId o : objects)
+      own.movable.push_back(std::find(moved.begin(), moved.end(), o) != moved.end());
+    const RobotLasso l = planRobotLasso(sub.problem, own);
     out.expanded += l.expanded;
     out.stored += l.stored;
     if (l.status != search::SearchStatus::Found) {

@@ -23,7 +23,8 @@ struct LassosInTurn {
 };
 
 /// In file order, each robot of `problem` plans its own lasso alone (planRobotLasso over the
-/// objects its spec names, others' specs ignored) from where the earlier robots' prefixes
+/// objects its spec names, moving those outside its place invariants, see specParts; others'
+/// specs ignored) from where the earlier robots' prefixes
 /// left the team. The result is not scored: the robots' lassos may break each other's.
 LassosInTurn lassosInTurn(const Problem& problem, const RobotLassoOptions& options);
 

@@ -314,7 +314,8 @@ class RobotLassoSearch {
     std::vector<Succ> out;
     for (const Buchi::Edge& e : edges) {
       out.push_back({node(t, e.to), 0.0, e.marks, false, {}});
-      for (const TeamGraph::Step& s : steps) out.push_back({node(s.to, e.to), s.cost, e.marks, true, s.event});
+      for (const TeamGraph::Step& s : steps)
+        out.push_back({node(s.to, e.to), s.cost, e.marks, true, s.event});
     }
     return out;
   }

@@ -27,8 +27,8 @@ struct RobotLasso {
   search::SearchStatus status = search::SearchStatus::Exhausted;
   std::vector<Event> prefix;
   std::vector<Event> cycle;
-  double prefixCost = 0.0;  ///< cost of `prefix`
-  double cycleCost = 0.0;   ///< cost of one lap of `cycle`
+  double prefixCost = 0.0;   ///< cost of `prefix`
+  double cycleCost = 0.0;    ///< cost of one lap of `cycle`
   std::size_t expanded = 0;  ///< product and lap states expanded
   std::size_t stored = 0;    ///< product and lap states stored
   std::string reason;        ///< when not Found

@@ -58,6 +58,53 @@ std::vector<ObjectId> objectsOf(const ltl::FormulaStore& store, ltl::FormulaId f
   return out;
 }
 
+namespace {
+
+bool propositional(const ltl::FormulaStore& store, ltl::FormulaId f) {
+  switch (store.op(f)) {
+    case ltl::Op::False:
+    case ltl::Op::True:
+    case ltl::Op::Atom:
+    case ltl::Op::NotAtom:
+      return true;
+    case ltl::Op::And:
+    case ltl::Op::Or:
+      for (ltl::FormulaId k : store.kids(f))
+        if (!propositional(store, k)) return false;
+      return true;
+    default:
+      return false;
+  }
+}
+
+// An invariant over object places only, `G p`: what other robots' moves could break.
+bool placeInvariant(const ltl::FormulaStore& store, ltl::FormulaId f) {
+  if (store.op(f) != ltl::Op::Release || store.kids(f)[0] != store.falseF()) return false;
+  if (!propositional(store, store.kids(f)[1])) return false;
+  for (ltl::AtomId a : store.atomsOf(f))
+    if (store.atomInfo(a).kind != ltl::AtomKind::In) return false;
+  return true;
+}
+
+}  // namespace
+
+SpecParts specParts(const ltl::FormulaStore& store, ltl::FormulaId spec) {
+  SpecParts parts;
+  std::vector<ltl::FormulaId> conjuncts{spec};
+  if (store.op(spec) == ltl::Op::And)
+    conjuncts.assign(store.kids(spec).begin(), store.kids(spec).end());
+  for (ltl::FormulaId c : conjuncts) {
+    if (placeInvariant(store, c)) {
+      parts.invariants.push_back(c);
+      continue;
+    }
+    for (ObjectId o : objectsOf(store, c)) parts.moved.push_back(o);
+  }
+  std::sort(parts.moved.begin(), parts.moved.end());
+  parts.moved.erase(std::unique(parts.moved.begin(), parts.moved.end()), parts.moved.end());
+  return parts;
+}
+
 SubProblem subProblem(const Problem& whole, const ltl::FormulaStore& store,
                       std::span<const RobotId> robots, std::span<const ltl::FormulaId> specs,
                       std::span<const ObjectId> objects, const TeamState& from) {

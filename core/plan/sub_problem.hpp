@@ -13,8 +13,8 @@ namespace lockstep::core::plan {
 /// with a spec of its own choosing (its spec, or its spec with constraints of other robots),
 /// from a given team state. Ids are renumbered densely; `robots` and `objects` map them back.
 struct SubProblem {
-  Problem problem;               ///< the part as a problem of its own (no disturbances)
-  std::vector<RobotId> robots;   ///< per robot of `problem`: its id in the whole problem
+  Problem problem;                ///< the part as a problem of its own (no disturbances)
+  std::vector<RobotId> robots;    ///< per robot of `problem`: its id in the whole problem
   std::vector<ObjectId> objects;  ///< per object of `problem`: its id in the whole problem
 
   /// `e`, an event of `problem`, as an event of the whole problem.
@@ -36,5 +36,14 @@ ltl::FormulaId copyFormula(const ltl::FormulaStore& from, ltl::FormulaId f, ltl:
 
 /// The objects the atoms of `f` name, sorted, without repeats.
 std::vector<ObjectId> objectsOf(const ltl::FormulaStore& store, ltl::FormulaId f);
+
+/// A spec split into what it keeps for the whole team and what its robot does: its place
+/// invariants (conjuncts `G p` with p propositional over in(o, R) atoms only, which other
+/// robots' moves could break) and the objects its other conjuncts name (those it moves).
+struct SpecParts {
+  std::vector<ltl::FormulaId> invariants;
+  std::vector<ObjectId> moved;  ///< sorted, without repeats
+};
+SpecParts specParts(const ltl::FormulaStore& store, ltl::FormulaId spec);
 
 }  // namespace lockstep::core::plan

@@ -41,7 +41,8 @@ const std::vector<TeamGraph::Step>& TeamGraph::steps(Index i) {
     for (RegionId n : p_->workspace.neighbours(at)) add({robot, ActionKind::Move, at, n, {}});
     if (!s.carrying[r].valid()) {
       for (std::size_t o = 0; o < s.objectAt.size(); ++o)
-        if (s.objectAt[o] == at && (movable_.empty() || movable_[o])) add({robot, ActionKind::Pick, at, at, ObjectId::fromIndex(o)});
+        if (s.objectAt[o] == at && (movable_.empty() || movable_[o]))
+          add({robot, ActionKind::Pick, at, at, ObjectId::fromIndex(o)});
     } else if (dropAllowed_.empty() || dropAllowed_[at.index()]) {
       add({robot, ActionKind::Drop, at, at, s.carrying[r]});
     }

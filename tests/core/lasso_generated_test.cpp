@@ -23,7 +23,8 @@ struct Generated {
 };
 
 // A random team on a free grid of w x h cells (p1 .. p(w h), row by row) with 1 to maxRobots
-// robots and 0 to maxObjects objects; specs from the patterns people write for warehouses, some of them co-safe.
+// robots and 0 to maxObjects objects; specs from the patterns people write for warehouses, some of
+// them co-safe.
 Generated generate(std::mt19937& rng, int w, int h, int maxRobots, int maxObjects) {
   auto pick = [&](int n) { return static_cast<int>(rng() % static_cast<unsigned>(n)); };
   const int cells = w * h;
@@ -76,8 +77,8 @@ Generated generate(std::mt19937& rng, int w, int h, int maxRobots, int maxObject
       }
     }
     if (kind != 3 && kind != 6) g.anyNotCoSafe = true;
-    g.yaml += "  - {name: r" + std::to_string(r) + ", start: " + cell() + ", spec: '" + spec +
-              "'}\n";
+    g.yaml +=
+        "  - {name: r" + std::to_string(r) + ", start: " + cell() + ", spec: '" + spec + "'}\n";
   }
   return g;
 }
@@ -90,12 +91,13 @@ double median(std::vector<double> v) {
 
 TEST(LassoGenerated, EveryPlannersLassosReplayAndDecentralizedIsCloseToTheExactOptimum) {
   // 3 x 3 grids with up to 2 robots and 2 objects, and 4 x 3 grids with up to 3 robots and no
-  // objects (the exact search of larger teams takes minutes); seed fixed. The exact planner's least lasso is a lower bound
-  // for every other planner's (cycle cost, then prefix cost); a decentralized lasso may be
-  // missing only where the exact one needs moves of the robots' own objects that the
-  // decentralized restriction of drops forbids, which these patterns never need.
+  // objects (the exact search of larger teams takes minutes); seed fixed. The exact planner's least
+  // lasso is a lower bound for every other planner's (cycle cost, then prefix cost); a
+  // decentralized lasso may be missing only where the exact one needs moves of the robots' own
+  // objects that the decentralized restriction of drops forbids, which these patterns never need.
   std::mt19937 rng(15015);
   std::vector<double> ratios;
+  int exactStopped = 0;  // the exact search reached its bound
   int planned = 0, exactFound = 0, decentralizedFound = 0, selfishFound = 0, equal = 0;
   std::vector<double> prefixRatios;
   for (int round = 0; round < 150; ++round) {
@@ -117,6 +119,7 @@ TEST(LassoGenerated, EveryPlannersLassosReplayAndDecentralizedIsCloseToTheExactO
     }
     decentralizedFound += d.satisfied;
     selfishFound += s.satisfied;
+    if (!exact.satisfied && exact.reason.find("cannot") == std::string::npos) ++exactStopped;
     if (!exact.satisfied) {
       // The exact search is complete: with no lasso of the team, none of the others has one.
       if (exact.reason.find("cannot") != std::string::npos) {
@@ -140,13 +143,17 @@ TEST(LassoGenerated, EveryPlannersLassosReplayAndDecentralizedIsCloseToTheExactO
   ASSERT_GE(exactFound, 40);
   ASSERT_FALSE(ratios.empty());
   std::printf(
-      "%d generated full-LTL teams: exact %d, decentralized %d, selfish %d with a lasso; "
+      "%d generated full-LTL teams: exact %d (%d stopped at the bound), decentralized %d, selfish "
+      "%d "
+      "with a lasso; "
       "decentralized cycle cost equal to the exact optimum in %d of %d; over the %zu with a "
-      "non-empty optimal cycle, decentralized / exact cycle cost: median %.3f, worst %.3f; over the "
+      "non-empty optimal cycle, decentralized / exact cycle cost: median %.3f, worst %.3f; over "
+      "the "
       "%zu with a non-empty optimal prefix, prefix cost: median %.3f, worst %.3f\n",
-      planned, exactFound, decentralizedFound, selfishFound, equal, exactFound, ratios.size(),
-      median(ratios), *std::max_element(ratios.begin(), ratios.end()), prefixRatios.size(),
-      median(prefixRatios), *std::max_element(prefixRatios.begin(), prefixRatios.end()));
+      planned, exactFound, exactStopped, decentralizedFound, selfishFound, equal, exactFound,
+      ratios.size(), median(ratios), *std::max_element(ratios.begin(), ratios.end()),
+      prefixRatios.size(), median(prefixRatios),
+      *std::max_element(prefixRatios.begin(), prefixRatios.end()));
 }
 
 }  // namespace

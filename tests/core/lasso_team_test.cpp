@@ -175,7 +175,8 @@ TEST(LassoTeam, MixedTeamKeepsTheCoSafeRobotsPlanAsToday) {
       "  - {name: r1, start: p2, spec: 'F in(o1, p9)'}\n"
       "  - {name: r2, start: p3, spec: 'F (in(o2, p12) & F at(p1))'}\n";
   const Problem alone = load(coSafe);
-  const Problem mixed = load(coSafe + "  - {name: r3, start: p5, spec: 'G F at(p5) & G F at(p8)'}\n");
+  const Problem mixed =
+      load(coSafe + "  - {name: r3, start: p5, spec: 'G F at(p5) & G F at(p8)'}\n");
   const PlanResult today = coord::planDecentralized(alone);
   ASSERT_TRUE(today.satisfied);
   const PlanResult r = decentralized(mixed);
