@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <random>
 #include <string>
@@ -11,6 +12,7 @@
 
 #include "core/baseline/centralized.hpp"
 #include "core/coord/decentralized.hpp"
+#include "core/plan/lasso_score.hpp"
 #include "core/plan/robot_lasso.hpp"
 #include "maps/scenario_loader.hpp"
 #include "tests/support/lasso_checker.hpp"
@@ -196,6 +198,71 @@ TEST(LassoTeam, StrictThesisRefusesSpecsThatAreNotCoSafe) {
   const PlanResult r = coord::planDecentralized(p, o);
   EXPECT_FALSE(r.satisfied);
   EXPECT_EQ(r.reason, "the thesis plans co-safe specs only (--strict-thesis)");
+}
+
+TEST(LassoTeam, RobotLassoNeedsOneLapForRecurrencesInAnyOrder) {
+  // The 2x2 ring p1 p2 / p3 p4: visiting all four cells infinitely often costs one lap of the
+  // ring, 4, in whatever order the spec lists them: the robot's lap search collects the
+  // acceptance sets over one lap (no counter in spec order, which would need 8 or 12).
+  std::array<int, 4> order{1, 2, 3, 4};
+  int orders = 0;
+  do {
+    std::string spec;
+    for (int c : order)
+      spec += (spec.empty() ? "" : " & ") + std::string("G F at(p") + std::to_string(c) + ")";
+    const Problem p =
+        load("map: {grid: \"..\\n..\"}\nrobots: [{name: r1, start: p1, spec: '" + spec + "'}]\n");
+    const plan::RobotLasso l = plan::planRobotLasso(p);
+    ASSERT_EQ(l.status, search::SearchStatus::Found) << spec;
+    EXPECT_EQ(l.cycleCost, 4.0) << spec;
+    EXPECT_EQ(l.prefixCost, 0.0) << spec;
+    decentralized(p);  // and the team's lasso replays
+    ++orders;
+  } while (std::next_permutation(order.begin(), order.end()));
+  EXPECT_EQ(orders, 24);
+}
+
+TEST(LassoTeam, ARobotThatMayNotCarryItsObjectGetsHelp) {
+  // 3x3 grid. r2 wants o2 (in p6) in p8 infinitely often but may never carry it in p6, which
+  // is where it would pick it up: alone it has no lasso. r1 patrols p2 and may carry o2:
+  // decentralized plans the two together (help), and r1 brings o2 to p8 in the prefix
+  // (p9 -> p6, pick, p6 -> p5 -> p8, drop, then to p2: 7), as the exact planner does.
+  const Problem p = load(
+      "map: {grid: \"...\\n...\\n...\"}\n"
+      "objects: [{name: o1, start: p2}, {name: o2, start: p6}]\n"
+      "robots:\n"
+      "  - {name: r1, start: p9, spec: 'G (at(p7) -> F at(p5)) & G F at(p2)'}\n"
+      "  - {name: r2, start: p5, spec: 'G F in(o2, p8) & G (carry(o2) -> !at(p6))'}\n");
+  const PlanResult d = decentralized(p);
+  ASSERT_TRUE(d.satisfied) << d.reason;
+  EXPECT_EQ(d.robotCost, (std::vector<double>{7.0, 0.0}));
+  const PlanResult exact = baseline::planCentralized(p);
+  EXPECT_EQ(std::make_pair(d.cycleCost, d.cost), std::make_pair(exact.cycleCost, exact.cost));
+  EXPECT_FALSE(selfish(p).satisfied);  // r2 alone has no lasso
+}
+
+TEST(LassoTeam, ScoreLassoRejectsACycleThatDoesNotCloseAndABrokenSpec) {
+  // The score the planners rely on must be able to fail, on the same cases as the checker.
+  const Problem p = load(
+      "map: {grid: '.....'}\n"
+      "robots: [{name: r1, start: p3, spec: 'G F at(p1) & G F at(p5)'}]\n");
+  const PlanResult r = decentralized(p);
+  ASSERT_TRUE(r.satisfied);
+  PlanResult cut = r;
+  cut.cycle.pop_back();
+  plan::scoreLasso(p, cut);
+  EXPECT_FALSE(cut.satisfied);
+  EXPECT_EQ(cut.reason, "the cycle does not bring the team back to the state the prefix ends in");
+  PlanResult stay = r;
+  stay.cycle.clear();
+  plan::scoreLasso(p, stay);
+  EXPECT_FALSE(stay.satisfied);
+  EXPECT_EQ(stay.reason, "the lasso does not satisfy the specs of r1");
+  PlanResult again = r;
+  again.reason.clear();
+  plan::scoreLasso(p, again);
+  EXPECT_TRUE(again.satisfied);
+  EXPECT_EQ(again.cycleCost, 8.0);
 }
 
 }  // namespace
