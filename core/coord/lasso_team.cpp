@@ -309,7 +309,7 @@ PlanResult planLassoTeam(const Problem& p, const DecentralizedOptions& opt) {
   std::vector<PartPlan> plans;
   for (std::size_t i = 0; i < l.parts.size(); ++i)
     plans.push_back(planPart(c, l.parts[i], l.imports[i], opt.search.maxStates));
-  askForHelp(c, l, plans);
+  if (opt.helping) askForHelp(c, l, plans);  // --no-help: no cooperation
   for (const PartPlan& part : plans) {
     res.statesExpanded += part.expanded;
     res.statesStored += part.stored;

@@ -20,7 +20,8 @@ namespace lockstep::core::coord {
 /// bring back what the other needs in the cycle. A robot (or group) with no lasso of its own
 /// asks for help: it is planned jointly with another part, the first in team order for which
 /// that joint lasso exists (e.g. another robot carries an object it may not carry through a
-/// region); on large maps that joint search is bounded and may not find one. Co-safe robots whose
+/// region); on large maps that joint search is bounded and may not find one. Not with
+/// `helping` off (--no-help). Co-safe robots whose
 /// objects no other spec names are planned and executed by the thesis executor (planDecentralized),
 /// as today.
 ///
