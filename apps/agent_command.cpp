@@ -14,7 +14,8 @@
 
 namespace lockstep::apps {
 
-const char* const kAgentHelp = R"(usage: lockstep agent SCENARIO --robot NAME --bus URL --run-id ID [options]
+const char* const kAgentHelp =
+    R"(usage: lockstep agent SCENARIO --robot NAME --bus URL --run-id ID [options]
 
 Runs the agent of one robot as a process of its own: it loads SCENARIO (the same file the
 executor plans), joins run ID on the broker (retained topic lockstep/ID/members/NAME; its last
@@ -47,7 +48,8 @@ ExitCode runAgent(const std::vector<std::string>& args) {
   options.push_back(numberOption("--join-timeout", 0.1, "seconds (at least 0.1)",
                                  [&joinTimeout](double s) { joinTimeout = s; }));
   const OptionParser parser(kAgentHelp, options, [&scenario](const std::string& arg) {
-    if (!scenario.empty()) return "more than one scenario given ('" + scenario + "' and '" + arg + "')";
+    if (!scenario.empty())
+      return "more than one scenario given ('" + scenario + "' and '" + arg + "')";
     scenario = arg;
     return std::string();
   });

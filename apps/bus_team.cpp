@@ -35,10 +35,8 @@ const char* const kBusOptionsHelp =
 
 std::vector<Option> busOptions(BusArgs& a, bool executor) {
   std::vector<Option> o{
-      textOption("--bus", a.url),
-      textOption("--bus-password-file", a.passwordFile),
-      textOption("--bus-ca", a.caFile),
-      textOption("--bus-faults", a.faults),
+      textOption("--bus", a.url),       textOption("--bus-password-file", a.passwordFile),
+      textOption("--bus-ca", a.caFile), textOption("--bus-faults", a.faults),
       textOption("--run-id", a.runId),
   };
   if (!executor) return o;
@@ -90,26 +88,26 @@ class BusTeam final : public core::coord::Team {
     const net::TeamTraffic& t = team_->traffic();
     const std::uint64_t messages = t.sent + t.received;
     const std::uint64_t bytes = t.sentBytes + t.receivedBytes;
-    std::fprintf(stderr,
-                 "bus: %s, %zu agents as processes; %llu messages (executor sent %llu, "
-                 "received %llu), %llu bytes (%.0f per message), %llu committed events (%.1f "
-                 "messages each), %llu sent again, %llu ignored\n",
-                 url_.c_str(), agents_, static_cast<unsigned long long>(messages),
-                 static_cast<unsigned long long>(t.sent), static_cast<unsigned long long>(t.received),
-                 static_cast<unsigned long long>(bytes),
-                 messages ? static_cast<double>(bytes) / static_cast<double>(messages) : 0.0,
-                 static_cast<unsigned long long>(t.transitions),
-                 t.transitions ? static_cast<double>(messages) / static_cast<double>(t.transitions)
-                               : 0.0,
-                 static_cast<unsigned long long>(t.retransmitted),
-                 static_cast<unsigned long long>(t.ignored));
+    std::fprintf(
+        stderr,
+        "bus: %s, %zu agents as processes; %llu messages (executor sent %llu, "
+        "received %llu), %llu bytes (%.0f per message), %llu committed events (%.1f "
+        "messages each), %llu sent again, %llu ignored\n",
+        url_.c_str(), agents_, static_cast<unsigned long long>(messages),
+        static_cast<unsigned long long>(t.sent), static_cast<unsigned long long>(t.received),
+        static_cast<unsigned long long>(bytes),
+        messages ? static_cast<double>(bytes) / static_cast<double>(messages) : 0.0,
+        static_cast<unsigned long long>(t.transitions),
+        t.transitions ? static_cast<double>(messages) / static_cast<double>(t.transitions) : 0.0,
+        static_cast<unsigned long long>(t.retransmitted),
+        static_cast<unsigned long long>(t.ignored));
   }
   core::coord::MessageBus& bus() override { return team_->bus(); }
   void add(core::RobotId r, const core::TeamState& world) override { team_->add(r, world); }
   void remove(core::RobotId r) override { team_->remove(r); }
   core::coord::AgentLink* agent(core::RobotId r) override { return team_->agent(r); }
-  void each(core::coord::Phase phase, const std::vector<core::RobotId>& robots,
-            std::uint32_t epoch, const std::vector<core::RobotId>& members) override {
+  void each(core::coord::Phase phase, const std::vector<core::RobotId>& robots, std::uint32_t epoch,
+            const std::vector<core::RobotId>& members) override {
     team_->each(phase, robots, epoch, members);
   }
   void closed(core::RegionId b) override { team_->closed(b); }
@@ -149,7 +147,8 @@ pid_t spawnAgent(const std::vector<std::string>& args) {
 std::string madeUpRunId() {
   const auto now = std::chrono::system_clock::now().time_since_epoch();
   return "run-" + std::to_string(getpid()) + "-" +
-         std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(now).count() % 100000000);
+         std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(now).count() %
+                        100000000);
 }
 
 }  // namespace
@@ -178,15 +177,17 @@ core::coord::TeamFactory busTeamFactory(const BusArgs& a, const net::BusSettings
     std::vector<pid_t> children;
     if (!a.external || *runs > 1) {
       for (const auto& robot : problem.robots) {
-        std::vector<std::string> args{"lockstep", "agent", scenario, "--robot", robot.name,
+        std::vector<std::string> args{"lockstep", "agent", scenario,   "--robot", robot.name,
                                       "--bus",    a.url,   "--run-id", runId};
-        if (!a.passwordFile.empty()) args.insert(args.end(), {"--bus-password-file", a.passwordFile});
+        if (!a.passwordFile.empty())
+          args.insert(args.end(), {"--bus-password-file", a.passwordFile});
         if (!a.caFile.empty()) args.insert(args.end(), {"--bus-ca", a.caFile});
         if (!a.faults.empty()) args.insert(args.end(), {"--bus-faults", a.faults});
         children.push_back(spawnAgent(args));
       }
     } else {
-      std::fprintf(stderr, "bus: run %s waits up to %g s for %zu agents (lockstep agent %s "
+      std::fprintf(stderr,
+                   "bus: run %s waits up to %g s for %zu agents (lockstep agent %s "
                    "--robot NAME --bus %s --run-id %s)\n",
                    runId.c_str(), a.joinTimeoutS, problem.robots.size(), scenario.c_str(),
                    a.url.c_str(), runId.c_str());

@@ -16,9 +16,9 @@ struct BusArgs {
   std::string caFile;
   std::string faults;
   std::string runId;
-  bool external = false;      ///< --agents external: wait for agents started elsewhere
+  bool external = false;       ///< --agents external: wait for agents started elsewhere
   double joinTimeoutS = 30.0;  ///< --join-timeout
-  bool agentsOption = false;  ///< set when --agents or --join-timeout was given
+  bool agentsOption = false;   ///< set when --agents or --join-timeout was given
 };
 
 /// The options --bus, --bus-password-file, --bus-ca, --bus-faults, --run-id, and (for plan

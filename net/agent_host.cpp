@@ -10,7 +10,9 @@ using core::coord::ActResult;
 using core::coord::Message;
 using Clock = std::chrono::steady_clock;
 
-void AgentHost::HostBus::flush() { host_.ask("flush", ""); }
+void AgentHost::HostBus::flush() {
+  host_.ask("flush", "");
+}
 
 AgentHost::AgentHost(std::vector<core::Problem> candidates, std::unique_ptr<MqttClient> client,
                      AgentHostOptions options)
@@ -28,7 +30,9 @@ AgentHost::AgentHost(std::vector<core::Problem> candidates, std::unique_ptr<Mqtt
 
 AgentHost::~AgentHost() = default;
 
-void AgentHost::send(const std::string& payload) { client_->publish(topics_.executor(), payload); }
+void AgentHost::send(const std::string& payload) {
+  client_->publish(topics_.executor(), payload);
+}
 
 void AgentHost::publishMembership(const char* state) {
   client_->publish(topics_.member(options_.robot),
@@ -45,7 +49,8 @@ int AgentHost::run() {
   const auto start = Clock::now();
   while (!stop_ && !executorGone_) {
     if (auto in = client_->poll(std::chrono::milliseconds(500))) handle(*in);
-    if (!problem_ && options_.joinTimeout.count() > 0 && Clock::now() - start > options_.joinTimeout) {
+    if (!problem_ && options_.joinTimeout.count() > 0 &&
+        Clock::now() - start > options_.joinTimeout) {
       options_.log("no executor created this agent in time; leaving");
       executorGone_ = true;
     }
@@ -258,18 +263,18 @@ std::string AgentHost::callOp(const Json& v, const std::string& op) {
 Json AgentHost::ask(const std::string& type, const std::string& extra) {
   ++aseq_;
   answer_.reset();
-  const std::string payload = envelope(options_.runId, type.c_str()) +
-                              ",\"from\":" + jsonQuote(options_.robot) +
-                              ",\"aseq\":" + std::to_string(aseq_) + ",\"out\":" + takeOutbox() +
-                              extra + "}";
+  const std::string payload =
+      envelope(options_.runId, type.c_str()) + ",\"from\":" + jsonQuote(options_.robot) +
+      ",\"aseq\":" + std::to_string(aseq_) + ",\"out\":" + takeOutbox() + extra + "}";
   send(payload);
   const auto first = Clock::now();
   auto last = first;
   int repeats = 0;
   while (!answer_ && !executorGone_ && !stop_) {
     const auto wait = roundTrip_.timeout(repeats) - (Clock::now() - last);
-    if (auto in = client_->poll(std::max(std::chrono::milliseconds(1),
-                                         std::chrono::duration_cast<std::chrono::milliseconds>(wait))))
+    if (auto in =
+            client_->poll(std::max(std::chrono::milliseconds(1),
+                                   std::chrono::duration_cast<std::chrono::milliseconds>(wait))))
       handle(*in);
     if (!answer_ && Clock::now() - last >= roundTrip_.timeout(repeats)) {
       send(payload);

@@ -240,7 +240,8 @@ class JsonParser {
             i_ += 2;
             unsigned low = 0;
             if (!unicodeEscape(low)) return false;
-            if (low >= 0xDC00 && low < 0xE000) cp = 0x10000 + ((cp - 0xD800) << 10) + (low - 0xDC00);
+            if (low >= 0xDC00 && low < 0xE000)
+              cp = 0x10000 + ((cp - 0xD800) << 10) + (low - 0xDC00);
           }
           utf8(out, cp);
           break;
@@ -305,7 +306,9 @@ std::optional<Json> Json::parse(std::string_view text, std::string* error, int m
   return JsonParser(text, maxDepth).document(error);
 }
 
-std::string jsonQuote(std::string_view s) { return core::JsonWriter::quote(s); }
+std::string jsonQuote(std::string_view s) {
+  return core::JsonWriter::quote(s);
+}
 
 std::string jsonExact(double d) {
   if (std::isnan(d)) return "null";

@@ -78,7 +78,8 @@ std::optional<BusFaults> parseBusFaults(std::string_view text, std::string* why)
     const std::string_view item = text.substr(0, comma);
     text = comma == std::string_view::npos ? std::string_view() : text.substr(comma + 1);
     const auto eq = item.find('=');
-    if (eq == std::string_view::npos) return bad("expected KEY=VALUE, not '" + std::string(item) + "'");
+    if (eq == std::string_view::npos)
+      return bad("expected KEY=VALUE, not '" + std::string(item) + "'");
     const std::string_view key = item.substr(0, eq), value = item.substr(eq + 1);
     if (key == "drop" || key == "dup") {
       const auto p = fraction(value);
@@ -182,13 +183,14 @@ bool MqttClient::connect(std::chrono::milliseconds timeout, std::string* why) {
   std::unique_lock lock(mutex_);
   if (!arrived_.wait_for(lock, timeout, [this] { return connected_ || connectResult_ > 0; })) {
     if (why)
-      *why = "no broker answered at " + settings_.url.host + ":" +
-             std::to_string(settings_.url.port);
+      *why =
+          "no broker answered at " + settings_.url.host + ":" + std::to_string(settings_.url.port);
     return false;
   }
   if (!connected_) {
-    if (why) *why = std::string("the broker refused the connection: ") +
-                    mosquitto_connack_string(connectResult_);
+    if (why)
+      *why = std::string("the broker refused the connection: ") +
+             mosquitto_connack_string(connectResult_);
     return false;
   }
   return true;
@@ -213,7 +215,8 @@ void MqttClient::onMessage(mosquitto*, void* self, const mosquitto_message* msg)
   Incoming in;
   in.topic = msg->topic ? msg->topic : "";
   if (msg->payloadlen > 0)
-    in.payload.assign(static_cast<const char*>(msg->payload), static_cast<std::size_t>(msg->payloadlen));
+    in.payload.assign(static_cast<const char*>(msg->payload),
+                      static_cast<std::size_t>(msg->payloadlen));
   {
     std::lock_guard lock(c->mutex_);
     c->inbox_.push_back(std::move(in));
@@ -235,8 +238,8 @@ void MqttClient::send(const std::string& topic, const std::string& payload, bool
   ++stats_.messages;
   stats_.bytes += payload.size();
   // Sent while the broker is away, a QoS 1 message waits in libmosquitto's queue.
-  mosquitto_publish(mosq_, nullptr, topic.c_str(), static_cast<int>(payload.size()),
-                    payload.data(), 1, retain);
+  mosquitto_publish(mosq_, nullptr, topic.c_str(), static_cast<int>(payload.size()), payload.data(),
+                    1, retain);
 }
 
 void MqttClient::publish(const std::string& topic, const std::string& payload, bool retain,
@@ -259,7 +262,8 @@ void MqttClient::publish(const std::string& topic, const std::string& payload, b
       send(topic, payload, retain);
       continue;
     }
-    held_.push_back({std::chrono::steady_clock::now() + std::chrono::milliseconds(ms), topic, payload});
+    held_.push_back(
+        {std::chrono::steady_clock::now() + std::chrono::milliseconds(ms), topic, payload});
   }
 }
 

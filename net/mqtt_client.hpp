@@ -64,7 +64,7 @@ struct Incoming {
 /// Counters of what one client sent (after fault injection: what went to the broker).
 struct ClientStats {
   std::uint64_t messages = 0;
-  std::uint64_t bytes = 0;   ///< payload bytes
+  std::uint64_t bytes = 0;    ///< payload bytes
   std::uint64_t dropped = 0;  ///< by fault injection
 };
 

@@ -84,7 +84,9 @@ void RemoteTeam::RoutingBus::publish(Message m) {
   team_.queue_.push_back(std::move(m));
 }
 
-void RemoteTeam::RoutingBus::flush() { team_.flushQueue(); }
+void RemoteTeam::RoutingBus::flush() {
+  team_.flushQueue();
+}
 
 RemoteTeam::RemoteTeam(const core::Problem& problem, const core::coord::AgentConfig& config,
                        std::function<void(const Message&)> trace,
@@ -101,13 +103,16 @@ RemoteTeam::RemoteTeam(const core::Problem& problem, const core::coord::AgentCon
       joined_(problem.robots.size(), 0),
       nested_(problem.robots.size()),
       unannounced_(problem.robots.size()) {
-  if (!options_.log) options_.log = [](const std::string& s) { std::cerr << "lockstep: bus: " << s << "\n"; };
+  if (!options_.log)
+    options_.log = [](const std::string& s) { std::cerr << "lockstep: bus: " << s << "\n"; };
   roundTrip_ = RoundTrip(options_.retransmit);
   client_->subscribe(topics_.executor());
   client_->subscribe(topics_.members());
 }
 
-RemoteTeam::~RemoteTeam() { finish(); }
+RemoteTeam::~RemoteTeam() {
+  finish();
+}
 
 void RemoteTeam::finish() {
   if (finished_) return;
@@ -173,8 +178,9 @@ std::map<RobotId, Json> RemoteTeam::exchange(const std::string& topic, std::stri
   int repeats = 0;
   while (!ex.missing.empty()) {
     const auto wait = roundTrip_.timeout(repeats) - (Clock::now() - last);
-    if (auto in = client_->poll(std::max(std::chrono::milliseconds(1),
-                                         std::chrono::duration_cast<std::chrono::milliseconds>(wait))))
+    if (auto in =
+            client_->poll(std::max(std::chrono::milliseconds(1),
+                                   std::chrono::duration_cast<std::chrono::milliseconds>(wait))))
       handle(*in);
     for (auto it = ex.missing.begin(); it != ex.missing.end();)
       it = alive(*it) ? std::next(it) : ex.missing.erase(it);
@@ -366,8 +372,8 @@ void RemoteTeam::flushQueue() {
         }
     }
     if (to.empty()) continue;
-    std::string body = envelope(options_.runId, "deliver") + ",\"robots\":" + robotList(to) +
-                       ",\"messages\":[";
+    std::string body =
+        envelope(options_.runId, "deliver") + ",\"robots\":" + robotList(to) + ",\"messages\":[";
     for (std::size_t i = 0; i < batch.size(); ++i)
       body += (i ? "," : "") + encodeMessage(names_, batch[i]);
     body += "]";

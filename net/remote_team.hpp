@@ -64,8 +64,8 @@ class RemoteTeam final : public core::coord::Team {
   void add(core::RobotId r, const core::TeamState& world) override;
   void remove(core::RobotId r) override;
   core::coord::AgentLink* agent(core::RobotId r) override;
-  void each(core::coord::Phase phase, const std::vector<core::RobotId>& robots,
-            std::uint32_t epoch, const std::vector<core::RobotId>& members) override;
+  void each(core::coord::Phase phase, const std::vector<core::RobotId>& robots, std::uint32_t epoch,
+            const std::vector<core::RobotId>& members) override;
   void closed(core::RegionId b) override;
 
   /// Tells the agents the run is over (they disconnect and exit).
@@ -121,7 +121,7 @@ class RemoteTeam final : public core::coord::Team {
   std::deque<core::coord::Message> queue_;
   bool flushing_ = false;
   std::uint64_t seq_ = 0;
-  std::vector<Exchange*> open_;  // exchanges waiting for replies, innermost last
+  std::vector<Exchange*> open_;              // exchanges waiting for replies, innermost last
   const core::coord::ActFn* act_ = nullptr;  // during a step
   // Per robot: the last nested request (act, flush) carried out, its answer, and whether it
   // is still being carried out.

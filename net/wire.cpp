@@ -241,7 +241,8 @@ WireNames::WireNames(const core::Problem& problem) : p_(problem) {
   for (std::size_t o = 0; o < p_.objects.size(); ++o)
     objects_.emplace(p_.objects[o].name, static_cast<std::uint32_t>(o));
   for (std::size_t g = 0; g < p_.workspace.regionCount(); ++g)
-    regions_.emplace(p_.workspace.regionName(RegionId::fromIndex(g)), static_cast<std::uint32_t>(g));
+    regions_.emplace(p_.workspace.regionName(RegionId::fromIndex(g)),
+                     static_cast<std::uint32_t>(g));
 }
 
 std::string WireNames::robot(RobotId r) const {
@@ -251,11 +252,12 @@ std::string WireNames::object(ObjectId o) const {
   return o.valid() && o.index() < p_.objects.size() ? jsonQuote(p_.object(o).name) : "null";
 }
 std::string WireNames::region(RegionId r) const {
-  return r.valid() && r.index() < p_.workspace.regionCount()
-             ? jsonQuote(p_.workspace.regionName(r))
-             : "null";
+  return r.valid() && r.index() < p_.workspace.regionCount() ? jsonQuote(p_.workspace.regionName(r))
+                                                             : "null";
 }
-std::optional<RobotId> WireNames::robot(const Json* v) const { return lookup<RobotId>(robots_, v); }
+std::optional<RobotId> WireNames::robot(const Json* v) const {
+  return lookup<RobotId>(robots_, v);
+}
 std::optional<ObjectId> WireNames::object(const Json* v) const {
   return lookup<ObjectId>(objects_, v);
 }

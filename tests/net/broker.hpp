@@ -50,7 +50,8 @@ class TestBroker {
     posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
     posix_spawn_file_actions_adddup2(&fa, 1, 2);
     const char* argv[] = {"mosquitto", "-c", conf.c_str(), nullptr};
-    const int rc = posix_spawnp(&pid_, "mosquitto", &fa, nullptr, const_cast<char**>(argv), environ);
+    const int rc =
+        posix_spawnp(&pid_, "mosquitto", &fa, nullptr, const_cast<char**>(argv), environ);
     posix_spawn_file_actions_destroy(&fa);
     if (rc != 0) {
       pid_ = 0;

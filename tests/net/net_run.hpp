@@ -27,7 +27,8 @@ inline std::string slurp(const std::filesystem::path& p) {
 inline NetRun runLockstep(const std::string& args, int seconds = 120) {
   static int count = 0;
   const auto dir = std::filesystem::temp_directory_path();
-  const std::string tag = "lockstep-net-" + std::to_string(getpid()) + "-" + std::to_string(++count);
+  const std::string tag =
+      "lockstep-net-" + std::to_string(getpid()) + "-" + std::to_string(++count);
   const auto out = dir / (tag + ".out"), err = dir / (tag + ".err");
   const std::string cmd = "timeout " + std::to_string(seconds) + " " + LOCKSTEP_CLI + " " + args +
                           " > " + out.string() + " 2> " + err.string();

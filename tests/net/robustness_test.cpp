@@ -30,11 +30,13 @@ TEST(MqttFaults, LostDuplicatedAndLateMessagesGiveTheFaultFreePlanAndCost) {
   const std::string local = (dir / ("faults-local-" + std::to_string(getpid()))).string();
   const std::string remote = (dir / ("faults-bus-" + std::to_string(getpid()))).string();
   std::uint64_t resent = 0;
-  for (const auto& s : {libraryFile("example-2.yaml"), dataDir() / "testvectors" / "vector-02.yaml"}) {
+  for (const auto& s :
+       {libraryFile("example-2.yaml"), dataDir() / "testvectors" / "vector-02.yaml"}) {
     SCOPED_TRACE(s.string());
     const NetRun a = runLockstep("plan " + s.string() + " --json --trace " + local);
-    const NetRun b = runLockstep("plan " + s.string() + " --json --trace " + remote + " --bus " +
-                                 broker.url() + " --bus-faults drop=0.05,dup=0.05,delay=0-50ms,seed=3");
+    const NetRun b =
+        runLockstep("plan " + s.string() + " --json --trace " + remote + " --bus " + broker.url() +
+                    " --bus-faults drop=0.05,dup=0.05,delay=0-50ms,seed=3");
     EXPECT_EQ(a.status, b.status) << b.err;
     EXPECT_EQ(withoutTimes(a.out), withoutTimes(b.out));
     EXPECT_EQ(slurp(local), slurp(remote));
@@ -57,9 +59,12 @@ TEST(MqttFaults, AKilledAgentLeavesTheTeamByItsLastWillAndTheOthersFinish) {
   EXPECT_NE(r.out.find("\"reason\": \"the agent of r2 left the team"), std::string::npos) << r.out;
   // The other robots' specs hold; r2's does not.
   EXPECT_NE(r.out.find("{\"name\": \"r1\", \"cost\""), std::string::npos);
-  EXPECT_TRUE(std::regex_search(r.out, std::regex("\"name\": \"r1\"[^}]*\"satisfied\": true"))) << r.out;
-  EXPECT_TRUE(std::regex_search(r.out, std::regex("\"name\": \"r3\"[^}]*\"satisfied\": true"))) << r.out;
-  EXPECT_TRUE(std::regex_search(r.out, std::regex("\"name\": \"r2\"[^}]*\"satisfied\": false"))) << r.out;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("\"name\": \"r1\"[^}]*\"satisfied\": true")))
+      << r.out;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("\"name\": \"r3\"[^}]*\"satisfied\": true")))
+      << r.out;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("\"name\": \"r2\"[^}]*\"satisfied\": false")))
+      << r.out;
 }
 
 TEST(MqttFaults, BrokerRestartedMidRunLosesNoTransitionAndAppliesNoneTwice) {
@@ -113,7 +118,8 @@ TEST(MqttFaults, MessagesOfOtherRunsUnknownRobotsAndMalformedJsonAreLoggedAndIgn
     }
   });
   const NetRun a = runLockstep("plan " + scenario + " --json");
-  const NetRun b = runLockstep("plan " + scenario + " --json --run-id " + run + " --bus " + broker.url());
+  const NetRun b =
+      runLockstep("plan " + scenario + " --json --run-id " + run + " --bus " + broker.url());
   done = true;
   sender.join();
   EXPECT_EQ(b.status, 0) << b.err;

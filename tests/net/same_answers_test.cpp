@@ -16,7 +16,8 @@ namespace {
 // (warehouse-50, 50 agents, is the benchmark: scripts/bench-bus).
 std::vector<std::filesystem::path> scenarios() {
   std::vector<std::filesystem::path> out;
-  for (const auto& [file, optimum] : testVectorOptima()) out.push_back(dataDir() / "testvectors" / file);
+  for (const auto& [file, optimum] : testVectorOptima())
+    out.push_back(dataDir() / "testvectors" / file);
   for (const char* f : {"example-1.yaml", "example-2.yaml", "example-3.yaml", "stall-in-aisle.yaml",
                         "warehouse-small.yaml"})
     out.push_back(libraryFile(f));
@@ -34,8 +35,8 @@ TEST(MqttTeam, EveryScenarioGivesTheInProcessEventsCostsAndTrace) {
   for (const auto& s : all) {
     SCOPED_TRACE(s.string());
     const NetRun a = runLockstep("plan " + s.string() + " --json --trace " + local);
-    const NetRun b = runLockstep("plan " + s.string() + " --json --trace " + remote + " --bus " +
-                                 broker.url());
+    const NetRun b =
+        runLockstep("plan " + s.string() + " --json --trace " + remote + " --bus " + broker.url());
     EXPECT_EQ(a.status, b.status) << b.err;
     EXPECT_EQ(withoutTimes(a.out), withoutTimes(b.out));
     // Every message between the agents, in the same order, with the same contents.
@@ -74,7 +75,8 @@ TEST(MqttTeam, AgentsStartedElsewhereJoinTheRun) {
                              " --robot r2" + bus + wait + " & ";
   ASSERT_EQ(std::system(("(" + agents + "wait) > /dev/null 2>&1 &").c_str()), 0);
   const NetRun a = runLockstep("plan " + scenario + " --json");
-  const NetRun b = runLockstep("plan " + scenario + " --json --agents external --join-timeout 20" + bus);
+  const NetRun b =
+      runLockstep("plan " + scenario + " --json --agents external --join-timeout 20" + bus);
   EXPECT_EQ(b.status, 0) << b.err;
   EXPECT_EQ(withoutTimes(a.out), withoutTimes(b.out));
 }

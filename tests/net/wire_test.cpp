@@ -29,7 +29,8 @@ std::vector<Message> messagesOf(const core::Problem& p) {
   core::coord::DecentralizedOptions opt;
   opt.team = [&all](const core::Problem& problem, const core::coord::AgentConfig& config,
                     std::function<void(const Message&)>) {
-    return core::coord::makeLocalTeam(problem, config, [&all](const Message& m) { all.push_back(m); });
+    return core::coord::makeLocalTeam(problem, config,
+                                      [&all](const Message& m) { all.push_back(m); });
   };
   EXPECT_TRUE(core::coord::planDecentralized(p, opt).satisfied);
   return all;
@@ -83,21 +84,22 @@ TEST(Wire, MessagesNamingWhatTheProblemLacksOrMissingFieldsAreRefused) {
   const net::WireNames n(p);
   const std::string good = R"({"type":"locks","from":"r1","to":"*","epoch":3,"objects":["o1"]})";
   ASSERT_TRUE(readBack(n, good).has_value());
-  for (const char* bad : {
-           R"({"type":"locks","from":"r9","to":"*","epoch":3,"objects":["o1"]})",
-           R"({"type":"locks","from":"r1","to":"*","epoch":3,"objects":["o9"]})",
-           R"({"type":"locks","from":"r1","to":"*","epoch":-3,"objects":["o1"]})",
-           R"({"type":"locks","from":"r1","to":"*","epoch":3.5,"objects":["o1"]})",
-           R"({"type":"locks","from":"r1","to":"*","epoch":3})",
-           R"({"type":"locks","from":"r1","to":"*","epoch":3,"objects":"o1"})",
-           R"({"type":"lock","from":"r1","to":"*","epoch":3,"objects":["o1"]})",
-           R"({"from":"r1","to":"*","epoch":3,"objects":["o1"]})",
-           R"({"type":"locks","from":1,"to":"*","epoch":3,"objects":["o1"]})",
-           R"({"type":"transition","from":"r1","to":"*","epoch":0,"event":{"robot":"r1"}})",
-           R"({"type":"transition","from":"r1","to":"*","epoch":0,"event":{"robot":"r1","action":"fly","from":"p1","to":"p2","object":null}})",
-           R"({"type":"action_done","from":"r1","to":"*","epoch":0,"object":"o1","index":1e20})",
-           R"(["type","locks"])",
-       }) {
+  for (
+      const char* bad : {
+          R"({"type":"locks","from":"r9","to":"*","epoch":3,"objects":["o1"]})",
+          R"({"type":"locks","from":"r1","to":"*","epoch":3,"objects":["o9"]})",
+          R"({"type":"locks","from":"r1","to":"*","epoch":-3,"objects":["o1"]})",
+          R"({"type":"locks","from":"r1","to":"*","epoch":3.5,"objects":["o1"]})",
+          R"({"type":"locks","from":"r1","to":"*","epoch":3})",
+          R"({"type":"locks","from":"r1","to":"*","epoch":3,"objects":"o1"})",
+          R"({"type":"lock","from":"r1","to":"*","epoch":3,"objects":["o1"]})",
+          R"({"from":"r1","to":"*","epoch":3,"objects":["o1"]})",
+          R"({"type":"locks","from":1,"to":"*","epoch":3,"objects":["o1"]})",
+          R"({"type":"transition","from":"r1","to":"*","epoch":0,"event":{"robot":"r1"}})",
+          R"({"type":"transition","from":"r1","to":"*","epoch":0,"event":{"robot":"r1","action":"fly","from":"p1","to":"p2","object":null}})",
+          R"({"type":"action_done","from":"r1","to":"*","epoch":0,"object":"o1","index":1e20})",
+          R"(["type","locks"])",
+      }) {
     std::string why;
     EXPECT_FALSE(readBack(n, bad, &why).has_value()) << bad;
     EXPECT_FALSE(why.empty() && net::Json::parse(bad)) << bad;
@@ -105,7 +107,8 @@ TEST(Wire, MessagesNamingWhatTheProblemLacksOrMissingFieldsAreRefused) {
 }
 
 TEST(Json, ParsesEscapesAndRefusesWhatIsNotJson) {
-  const auto s = net::Json::parse(R"({"a":"\u00e9\ud83d\ude00\n","b":[true,false,null],"c":-1.5e2})");
+  const auto s =
+      net::Json::parse(R"({"a":"\u00e9\ud83d\ude00\n","b":[true,false,null],"c":-1.5e2})");
   ASSERT_TRUE(s.has_value());
   EXPECT_EQ(*s->find("a")->string(), "\xc3\xa9\xf0\x9f\x98\x80\n");
   EXPECT_EQ(s->find("b")->items().size(), 3u);
