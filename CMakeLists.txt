@@ -38,6 +38,7 @@ if(LOCKSTEP_FUZZ)
 endif()
 
 find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)  # stb_image, stb_image_write, stb_easy_font

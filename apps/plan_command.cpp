@@ -35,6 +35,8 @@ constexpr const char* kPlanOptions =
                      stops, also helping; initial states are not locked)
   --no-help          decentralized: no cooperation (Alg. 5 off)
   --trace FILE       decentralized: write every message between agents to FILE (JSON lines)
+  --threads N        decentralized: threads the agents' plan searches run on (default: one
+                     per hardware thread; the plan is the same for any N)
   --max-states N     bound on the states one search may store (default 10000000 for
                      centralized and selfish, 2000000 per search for decentralized)
   --no-heuristic     search with Dijkstra instead of A* (same optimum, for comparison)
@@ -104,6 +106,10 @@ OptionParser planParser(PlanArgs& a) {
           integerOption(
               "--horizon", 1, kMax, positive, QuoteValue::Yes,
               [&a](long long n) { a.options.decentralized.horizon = static_cast<std::size_t>(n); }),
+          integerOption("--threads", 1, 4096, "a whole number from 1 to 4096", QuoteValue::Yes,
+                        [&a](long long n) {
+                          a.options.decentralized.threads = static_cast<std::size_t>(n);
+                        }),
           integerOption(
               "--seed", 0, kMax, positive, QuoteValue::Yes,
               [&a](long long n) { a.options.decentralized.seed = static_cast<std::uint64_t>(n); }),

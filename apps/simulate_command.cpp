@@ -46,6 +46,8 @@ options:
   --open-loop        decentralized: plan first, then carry the plan out by dependencies
   --traffic-log FILE closed loop: write one line per standoff and how it was resolved
   --trace FILE       decentralized: write every message between agents to FILE (JSON lines)
+  --threads N        decentralized: threads the agents' plan searches run on (default: one
+                     per hardware thread; the run is the same for any N)
   --max-time S       stop after S simulated seconds (default: 30 s + 3 s per planned event;
                      in closed loop 30 s + 3 s per region and 30 s per robot)
   --record FILE      store the run (events and poses) in FILE
@@ -69,6 +71,7 @@ struct SimulateArgs {
   std::string tracePath;
   double tolerance = 0.001;  // metres
   bool strict = false, openLoop = false;
+  std::size_t threads = 0;  // 0: one per hardware thread
   physics::SimulationDef def;
 };
 
@@ -88,6 +91,8 @@ OptionParser simulateParser(SimulateArgs& a) {
           numberOption("--tolerance", 0.0, "metres", [&a](double m) { a.tolerance = m; }),
           textOption("--traffic-log", a.trafficLog),
           textOption("--trace", a.tracePath),
+          integerOption("--threads", 1, 4096, "a whole number from 1 to 4096", QuoteValue::Yes,
+                        [&a](long long n) { a.threads = static_cast<std::size_t>(n); }),
       },
       [&a](const std::string& arg) -> std::string {
         if (!a.scenario.empty()) return "more than one scenario given";
@@ -190,6 +195,7 @@ ExitCode simulateScenario(const SimulateArgs& a) {
     return usageError(why, kSimulateHelp);
   core::coord::DecentralizedOptions dopt;
   dopt.strictThesis = a.strict;
+  dopt.threads = a.threads;
   std::ofstream traceFile;
   if (!a.tracePath.empty() && !openTrace(a.tracePath, traceFile, dopt))
     return inputError("cannot write " + a.tracePath + systemReason());

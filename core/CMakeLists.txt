@@ -1,5 +1,6 @@
 add_library(lockstep_core
   base/suggest.cpp
+  base/thread_pool.cpp
   ltl/syntax.cpp
   ltl/formula.cpp
   ltl/translate.cpp
@@ -37,4 +38,4 @@ target_include_directories(lockstep_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOUR
 # PUBLIC: core/model/workspace.hpp includes <Eigen/Core> (world coordinates are
 # Eigen::Vector2d), so every module linking lockstep::core gets Eigen; the top-level
 # CMakeLists.txt finds it (find_package(Eigen3 REQUIRED NO_MODULE)).
-target_link_libraries(lockstep_core PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:lockstep_warnings>)
+target_link_libraries(lockstep_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE $<BUILD_INTERFACE:lockstep_warnings>)

@@ -44,6 +44,7 @@ add_executable(core_tests
   core/batch_plan_test.cpp
   core/buchi_test.cpp
   core/lasso_plan_test.cpp
+  core/thread_pool_test.cpp
 )
 target_link_libraries(core_tests PRIVATE lockstep_test_support GTest::gtest_main lockstep_warnings)
 gtest_discover_tests(core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
@@ -90,6 +91,7 @@ add_executable(apps_tests
   apps/cli_test.cpp
   apps/check_test.cpp
   apps/cli_messages_test.cpp
+  apps/threads_test.cpp
 )
 target_link_libraries(apps_tests PRIVATE lockstep_test_support GTest::gtest_main lockstep_warnings)
 target_compile_definitions(apps_tests PRIVATE LOCKSTEP_CLI="$<TARGET_FILE:lockstep>")

@@ -27,7 +27,39 @@ RobotAgent::RobotAgent(const Problem& problem, RobotId robot, const AgentConfig&
 
 // --- planning --------------------------------------------------------------------------------
 
+bool RobotAgent::needsPlanSearch() const {
+  return status_ != Status::Gone && status_ != Status::Failed && !satisfied() && !dfa_.dead(q_);
+}
+
+plan::PlanOptions RobotAgent::planOptions() const {
+  plan::PlanOptions po;
+  po.lockInitialState = !config_.strictThesis;
+  po.seed = config_.seed;
+  return po;
+}
+
+plan::RobotPlan RobotAgent::searchPlan(DistanceCache& distances) {
+  const plan::PlanOptions po = planOptions();
+  // Objects in another robot's hands are planned as if lying where that robot is: it will
+  // have to put them down (and is asked to, see HelpProtocol::answer).
+  TeamState planView = view_;
+  for (std::size_t r = 0; r < planView.carrying.size(); ++r) {
+    const ObjectId o = planView.carrying[r];
+    if (!o.valid() || RobotId::fromIndex(r) == self_) continue;
+    planView.objectAt[o.index()] = planView.robotAt[r];
+    planView.carrying[r] = ObjectId();
+  }
+  return plan::planRobot(problem_, store_, dfa_, self_, planView, q_, distances, po);
+}
+
+void RobotAgent::preparePlan(DistanceCache& distances) {
+  prepared_.reset();
+  if (needsPlanSearch()) prepared_ = searchPlan(distances);
+}
+
 void RobotAgent::plan() {
+  std::optional<plan::RobotPlan> prepared = std::move(prepared_);
+  prepared_.reset();
   if (status_ == Status::Gone || status_ == Status::Failed) return;
   if (satisfied()) {
     plan_ = {};
@@ -49,19 +81,7 @@ void RobotAgent::plan() {
            problem_.robot(self_).specText + "\" was violated)");
     return;
   }
-  plan::PlanOptions po;
-  po.lockInitialState = !config_.strictThesis;
-  po.seed = config_.seed;
-  // Objects in another robot's hands are planned as if lying where that robot is: it will
-  // have to put them down (and is asked to, see HelpProtocol::answer).
-  TeamState planView = view_;
-  for (std::size_t r = 0; r < planView.carrying.size(); ++r) {
-    const ObjectId o = planView.carrying[r];
-    if (!o.valid() || RobotId::fromIndex(r) == self_) continue;
-    planView.objectAt[o.index()] = planView.robotAt[r];
-    planView.carrying[r] = ObjectId();
-  }
-  plan_ = plan::planRobot(problem_, store_, dfa_, self_, planView, q_, dist_, po);
+  plan_ = prepared ? std::move(*prepared) : searchPlan(dist_);
   if (!plan_.found) {
     // Say why when a bound can tell (an unreachable region or object), as the other planners do.
     std::vector<RobotId> team;
@@ -80,7 +100,7 @@ void RobotAgent::plan() {
     return;
   }
   planOrder_ = std::max(planOrder_, plan_.order);
-  plan::lockPlan(plan_, problem_, store_, dfa_, qBefore_, q_, po);
+  plan::lockPlan(plan_, problem_, store_, dfa_, qBefore_, q_, planOptions());
   pos_ = 0;
   announced_.clear();
   run_.invalidate();

@@ -39,6 +39,11 @@ class RobotAgent final : public Endpoint {
 
   /// Plans (Def. 12, Prop. 3) and locks (Alg. 1) from the current view.
   void plan();
+  /// The search of the next plan() from the current view, with `distances` (any cache of the
+  /// same map: distances are exact, so the plan is the same): it touches nothing outside this
+  /// agent, so agents may prepare their plans on several threads at once. The next plan()
+  /// takes the result instead of searching, when called before the view changes.
+  void preparePlan(DistanceCache& distances);
   /// Ordering round `epoch` among `members`, phase 1: announce the remaining actions.
   void announce(std::uint32_t epoch, const std::vector<RobotId>& members);
   /// Phase 2: send the cost of each own request after every other request to the leaders.
@@ -109,6 +114,9 @@ class RobotAgent final : public Endpoint {
   bool breaksSpec(const std::vector<Event>& run);
   void abandonHelp();  // tells every requester its help is off, and drops it
   void fail(std::string why);
+  [[nodiscard]] bool needsPlanSearch() const;
+  [[nodiscard]] plan::PlanOptions planOptions() const;
+  [[nodiscard]] plan::RobotPlan searchPlan(DistanceCache& distances);
   [[nodiscard]] std::vector<ObjectId> currentLocks() const;
 
   const Problem& problem_;
@@ -129,6 +137,7 @@ class RobotAgent final : public Endpoint {
   std::size_t expanded_ = 0;
 
   plan::RobotPlan plan_;
+  std::optional<plan::RobotPlan> prepared_;  // preparePlan()'s result, for the next plan()
   std::size_t pos_ = 0;  // actions of plan_ done
   plan::RobotPlan::Order planOrder_ = plan::RobotPlan::Order::Searched;
   std::set<std::uint32_t> announced_;  // action indices reported done

@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 
+#include "core/base/thread_pool.hpp"
 #include "core/coord/agent.hpp"
 #include "core/coord/bus.hpp"
 
@@ -26,6 +27,7 @@ class Executor {
         p_(planned(live_, p)),
         opt_(opt),
         dist_(p_.workspace),
+        pool_(opt.threads),
         physical_(world),
         world_(TeamState::initial(p)),
         agents_(p.robots.size()),
@@ -40,6 +42,7 @@ class Executor {
                       : std::function<void(const Message&)>()) {
     // Regions closed during the run change distances: the agents then share this cache.
     if (!opt_.distances || live_) opt_.distances = &dist_;
+    resetWorkerDistances();
   }
 
   PlanResult run() {
@@ -75,6 +78,33 @@ class Executor {
       if (agents_[r] && agents_[r]->status() != RobotAgent::Status::Gone)
         m.push_back(RobotId::fromIndex(r));
     return m;
+  }
+
+  // One distance cache per pool worker but the calling thread (which uses the agents' shared
+  // one), made anew when the map changes.
+  void resetWorkerDistances() {
+    workerDist_.clear();
+    for (std::size_t w = 1; w < pool_.size(); ++w)
+      workerDist_.push_back(std::make_unique<DistanceCache>(p_.workspace));
+  }
+
+  // The agents of `who` plan again: their searches run on the pool, each on its worker's
+  // distance cache (distances are exact, so any cache gives the same plan), and the plans are
+  // taken, with what that publishes, in the order of `who`.
+  void planAgents(const std::vector<RobotAgent*>& who) {
+    if (pool_.size() > 1 && who.size() > 1)
+      pool_.forEach(who.size(), [&](std::size_t i, std::size_t worker) {
+        who[i]->preparePlan(worker == 0 ? *opt_.distances : *workerDist_[worker - 1]);
+      });
+    for (RobotAgent* a : who) a->plan();
+  }
+
+  // The agents that are there, in robot order; only the active ones when `activeOnly`.
+  std::vector<RobotAgent*> agentsToPlan(bool activeOnly) const {
+    std::vector<RobotAgent*> who;
+    for (const auto& a : agents_)
+      if (a && (!activeOnly || a->status() == RobotAgent::Status::Active)) who.push_back(a.get());
+    return who;
   }
 
   void addAgent(RobotId r) {
@@ -159,7 +189,10 @@ class Executor {
       live_->workspace.block(b);
       blocked_.push_back(b);
     }
-    if (!prog.blocked.empty()) dist_ = DistanceCache(live_->workspace);
+    if (!prog.blocked.empty()) {
+      dist_ = DistanceCache(live_->workspace);
+      resetWorkerDistances();
+    }
     std::vector<RobotId> leaving;
     for (Disturbance d : prog.noticed) {
       d.after = events_.size();
@@ -181,8 +214,7 @@ class Executor {
       a->aborted(p_.workspace.regionName(e.to) + " is closed (a stalled robot stands in it)", e.to);
     }
     if (prog.blocked.empty()) return;
-    for (const auto& a : agents_)
-      if (a && a->status() == RobotAgent::Status::Active) a->plan();
+    planAgents(agentsToPlan(true));
     bus_.flush();
   }
 
@@ -269,8 +301,7 @@ class Executor {
   std::string execute() {
     for (std::size_t r = 0; r < p_.robots.size(); ++r)
       if (p_.robots[r].initiallyPresent) addAgent(RobotId::fromIndex(r));
-    for (auto& a : agents_)
-      if (a) a->plan();
+    planAgents(agentsToPlan(false));
     bus_.flush();
     disturb();  // those due before the first event (a joining robot plans when it joins)
     reorder();
@@ -327,8 +358,7 @@ class Executor {
             if (a) a->dropCooperation();
           bus_.flush();
         }
-        for (auto& a : agents_)
-          if (a && a->status() == RobotAgent::Status::Active) a->plan();
+        planAgents(agentsToPlan(true));
         bus_.flush();
         reorder();
         continue;
@@ -377,6 +407,8 @@ class Executor {
   const Problem& p_;
   DecentralizedOptions opt_;
   DistanceCache dist_;     // shared by the agents unless the options bring their own
+  ThreadPool pool_;        // the agents' plan searches
+  std::vector<std::unique_ptr<DistanceCache>> workerDist_;  // per pool worker but the first
   ActionWorld* physical_;  // null: events take effect at once
   TeamState world_;
   std::vector<std::unique_ptr<RobotAgent>> agents_;

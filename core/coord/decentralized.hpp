@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -18,6 +19,9 @@ struct DecentralizedOptions : AgentConfig {
   std::size_t maxRounds = 0;
   /// Receives every message on the bus as one JSON object per line (see docs), when set.
   std::function<void(const std::string&)> trace;
+  /// Threads the agents' plan searches run on (each agent's search is its own; the plans are
+  /// then taken in robot order); 0: one per hardware thread. The run is the same for any count.
+  std::size_t threads = 0;
 };
 
 /// Defaults: the improved pipeline, horizon 4, seed 1, no trace.
