@@ -58,6 +58,8 @@ options:
                      (default 2; a plan without a cycle has none)
   --traffic-log FILE closed loop: write one line per standoff and how it was resolved
   --trace FILE       decentralized: write every message between agents to FILE (JSON lines)
+  --threads N        decentralized: threads the agents' plan searches run on (default: one
+                     per hardware thread; the run is the same for any N)
   --max-time S       stop after S simulated seconds (default: 30 s + 3 s per planned event;
                      in closed loop 30 s + 3 s per region and 30 s per robot)
   --record FILE      store the run (events and poses) in FILE
@@ -82,6 +84,7 @@ struct SimulateArgs {
   double tolerance = 0.001;  // metres
   bool strict = false, openLoop = false;
   std::size_t cycles = physics::kDefaultCycles;
+  std::size_t threads = 0;  // 0: one per hardware thread
   physics::SimulationDef def;
   BusArgs bus;
 };
@@ -112,6 +115,8 @@ OptionParser simulateParser(SimulateArgs& a) {
           numberOption("--tolerance", 0.0, "metres", [&a](double m) { a.tolerance = m; }),
           textOption("--traffic-log", a.trafficLog),
           textOption("--trace", a.tracePath),
+          integerOption("--threads", 1, 4096, "a whole number from 1 to 4096", QuoteValue::Yes,
+                        [&a](long long n) { a.threads = static_cast<std::size_t>(n); }),
   };
   for (Option& o : busOptions(a.bus, true)) options.push_back(std::move(o));
   return OptionParser(
@@ -231,6 +236,7 @@ ExitCode simulateScenario(const SimulateArgs& a) {
   if (!a.bus.url.empty() && (a.planner->name != "decentralized" || a.openLoop))
     return usageError("--bus needs the decentralized planner in closed loop", simulateHelp());
   if (!a.bus.url.empty()) dopt.team = busTeamFactory(a.bus, bus, a.scenario);
+  dopt.threads = a.threads;
   std::ofstream traceFile;
   if (!a.tracePath.empty() && !openTrace(a.tracePath, traceFile, dopt))
     return inputError("cannot write " + a.tracePath + systemReason());

@@ -46,6 +46,7 @@ add_executable(core_tests
   core/lasso_plan_test.cpp
   core/lasso_team_test.cpp
   core/lasso_generated_test.cpp
+  core/thread_pool_test.cpp
 )
 target_link_libraries(core_tests PRIVATE lockstep_test_support GTest::gtest_main lockstep_warnings)
 gtest_discover_tests(core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
@@ -95,6 +96,7 @@ add_executable(apps_tests
   apps/check_test.cpp
   apps/cli_messages_test.cpp
   apps/lasso_cli_test.cpp
+  apps/threads_test.cpp
 )
 target_link_libraries(apps_tests PRIVATE lockstep_test_support GTest::gtest_main lockstep_warnings)
 target_compile_definitions(apps_tests PRIVATE LOCKSTEP_CLI="$<TARGET_FILE:lockstep>")

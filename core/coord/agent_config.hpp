@@ -34,6 +34,10 @@ struct AgentConfig {
   /// keeps its own when null. The map is the same for every robot, and so are its distances:
   /// sharing them changes no plan, only how often the same breadth-first search runs.
   DistanceCache* distances = nullptr;
+  /// Threads the in-process team's plan searches run on (each agent's search is its own; the
+  /// plans are then taken in robot order); 0: one per hardware thread. The run is the same for
+  /// any count.
+  std::size_t threads = 0;
 };
 
 /// What became of an event an agent handed to the world.
