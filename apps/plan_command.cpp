@@ -80,49 +80,45 @@ OptionParser planParser(PlanArgs& a) {
   constexpr long long kMax = std::numeric_limits<long long>::max();
   const std::string positive = "a positive integer";
   std::vector<Option> options{
-          plannerOption(a.planner),
-          flagOption("--json", a.json),
-          flagOption("--no-heuristic",
-                     [&a] {
-                       a.options.search.useHeuristic = false;
-                       a.options.decentralized.search.useHeuristic = false;
-                     }),
-          flagOption("--strict-thesis", a.options.decentralized.strictThesis),
-          flagOption("--no-help", [&a] { a.options.decentralized.helping = false; }),
-          textOption("--trace", a.tracePath),
-          integerOption("--max-states", 1, kMax, positive, QuoteValue::Yes,
-                        [&a](long long n) {
-                          a.options.search.maxStates = static_cast<std::size_t>(n);
-                          a.options.decentralized.search.maxStates = a.options.search.maxStates;
-                        }),
-          numberOption("--time-limit", 0.001, "seconds (at least 0.001)",
-                       [&a](double s) { a.timeLimitSeconds = s; }),
-          integerOption("--memory-limit", 1, std::int64_t{1} << 40 >> 20, "whole MiB",
-                        QuoteValue::Yes,
-                        [&a](long long mb) {
-                          a.options.search.maxBytes = static_cast<std::size_t>(mb) << 20;
-                          a.options.decentralized.search.maxBytes = a.options.search.maxBytes;
-                        }),
-          integerOption(
-              "--horizon", 1, kMax, positive, QuoteValue::Yes,
-              [&a](long long n) { a.options.decentralized.horizon = static_cast<std::size_t>(n); }),
-          integerOption("--threads", 1, 4096, "a whole number from 1 to 4096", QuoteValue::Yes,
-                        [&a](long long n) {
-                          a.options.decentralized.threads = static_cast<std::size_t>(n);
-                        }),
-          integerOption(
-              "--seed", 0, kMax, positive, QuoteValue::Yes,
-              [&a](long long n) { a.options.decentralized.seed = static_cast<std::uint64_t>(n); }),
+      plannerOption(a.planner),
+      flagOption("--json", a.json),
+      flagOption("--no-heuristic",
+                 [&a] {
+                   a.options.search.useHeuristic = false;
+                   a.options.decentralized.search.useHeuristic = false;
+                 }),
+      flagOption("--strict-thesis", a.options.decentralized.strictThesis),
+      flagOption("--no-help", [&a] { a.options.decentralized.helping = false; }),
+      textOption("--trace", a.tracePath),
+      integerOption("--max-states", 1, kMax, positive, QuoteValue::Yes,
+                    [&a](long long n) {
+                      a.options.search.maxStates = static_cast<std::size_t>(n);
+                      a.options.decentralized.search.maxStates = a.options.search.maxStates;
+                    }),
+      numberOption("--time-limit", 0.001, "seconds (at least 0.001)",
+                   [&a](double s) { a.timeLimitSeconds = s; }),
+      integerOption("--memory-limit", 1, std::int64_t{1} << 40 >> 20, "whole MiB", QuoteValue::Yes,
+                    [&a](long long mb) {
+                      a.options.search.maxBytes = static_cast<std::size_t>(mb) << 20;
+                      a.options.decentralized.search.maxBytes = a.options.search.maxBytes;
+                    }),
+      integerOption(
+          "--horizon", 1, kMax, positive, QuoteValue::Yes,
+          [&a](long long n) { a.options.decentralized.horizon = static_cast<std::size_t>(n); }),
+      integerOption(
+          "--threads", 1, 4096, "a whole number from 1 to 4096", QuoteValue::Yes,
+          [&a](long long n) { a.options.decentralized.threads = static_cast<std::size_t>(n); }),
+      integerOption(
+          "--seed", 0, kMax, positive, QuoteValue::Yes,
+          [&a](long long n) { a.options.decentralized.seed = static_cast<std::uint64_t>(n); }),
   };
   for (Option& o : busOptions(a.bus, true)) options.push_back(std::move(o));
-  return OptionParser(
-      planHelp(), std::move(options),
-      [&a](const std::string& arg) -> std::string {
-        if (!a.scenario.empty())
-          return "more than one scenario given ('" + a.scenario + "' and '" + arg + "')";
-        a.scenario = arg;
-        return {};
-      });
+  return OptionParser(planHelp(), std::move(options), [&a](const std::string& arg) -> std::string {
+    if (!a.scenario.empty())
+      return "more than one scenario given ('" + a.scenario + "' and '" + arg + "')";
+    a.scenario = arg;
+    return {};
+  });
 }
 
 }  // namespace
@@ -136,7 +132,7 @@ core::Problem loadForPlanner(const std::string& file, const Planner& /*planner*/
 
 const std::string& planHelp() {
   static const std::string help = kPlanUsage + plannerLines() + kPlanOptions +
-                                 "\nbus options (docs/bus.md):\n" + kBusOptionsHelp;
+                                  "\nbus options (docs/bus.md):\n" + kBusOptionsHelp;
   return help;
 }
 
@@ -149,8 +145,7 @@ ExitCode runPlan(const std::vector<std::string>& args) {
     return usageError(why, planHelp());
   if (!a.bus.url.empty() && a.planner->name != "decentralized")
     return usageError("--bus needs the decentralized planner", planHelp());
-  if (!a.bus.url.empty())
-    a.options.decentralized.team = busTeamFactory(a.bus, bus, a.scenario);
+  if (!a.bus.url.empty()) a.options.decentralized.team = busTeamFactory(a.bus, bus, a.scenario);
   try {
     const core::Problem problem =
         loadForPlanner(a.scenario, *a.planner, a.options.decentralized.strictThesis);

@@ -101,31 +101,30 @@ namespace {
 
 OptionParser simulateParser(SimulateArgs& a) {
   std::vector<Option> options{
-          flagOption("--strict-thesis", a.strict),
-          flagOption("--open-loop", a.openLoop),
-          textOption("--out", a.out),
-          plannerOption(a.planner),
-          integerOption("--max-time", 1, std::numeric_limits<long long>::max(), "whole seconds",
-                        QuoteValue::Yes,
-                        [&a](long long n) { a.def.maxTimeSeconds = static_cast<double>(n); }),
-          integerOption("--cycles", 1, 1000, "a number of laps from 1 to 1000", QuoteValue::Yes,
-                        [&a](long long n) { a.cycles = static_cast<std::size_t>(n); }),
-          textOption("--record", a.record),
-          textOption("--compare", a.compare),
-          numberOption("--tolerance", 0.0, "metres", [&a](double m) { a.tolerance = m; }),
-          textOption("--traffic-log", a.trafficLog),
-          textOption("--trace", a.tracePath),
-          integerOption("--threads", 1, 4096, "a whole number from 1 to 4096", QuoteValue::Yes,
-                        [&a](long long n) { a.threads = static_cast<std::size_t>(n); }),
+      flagOption("--strict-thesis", a.strict),
+      flagOption("--open-loop", a.openLoop),
+      textOption("--out", a.out),
+      plannerOption(a.planner),
+      integerOption("--max-time", 1, std::numeric_limits<long long>::max(), "whole seconds",
+                    QuoteValue::Yes,
+                    [&a](long long n) { a.def.maxTimeSeconds = static_cast<double>(n); }),
+      integerOption("--cycles", 1, 1000, "a number of laps from 1 to 1000", QuoteValue::Yes,
+                    [&a](long long n) { a.cycles = static_cast<std::size_t>(n); }),
+      textOption("--record", a.record),
+      textOption("--compare", a.compare),
+      numberOption("--tolerance", 0.0, "metres", [&a](double m) { a.tolerance = m; }),
+      textOption("--traffic-log", a.trafficLog),
+      textOption("--trace", a.tracePath),
+      integerOption("--threads", 1, 4096, "a whole number from 1 to 4096", QuoteValue::Yes,
+                    [&a](long long n) { a.threads = static_cast<std::size_t>(n); }),
   };
   for (Option& o : busOptions(a.bus, true)) options.push_back(std::move(o));
-  return OptionParser(
-      simulateHelp(), std::move(options),
-      [&a](const std::string& arg) -> std::string {
-        if (!a.scenario.empty()) return "more than one scenario given";
-        a.scenario = arg;
-        return {};
-      });
+  return OptionParser(simulateHelp(), std::move(options),
+                      [&a](const std::string& arg) -> std::string {
+                        if (!a.scenario.empty()) return "more than one scenario given";
+                        a.scenario = arg;
+                        return {};
+                      });
 }
 
 // --compare: nothing when the run matches the recorded one (or there is nothing to compare),

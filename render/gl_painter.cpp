@@ -61,8 +61,11 @@ class GlBatch {
   /// A vertex sampling the texture at (u, v).
   [[nodiscard]] static Vertex vt(double x, double y, Rgba c, double alpha, double u, double w) {
     const auto a = static_cast<std::uint8_t>(std::lround(c.a * std::clamp(alpha, 0.0, 1.0)));
-    return {static_cast<float>(x), static_cast<float>(y), static_cast<float>(u),
-            static_cast<float>(w), {c.r, c.g, c.b, a}};
+    return {static_cast<float>(x),
+            static_cast<float>(y),
+            static_cast<float>(u),
+            static_cast<float>(w),
+            {c.r, c.g, c.b, a}};
   }
 
  private:
@@ -146,7 +149,8 @@ void polyline(GlBatch& b, const DrawOp& op) {
   const bool wide = op.width > 2.0;
   const double core = wide ? hw - 0.5 : 0.0;
   const std::vector<float>& p = op.points;
-  const double offs[4] = {-(core + (wide ? 1.0 : hw + 0.5)), -core, core, core + (wide ? 1.0 : hw + 0.5)};
+  const double offs[4] = {-(core + (wide ? 1.0 : hw + 0.5)), -core, core,
+                          core + (wide ? 1.0 : hw + 0.5)};
   const double alphas[4] = {0.0, peak, peak, 0.0};
   for (std::size_t i = 0; i + 3 < p.size(); i += 2) {
     const double ax = p[i], ay = p[i + 1], bx = p[i + 2], by = p[i + 3];

@@ -149,8 +149,7 @@ void legendBodies(const core::Problem& p, const Layout& L, const SceneState& s, 
     const int x = g.x(L, col), y = g.y(static_cast<int>(k) % rows);
     nameCell(p, g, r, x, y, out);
     const int room = g.colW - g.nameW - 2 * g.pad;
-    out.text(x + g.nameW + g.pad, y, g.face->px, shorten(*g.face, statusOf(p, s, r), room),
-             kInk);
+    out.text(x + g.nameW + g.pad, y, g.face->px, shorten(*g.face, statusOf(p, s, r), room), kInk);
   }
   if (shown < active.size()) {
     std::snprintf(line, sizeof line, "+%zu more at work", active.size() - shown);

@@ -53,12 +53,12 @@ inline RenderDef defaultRenderDef() {
 /// What renderRun did.
 struct RenderReport {
   bool ok = false;
-  std::string error;        ///< when !ok
-  std::string backend;      ///< "osmesa" or "egl"
+  std::string error;          ///< when !ok
+  std::string backend;        ///< "osmesa" or "egl"
   int width = 0, height = 0;  ///< frame size used (pixels)
-  std::size_t frames = 0;   ///< frames rendered
-  std::size_t figures = 0;  ///< figure PNGs written
-  double seconds = 0.0;     ///< wall time
+  std::size_t frames = 0;     ///< frames rendered
+  std::size_t figures = 0;    ///< figure PNGs written
+  double seconds = 0.0;       ///< wall time
 };
 
 /// Renders a run of `problem` as the thesis' figures: frames at `fps` along `motion` (physical

@@ -24,12 +24,12 @@ constexpr Rgba kCarried{220, 30, 30, 255};
 constexpr Rgba kHalo{255, 255, 255, 235};
 
 // Okabe and Ito's colour-blind-safe palette, blue and vermillion last (objects are blue/red).
-constexpr Rgba kPalette[] = {{230, 159, 0, 255}, {86, 180, 233, 255}, {0, 158, 115, 255},
+constexpr Rgba kPalette[] = {{230, 159, 0, 255},   {86, 180, 233, 255}, {0, 158, 115, 255},
                              {204, 121, 167, 255}, {240, 228, 66, 255}, {0, 114, 178, 255},
-                             {213, 94, 0, 255},   {0, 0, 0, 255}};
+                             {213, 94, 0, 255},    {0, 0, 0, 255}};
 // The same hues dark enough for text on a light floor.
-constexpr Rgba kPaletteInk[] = {{170, 105, 0, 255}, {20, 120, 180, 255}, {0, 120, 85, 255},
-                                {165, 70, 125, 255}, {135, 120, 0, 255}, {0, 90, 150, 255},
+constexpr Rgba kPaletteInk[] = {{170, 105, 0, 255},  {20, 120, 180, 255}, {0, 120, 85, 255},
+                                {165, 70, 125, 255}, {135, 120, 0, 255},  {0, 90, 150, 255},
                                 {180, 70, 0, 255},   {0, 0, 0, 255}};
 
 Rgba withAlpha(Rgba c, int a) {
@@ -173,7 +173,10 @@ void Scene::buildBackground() {
   if (def_.labels)
     regionLabels(
         ws, layout_, [this](const Eigen::Vector2d& w) { return px(w); }, bg, staticLabels_,
-        plainLabels_, [this](std::size_t i) { return goals_[i].empty() ? kFloor : Rgba{0, 0, 0, 0}; });
+        plainLabels_,
+        [this](std::size_t i) {
+          return goals_[i].empty() ? kFloor : Rgba{0, 0, 0, 0};
+        });
   if (def_.header) legendBackground(*problem_, layout_, bg);
 }
 
@@ -256,8 +259,8 @@ void Scene::drawRobots(const SceneState& s, DrawList& out, std::vector<PixelRect
   const Font* font = Font::system();
   // Names as large as the legend's text where cells leave room, smaller on dense maps.
   const double wanted = cell >= 20 ? layout_.fontPx * 0.85 : 0.0;
-  const int labelPx =
-      std::clamp(static_cast<int>(std::max({rb * 0.6, cell * 0.15, wanted})), 9, layout_.fontPx + 2);
+  const int labelPx = std::clamp(static_cast<int>(std::max({rb * 0.6, cell * 0.15, wanted})), 9,
+                                 layout_.fontPx + 2);
   const bool names = def_.labels && font && cell >= 6;
   std::vector<Eigen::Vector2d> at(s.robotAt.size());
   // Every body is an obstacle for every label.
@@ -320,7 +323,8 @@ void Scene::drawObjects(const SceneState& s, DrawList& out, std::vector<PixelRec
       at[objs[0]] = px(s.objectAt[objs[0]]);
       continue;
     }
-    const Eigen::Vector2d c = px({(key.first + 0.5) * ws.cellSize(), (key.second + 0.5) * ws.cellSize()});
+    const Eigen::Vector2d c =
+        px({(key.first + 0.5) * ws.cellSize(), (key.second + 0.5) * ws.cellSize()});
     const double k = static_cast<double>(objs.size());
     const double d = std::min(2 * objR + 2, cell * 0.9 / k);
     for (std::size_t i = 0; i < objs.size(); ++i)
@@ -332,17 +336,16 @@ void Scene::drawObjects(const SceneState& s, DrawList& out, std::vector<PixelRec
   }
   const Font* font = Font::system();
   if (!def_.labels || !font || cell < 24) return;
-  const int labelPx = std::clamp(
-      static_cast<int>(std::max(objR * 0.8, cell * 0.13)), 9, layout_.fontPx);
+  const int labelPx =
+      std::clamp(static_cast<int>(std::max(objR * 0.8, cell * 0.13)), 9, layout_.fontPx);
   const FontFace& f = font->face(labelPx);
   for (std::size_t o = 0; o < s.objectAt.size(); ++o) {
     const std::string& n = problem_->objects[o].name;
-    const auto spot =
-        placeLabel(at[o], objR + 1, f.width(n), f.lineHeight, layout_.map,
+    const auto spot = placeLabel(at[o], objR + 1, f.width(n), f.lineHeight, layout_.map,
                                  {&staticLabels_, &plainLabels_.rects}, taken);
     if (spot)
-      out.text(spot->x0, spot->y0, labelPx, n, s.holder[o] >= 0 ? Rgba{170, 20, 20, 255} : Rgba{20, 50, 170, 255},
-               kHalo);
+      out.text(spot->x0, spot->y0, labelPx, n,
+               s.holder[o] >= 0 ? Rgba{170, 20, 20, 255} : Rgba{20, 50, 170, 255}, kHalo);
   }
 }
 

@@ -85,12 +85,12 @@ class Scene {
   int width_, height_;
   SceneDef def_;
   Layout layout_;
-  std::vector<std::vector<std::size_t>> goals_;  // per region: robots whose spec names it
+  std::vector<std::vector<std::size_t>> goals_;    // per region: robots whose spec names it
   std::vector<std::vector<std::size_t>> keepOut_;  // per region: robots kept out (hatched)
   DrawList background_;
   std::vector<PixelRect> staticLabels_;  // named regions' labels, which bodies' labels avoid
   PlainLabels plainLabels_;              // default region names, which robots' names may hide
-  mutable GlPainter painter_;  // font textures of the current context
+  mutable GlPainter painter_;            // font textures of the current context
   bool haveBackground_ = false;
   std::vector<PixelRect> covered_;  // by the map's bodies of the last frame drawn with drawFrame
   DrawList legend_;                 // the legend's bodies of that frame

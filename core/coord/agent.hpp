@@ -139,7 +139,7 @@ class RobotAgent final : public Endpoint, public AgentLink {
 
   plan::RobotPlan plan_;
   std::optional<plan::RobotPlan> prepared_;  // preparePlan()'s result, for the next plan()
-  std::size_t pos_ = 0;  // actions of plan_ done
+  std::size_t pos_ = 0;                      // actions of plan_ done
   plan::RobotPlan::Order planOrder_ = plan::RobotPlan::Order::Searched;
   std::set<std::uint32_t> announced_;  // action indices reported done
   std::vector<ObjectId> lastLocks_;

@@ -245,9 +245,12 @@ std::string toWireJson(const Problem& p, const Message& m) {
 
 std::string eventJson(const Problem& p, const Event& e) {
   const JsonNames n{p};
-  const char* a = e.kind == ActionKind::Move ? "move" : e.kind == ActionKind::Pick ? "pick" : "drop";
-  return "{\"robot\":" + n.robot(e.robot) + ",\"action\":\"" + a + "\",\"from\":" +
-         n.region(e.from) + ",\"to\":" + n.region(e.to) + ",\"object\":" + n.object(e.object) + "}";
+  const char* a = e.kind == ActionKind::Move   ? "move"
+                  : e.kind == ActionKind::Pick ? "pick"
+                                               : "drop";
+  return "{\"robot\":" + n.robot(e.robot) + ",\"action\":\"" + a +
+         "\",\"from\":" + n.region(e.from) + ",\"to\":" + n.region(e.to) +
+         ",\"object\":" + n.object(e.object) + "}";
 }
 
 }  // namespace lockstep::core::coord

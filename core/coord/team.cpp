@@ -96,7 +96,7 @@ class LocalTeam final : public Team {
   const AgentConfig& config_;
   std::vector<std::unique_ptr<RobotAgent>> agents_;
   InProcessBus bus_;
-  ThreadPool pool_;  // the agents' plan searches
+  ThreadPool pool_;                                         // the agents' plan searches
   std::vector<std::unique_ptr<DistanceCache>> workerDist_;  // per pool worker but the first
 };
 

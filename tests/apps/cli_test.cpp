@@ -3,8 +3,8 @@
 
 #include <algorithm>
 #include <array>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -100,8 +100,7 @@ TEST(Cli, CentralizedPlansAPatrolAsALassoWithCycleAndCycleCost) {
   const CliRun json = run("plan " + lib("patrol.yaml") + " --planner centralized --json");
   EXPECT_EQ(json.status, 0) << json.out;
   EXPECT_NE(json.out.find("\"cost\": 4,\n  \"cycle_cost\": 8,"), std::string::npos) << json.out;
-  EXPECT_NE(json.out.find("{\"name\": \"r1\", \"cost\": 0, \"cycle_cost\": 8,"),
-            std::string::npos)
+  EXPECT_NE(json.out.find("{\"name\": \"r1\", \"cost\": 0, \"cycle_cost\": 8,"), std::string::npos)
       << json.out;
   EXPECT_NE(json.out.find("\"cycle\": [\n    {\"robot\": \"r1\", \"action\": \"move\""),
             std::string::npos)
@@ -248,8 +247,7 @@ TEST(Cli, PlanSaysWhenDeliveriesWereOrderedByAHeuristic) {
   const CliRun j = run("plan " + f.string() + " --json");
   EXPECT_NE(j.out.find("{\"name\": \"r0\", \"cost\": "), std::string::npos);
   EXPECT_NE(j.out.find("\"satisfied\": true, \"start\": \"park0\""), std::string::npos);
-  EXPECT_NE(j.out.find(", \"plan_order\": \"heuristic\"}"),
-            std::string::npos)
+  EXPECT_NE(j.out.find(", \"plan_order\": \"heuristic\"}"), std::string::npos)
       << j.out.substr(0, 2000);
 }
 
@@ -325,7 +323,8 @@ TEST(Cli, RenderVideoAloneNeedsNoOutputFolderAndWritesNoFrames) {
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_GT(std::filesystem::file_size(video), 0u);
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), 1) << "only the video";
-  EXPECT_EQ(run("render " + lib("example-1.yaml") + " --figures").status, 2) << "figures need --out";
+  EXPECT_EQ(run("render " + lib("example-1.yaml") + " --figures").status, 2)
+      << "figures need --out";
   EXPECT_EQ(run("render " + lib("example-1.yaml") + " --out x --frames --no-frames").status, 2);
   EXPECT_EQ(run("render " + lib("example-1.yaml") + " --out x --format gif").status, 2);
 }

@@ -98,8 +98,8 @@ TEST(LassoCli, TheDefaultPlannerCarriesOutFullLtlAndStrictThesisRefusesIt) {
   const CliRun r = run("simulate " + lib("patrol.yaml") + " --out " + d.string());
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(readText(d / "events.json").find("\"cycles\": 2"), std::string::npos);
-  const CliRun strict =
-      run("simulate " + lib("patrol.yaml") + " --strict-thesis --out " + scratch("strict").string());
+  const CliRun strict = run("simulate " + lib("patrol.yaml") + " --strict-thesis --out " +
+                            scratch("strict").string());
   EXPECT_EQ(strict.status, 2);
   EXPECT_NE(strict.out.find("specifications must be co-safe"), std::string::npos) << strict.out;
 }
