@@ -1,8 +1,8 @@
-// Fuzzes the scenario and map loaders and the expect: block reader: any text must load or raise maps::LoadError with a
-// positive line and column, never crash or throw anything else.
+// Fuzzes the scenario and map loaders and the expect: block reader: any text must load or raise
+// maps::LoadError with a positive line and column, never crash or throw anything else.
+#include <array>
 #include <cstddef>
 #include <cstdint>
-#include <array>
 #include <cstdlib>
 #include <string>
 #include <string_view>

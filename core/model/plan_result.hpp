@@ -23,7 +23,7 @@ struct PlanResult {
   /// slipped off) and robots that left because their specs could no longer hold (Leave). A
   /// replay of `events` needs them: see withNoticed().
   std::vector<Disturbance> noticed;
-  std::vector<RegionId> blocked;   ///< regions closed by stalled robots, in the order closed
+  std::vector<RegionId> blocked;  ///< regions closed by stalled robots, in the order closed
   /// Per robot (may be empty): why its spec cannot hold, for a robot left out of the team.
   std::vector<std::string> robotReason;
   /// Per robot (decentralized only; may be empty): how its plans were made when not all by
@@ -39,7 +39,7 @@ struct PlanResult {
   std::vector<Event> cycle;
   double cycleCost = 0.0;              ///< team cost of one lap of `cycle`
   std::vector<double> robotCycleCost;  ///< per robot, one lap
-  std::size_t statesExpanded = 0;  ///< search effort, summed over all searches
+  std::size_t statesExpanded = 0;      ///< search effort, summed over all searches
   std::size_t statesStored = 0;
   double seconds = 0.0;  ///< planning wall time
   /// A certified lower bound on the team optimum (search::teamLowerBound), when one was

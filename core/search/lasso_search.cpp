@@ -110,7 +110,8 @@ class LassoSearch {
     std::reverse(res.prefix.begin(), res.prefix.end());
     if (!best_.last.stutter) res.cycle.push_back(best_.last.event);
     for (std::int64_t n = best_.lap; n != kNone; n = laps_[n].parent)
-      if (laps_[n].parent != kNone && !laps_[n].via.stutter) res.cycle.push_back(laps_[n].via.event);
+      if (laps_[n].parent != kNone && !laps_[n].via.stutter)
+        res.cycle.push_back(laps_[n].via.event);
     std::reverse(res.cycle.begin(), res.cycle.end());
     return res;
   }
@@ -126,7 +127,8 @@ class LassoSearch {
   bool limit(LassoResult& res, std::size_t expanded) {
     const std::size_t cap = std::min(options_.maxStates, kMaxLassoStates);
     const bool states = prefix_.size() + laps_.size() > cap;
-    const bool late = (expanded & 1023u) == 0 && std::chrono::steady_clock::now() > options_.deadline;
+    const bool late =
+        (expanded & 1023u) == 0 && std::chrono::steady_clock::now() > options_.deadline;
     if (!states && !late) return false;
     res.status = SearchStatus::LimitReached;
     res.stats.expanded += expanded;
@@ -262,8 +264,10 @@ bool LassoSearch::prefixPhase(LassoResult& res) {
         reach(m.to, std::move(to), cost + m.cost, id, m);
         more = false;
         for (std::size_t k = 0; k < digit.size() && !more; ++k) {
-          if (++digit[k] < next[k].size()) more = true;
-          else digit[k] = 0;
+          if (++digit[k] < next[k].size())
+            more = true;
+          else
+            digit[k] = 0;
         }
       }
     }
@@ -383,7 +387,8 @@ bool LassoSearch::lapPhase(LassoResult& res) {
     if (t >= entries_.size() || entries_[t].empty()) continue;
     std::vector<Key> identity(tracked_.size());
     for (std::size_t k = 0; k < tracked_.size(); ++k)
-      for (std::uint64_t s = 0; s < automata_[k].size(); ++s) identity[k].push_back(triple(s, s, 0));
+      for (std::uint64_t s = 0; s < automata_[k].size(); ++s)
+        identity[k].push_back(triple(s, s, 0));
     reach(t, t, std::move(identity), 0.0, kNone, Move{});
   }
   std::size_t expanded = 0;

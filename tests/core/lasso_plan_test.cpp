@@ -102,10 +102,10 @@ TEST(LassoPlan, RecurrencesInAnyOrderNeedOneLapNotSeveral) {
   int orders = 0, maxCounterLaps = 0;
   do {
     std::string spec;
-    for (int c : order) spec += (spec.empty() ? "" : " & ") + std::string("G F at(p") +
-                                std::to_string(c) + ")";
-    const Problem p = load("map: {grid: \"..\\n..\"}\nrobots: [{name: r1, start: p1, spec: '" +
-                           spec + "'}]\n");
+    for (int c : order)
+      spec += (spec.empty() ? "" : " & ") + std::string("G F at(p") + std::to_string(c) + ")";
+    const Problem p =
+        load("map: {grid: \"..\\n..\"}\nrobots: [{name: r1, start: p1, spec: '" + spec + "'}]\n");
     const PlanResult r = planChecked(p);
     ASSERT_TRUE(r.satisfied) << spec << ": " << r.reason;
     EXPECT_EQ(r.cycleCost, 4.0) << spec;
@@ -174,8 +174,9 @@ TEST(LassoPlan, UnsatisfiableSpecNamesTheRobot) {
       "  - {name: r2, start: p3, spec: 'G F at(p2)'}\n");
   const PlanResult r = baseline::planCentralized(p);
   EXPECT_FALSE(r.satisfied);
-  EXPECT_EQ(r.reason,
-            "the spec of r1 cannot be satisfied by any lasso of the team (\"G at(p1) & F at(p2)\")");
+  EXPECT_EQ(
+      r.reason,
+      "the spec of r1 cannot be satisfied by any lasso of the team (\"G at(p1) & F at(p2)\")");
 }
 
 TEST(LassoPlan, JointlyUnsatisfiableSpecsSayTheyCannotAllHold) {
@@ -211,8 +212,8 @@ TEST(LassoPlan, LeastLassoMatchesBruteForceOverAllShortLassosOnRandomSpecs) {
   int compared = 0, found = 0;
   for (int round = 0; round < 200; ++round) {
     const std::string spec = randomSpec(rng, 3);
-    const Problem p = load("map: {grid: '....'}\nrobots: [{name: r1, start: p2, spec: '" + spec +
-                           "'}]\n");
+    const Problem p =
+        load("map: {grid: '....'}\nrobots: [{name: r1, start: p2, spec: '" + spec + "'}]\n");
     if (p.formulas.coSafe(p.robots[0].spec)) continue;  // the lasso planner's case only
     const ltl::SyntaxTree tree = ltl::parseLtl(spec);
     std::pair<int, int> brute{99, 99};
@@ -233,10 +234,10 @@ TEST(LassoPlan, LeastLassoMatchesBruteForceOverAllShortLassosOnRandomSpecs) {
     cycles = [&](std::size_t k, int len) {
       if (walk.back() == walk[k]) {  // len 0: the empty cycle, s_k forever
         const std::size_t cycle = len == 0 ? 1 : static_cast<std::size_t>(len);
-        const bool ok = testing::holdsOnLasso(tree, k, cycle, [&](const ltl::SyntaxNode& a,
-                                                                  std::size_t i) {
-          return a.name1 == "p" + std::to_string(walk[i] + 1);
-        });
+        const bool ok =
+            testing::holdsOnLasso(tree, k, cycle, [&](const ltl::SyntaxNode& a, std::size_t i) {
+              return a.name1 == "p" + std::to_string(walk[i] + 1);
+            });
         if (ok) brute = std::min(brute, std::make_pair(len, static_cast<int>(k)));
       }
       if (len == 4) return;
@@ -264,7 +265,8 @@ TEST(LassoPlan, LeastLassoMatchesBruteForceOverAllShortLassosOnRandomSpecs) {
   }
   EXPECT_GE(compared, 60);
   EXPECT_GE(found, 25);
-  std::printf("%d random full-LTL specs compared with brute force, %d with a lasso\n", compared, found);
+  std::printf("%d random full-LTL specs compared with brute force, %d with a lasso\n", compared,
+              found);
 }
 
 }  // namespace

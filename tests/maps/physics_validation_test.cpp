@@ -197,9 +197,9 @@ TEST(PhysicsValidation, EveryLibraryScenarioAndTestVectorStillLoads) {
 }
 
 TEST(PhysicsValidation, MassesFrictionAndTheTimeStepAreScenarioKeysWithRanges) {
-  const core::PhysicsParams ph = physicsOf(scenario(
-      "  robot_mass: 25\n  object_mass: 0.5\n  robot_friction: 0.1\n  object_friction: 0\n"
-      "  time_step: 0.01\n"));
+  const core::PhysicsParams ph = physicsOf(
+      scenario("  robot_mass: 25\n  object_mass: 0.5\n  robot_friction: 0.1\n  object_friction: 0\n"
+               "  time_step: 0.01\n"));
   EXPECT_EQ(ph.robotMassKg, 25.0);
   EXPECT_EQ(ph.objectMassKg, 0.5);
   EXPECT_EQ(ph.robotFriction, 0.1);
