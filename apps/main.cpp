@@ -15,7 +15,8 @@ namespace {
 using namespace lockstep::apps;
 
 constexpr const char* kMainHelp =
-    R"(lockstep — multi-robot pick-up and delivery under co-safe LTL specifications
+    R"(lockstep — multi-robot pick-up and delivery under LTL specifications (co-safe, or full LTL
+as lasso plans)
 
 usage: lockstep <command> [options]
 
