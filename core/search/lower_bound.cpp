@@ -75,6 +75,7 @@ struct BoundContext {
   bool robotActive = false;
 
   double d(RegionId a, RegionId b) {
+    if (a == b) return 0.0;  // without asking the cache, which would make a table for it
     const std::uint32_t v = dist.distance(a, b);
     return v == Workspace::kUnreachable ? kInf : static_cast<double>(v);
   }
@@ -342,6 +343,10 @@ JointHeuristic::JointHeuristic(const Problem& problem, ltl::FormulaStore& store,
       objectTouched_(problem.objects.size(), 0),
       objectsOf_(tracked_.size()) {
   assert(dfas_.size() == tracked_.size() && "one automaton per tracked robot");
+  if (active_.size() == 1) {
+    const auto it = std::find(tracked_.begin(), tracked_.end(), active_[0]);
+    if (it != tracked_.end()) alone_ = static_cast<std::size_t>(it - tracked_.begin());
+  }
 }
 
 double JointHeuristic::Parts::largest() const {
@@ -356,7 +361,15 @@ JointHeuristic::Parts JointHeuristic::parts(const TeamState& s,
     const ltl::Dfa& d = *dfas_[t];
     if (d.accepting(q[t])) continue;
     const ltl::FormulaId f = d.formula(q[t]);
-    const Bound b = lowerBound(p_, store_, f, tracked_[t], s, active_, dist_);
+    Bound b = lowerBound(p_, store_, f, tracked_[t], s, active_, dist_);
+    if (t == alone_) {
+      if (sequenceOf_.size() <= q[t]) sequenceOf_.resize(q[t] + 1);
+      auto& sequence = sequenceOf_[q[t]];
+      if (!sequence) sequence.emplace(store_, f);
+      const double alone = (*sequence)(p_, tracked_[t], s, dist_);
+      b.own = std::max(b.own, alone);
+      b.team = std::max(b.team, alone);
+    }
     ownSum += b.own;
     teamMax = std::max(teamMax, b.team);
     if (std::isinf(teamMax) || std::isinf(ownSum)) {

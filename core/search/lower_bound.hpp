@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -7,6 +8,7 @@
 #include "core/ltl/dfa.hpp"
 #include "core/model/problem.hpp"
 #include "core/model/run.hpp"
+#include "core/search/sequence_bound.hpp"
 
 namespace lockstep::core::search {
 
@@ -33,8 +35,10 @@ double objectLowerBound(const Problem& problem, const ltl::FormulaStore& store, 
 
 /// The A* heuristic of a joint search: the largest of three admissible bounds on the cost
 /// left, robots' own costs summed over robots (lowerBound's `own`), object-attributable costs
-/// summed over objects (objectLowerBound) and the largest team bound of a single spec. Every
-/// reference given to the constructor must outlive the object.
+/// summed over objects (objectLowerBound) and the largest team bound of a single spec. When a
+/// single robot acts and its spec is tracked, its own and team bounds are raised to the
+/// SequenceBound of its spec (its goals in their cheapest order). Every reference given to the
+/// constructor must outlive the object.
 class JointHeuristic {
  public:
   /// `dfas[t]` is the automaton (over `store`) of tracked robot `tracked[t]`; the automata may
@@ -77,6 +81,10 @@ class JointHeuristic {
   std::vector<std::size_t> touched_;
   // Per tracked robot and automaton state: (computed, the objects its formula mentions).
   std::vector<std::vector<std::pair<bool, std::vector<ObjectId>>>> objectsOf_;
+  // The tracked robot that is the only one acting (an index of tracked_), or none: its
+  // automaton states' sequence bounds, made on first use.
+  std::size_t alone_ = static_cast<std::size_t>(-1);
+  std::vector<std::optional<SequenceBound>> sequenceOf_;
 };
 
 }  // namespace lockstep::core::search
