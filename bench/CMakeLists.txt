@@ -4,6 +4,7 @@ add_executable(lockstep_bench
   render_bench.cpp
   batch_bench.cpp
   bound_bench.cpp
+  sequence_bench.cpp
   automata_bench.cpp
 )
 target_compile_definitions(lockstep_bench PRIVATE LOCKSTEP_DATA_DIR="${LOCKSTEP_DATA_DIR}"
