@@ -57,9 +57,9 @@ Goals conjoin(const Goals& x, const Goals& y) {
   Goals out = x;
   std::vector<std::uint32_t> index(y.size());
   for (std::size_t j = 0; j < y.size(); ++j) {
-    auto same = y[j].after == 0 ? std::find(out.begin(), out.begin() + static_cast<long>(x.size()),
-                                            y[j])
-                                : out.begin() + static_cast<long>(x.size());
+    auto same = y[j].after == 0
+                    ? std::find(out.begin(), out.begin() + static_cast<long>(x.size()), y[j])
+                    : out.begin() + static_cast<long>(x.size());
     if (same != out.begin() + static_cast<long>(x.size())) {
       index[j] = static_cast<std::uint32_t>(same - out.begin());
     } else {
@@ -145,8 +145,8 @@ double SequenceBound::operator()(const Problem& p, RobotId robot, const TeamStat
   return best;
 }
 
-double SequenceBound::price(const Goals& goals, const Problem& p, RobotId robot,
-                            const TeamState& s, DistanceCache& dist) {
+double SequenceBound::price(const Goals& goals, const Problem& p, RobotId robot, const TeamState& s,
+                            DistanceCache& dist) {
   const RegionId here = s.robotAt[robot.index()];
   const ObjectId held = s.carrying[robot.index()];
   const std::size_t n = goals.size();
@@ -197,8 +197,8 @@ double SequenceBound::price(const Goals& goals, const Problem& p, RobotId robot,
     // The first unmet goal of its object prices the object's picks and drops.
     bool first = true;
     for (std::size_t j = 0; j < i && first; ++j)
-      first = met_[j] || goals[j].atom.kind == ltl::AtomKind::At ||
-              goals[j].atom.object != a.object;
+      first =
+          met_[j] || goals[j].atom.kind == ltl::AtomKind::At || goals[j].atom.object != a.object;
     if (!first) continue;
     std::size_t regions = 0;  // distinct regions o must reach
     bool carry = false;
@@ -268,8 +268,8 @@ double SequenceBound::price(const Goals& goals, const Problem& p, RobotId robot,
 // drop stops since, costs a drop of that object in between that none of its drop stops
 // makes, and a pick again if it must still reach one of them: each object pays this at most
 // once, since it is held in this sense only from its one pick stop (or the start) on.
-double SequenceBound::shortestTour(RegionId from, std::uint8_t holding, bool hands,
-                                   const Costs& w, DistanceCache& dist) {
+double SequenceBound::shortestTour(RegionId from, std::uint8_t holding, bool hands, const Costs& w,
+                                   DistanceCache& dist) {
   const std::size_t n = stops_.size();
   if (n == 0) return 0.0;
   // The cache makes a table for the second region when neither has one: that is the more
@@ -286,8 +286,8 @@ double SequenceBound::shortestTour(RegionId from, std::uint8_t holding, bool han
     legs_[j * n + j] = 0.0;
     for (std::size_t i = 0; i < j; ++i) {
       const bool iLasts = !stops_[i].pick && stops_[j].pick;
-      legs_[i * n + j] = legs_[j * n + i] = iLasts ? d(stops_[j].region, stops_[i].region)
-                                                   : d(stops_[i].region, stops_[j].region);
+      legs_[i * n + j] = legs_[j * n + i] =
+          iLasts ? d(stops_[j].region, stops_[i].region) : d(stops_[i].region, stops_[j].region);
     }
   }
   const std::size_t slots = hands ? hasDrop_.size() : 1;

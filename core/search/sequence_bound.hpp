@@ -51,7 +51,7 @@ class SequenceBound {
   // Scratch of price() and shortestTour(), kept between calls.
   std::vector<Stop> stops_;
   std::vector<std::uint8_t> met_, hasDrop_;  // per goal; per slot
-  std::vector<int> stopOf_;  // per goal: its stop, or -1
+  std::vector<int> stopOf_;                  // per goal: its stop, or -1
   std::vector<double> legs_, tour_;
 };
 

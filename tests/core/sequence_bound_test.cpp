@@ -65,7 +65,8 @@ void checkAlongOptimalRun(core::Problem p, const core::search::SearchTask& task,
     const double bound = h(s, q);
     EXPECT_LE(bound, left + 1e-9) << "state " << k << " of the run";
     if (bound >= left - 1e-9) ++out.tight;
-    if (t.active.size() == 1 && t.tracked.size() == 1 && !dfas[t.tracked[0].index()].accepting(q[0])) {
+    if (t.active.size() == 1 && t.tracked.size() == 1 &&
+        !dfas[t.tracked[0].index()].accepting(q[0])) {
       core::search::SequenceBound sequence(p.formulas, dfas[t.tracked[0].index()].formula(q[0]));
       EXPECT_LE(sequence(p, t.tracked[0], s, dist), left + 1e-9) << "state " << k;
     }
@@ -97,7 +98,8 @@ core::TeamState randomStart(const core::Problem& p, testing::Choices& c, std::si
       e.to = nb[c.below(nb.size())];
     } else {
       for (std::size_t o = 0; o < p.objects.size(); ++o)
-        if (s.objectAt[o] == here) e = {r, core::ActionKind::Pick, here, here, ObjectId::fromIndex(o)};
+        if (s.objectAt[o] == here)
+          e = {r, core::ActionKind::Pick, here, here, ObjectId::fromIndex(o)};
       if (e.kind == core::ActionKind::Move) continue;
     }
     (void)core::applyEvent(p, s, e);
@@ -207,8 +209,9 @@ core::Problem onWarehouse(std::string spec, std::uint64_t seed) {
     for (std::size_t at = spec.find(key); at != std::string::npos; at = spec.find(key))
       spec.replace(at, key.size(), place(3 + k));
   }
-  std::string yaml = "map: " + map.string() + "\nrobots:\n  - {name: r1, start: " +
-                     ws.regionName(team.robots[0].start) + ", spec: \"" + spec + "\"}\nobjects:\n";
+  std::string yaml = "map: " + map.string() +
+                     "\nrobots:\n  - {name: r1, start: " + ws.regionName(team.robots[0].start) +
+                     ", spec: \"" + spec + "\"}\nobjects:\n";
   for (std::size_t o = 0; o < 3; ++o)
     yaml += "  - {name: o" + std::to_string(o + 1) + ", start: " + place(o) + "}\n";
   return testing::scenarioFromText(yaml);
