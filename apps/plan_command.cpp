@@ -35,6 +35,8 @@ constexpr const char* kPlanOptions =
   --strict-thesis    decentralized: behave exactly as the thesis (a robot whose spec holds
                      stops, also helping; initial states are not locked)
   --no-help          decentralized: no cooperation (Alg. 5 off)
+  --no-improve       decentralized: skip the improvement pass that re-solves small groups of
+                     robots exactly once the plan is complete (kept only when cheaper)
   --trace FILE       decentralized: write every message between agents to FILE (JSON lines)
   --threads N        decentralized: threads the agents' plan searches run on (default: one
                      per hardware thread; the plan is the same for any N)
@@ -89,6 +91,7 @@ OptionParser planParser(PlanArgs& a) {
                  }),
       flagOption("--strict-thesis", a.options.decentralized.strictThesis),
       flagOption("--no-help", [&a] { a.options.decentralized.helping = false; }),
+      flagOption("--no-improve", [&a] { a.options.decentralized.improve.enabled = false; }),
       textOption("--trace", a.tracePath),
       integerOption("--max-states", 1, kMax, positive, QuoteValue::Yes,
                     [&a](long long n) {

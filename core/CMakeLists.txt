@@ -37,6 +37,7 @@ add_library(lockstep_core
   coord/agent.cpp
   coord/team.cpp
   coord/decentralized.cpp
+  coord/plan_improvement.cpp
   coord/lasso_team.cpp
 )
 add_library(lockstep::core ALIAS lockstep_core)

@@ -401,7 +401,15 @@ PlanResult planDecentralized(const Problem& problem, const DecentralizedOptions&
       std::all_of(problem.robots.begin(), problem.robots.end(),
                   [&](const RobotDef& r) { return problem.formulas.coSafe(r.spec); });
   if (!coSafe) return planLassoTeam(problem, options);
-  return Executor(problem, options, nullptr).run();
+  const auto t0 = std::chrono::steady_clock::now();
+  PlanResult plan = Executor(problem, options, nullptr).run();
+  if (options.improve.enabled && !options.strictThesis && plan.satisfied) {
+    ImproveOptions improve = options.improve;
+    improve.deadline = std::min(improve.deadline, options.search.deadline);
+    improvePlan(problem, plan, improve, options.distances);
+    plan.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  return plan;
 }
 
 PlanResult runDecentralized(const Problem& problem, ActionWorld& world,

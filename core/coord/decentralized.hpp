@@ -7,6 +7,7 @@
 
 #include "core/coord/action_world.hpp"
 #include "core/coord/agent.hpp"
+#include "core/coord/plan_improvement.hpp"
 #include "core/coord/team.hpp"
 #include "core/model/plan_result.hpp"
 #include "core/model/problem.hpp"
@@ -24,9 +25,11 @@ struct DecentralizedOptions : AgentConfig {
   /// else the team this makes (e.g. agents in other processes behind a message broker, see
   /// net/). Either way the executor here is the one authority that commits events.
   TeamFactory team;
+  /// The improvement pass after the plan is complete (planDecentralized only; see improvePlan).
+  ImproveOptions improve;
 };
 
-/// Defaults: the improved pipeline, horizon 4, seed 1, no trace.
+/// Defaults: the improved pipeline, horizon 4, seed 1, no trace, the improvement pass on.
 inline DecentralizedOptions defaultDecentralizedOptions() {
   return {};
 }
@@ -35,7 +38,9 @@ inline DecentralizedOptions defaultDecentralizedOptions() {
 /// execution by agents that talk only through a deterministic in-process message bus, with
 /// cooperation. Handles the problem's disturbances (robots leaving and joining, displaced
 /// objects). Deterministic: the same problem and options give the same run. A team with specs
-/// that are not all co-safe gets a lasso plan (planLassoTeam).
+/// that are not all co-safe gets a lasso plan (planLassoTeam). A finished co-safe plan then
+/// goes through the improvement pass (improvePlan) unless `options.improve.enabled` is false
+/// or `options.strictThesis` is set (the pass is beyond the thesis).
 PlanResult planDecentralized(const Problem& problem,
                              const DecentralizedOptions& options = defaultDecentralizedOptions());
 

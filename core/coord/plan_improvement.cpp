@@ -1,0 +1,220 @@
+#include "core/coord/plan_improvement.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "core/model/run_replay.hpp"
+#include "core/search/joint_search.hpp"
+#include "core/search/lower_bound.hpp"
+
+namespace lockstep::core::coord {
+namespace {
+
+constexpr double kEps = 1e-9;
+
+using Group = std::vector<RobotId>;
+
+// Per robot, sorted: the objects its spec mentions and the objects it picks or drops.
+std::vector<std::vector<ObjectId>> objectsOfRobots(const Problem& p,
+                                                   const std::vector<Event>& events) {
+  std::vector<std::vector<ObjectId>> of(p.robots.size());
+  for (std::size_t i = 0; i < p.robots.size(); ++i)
+    for (ltl::AtomId a : p.formulas.atomsOf(p.robots[i].spec))
+      if (ObjectId o = p.formulas.atomInfo(a).object; o.valid()) of[i].push_back(o);
+  for (const Event& e : events)
+    if (e.kind != ActionKind::Move) of[e.robot.index()].push_back(e.object);
+  for (auto& v : of) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+  }
+  return of;
+}
+
+bool share(const std::vector<ObjectId>& a, const std::vector<ObjectId>& b) {
+  auto i = a.begin();
+  auto j = b.begin();
+  while (i != a.end() && j != b.end()) {
+    if (*i == *j) return true;
+    *i < *j ? ++i : ++j;
+  }
+  return false;
+}
+
+// The groups to re-solve, in the order tried: the whole team when it is small, then pairs of
+// robots that share an object (in their specs or in their events), then triples joined by two
+// such pairs. Robots that do not act are candidates too: others may do their work.
+std::vector<Group> candidateGroups(const Problem& p, const std::vector<Event>& events,
+                                   const ImproveOptions& opt) {
+  Group actors;
+  for (std::size_t i = 0; i < p.robots.size(); ++i)
+    if (p.robots[i].initiallyPresent) actors.push_back(RobotId::fromIndex(i));
+  std::vector<Group> groups;
+  if (actors.size() <= opt.groupSize) groups.push_back(actors);
+  const auto of = objectsOfRobots(p, events);
+  auto linked = [&](RobotId a, RobotId b) { return share(of[a.index()], of[b.index()]); };
+  auto add = [&](Group g) {
+    if (groups.size() < opt.maxGroups && std::find(groups.begin(), groups.end(), g) == groups.end())
+      groups.push_back(std::move(g));
+  };
+  for (std::size_t i = 0; i < actors.size(); ++i)
+    for (std::size_t j = i + 1; j < actors.size(); ++j)
+      if (linked(actors[i], actors[j])) add({actors[i], actors[j]});
+  if (opt.groupSize < 3) return groups;
+  for (std::size_t i = 0; i < actors.size(); ++i)
+    for (std::size_t j = i + 1; j < actors.size(); ++j)
+      for (std::size_t k = j + 1; k < actors.size(); ++k) {
+        const int links = int(linked(actors[i], actors[j])) + int(linked(actors[j], actors[k])) +
+                          int(linked(actors[i], actors[k]));
+        if (links >= 2) add({actors[i], actors[j], actors[k]});
+      }
+  return groups;
+}
+
+bool inGroup(const Group& g, RobotId r) {
+  return std::find(g.begin(), g.end(), r) != g.end();
+}
+
+// The objects a group's search may move: those its robots' specs mention or they handle.
+std::vector<ObjectId> movableOf(const Group& g, const std::vector<std::vector<ObjectId>>& of) {
+  std::vector<ObjectId> v;
+  for (RobotId r : g) v.insert(v.end(), of[r.index()].begin(), of[r.index()].end());
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+  return v;
+}
+
+// One attempt: the group's part re-solved after the first `k` events of `others`.
+class Attempt {
+ public:
+  Attempt(const Problem& p, const Group& g, DistanceCache& dist) : p_(p), g_(g), dist_(dist) {}
+
+  /// The last solve() proved the cheapest part from its point (found it or bounded it).
+  [[nodiscard]] bool settled() const { return settled_; }
+
+  // The group's cheapest part from the state after others[0, k), when one costing less than
+  // `budget` exists within the bounds; nothing otherwise.
+  std::optional<std::vector<Event>> solve(const std::vector<Event>& others, std::size_t k,
+                                          double budget, const std::vector<ObjectId>* movable,
+                                          const search::SearchOptions& so, ImproveStats& stats) {
+    RunReplay a(p_);
+    a.settle();
+    for (std::size_t i = 0; i < k; ++i)
+      if (a.step(others[i])) return std::nullopt;  // the others cannot go first without it
+    search::SearchTask t;
+    t.start = a.state();
+    t.active = g_;
+    t.tracked = g_;
+    t.distances = &dist_;
+    for (RobotId r : g_) t.dfaStart.push_back(a.automaton(r));
+    if (movable) {
+      t.movable = *movable;
+      t.restrictObjects = true;
+    }
+    std::vector<const ltl::Dfa*> dfas;
+    for (RobotId r : g_) dfas.push_back(&a.dfa(r));
+    search::JointHeuristic h(p_, a.store(), t.active, dist_, t.tracked, dfas);
+    if (h(t.start, t.dfaStart) >= budget - kEps) {
+      settled_ = true;  // cannot be cheaper
+      return std::nullopt;
+    }
+    search::SearchResult r = search::searchJoint(p_, a.store(), a.dfas(), t, so);
+    settled_ = r.status == search::SearchStatus::Found;
+    if (std::getenv("IMPDBG")) std::fprintf(stderr, "group %zu k %zu budget %g h %g status %d cost %g stored %zu\n", g_.size(), k, budget, h(t.start, t.dfaStart), int(r.status), r.cost, r.stats.stored);
+    ++stats.searches;
+    stats.expanded += r.stats.expanded;
+    stats.stored += r.stats.stored;
+    if (r.status != search::SearchStatus::Found || r.cost >= budget - kEps) return std::nullopt;
+    return std::move(r.events);
+  }
+
+ private:
+  const Problem& p_;
+  const Group& g_;
+  DistanceCache& dist_;
+  bool settled_ = false;
+};
+
+// Whether `events` replays legally, satisfies every spec and costs less than `cost`.
+bool acceptable(const Problem& p, const std::vector<Event>& events, double cost) {
+  const RunReport rep = replay(p, events);
+  return rep.legal && rep.allSatisfied() && rep.cost < cost - kEps;
+}
+
+// Tries to make `plan` cheaper by re-solving group `g`. Returns true when the plan is known to
+// be optimal afterwards: `g` is the whole team and its exact search settled the optimum.
+bool improveGroup(const Problem& p, PlanResult& plan, const Group& g, bool wholeTeam,
+                  const ImproveOptions& opt, DistanceCache& dist, ImproveStats& stats) {
+  std::vector<Event> others;
+  double groupCost = 0.0;
+  std::size_t own = 0;
+  std::size_t firstOwn = 0;  // others' events before the group's first event
+  bool seenOwn = false;
+  for (const Event& e : plan.events) {
+    if (inGroup(g, e.robot)) {
+      groupCost += actionCost(p.robot(e.robot).costs, e.kind);
+      seenOwn = true;
+      ++own;
+    } else {
+      others.push_back(e);
+      if (!seenOwn) ++firstOwn;
+    }
+  }
+  if (own > opt.maxPartActions) return false;
+  std::vector<std::size_t> points{0, firstOwn, others.size()};
+  std::sort(points.begin(), points.end());
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  const auto movable = movableOf(g, objectsOfRobots(p, plan.events));
+  Attempt attempt(p, g, dist);
+  for (std::size_t k : points) {
+    if (stats.stored >= opt.totalStates || std::chrono::steady_clock::now() >= opt.deadline)
+      return false;
+    search::SearchOptions so;
+    so.deadline = opt.deadline;
+    so.maxStates = std::min(opt.statesPerSearch, opt.totalStates - stats.stored);
+    so.maxBytes = opt.bytesPerSearch;
+    auto part = attempt.solve(others, k, groupCost, wholeTeam ? nullptr : &movable, so, stats);
+    if (!part) {
+      if (wholeTeam && attempt.settled()) return true;
+      continue;
+    }
+    std::vector<Event> events(others.begin(), others.begin() + std::ptrdiff_t(k));
+    events.insert(events.end(), part->begin(), part->end());
+    events.insert(events.end(), others.begin() + std::ptrdiff_t(k), others.end());
+    if (!acceptable(p, events, plan.cost)) { if (std::getenv("IMPDBG")) { auto rep = replay(p, events); std::fprintf(stderr, "rejected legal %d sat %d cost %g err %s\n", rep.legal, rep.allSatisfied(), rep.cost, rep.error.c_str()); } continue; }
+    const double before = plan.cost;
+    plan.events = std::move(events);
+    scoreRun(p, plan);
+    stats.saved += before - plan.cost;
+    ++stats.accepted;
+    return wholeTeam;
+  }
+  return false;
+}
+
+}  // namespace
+
+ImproveStats improvePlan(const Problem& problem, PlanResult& plan, const ImproveOptions& options,
+                         DistanceCache* distances) {
+  ImproveStats stats;
+  if (!options.enabled || !plan.satisfied || plan.lasso || !problem.disturbances.empty() ||
+      !plan.noticed.empty())
+    return stats;
+  std::optional<DistanceCache> own;
+  if (!distances) distances = &own.emplace(problem.workspace);
+  const std::vector<Group> groups = candidateGroups(problem, plan.events, options);
+  const auto team = std::size_t(std::count_if(problem.robots.begin(), problem.robots.end(),
+                                               [](const RobotDef& r) { return r.initiallyPresent; }));
+  for (const Group& g : groups) {
+    if (stats.stored >= options.totalStates) break;
+    if (improveGroup(problem, plan, g, g.size() == team, options, *distances, stats)) break;
+  }
+  plan.statesExpanded += stats.expanded;
+  plan.statesStored += stats.stored;
+  return stats;
+}
+
+}  // namespace lockstep::core::coord
