@@ -28,6 +28,7 @@ add_executable(core_tests
   core/selfish_test.cpp
   core/heuristic_test.cpp
   core/decentralized_test.cpp
+  core/plan_improvement_test.cpp
   core/ordering_rounds_test.cpp
   core/help_protocol_test.cpp
   core/run_execution_test.cpp

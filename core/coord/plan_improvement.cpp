@@ -1,8 +1,6 @@
 #include "core/coord/plan_improvement.hpp"
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -18,6 +16,12 @@ constexpr double kEps = 1e-9;
 
 using Group = std::vector<RobotId>;
 
+template <class T>
+void sortUnique(std::vector<T>& v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+}
+
 // Per robot, sorted: the objects its spec mentions and the objects it picks or drops.
 std::vector<std::vector<ObjectId>> objectsOfRobots(const Problem& p,
                                                    const std::vector<Event>& events) {
@@ -27,14 +31,12 @@ std::vector<std::vector<ObjectId>> objectsOfRobots(const Problem& p,
       if (ObjectId o = p.formulas.atomInfo(a).object; o.valid()) of[i].push_back(o);
   for (const Event& e : events)
     if (e.kind != ActionKind::Move) of[e.robot.index()].push_back(e.object);
-  for (auto& v : of) {
-    std::sort(v.begin(), v.end());
-    v.erase(std::unique(v.begin(), v.end()), v.end());
-  }
+  for (auto& v : of) sortUnique(v);
   return of;
 }
 
-bool share(const std::vector<ObjectId>& a, const std::vector<ObjectId>& b) {
+template <class T>
+bool share(const std::vector<T>& a, const std::vector<T>& b) {
   auto i = a.begin();
   auto j = b.begin();
   while (i != a.end() && j != b.end()) {
@@ -44,32 +46,47 @@ bool share(const std::vector<ObjectId>& a, const std::vector<ObjectId>& b) {
   return false;
 }
 
+// Per robot, sorted: the regions it stands in during the plan.
+std::vector<std::vector<RegionId>> regionsOfRobots(const Problem& p,
+                                                   const std::vector<Event>& events) {
+  std::vector<std::vector<RegionId>> of(p.robots.size());
+  for (std::size_t i = 0; i < p.robots.size(); ++i) of[i].push_back(p.robots[i].start);
+  for (const Event& e : events) of[e.robot.index()].push_back(e.to);
+  for (auto& v : of) sortUnique(v);
+  return of;
+}
+
 // The groups to re-solve, in the order tried: the whole team when it is small, then pairs of
-// robots that share an object (in their specs or in their events), then triples joined by two
-// such pairs. Robots that do not act are candidates too: others may do their work.
+// robots whose plans interact (they share an object, in their specs or in their events, or a
+// region they stand in), then triples joined by two such pairs. Robots that do not act are
+// candidates too: others may do their work.
 std::vector<Group> candidateGroups(const Problem& p, const std::vector<Event>& events,
                                    const ImproveOptions& opt) {
-  Group actors;
+  Group team;
   for (std::size_t i = 0; i < p.robots.size(); ++i)
-    if (p.robots[i].initiallyPresent) actors.push_back(RobotId::fromIndex(i));
+    if (p.robots[i].initiallyPresent) team.push_back(RobotId::fromIndex(i));
   std::vector<Group> groups;
-  if (actors.size() <= opt.groupSize) groups.push_back(actors);
-  const auto of = objectsOfRobots(p, events);
-  auto linked = [&](RobotId a, RobotId b) { return share(of[a.index()], of[b.index()]); };
+  if (team.size() <= opt.wholeTeamSize) groups.push_back(team);
+  const auto objects = objectsOfRobots(p, events);
+  const auto regions = regionsOfRobots(p, events);
+  auto linked = [&](RobotId a, RobotId b) {
+    return share(objects[a.index()], objects[b.index()]) ||
+           share(regions[a.index()], regions[b.index()]);
+  };
   auto add = [&](Group g) {
     if (groups.size() < opt.maxGroups && std::find(groups.begin(), groups.end(), g) == groups.end())
       groups.push_back(std::move(g));
   };
-  for (std::size_t i = 0; i < actors.size(); ++i)
-    for (std::size_t j = i + 1; j < actors.size(); ++j)
-      if (linked(actors[i], actors[j])) add({actors[i], actors[j]});
+  for (std::size_t i = 0; i < team.size(); ++i)
+    for (std::size_t j = i + 1; j < team.size(); ++j)
+      if (linked(team[i], team[j])) add({team[i], team[j]});
   if (opt.groupSize < 3) return groups;
-  for (std::size_t i = 0; i < actors.size(); ++i)
-    for (std::size_t j = i + 1; j < actors.size(); ++j)
-      for (std::size_t k = j + 1; k < actors.size(); ++k) {
-        const int links = int(linked(actors[i], actors[j])) + int(linked(actors[j], actors[k])) +
-                          int(linked(actors[i], actors[k]));
-        if (links >= 2) add({actors[i], actors[j], actors[k]});
+  for (std::size_t i = 0; i < team.size(); ++i)
+    for (std::size_t j = i + 1; j < team.size(); ++j)
+      for (std::size_t k = j + 1; k < team.size(); ++k) {
+        const int links = int(linked(team[i], team[j])) + int(linked(team[j], team[k])) +
+                          int(linked(team[i], team[k]));
+        if (links >= 2) add({team[i], team[j], team[k]});
       }
   return groups;
 }
@@ -82,8 +99,7 @@ bool inGroup(const Group& g, RobotId r) {
 std::vector<ObjectId> movableOf(const Group& g, const std::vector<std::vector<ObjectId>>& of) {
   std::vector<ObjectId> v;
   for (RobotId r : g) v.insert(v.end(), of[r.index()].begin(), of[r.index()].end());
-  std::sort(v.begin(), v.end());
-  v.erase(std::unique(v.begin(), v.end()), v.end());
+  sortUnique(v);
   return v;
 }
 
@@ -123,7 +139,6 @@ class Attempt {
     }
     search::SearchResult r = search::searchJoint(p_, a.store(), a.dfas(), t, so);
     settled_ = r.status == search::SearchStatus::Found;
-    if (std::getenv("IMPDBG")) std::fprintf(stderr, "group %zu k %zu budget %g h %g status %d cost %g stored %zu\n", g_.size(), k, budget, h(t.start, t.dfaStart), int(r.status), r.cost, r.stats.stored);
     ++stats.searches;
     stats.expanded += r.stats.expanded;
     stats.stored += r.stats.stored;
@@ -184,7 +199,7 @@ bool improveGroup(const Problem& p, PlanResult& plan, const Group& g, bool whole
     std::vector<Event> events(others.begin(), others.begin() + std::ptrdiff_t(k));
     events.insert(events.end(), part->begin(), part->end());
     events.insert(events.end(), others.begin() + std::ptrdiff_t(k), others.end());
-    if (!acceptable(p, events, plan.cost)) { if (std::getenv("IMPDBG")) { auto rep = replay(p, events); std::fprintf(stderr, "rejected legal %d sat %d cost %g err %s\n", rep.legal, rep.allSatisfied(), rep.cost, rep.error.c_str()); } continue; }
+    if (!acceptable(p, events, plan.cost)) continue;
     const double before = plan.cost;
     plan.events = std::move(events);
     scoreRun(p, plan);
