@@ -21,6 +21,14 @@ using core::plan::StepKind;
 using testing::PartFixture;
 using testing::scenarioFromText;
 
+// The agents' protocol on its own: these tests are about cooperation, so the improvement pass
+// after the plan (which reaches some of these optima by itself) is off.
+DecentralizedOptions agentsOnly() {
+  DecentralizedOptions o;
+  o.improve.enabled = false;
+  return o;
+}
+
 DecentralizedOptions strict() {
   DecentralizedOptions o;
   o.strictThesis = true;
@@ -29,7 +37,7 @@ DecentralizedOptions strict() {
 
 TEST(Decentralized, ThesisExample1CostsSixBothWays) {
   const auto p = maps::loadScenario(testing::libraryFile("example-1.yaml"));
-  for (const auto& opt : {DecentralizedOptions{}, strict()}) {
+  for (const auto& opt : {agentsOnly(), strict()}) {
     const auto r = planDecentralized(p, opt);
     ASSERT_TRUE(r.satisfied) << r.reason;
     EXPECT_EQ(r.cost, 6.0) << "r1 brings the vacuum cleaner on its way (Section 6)";
@@ -43,7 +51,7 @@ TEST(Decentralized, ThesisExample2StrictGivesNineDefaultReachesEight) {
   ASSERT_TRUE(s.satisfied) << s.reason;
   EXPECT_EQ(s.cost, 9.0) << "the thesis' robot 2 stops helping once its spec holds";
   testing::expectValidRun(p, s);
-  const auto d = planDecentralized(p);
+  const auto d = planDecentralized(p, agentsOnly());
   ASSERT_TRUE(d.satisfied) << d.reason;
   EXPECT_EQ(d.cost, 8.0) << "a satisfied robot that keeps helping reaches the optimum";
   testing::expectValidRun(p, d);
@@ -51,10 +59,10 @@ TEST(Decentralized, ThesisExample2StrictGivesNineDefaultReachesEight) {
 
 TEST(Decentralized, HelpOfferLowersTheCost) {
   const auto p = maps::loadScenario(testing::libraryFile("example-1.yaml"));
-  DecentralizedOptions alone;
+  DecentralizedOptions alone = agentsOnly();
   alone.helping = false;
   const auto a = planDecentralized(p, alone);
-  const auto h = planDecentralized(p);
+  const auto h = planDecentralized(p, agentsOnly());
   ASSERT_TRUE(a.satisfied && h.satisfied);
   EXPECT_EQ(a.cost, 11.0) << "r2 fetches the object itself";
   EXPECT_LT(h.cost, a.cost);
@@ -73,10 +81,10 @@ objects:
 
 TEST(Decentralized, RobotsExchangeDeliveriesWhenThatIsCheaper) {
   const auto p = scenarioFromText(kCrossed);
-  DecentralizedOptions alone;
+  DecentralizedOptions alone = agentsOnly();
   alone.helping = false;
   EXPECT_EQ(planDecentralized(p, alone).cost, 16.0);
-  const auto r = planDecentralized(p);
+  const auto r = planDecentralized(p, agentsOnly());
   ASSERT_TRUE(r.satisfied) << r.reason;
   EXPECT_EQ(r.cost, 8.0) << "r1 takes o2 and r2 takes o1";
   testing::expectValidRun(p, r);
@@ -86,7 +94,7 @@ TEST(Decentralized, ABusyRobotTakesOnAnotherDeliveryAfterItsOwn) {
   // In the small warehouse r1 can fetch tote_2 after its own delivery; r2 need not leave its
   // dock, where its spec wants it in the end.
   const auto p = maps::loadScenario(testing::libraryFile("warehouse-small.yaml"));
-  const auto r = planDecentralized(p);
+  const auto r = planDecentralized(p, agentsOnly());
   ASSERT_TRUE(r.satisfied) << r.reason;
   EXPECT_EQ(r.cost, 29.0) << "the optimum";
   EXPECT_EQ(r.robotCost[1], 0.0);
