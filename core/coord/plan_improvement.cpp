@@ -221,8 +221,9 @@ ImproveStats improvePlan(const Problem& problem, PlanResult& plan, const Improve
   std::optional<DistanceCache> own;
   if (!distances) distances = &own.emplace(problem.workspace);
   const std::vector<Group> groups = candidateGroups(problem, plan.events, options);
-  const auto team = std::size_t(std::count_if(problem.robots.begin(), problem.robots.end(),
-                                               [](const RobotDef& r) { return r.initiallyPresent; }));
+  const auto team =
+      std::size_t(std::count_if(problem.robots.begin(), problem.robots.end(),
+                                [](const RobotDef& r) { return r.initiallyPresent; }));
   for (const Group& g : groups) {
     if (stats.stored >= options.totalStates) break;
     if (improveGroup(problem, plan, g, g.size() == team, options, *distances, stats)) break;

@@ -27,7 +27,7 @@ objects:
 expect:
   planner: decentralized
   satisfied: true
-  cost: 13
+  cost: 12
   physics:
     max_time: 10
     min_separation: 0.4  # two robot radii: the discs never overlap
