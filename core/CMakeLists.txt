@@ -13,6 +13,7 @@ add_library(lockstep_core
   model/team_split.cpp
   io/json_writer.cpp
   search/huge_page_allocator.cpp
+  search/action_order.cpp
   search/joint_search.cpp
   search/lower_bound.cpp
   search/team_bound.cpp

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <optional>
 
+#include "core/search/action_order.hpp"
 #include "core/search/key_layout.hpp"
 #include "core/search/lower_bound.hpp"
 #include "core/search/open_list.hpp"
@@ -170,7 +171,11 @@ class JointSearch {
       out += W;
     };
     const auto none = static_cast<std::uint64_t>(regions.regionCount());
-    for (const Mover& m : tables_.movers) {
+    for (std::size_t a = 0; a < tables_.movers.size(); ++a) {
+      const Mover& m = tables_.movers[a];
+      const ActionOrder::Permit permit = order_.permit(base, a);
+      if (!permit.may) continue;
+      const std::uint32_t need = permit.need;
       const Field pos = m.pos, carry = m.carry;
       const std::uint8_t* atRegion = m.atRegion;
       const std::uint8_t* avoid = m.avoid;
@@ -185,9 +190,13 @@ class JointSearch {
         if (avoid && avoid[nb.index()]) continue;
         std::uint64_t* key = begin();
         key[pos.word] ^= static_cast<std::uint64_t>(hereValue ^ nb.value) << pos.shift;
-        if (atRegion && (atRegion[here.index()] | atRegion[nb.index()]) &&
-            !moveAutomaton(m, here, nb, key))
-          continue;
+        if (atRegion && (atRegion[here.index()] | atRegion[nb.index()])) {
+          if (!order_.dependent(order_.moveEvent(a), need) || !moveAutomaton(m, here, nb, key))
+            continue;
+          order_.markEvent(key, a, order_.moveEvent(a));
+        } else {
+          order_.markWalk(key, a, need);
+        }
         if (nb.value == back && std::equal(key, key + W, parentKey)) {
           ++generated;
           continue;
@@ -199,19 +208,23 @@ class JointSearch {
         for (std::size_t k = 0; k < movable_.size(); ++k) {
           if (get(base, layout_.place(k)) != hereValue) continue;
           const std::size_t o = movable_[k];
+          if (!order_.dependent(order_.objectEvent(o), need)) continue;
           std::uint64_t* key = begin();
           set(key, carry, o + 1);
           set(key, layout_.place(k), none);
           if (tables_.objectTracked[o] && !objectAutomata(m, o, true, here, key)) continue;
+          order_.markEvent(key, a, order_.objectEvent(o));
           commit(m.pick);
         }
       } else {
         const std::size_t o = carried - 1;
         assert(slot_[o] >= 0 && "a carried object is movable");
+        if (!order_.dependent(order_.objectEvent(o), need)) continue;
         std::uint64_t* key = begin();
         set(key, carry, 0);
         set(key, layout_.place(static_cast<std::size_t>(slot_[o])), hereValue);
         if (tables_.objectTracked[o] && !objectAutomata(m, o, false, here, key)) continue;
+        order_.markEvent(key, a, order_.objectEvent(o));
         commit(m.drop);
       }
     }
@@ -270,6 +283,8 @@ class JointSearch {
       return res;
     }
     tables_ = TaskTables(p_, store_, task_, trackedDfa_, layout_);
+    if (reduce_)
+      order_ = ActionOrder(tables_, p_.objects.size(), layout_.context(0), layout_.context(1));
     allocate();
     openRoot();
     explore(res);
@@ -292,6 +307,14 @@ class JointSearch {
       const unsigned bits = d->complete() ? bitsFor(d->size()) : 16u;
       dfaLimit_.push_back(std::size_t{1} << bits);
       automatonBits.push_back(bits);
+    }
+    // The reduction's context fields, unless they would make the key too long for the search.
+    reduce_ = opt_.reduceOrders && ActionOrder::applies(task_.active.size(), task_.tracked.size());
+    if (reduce_) {
+      layout_ = KeyLayout(p_, task_.active, movable_, automatonBits,
+                          ActionOrder::contextBits(task_.active.size(), p_.objects.size()));
+      if (layout_.fits()) return true;
+      reduce_ = false;
     }
     layout_ = KeyLayout(p_, task_.active, movable_, automatonBits);
     return layout_.fits();
@@ -430,6 +453,8 @@ class JointSearch {
   KeyLayout layout_;
   std::vector<std::size_t> dfaLimit_;  // per tracked robot: automaton states its field holds
   TaskTables tables_;
+  bool reduce_ = false;  // the partial-order reduction is on (order_)
+  ActionOrder order_;
   bool overflow_ = false;
   std::size_t maxStates_ = 0;  // opt_.maxStates, within what 32-bit indices allow
 

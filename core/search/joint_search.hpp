@@ -17,6 +17,9 @@ struct SearchOptions {
   std::size_t maxStates = 10'000'000;
   /// A* with the admissible heuristic (true) or plain Dijkstra (false); both are exact.
   bool useHeuristic = true;
+  /// Explore one order of the robots' independent actions (a partial-order reduction, see
+  /// core/search/action_order.hpp; exact too) instead of every interleaving.
+  bool reduceOrders = true;
   /// Stop (status LimitReached) once the search holds more than this many bytes (state table,
   /// hash index and open list); 0: no bound.
   std::size_t maxBytes = 0;

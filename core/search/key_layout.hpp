@@ -38,7 +38,8 @@ inline unsigned bitsFor(std::size_t values) {
 
 /// Where each part of a joint state lies in its packed key of 64-bit words: per active robot
 /// its region and carried object (0 for none, else the object's index + 1), per movable object
-/// its region (the region count while carried), per tracked robot its automaton state. No field
+/// its region (the region count while carried), per tracked robot its automaton state, and
+/// optionally some search context fields after them (zero in a packed team state). No field
 /// straddles two words. The objects that are not movable and the robots that are not active are
 /// not part of the key: they keep their place in the search's start state.
 class KeyLayout {
@@ -48,9 +49,11 @@ class KeyLayout {
 
   KeyLayout() = default;
   /// Fields for `active` robots and `movable` objects (indices in the problem, ascending) of
-  /// `problem`, and one automaton field per entry of `automatonBits` (its width).
+  /// `problem`, one automaton field per entry of `automatonBits` (its width) and one context
+  /// field per entry of `contextBits`.
   KeyLayout(const Problem& problem, std::vector<RobotId> active, std::vector<std::size_t> movable,
-            const std::vector<unsigned>& automatonBits)
+            const std::vector<unsigned>& automatonBits,
+            const std::vector<unsigned>& contextBits = {})
       : regions_(problem.workspace.regionCount()),
         active_(std::move(active)),
         movable_(std::move(movable)) {
@@ -77,6 +80,7 @@ class KeyLayout {
     for (std::size_t k = 0; k < movable_.size(); ++k)
       place_.push_back(field(bitsFor(regions_ + 1)));
     for (unsigned bits : automatonBits) automaton_.push_back(field(bits));
+    for (unsigned bits : contextBits) context_.push_back(field(bits));
     words_ = word + 1;
   }
 
@@ -96,7 +100,11 @@ class KeyLayout {
   /// The automaton field of tracked robot `t`.
   [[nodiscard]] const Field& automaton(std::size_t t) const { return automaton_[t]; }
 
-  /// Writes team state `s` with automaton states `q` (one per automaton field) to `key`.
+  /// Context field `k` (in the order of the constructor's `contextBits`).
+  [[nodiscard]] const Field& context(std::size_t k) const { return context_[k]; }
+
+  /// Writes team state `s` with automaton states `q` (one per automaton field) to `key`; the
+  /// context fields are zero.
   void pack(const TeamState& s, const std::vector<ltl::Dfa::State>& q, std::uint64_t* key) const {
     std::fill(key, key + words_, 0);
     for (std::size_t i = 0; i < active_.size(); ++i) {
@@ -158,7 +166,7 @@ class KeyLayout {
   std::size_t regions_ = 0;
   std::vector<RobotId> active_;
   std::vector<std::size_t> movable_;
-  std::vector<Field> robot_, carry_, place_, automaton_;
+  std::vector<Field> robot_, carry_, place_, automaton_, context_;
   std::size_t words_ = 1;
   std::size_t bits_ = 0;
 };
