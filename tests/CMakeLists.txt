@@ -47,6 +47,7 @@ add_executable(core_tests
   core/lasso_team_test.cpp
   core/lasso_generated_test.cpp
   core/thread_pool_test.cpp
+  core/action_order_test.cpp
 )
 target_link_libraries(core_tests PRIVATE lockstep_test_support GTest::gtest_main lockstep_warnings)
 gtest_discover_tests(core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
