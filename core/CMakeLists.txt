@@ -15,6 +15,7 @@ add_library(lockstep_core
   search/huge_page_allocator.cpp
   search/action_order.cpp
   search/joint_search.cpp
+  search/walk_bound.cpp
   search/lower_bound.cpp
   search/team_bound.cpp
   search/task_tables.cpp

@@ -90,6 +90,17 @@ class ActionOrder {
     return {true, footprint(key)};                 // after a higher robot's event
   }
 
+  /// The mover whose walk `key` is in (its last action was that mover's plain move), or -1.
+  [[nodiscard]] int walker(const std::uint64_t* key) const {
+    if (!on_) return -1;
+    const auto actor = static_cast<std::uint32_t>(get(key, actor_));
+    return actor > movers_ ? static_cast<int>(actor - movers_ - 1) : -1;
+  }
+  /// The footprint field of `key`: during a walk, what its event must depend on.
+  [[nodiscard]] std::uint32_t footprint(const std::uint64_t* key) const {
+    return static_cast<std::uint32_t>(get(key, footprint_));
+  }
+
   /// Footprint code of an event of mover `a`: a move that steps its automaton.
   [[nodiscard]] std::uint32_t moveEvent(std::size_t a) const {
     return static_cast<std::uint32_t>(a + 1);
@@ -117,10 +128,6 @@ class ActionOrder {
   }
 
  private:
-  [[nodiscard]] std::uint32_t footprint(const std::uint64_t* key) const {
-    return static_cast<std::uint32_t>(get(key, footprint_));
-  }
-
   bool on_ = false;
   std::uint32_t movers_ = 0;
   // actor: 0 at the start; a + 1 after an event of mover a; movers + 1 + a during its walk.

@@ -12,6 +12,7 @@
 #include "core/search/open_list.hpp"
 #include "core/search/state_table.hpp"
 #include "core/search/task_tables.hpp"
+#include "core/search/walk_bound.hpp"
 
 namespace lockstep::core::search {
 namespace {
@@ -93,7 +94,11 @@ class JointSearch {
       }
       if (found.inserted) {  // its bound is not known yet
         layout_.unpack(key, next_, nextQ_);
-        table_.setH(idx, heuristic_(next_, nextQ_));
+        double h = heuristic_(next_, nextQ_);
+        if (const int w = order_.walker(key); w >= 0 && walkBound_ && !std::isinf(h))
+          h = std::max(h, (*walkBound_)(next_, nextQ_, static_cast<std::size_t>(w),
+                                        order_.footprint(key), order_));
+        table_.setH(idx, h);
       }
       const double h = table_.h(idx);
       if (std::isinf(h)) continue;
@@ -285,6 +290,12 @@ class JointSearch {
     tables_ = TaskTables(p_, store_, task_, trackedDfa_, layout_);
     if (reduce_)
       order_ = ActionOrder(tables_, p_.objects.size(), layout_.context(0), layout_.context(1));
+    if (reduce_ && opt_.useHeuristic) {
+      std::vector<ltl::Dfa*> dfas;
+      for (RobotId r : task_.tracked) dfas.push_back(&dfa(r.index()));
+      walkBound_.emplace(p_, store_, tables_, movable_, std::move(dfas), dfaLimit_, dist_,
+                         heuristic_);
+    }
     allocate();
     openRoot();
     explore(res);
@@ -455,6 +466,7 @@ class JointSearch {
   TaskTables tables_;
   bool reduce_ = false;  // the partial-order reduction is on (order_)
   ActionOrder order_;
+  std::optional<WalkBound> walkBound_;  // with order_ and the heuristic
   bool overflow_ = false;
   std::size_t maxStates_ = 0;  // opt_.maxStates, within what 32-bit indices allow
 
