@@ -9,8 +9,7 @@ WalkBound::WalkBound(const Problem& problem, ltl::FormulaStore& store, const Tas
                      const std::vector<std::size_t>& movable, std::vector<ltl::Dfa*> dfas,
                      const std::vector<std::size_t>& dfaLimit, DistanceCache& distances,
                      JointHeuristic& heuristic)
-    : p_(problem),
-      store_(store),
+    : store_(store),
       tables_(tables),
       movable_(movable),
       dfas_(std::move(dfas)),

@@ -41,7 +41,6 @@ class WalkBound {
   // infinite when one dies.
   double after(const std::vector<std::size_t>& stepped);
 
-  const Problem& p_;
   ltl::FormulaStore& store_;
   const TaskTables& tables_;
   const std::vector<std::size_t>& movable_;
