@@ -78,8 +78,8 @@ class ActionOrder {
 
   /// What the context of `key` allows mover `a`.
   struct Permit {
-    bool may = true;          ///< the mover may act
-    std::uint32_t need = 0;   ///< footprint its block's event must depend on; 0: none
+    bool may = true;         ///< the mover may act
+    std::uint32_t need = 0;  ///< footprint its block's event must depend on; 0: none
   };
   [[nodiscard]] Permit permit(const std::uint64_t* key, std::size_t a) const {
     if (!on_) return {};
