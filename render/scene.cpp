@@ -32,6 +32,12 @@ constexpr Rgba kPaletteInk[] = {{170, 105, 0, 255},  {20, 120, 180, 255}, {0, 12
                                 {165, 70, 125, 255}, {135, 120, 0, 255},  {0, 90, 150, 255},
                                 {180, 70, 0, 255},   {0, 0, 0, 255}};
 
+// The pixels of a disc of radius `r` at `c`, as the labels avoid them.
+PixelRect bodyBox(const Eigen::Vector2d& c, double r) {
+  return {static_cast<int>(c.x() - r), static_cast<int>(c.y() - r), static_cast<int>(c.x() + r) + 1,
+          static_cast<int>(c.y() + r) + 1};
+}
+
 Rgba withAlpha(Rgba c, int a) {
   c.a = static_cast<std::uint8_t>(a);
   return c;
@@ -247,12 +253,43 @@ DrawList Scene::mapBodies(const SceneState& s) const {
   for (std::size_t r = 0; r < s.robotPath.size() && r < s.robotAt.size(); ++r)
     if (s.robotPresent[r]) line(&s.robotAt[r], s.robotPath[r], withAlpha(robotColour(r), 170));
   std::vector<PixelRect> taken;  // labels placed this frame, and the robots' bodies
-  drawRobots(s, out, taken);
-  drawObjects(s, out, taken);
+  const std::vector<Eigen::Vector2d> objectsAt = objectPixels(s);
+  drawRobots(s, objectsAt, out, taken);
+  drawObjects(s, objectsAt, out, taken);
   return out;
 }
 
-void Scene::drawRobots(const SceneState& s, DrawList& out, std::vector<PixelRect>& taken) const {
+// Objects lying in one cell side by side, centred on the cell; carried ones where they are.
+std::vector<Eigen::Vector2d> Scene::objectPixels(const SceneState& s) const {
+  const core::Workspace& ws = problem_->workspace;
+  const double cell = ws.cellSize() * layout_.scale;
+  const double objR = problem_->physics.objectRadius * layout_.scale;
+  std::map<std::pair<long, long>, std::vector<std::size_t>> byCell;
+  for (std::size_t o = 0; o < s.objectAt.size(); ++o)
+    if (s.holder[o] < 0)
+      byCell[{std::lround(std::floor(s.objectAt[o].x() / ws.cellSize())),
+              std::lround(std::floor(s.objectAt[o].y() / ws.cellSize()))}]
+          .push_back(o);
+  std::vector<Eigen::Vector2d> at(s.objectAt.size());
+  for (const auto& [key, objs] : byCell) {
+    if (objs.size() == 1) {
+      at[objs[0]] = px(s.objectAt[objs[0]]);
+      continue;
+    }
+    const Eigen::Vector2d c =
+        px({(key.first + 0.5) * ws.cellSize(), (key.second + 0.5) * ws.cellSize()});
+    const double k = static_cast<double>(objs.size());
+    const double d = std::min(2 * objR + 2, cell * 0.9 / k);
+    for (std::size_t i = 0; i < objs.size(); ++i)
+      at[objs[i]] = {c.x() + (static_cast<double>(i) - (k - 1) / 2) * d, c.y()};
+  }
+  for (std::size_t o = 0; o < s.objectAt.size(); ++o)
+    if (s.holder[o] >= 0) at[o] = px(s.objectAt[o]);
+  return at;
+}
+
+void Scene::drawRobots(const SceneState& s, const std::vector<Eigen::Vector2d>& objectsAt,
+                       DrawList& out, std::vector<PixelRect>& taken) const {
   const double cell = problem_->workspace.cellSize() * layout_.scale;
   const double rb = problem_->physics.robotRadius * layout_.scale;  // never more than the body
   const double rw = std::clamp(rb * 0.25, 1.0, 4.0);
@@ -267,22 +304,26 @@ void Scene::drawRobots(const SceneState& s, DrawList& out, std::vector<PixelRect
   for (std::size_t r = 0; r < s.robotAt.size(); ++r) {
     if (!s.robotPresent[r]) continue;
     at[r] = px(s.robotAt[r]);
-    taken.push_back({static_cast<int>(at[r].x() - rb), static_cast<int>(at[r].y() - rb),
-                     static_cast<int>(at[r].x() + rb) + 1, static_cast<int>(at[r].y() + rb) + 1});
+    taken.push_back(bodyBox(at[r], rb));
   }
   // Labels first: a robot's name may hide default region names (painted over with the floor
-  // before the bodies), never a named region or another label.
+  // before the bodies), never a named region or another label. The objects on the floor are
+  // drawn after the robots' names, so no name goes where one of them lies.
   DrawList labels;
   if (names) {
     const FontFace& f = font->face(labelPx);
+    const double objR = problem_->physics.objectRadius * layout_.scale;
+    std::vector<PixelRect> lying;
+    for (std::size_t o = 0; o < objectsAt.size(); ++o)
+      if (s.holder[o] < 0) lying.push_back(bodyBox(objectsAt[o], objR));
     for (std::size_t r = 0; r < s.robotAt.size(); ++r) {
       if (!s.robotPresent[r]) continue;
       const std::string& n = problem_->robots[r].name;
       auto spot = placeLabel(at[r], rb + 1, f.width(n), f.lineHeight, layout_.map,
-                             {&staticLabels_, &plainLabels_.rects}, taken);
+                             {&staticLabels_, &plainLabels_.rects, &lying}, taken);
       if (!spot) {
-        spot = placeLabel(at[r], rb + 1, f.width(n), f.lineHeight, layout_.map, {&staticLabels_},
-                          taken);
+        spot = placeLabel(at[r], rb + 1, f.width(n), f.lineHeight, layout_.map,
+                          {&staticLabels_, &lying}, taken);
         if (spot)
           for (std::size_t k = 0; k < plainLabels_.rects.size(); ++k) {
             const PixelRect& q = plainLabels_.rects[k];
@@ -306,34 +347,12 @@ void Scene::drawRobots(const SceneState& s, DrawList& out, std::vector<PixelRect
   out.append(labels);
 }
 
-void Scene::drawObjects(const SceneState& s, DrawList& out, std::vector<PixelRect>& taken) const {
-  const core::Workspace& ws = problem_->workspace;
-  const double cell = ws.cellSize() * layout_.scale;
+void Scene::drawObjects(const SceneState& s, const std::vector<Eigen::Vector2d>& at, DrawList& out,
+                        std::vector<PixelRect>& taken) const {
+  const double cell = problem_->workspace.cellSize() * layout_.scale;
   const double objR = problem_->physics.objectRadius * layout_.scale;
-  // Objects lying in one cell side by side, centred on the cell.
-  std::map<std::pair<long, long>, std::vector<std::size_t>> byCell;
   for (std::size_t o = 0; o < s.objectAt.size(); ++o)
-    if (s.holder[o] < 0)
-      byCell[{std::lround(std::floor(s.objectAt[o].x() / ws.cellSize())),
-              std::lround(std::floor(s.objectAt[o].y() / ws.cellSize()))}]
-          .push_back(o);
-  std::vector<Eigen::Vector2d> at(s.objectAt.size());
-  for (const auto& [key, objs] : byCell) {
-    if (objs.size() == 1) {
-      at[objs[0]] = px(s.objectAt[objs[0]]);
-      continue;
-    }
-    const Eigen::Vector2d c =
-        px({(key.first + 0.5) * ws.cellSize(), (key.second + 0.5) * ws.cellSize()});
-    const double k = static_cast<double>(objs.size());
-    const double d = std::min(2 * objR + 2, cell * 0.9 / k);
-    for (std::size_t i = 0; i < objs.size(); ++i)
-      at[objs[i]] = {c.x() + (static_cast<double>(i) - (k - 1) / 2) * d, c.y()};
-  }
-  for (std::size_t o = 0; o < s.objectAt.size(); ++o) {
-    if (s.holder[o] >= 0) at[o] = px(s.objectAt[o]);
     out.disc(at[o].x(), at[o].y(), objR, s.holder[o] >= 0 ? kCarried : kOnFloor);
-  }
   const Font* font = Font::system();
   if (!def_.labels || !font || cell < 24) return;
   const int labelPx =

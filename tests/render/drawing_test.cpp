@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "maps/scenario_loader.hpp"
 #include "render/font.hpp"
 #include "render/gl_context.hpp"
 #include "render/run_notes.hpp"
@@ -78,6 +79,41 @@ TEST(Text, LabelsAreRasterizedWhereTheyArePlacedAndNeverOnEachOther) {
     EXPECT_GT(darkest, 250) << "no ink for '" << texts[i] << "'";
     for (std::size_t j = i + 1; j < boxes.size(); ++j)
       EXPECT_FALSE(meet(boxes[i], boxes[j])) << "'" << texts[i] << "' on '" << texts[j] << "'";
+  }
+}
+
+// maps/library/mixed.yaml after r2 dropped o1 in p2: o1 lies just below r2, where r2's name
+// would go first. Objects on the floor are drawn after the robots' names, so a name placed
+// there was hidden under the object's disc.
+TEST(Text, NoRobotsNameIsHiddenUnderAnObjectLyingNextToIt) {
+  ASSERT_TRUE(Font::system()) << "DejaVu Sans (fonts-dejavu-core) is a test dependency";
+  const core::Problem p = 
+      maps::loadScenario(testing::libraryFile("mixed.yaml"), {.fullLtl = true});
+  for (const auto& [w, h] : {std::pair{1280, 720}, std::pair{640, 360}}) {
+    const Scene scene(p, w, h);
+    SceneState s = scene.initialState();
+    const Eigen::Vector2d p2 = p.workspace.centre(*p.workspace.findRegion("p2"));
+    s.robotAt[1] = p2;
+    s.objectAt[0] = p2 + Eigen::Vector2d(0.09, -0.28) * p.workspace.cellSize();
+    const Image img = draw(p, s, w, h);
+    const DrawList bodies = scene.bodies(s);
+    int names = 0;
+    for (const DrawOp& op : bodies.ops()) {
+      if (op.kind != DrawOp::Kind::Text || (op.text != "r1" && op.text != "r2")) continue;
+      ++names;
+      const PixelRect box = textBox(op);
+      int darkest = 0, disc = 0;
+      for (int y = std::max(box.y0, 0); y < std::min(box.y1, h); ++y)
+        for (int x = std::max(box.x0, 0); x < std::min(box.x1, w); ++x) {
+          const Rgb c = pixel(img, x, y);
+          darkest = std::max(darkest, ink(c));
+          // The fill of an object on the floor (30, 70, 230).
+          disc += std::abs(c.r - 30) <= 8 && std::abs(c.g - 70) <= 8 && std::abs(c.b - 230) <= 8;
+        }
+      EXPECT_GT(darkest, 250) << w << "x" << h << ": no ink for '" << op.text << "'";
+      EXPECT_EQ(disc, 0) << w << "x" << h << ": '" << op.text << "' under o1's disc";
+    }
+    EXPECT_EQ(names, 2) << w << "x" << h << ": both robots are named";
   }
 }
 
