@@ -16,17 +16,17 @@ struct Vertex {
 };
 }  // namespace
 
-// Triangles of one texture, drawn with one call. Shapes sample an opaque texel of the same
-// texture (`solid`), so shapes and text of one size go into one draw call.
+// Triangles drawn with one call: shapes untextured, text from one font atlas. A switch between
+// the two (or between atlases) is a new call.
 class GlBatch {
  public:
-  void use(unsigned texture, float solidU, float solidV) {
+  /// Triangles that follow sample the atlas `texture`.
+  void use(unsigned texture) {
     if (texture != texture_) flush();
     texture_ = texture;
-    su_ = solidU;
-    sv_ = solidV;
   }
-  [[nodiscard]] unsigned texture() const { return texture_; }
+  /// Triangles that follow are shapes (their vertices' colours only).
+  void solid() { use(0); }
   void tri(const Vertex& a, const Vertex& b, const Vertex& c) { vs_.insert(vs_.end(), {a, b, c}); }
   // Two triangles: a b c, a c d.
   void quad(const Vertex& a, const Vertex& b, const Vertex& c, const Vertex& d) {
@@ -34,29 +34,33 @@ class GlBatch {
   }
   void flush() {
     if (vs_.empty()) return;
-    glEnable(GL_TEXTURE_2D);
-    glBindTexture(GL_TEXTURE_2D, texture_);
-    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
-    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    if (texture_ != 0) {
+      glEnable(GL_TEXTURE_2D);
+      glBindTexture(GL_TEXTURE_2D, texture_);
+      glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+      glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+      glTexCoordPointer(2, GL_FLOAT, sizeof(Vertex), &vs_[0].u);
+    }
     glEnableClientState(GL_VERTEX_ARRAY);
     glEnableClientState(GL_COLOR_ARRAY);
-    glTexCoordPointer(2, GL_FLOAT, sizeof(Vertex), &vs_[0].u);
     glVertexPointer(2, GL_FLOAT, sizeof(Vertex), &vs_[0].x);
     glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Vertex), vs_[0].c);
     glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vs_.size()));
     glDisableClientState(GL_COLOR_ARRAY);
     glDisableClientState(GL_VERTEX_ARRAY);
-    glDisableClientState(GL_TEXTURE_COORD_ARRAY);
-    glDisable(GL_TEXTURE_2D);
+    if (texture_ != 0) {
+      glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+      glDisable(GL_TEXTURE_2D);
+    }
     vs_.clear();
   }
   void forget() {
     vs_.clear();
     texture_ = 0;
   }
-  /// A vertex of a shape (the opaque texel).
-  [[nodiscard]] Vertex v(double x, double y, Rgba c, double alpha) const {
-    return vt(x, y, c, alpha, su_, sv_);
+  /// A vertex of a shape.
+  [[nodiscard]] static Vertex v(double x, double y, Rgba c, double alpha) {
+    return vt(x, y, c, alpha, 0, 0);
   }
   /// A vertex sampling the texture at (u, v).
   [[nodiscard]] static Vertex vt(double x, double y, Rgba c, double alpha, double u, double w) {
@@ -69,8 +73,7 @@ class GlBatch {
   }
 
  private:
-  unsigned texture_ = 0;
-  float su_ = 0, sv_ = 0;
+  unsigned texture_ = 0;  // 0: shapes
   std::vector<Vertex> vs_;
 };
 
@@ -167,6 +170,20 @@ void polyline(GlBatch& b, const DrawOp& op) {
   }
 }
 
+// Calls `visit(glyph, x, y)` for each glyph of text `op` that has a quad, (x, y) its top-left
+// corner in pixels (whole pixels: the pen and the glyph offsets are rounded).
+template <class Visit>
+void eachGlyph(const FontFace& f, const DrawOp& op, Visit&& visit) {
+  const std::u32string codes = decodeUtf8(op.text);
+  const std::vector<int> xs = f.layout(codes);
+  const double left = std::round(op.x0), base = std::round(op.y0) + f.ascent;
+  for (std::size_t i = 0; i < codes.size(); ++i) {
+    const Glyph& g = f.glyph(codes[i]);
+    if (g.w <= 0 || codes[i] == U' ') continue;
+    visit(g, left + xs[i] + g.dx, base + g.dy);
+  }
+}
+
 unsigned upload(const std::vector<std::uint8_t>& alpha, int w, int h) {
   GLuint id = 0;
   glGenTextures(1, &id);
@@ -205,10 +222,18 @@ PixelRect boundsOf(const DrawOp& op) {
     case DrawOp::Kind::Text: {
       const Font* font = Font::system();
       if (!font) return {};
-      const FontFace& f = font->face(op.fontPx);
-      const double m = f.halo + 2;
-      return box(std::round(op.x0) - m, std::round(op.y0) - m,
-                 std::round(op.x0) + f.width(op.text) + m, std::round(op.y0) + f.lineHeight + m);
+      // The glyphs' quads (halo padding included), whole pixels: consecutive lines of the
+      // legend do not meet.
+      double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+      bool any = false;
+      eachGlyph(font->face(op.fontPx), op, [&](const Glyph& g, double gx, double gy) {
+        x0 = any ? std::min(x0, gx) : gx;
+        y0 = any ? std::min(y0, gy) : gy;
+        x1 = any ? std::max(x1, gx + g.w) : gx + g.w;
+        y1 = any ? std::max(y1, gy + g.h) : gy + g.h;
+        any = true;
+      });
+      return any ? box(x0, y0, x1, y1) : PixelRect{};
     }
   }
   return {};
@@ -223,16 +248,14 @@ void GlPainter::reset() {
   batch_->forget();
 }
 
-// The face's atlas as one texture: glyph coverage in the top rows, the halo below it, then two
-// opaque rows for shapes.
+// The face's atlas as one texture: glyph coverage in the top rows, the halo below it.
 const GlPainter::FaceTexture& GlPainter::texture(const FontFace& f) {
   auto it = textures_.find(f.px);
   if (it != textures_.end()) return it->second;
   batch_->flush();  // uploading binds a texture
   std::vector<std::uint8_t> all = f.ink;
   all.insert(all.end(), f.glow.begin(), f.glow.end());
-  all.insert(all.end(), static_cast<std::size_t>(f.atlasW) * 2, 255);
-  const int h = 2 * f.atlasH + 2;
+  const int h = 2 * f.atlasH;
   FaceTexture t{upload(all, f.atlasW, h), static_cast<double>(f.atlasW), static_cast<double>(h),
                 f.atlasH};
   return textures_.emplace(f.px, t).first->second;
@@ -256,13 +279,8 @@ void GlPainter::begin(int width, int height) {
 
 void GlPainter::paint(const DrawList& list) {
   GlBatch& batch = *batch_;
-  const Font* font = Font::system();
-  if (batch.texture() == 0) {
-    if (!font) return;
-    const FaceTexture& t = texture(font->face(12));
-    batch.use(t.id, static_cast<float>(0.5 / t.w), static_cast<float>((t.h - 1) / t.h));
-  }
   for (const DrawOp& op : list.ops()) {
+    if (op.kind != DrawOp::Kind::Text) batch.solid();
     switch (op.kind) {
       case DrawOp::Kind::Rect:
         rect(batch, op);
@@ -289,23 +307,17 @@ void GlPainter::paintText(const DrawOp& op, GlBatch& batch) {
   if (!font || op.text.empty()) return;
   const FontFace& f = font->face(op.fontPx);
   const FaceTexture& t = texture(f);
-  batch.use(t.id, static_cast<float>(0.5 / t.w), static_cast<float>((t.h - 1) / t.h));
-  const std::u32string codes = decodeUtf8(op.text);
-  const std::vector<int> xs = f.layout(codes);
-  const double left = std::round(op.x0), base = std::round(op.y0) + f.ascent;
+  batch.use(t.id);
   for (int pass = op.halo.a > 0 ? 0 : 1; pass < 2; ++pass) {
     const Rgba c = pass == 0 ? op.halo : op.colour;
     const int row = pass == 0 ? t.glowRow : 0;
-    for (std::size_t i = 0; i < codes.size(); ++i) {
-      const Glyph& g = f.glyph(codes[i]);
-      if (g.w <= 0 || codes[i] == U' ') continue;
-      const double x0 = left + xs[i] + g.dx, y0 = base + g.dy;
+    eachGlyph(f, op, [&](const Glyph& g, double x0, double y0) {
       const double u0 = g.ax / t.w, u1 = (g.ax + g.w) / t.w;
       const double v0 = (row + g.ay) / t.h, v1 = (row + g.ay + g.h) / t.h;
       batch.quad(GlBatch::vt(x0, y0, c, 1, u0, v0), GlBatch::vt(x0 + g.w, y0, c, 1, u1, v0),
                  GlBatch::vt(x0 + g.w, y0 + g.h, c, 1, u1, v1),
                  GlBatch::vt(x0, y0 + g.h, c, 1, u0, v1));
-    }
+    });
   }
 }
 
