@@ -127,7 +127,7 @@ void BM_Encode60Seconds(benchmark::State& state) {
     for (int i = 0; i < 60 * 30; ++i) {
       if (render) {
         scene.drawFrame(*ctx, frames.next());
-        video->write(ctx->finish());
+        video->write([&](std::uint8_t* rgba) { ctx->readInto(rgba); });
       } else {
         video->write(stored[static_cast<std::size_t>(i) % stored.size()].data());
       }

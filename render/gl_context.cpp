@@ -165,9 +165,13 @@ bool GlContext::makeTarget(std::string* why) {
 }
 
 const std::uint8_t* GlContext::finish() {
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, pixels_.data());
+  readInto(pixels_.data());
   return pixels_.data();
+}
+
+void GlContext::readInto(std::uint8_t* rgba) {
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
 }
 
 void GlContext::read(Image& out) {

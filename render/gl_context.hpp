@@ -39,6 +39,9 @@ class GlContext {
   const std::uint8_t* finish();
   /// finish() converted into `out` (RGB, rows from the top).
   void read(Image& out);
+  /// Waits for the frame and copies it into `rgba` (width * height * 4 bytes, RGBA, rows from
+  /// the top): finish() without the copy into the context's own buffer.
+  void readInto(std::uint8_t* rgba);
   /// Keeps a copy of the frame (e.g. a static background drawn once).
   void saveFrame();
   /// Puts back only these parts of the copy (clipped to the frame), pixel for pixel.

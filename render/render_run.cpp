@@ -145,7 +145,7 @@ RenderReport renderRun(const core::Problem& problem, const Motion& timeline, con
       ctx->read(frame);
       pngs.add(numbered(frameDir, "frame", i, 5), frame);
     }
-    if (video && !video->write(ctx->finish())) {
+    if (video && !video->write([&](std::uint8_t* rgba) { ctx->readInto(rgba); })) {
       rep.error = "ffmpeg stopped taking frames";
       return rep;
     }

@@ -1,6 +1,7 @@
 #include "render/video.hpp"
 
 #include <unistd.h>
+#include <algorithm>
 #include <cstdlib>
 #include <sstream>
 
@@ -95,8 +96,12 @@ void VideoWriter::drain() {
 }
 
 bool VideoWriter::write(const std::uint8_t* rgbaTopDown) {
-  if (!pipe_) return false;
   const std::size_t bytes = static_cast<std::size_t>(width_) * height_ * 4;
+  return write([&](std::uint8_t* frame) { std::copy(rgbaTopDown, rgbaTopDown + bytes, frame); });
+}
+
+bool VideoWriter::write(const std::function<void(std::uint8_t*)>& fill) {
+  if (!pipe_) return false;
   std::vector<std::uint8_t> frame;
   {
     std::unique_lock lock(mutex_);
@@ -107,7 +112,8 @@ bool VideoWriter::write(const std::uint8_t* rgbaTopDown) {
       spare_.pop_back();
     }
   }
-  frame.assign(rgbaTopDown, rgbaTopDown + bytes);
+  frame.resize(static_cast<std::size_t>(width_) * height_ * 4);  // a spare one has that size
+  fill(frame.data());
   {
     std::lock_guard lock(mutex_);
     queue_.push_back(std::move(frame));

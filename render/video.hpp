@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <deque>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -35,6 +36,9 @@ class VideoWriter {
   /// Copies it and returns at once unless the queue is full; false once ffmpeg stopped taking
   /// frames.
   bool write(const std::uint8_t* rgbaTopDown);
+  /// The same, the frame written in place: `fill` receives a buffer of width * height * 4
+  /// bytes to fill (e.g. with GlContext::readInto), which goes to the queue as it is.
+  bool write(const std::function<void(std::uint8_t*)>& fill);
   /// Pipes the frames still queued, then waits for ffmpeg; false (and `why`) when it failed.
   bool close(std::string* why);
 
