@@ -18,6 +18,7 @@ add_library(lockstep_render
   svg.cpp
   figures.cpp
   gl_context.cpp
+  frame_update.cpp
   scene.cpp
   timeline.cpp
   sampled_motion.cpp

@@ -277,9 +277,12 @@ void GlPainter::begin(int width, int height) {
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
 }
 
-void GlPainter::paint(const DrawList& list) {
+void GlPainter::paint(const DrawList& list, const std::vector<std::uint8_t>* only) {
   GlBatch& batch = *batch_;
-  for (const DrawOp& op : list.ops()) {
+  const std::vector<DrawOp>& ops = list.ops();
+  for (std::size_t i = 0; i < ops.size(); ++i) {
+    if (only && !(*only)[i]) continue;
+    const DrawOp& op = ops[i];
     if (op.kind != DrawOp::Kind::Text) batch.solid();
     switch (op.kind) {
       case DrawOp::Kind::Rect:

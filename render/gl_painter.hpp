@@ -27,8 +27,8 @@ class GlPainter {
 
   /// Sets a pixel projection (y down) of `width` x `height` with blending on.
   static void begin(int width, int height);
-  /// Paints every shape of `list` in order.
-  void paint(const DrawList& list);
+  /// Paints every shape of `list` in order; with `only`, the shapes i where only[i] != 0.
+  void paint(const DrawList& list, const std::vector<std::uint8_t>* only = nullptr);
   /// Forgets the font textures (call when the current context is new).
   void reset();
 

@@ -7,6 +7,7 @@
 #include <map>
 
 #include "render/font.hpp"
+#include "render/frame_update.hpp"
 #include "render/keep_out_regions.hpp"
 #include "render/labels.hpp"
 #include "render/legend.hpp"
@@ -57,32 +58,6 @@ void coverOf(const DrawList& list, std::vector<PixelRect>& out) {
       out.push_back(boundsOf(seg));
     }
   }
-}
-
-// The same area as `rects`, as runs of 16-pixel tiles: fewer, non-overlapping copies.
-std::vector<PixelRect> mergeRects(const std::vector<PixelRect>& rects, int w, int h) {
-  constexpr int kTile = 16;
-  const int tw = (w + kTile - 1) / kTile, th = (h + kTile - 1) / kTile;
-  std::vector<std::uint8_t> mask(static_cast<std::size_t>(tw) * th, 0);
-  for (const PixelRect& r : rects) {
-    const int x0 = std::max(0, r.x0) / kTile, x1 = std::min(w - 1, r.x1) / kTile;
-    const int y0 = std::max(0, r.y0) / kTile, y1 = std::min(h - 1, r.y1) / kTile;
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x) mask[static_cast<std::size_t>(y) * tw + x] = 1;
-  }
-  std::vector<PixelRect> out;
-  for (int y = 0; y < th; ++y)
-    for (int x = 0; x < tw;) {
-      if (!mask[static_cast<std::size_t>(y) * tw + x]) {
-        ++x;
-        continue;
-      }
-      int e = x;
-      while (e < tw && mask[static_cast<std::size_t>(y) * tw + e]) ++e;
-      out.push_back({x * kTile, y * kTile, std::min(w, e * kTile), std::min(h, (y + 1) * kTile)});
-      x = e;
-    }
-  return out;
 }
 
 }  // namespace
@@ -383,71 +358,29 @@ void Scene::drawBodies(const SceneState& state, std::vector<PixelRect>* covered)
   if (covered) coverOf(list, *covered);
 }
 
-namespace {
-
-bool sameOp(const DrawOp& a, const DrawOp& b) {
-  return a.kind == b.kind && a.x0 == b.x0 && a.y0 == b.y0 && a.x1 == b.x1 && a.y1 == b.y1 &&
-         a.colour.r == b.colour.r && a.colour.g == b.colour.g && a.colour.b == b.colour.b &&
-         a.colour.a == b.colour.a && a.fontPx == b.fontPx && a.text == b.text &&
-         a.points == b.points;
-}
-
-bool meetsAny(const PixelRect& r, const std::vector<PixelRect>& rects) {
-  for (const PixelRect& o : rects)
-    if (r.x0 < o.x1 && o.x0 < r.x1 && r.y0 < o.y1 && o.y0 < r.y1) return true;
-  return false;
-}
-
-}  // namespace
-
-// The map's bodies are put back and drawn anew every frame; the legend's only where they
-// changed (most frames change the time line at most).
+// Map and legend as one list of shapes, lines cut into segments; only the shapes that changed,
+// and those that meet them, are painted again over their pixels put back (planFrameUpdate).
 void Scene::drawFrame(GlContext& ctx, const SceneState& state) {
-  DrawList legend;
-  if (def_.header) legendBodies(*problem_, layout_, state, legend);
-  const DrawList map = mapBodies(state);
-  std::vector<PixelRect> mapNow;
-  coverOf(map, mapNow);
-  mapNow = mergeRects(mapNow, width_, height_);
-  std::vector<PixelRect> legendDirty;
-  const auto& ops = legend.ops();
-  const auto& before = legend_.ops();
-  const bool fresh = !haveBackground_ || ops.size() != before.size();
-  for (std::size_t i = 0; i < ops.size() && !fresh; ++i)
-    if (!sameOp(ops[i], before[i])) {
-      legendDirty.push_back(boundsOf(before[i]));
-      legendDirty.push_back(boundsOf(ops[i]));
-    }
-  if (fresh && haveBackground_) coverOf(legend_, legendDirty);
-  // What is put back: the map's last bodies and the legend's changes, grown until every legend
-  // shape that meets it lies inside it (a shape is never painted twice over itself).
-  std::vector<PixelRect> restore = covered_;
-  restore.insert(restore.end(), legendDirty.begin(), legendDirty.end());
-  std::vector<std::uint8_t> redo(ops.size(), fresh ? 1 : 0);
-  for (bool grew = true; grew && !fresh;) {
-    grew = false;
-    for (std::size_t i = 0; i < ops.size(); ++i)
-      if (!redo[i] && meetsAny(boundsOf(ops[i]), restore)) {
-        redo[i] = 1;
-        restore.push_back(boundsOf(ops[i]));
-        grew = true;
-      }
-  }
+  DrawList now = splitLines(mapBodies(state));
+  if (def_.header) legendBodies(*problem_, layout_, state, now);
+  std::vector<PixelRect> boxes;
+  boxes.reserve(now.ops().size());
+  for (const DrawOp& op : now.ops()) boxes.push_back(boundsOf(op));
+  GlPainter::begin(width_, height_);
   if (!haveBackground_) {
     drawBackground();
     ctx.saveFrame();
     haveBackground_ = true;
+    painter_.paint(now);
   } else {
-    ctx.restoreRects(restore);
+    const FrameUpdate up =
+        planFrameUpdate(last_.ops(), lastBoxes_, now.ops(), boxes, width_, height_);
+    ctx.restoreRects(up.restore);
+    GlPainter::begin(width_, height_);
+    painter_.paint(now, &up.redraw);
   }
-  DrawList again;
-  for (std::size_t i = 0; i < ops.size(); ++i)
-    if (redo[i]) again.append1(ops[i]);
-  GlPainter::begin(width_, height_);
-  painter_.paint(map);
-  painter_.paint(again);
-  covered_ = std::move(mapNow);
-  legend_ = std::move(legend);
+  last_ = std::move(now);
+  lastBoxes_ = std::move(boxes);
 }
 
 }  // namespace lockstep::render

@@ -95,8 +95,8 @@ class Scene {
   PlainLabels plainLabels_;              // default region names, which robots' names may hide
   mutable GlPainter painter_;            // font textures of the current context
   bool haveBackground_ = false;
-  std::vector<PixelRect> covered_;  // by the map's bodies of the last frame drawn with drawFrame
-  DrawList legend_;                 // the legend's bodies of that frame
+  DrawList last_;                     // the bodies of the last frame drawn with drawFrame
+  std::vector<PixelRect> lastBoxes_;  // boundsOf each of them
 };
 
 }  // namespace lockstep::render

@@ -73,6 +73,7 @@ add_executable(render_tests
   render/drawing_test.cpp
   render/outputs_test.cpp
   render/lasso_frames_test.cpp
+  render/frame_update_test.cpp
 )
 target_link_libraries(render_tests PRIVATE lockstep::render lockstep_test_support GTest::gtest_main
                       PkgConfig::STB lockstep_warnings)
