@@ -16,7 +16,10 @@ constexpr int kTile = 16;
 class TileMask {
  public:
   TileMask(int width, int height)
-      : w_(width), h_(height), tw_((width + kTile - 1) / kTile), th_((height + kTile - 1) / kTile),
+      : w_(width),
+        h_(height),
+        tw_((width + kTile - 1) / kTile),
+        th_((height + kTile - 1) / kTile),
         set_(static_cast<std::size_t>(tw_) * th_, 0) {}
   // Tiles of `r` clipped to the frame (x0, y0, x1, y1 inclusive); false when outside.
   bool span(const PixelRect& r, int& x0, int& y0, int& x1, int& y1) const {
@@ -51,7 +54,8 @@ class TileMask {
         }
         int e = x;
         while (e < tw_ && set_[static_cast<std::size_t>(y) * tw_ + e]) ++e;
-        out.push_back({x * kTile, y * kTile, std::min(w_, e * kTile), std::min(h_, (y + 1) * kTile)});
+        out.push_back(
+            {x * kTile, y * kTile, std::min(w_, e * kTile), std::min(h_, (y + 1) * kTile)});
         x = e;
       }
     return out;

@@ -14,7 +14,7 @@ namespace lockstep::render {
 /// they are; every shape painted again lies inside what is put back, so no shape is painted
 /// twice over itself. The result is the same pixels as painting the next frame anew.
 struct FrameUpdate {
-  std::vector<PixelRect> restore;   ///< runs of 16-pixel tiles, not overlapping
+  std::vector<PixelRect> restore;    ///< runs of 16-pixel tiles, not overlapping
   std::vector<std::uint8_t> redraw;  ///< per shape of the next frame: paint it
 };
 

@@ -366,7 +366,6 @@ void Scene::drawFrame(GlContext& ctx, const SceneState& state) {
   std::vector<PixelRect> boxes;
   boxes.reserve(now.ops().size());
   for (const DrawOp& op : now.ops()) boxes.push_back(boundsOf(op));
-  GlPainter::begin(width_, height_);
   if (!haveBackground_) {
     drawBackground();
     ctx.saveFrame();

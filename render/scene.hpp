@@ -59,8 +59,9 @@ class Scene {
   /// contain every pixel drawn.
   void drawBodies(const SceneState& state, std::vector<PixelRect>* covered = nullptr) const;
   /// One frame in `ctx`: the first call draws the background and keeps it in the context;
-  /// later calls put back only what the previous frame's bodies covered, then draw the bodies.
-  /// Same pixels as drawing everything anew.
+  /// later calls paint again only the bodies that changed since the previous call and those
+  /// that meet them, over their pixels put back from the background (planFrameUpdate). Same
+  /// pixels as drawing everything anew.
   void drawFrame(GlContext& ctx, const SceneState& state);
 
   /// The pixel (column, row from the top) showing world point (x, y).

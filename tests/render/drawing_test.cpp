@@ -87,8 +87,7 @@ TEST(Text, LabelsAreRasterizedWhereTheyArePlacedAndNeverOnEachOther) {
 // there was hidden under the object's disc.
 TEST(Text, NoRobotsNameIsHiddenUnderAnObjectLyingNextToIt) {
   ASSERT_TRUE(Font::system()) << "DejaVu Sans (fonts-dejavu-core) is a test dependency";
-  const core::Problem p = 
-      maps::loadScenario(testing::libraryFile("mixed.yaml"), {.fullLtl = true});
+  const core::Problem p = maps::loadScenario(testing::libraryFile("mixed.yaml"), {.fullLtl = true});
   for (const auto& [w, h] : {std::pair{1280, 720}, std::pair{640, 360}}) {
     const Scene scene(p, w, h);
     SceneState s = scene.initialState();
