@@ -7,6 +7,7 @@
 #include <map>
 
 #include "render/font.hpp"
+#include "render/frame_update.hpp"
 #include "render/keep_out_regions.hpp"
 #include "render/labels.hpp"
 #include "render/legend.hpp"
@@ -32,6 +33,12 @@ constexpr Rgba kPaletteInk[] = {{170, 105, 0, 255},  {20, 120, 180, 255}, {0, 12
                                 {165, 70, 125, 255}, {135, 120, 0, 255},  {0, 90, 150, 255},
                                 {180, 70, 0, 255},   {0, 0, 0, 255}};
 
+// The pixels of a disc of radius `r` at `c`, as the labels avoid them.
+PixelRect bodyBox(const Eigen::Vector2d& c, double r) {
+  return {static_cast<int>(c.x() - r), static_cast<int>(c.y() - r), static_cast<int>(c.x() + r) + 1,
+          static_cast<int>(c.y() + r) + 1};
+}
+
 Rgba withAlpha(Rgba c, int a) {
   c.a = static_cast<std::uint8_t>(a);
   return c;
@@ -51,32 +58,6 @@ void coverOf(const DrawList& list, std::vector<PixelRect>& out) {
       out.push_back(boundsOf(seg));
     }
   }
-}
-
-// The same area as `rects`, as runs of 16-pixel tiles: fewer, non-overlapping copies.
-std::vector<PixelRect> mergeRects(const std::vector<PixelRect>& rects, int w, int h) {
-  constexpr int kTile = 16;
-  const int tw = (w + kTile - 1) / kTile, th = (h + kTile - 1) / kTile;
-  std::vector<std::uint8_t> mask(static_cast<std::size_t>(tw) * th, 0);
-  for (const PixelRect& r : rects) {
-    const int x0 = std::max(0, r.x0) / kTile, x1 = std::min(w - 1, r.x1) / kTile;
-    const int y0 = std::max(0, r.y0) / kTile, y1 = std::min(h - 1, r.y1) / kTile;
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x) mask[static_cast<std::size_t>(y) * tw + x] = 1;
-  }
-  std::vector<PixelRect> out;
-  for (int y = 0; y < th; ++y)
-    for (int x = 0; x < tw;) {
-      if (!mask[static_cast<std::size_t>(y) * tw + x]) {
-        ++x;
-        continue;
-      }
-      int e = x;
-      while (e < tw && mask[static_cast<std::size_t>(y) * tw + e]) ++e;
-      out.push_back({x * kTile, y * kTile, std::min(w, e * kTile), std::min(h, (y + 1) * kTile)});
-      x = e;
-    }
-  return out;
 }
 
 }  // namespace
@@ -247,12 +228,43 @@ DrawList Scene::mapBodies(const SceneState& s) const {
   for (std::size_t r = 0; r < s.robotPath.size() && r < s.robotAt.size(); ++r)
     if (s.robotPresent[r]) line(&s.robotAt[r], s.robotPath[r], withAlpha(robotColour(r), 170));
   std::vector<PixelRect> taken;  // labels placed this frame, and the robots' bodies
-  drawRobots(s, out, taken);
-  drawObjects(s, out, taken);
+  const std::vector<Eigen::Vector2d> objectsAt = objectPixels(s);
+  drawRobots(s, objectsAt, out, taken);
+  drawObjects(s, objectsAt, out, taken);
   return out;
 }
 
-void Scene::drawRobots(const SceneState& s, DrawList& out, std::vector<PixelRect>& taken) const {
+// Objects lying in one cell side by side, centred on the cell; carried ones where they are.
+std::vector<Eigen::Vector2d> Scene::objectPixels(const SceneState& s) const {
+  const core::Workspace& ws = problem_->workspace;
+  const double cell = ws.cellSize() * layout_.scale;
+  const double objR = problem_->physics.objectRadius * layout_.scale;
+  std::map<std::pair<long, long>, std::vector<std::size_t>> byCell;
+  for (std::size_t o = 0; o < s.objectAt.size(); ++o)
+    if (s.holder[o] < 0)
+      byCell[{std::lround(std::floor(s.objectAt[o].x() / ws.cellSize())),
+              std::lround(std::floor(s.objectAt[o].y() / ws.cellSize()))}]
+          .push_back(o);
+  std::vector<Eigen::Vector2d> at(s.objectAt.size());
+  for (const auto& [key, objs] : byCell) {
+    if (objs.size() == 1) {
+      at[objs[0]] = px(s.objectAt[objs[0]]);
+      continue;
+    }
+    const Eigen::Vector2d c =
+        px({(key.first + 0.5) * ws.cellSize(), (key.second + 0.5) * ws.cellSize()});
+    const double k = static_cast<double>(objs.size());
+    const double d = std::min(2 * objR + 2, cell * 0.9 / k);
+    for (std::size_t i = 0; i < objs.size(); ++i)
+      at[objs[i]] = {c.x() + (static_cast<double>(i) - (k - 1) / 2) * d, c.y()};
+  }
+  for (std::size_t o = 0; o < s.objectAt.size(); ++o)
+    if (s.holder[o] >= 0) at[o] = px(s.objectAt[o]);
+  return at;
+}
+
+void Scene::drawRobots(const SceneState& s, const std::vector<Eigen::Vector2d>& objectsAt,
+                       DrawList& out, std::vector<PixelRect>& taken) const {
   const double cell = problem_->workspace.cellSize() * layout_.scale;
   const double rb = problem_->physics.robotRadius * layout_.scale;  // never more than the body
   const double rw = std::clamp(rb * 0.25, 1.0, 4.0);
@@ -267,22 +279,26 @@ void Scene::drawRobots(const SceneState& s, DrawList& out, std::vector<PixelRect
   for (std::size_t r = 0; r < s.robotAt.size(); ++r) {
     if (!s.robotPresent[r]) continue;
     at[r] = px(s.robotAt[r]);
-    taken.push_back({static_cast<int>(at[r].x() - rb), static_cast<int>(at[r].y() - rb),
-                     static_cast<int>(at[r].x() + rb) + 1, static_cast<int>(at[r].y() + rb) + 1});
+    taken.push_back(bodyBox(at[r], rb));
   }
   // Labels first: a robot's name may hide default region names (painted over with the floor
-  // before the bodies), never a named region or another label.
+  // before the bodies), never a named region or another label. The objects on the floor are
+  // drawn after the robots' names, so no name goes where one of them lies.
   DrawList labels;
   if (names) {
     const FontFace& f = font->face(labelPx);
+    const double objR = problem_->physics.objectRadius * layout_.scale;
+    std::vector<PixelRect> lying;
+    for (std::size_t o = 0; o < objectsAt.size(); ++o)
+      if (s.holder[o] < 0) lying.push_back(bodyBox(objectsAt[o], objR));
     for (std::size_t r = 0; r < s.robotAt.size(); ++r) {
       if (!s.robotPresent[r]) continue;
       const std::string& n = problem_->robots[r].name;
       auto spot = placeLabel(at[r], rb + 1, f.width(n), f.lineHeight, layout_.map,
-                             {&staticLabels_, &plainLabels_.rects}, taken);
+                             {&staticLabels_, &plainLabels_.rects, &lying}, taken);
       if (!spot) {
-        spot = placeLabel(at[r], rb + 1, f.width(n), f.lineHeight, layout_.map, {&staticLabels_},
-                          taken);
+        spot = placeLabel(at[r], rb + 1, f.width(n), f.lineHeight, layout_.map,
+                          {&staticLabels_, &lying}, taken);
         if (spot)
           for (std::size_t k = 0; k < plainLabels_.rects.size(); ++k) {
             const PixelRect& q = plainLabels_.rects[k];
@@ -306,34 +322,12 @@ void Scene::drawRobots(const SceneState& s, DrawList& out, std::vector<PixelRect
   out.append(labels);
 }
 
-void Scene::drawObjects(const SceneState& s, DrawList& out, std::vector<PixelRect>& taken) const {
-  const core::Workspace& ws = problem_->workspace;
-  const double cell = ws.cellSize() * layout_.scale;
+void Scene::drawObjects(const SceneState& s, const std::vector<Eigen::Vector2d>& at, DrawList& out,
+                        std::vector<PixelRect>& taken) const {
+  const double cell = problem_->workspace.cellSize() * layout_.scale;
   const double objR = problem_->physics.objectRadius * layout_.scale;
-  // Objects lying in one cell side by side, centred on the cell.
-  std::map<std::pair<long, long>, std::vector<std::size_t>> byCell;
   for (std::size_t o = 0; o < s.objectAt.size(); ++o)
-    if (s.holder[o] < 0)
-      byCell[{std::lround(std::floor(s.objectAt[o].x() / ws.cellSize())),
-              std::lround(std::floor(s.objectAt[o].y() / ws.cellSize()))}]
-          .push_back(o);
-  std::vector<Eigen::Vector2d> at(s.objectAt.size());
-  for (const auto& [key, objs] : byCell) {
-    if (objs.size() == 1) {
-      at[objs[0]] = px(s.objectAt[objs[0]]);
-      continue;
-    }
-    const Eigen::Vector2d c =
-        px({(key.first + 0.5) * ws.cellSize(), (key.second + 0.5) * ws.cellSize()});
-    const double k = static_cast<double>(objs.size());
-    const double d = std::min(2 * objR + 2, cell * 0.9 / k);
-    for (std::size_t i = 0; i < objs.size(); ++i)
-      at[objs[i]] = {c.x() + (static_cast<double>(i) - (k - 1) / 2) * d, c.y()};
-  }
-  for (std::size_t o = 0; o < s.objectAt.size(); ++o) {
-    if (s.holder[o] >= 0) at[o] = px(s.objectAt[o]);
     out.disc(at[o].x(), at[o].y(), objR, s.holder[o] >= 0 ? kCarried : kOnFloor);
-  }
   const Font* font = Font::system();
   if (!def_.labels || !font || cell < 24) return;
   const int labelPx =
@@ -364,71 +358,28 @@ void Scene::drawBodies(const SceneState& state, std::vector<PixelRect>* covered)
   if (covered) coverOf(list, *covered);
 }
 
-namespace {
-
-bool sameOp(const DrawOp& a, const DrawOp& b) {
-  return a.kind == b.kind && a.x0 == b.x0 && a.y0 == b.y0 && a.x1 == b.x1 && a.y1 == b.y1 &&
-         a.colour.r == b.colour.r && a.colour.g == b.colour.g && a.colour.b == b.colour.b &&
-         a.colour.a == b.colour.a && a.fontPx == b.fontPx && a.text == b.text &&
-         a.points == b.points;
-}
-
-bool meetsAny(const PixelRect& r, const std::vector<PixelRect>& rects) {
-  for (const PixelRect& o : rects)
-    if (r.x0 < o.x1 && o.x0 < r.x1 && r.y0 < o.y1 && o.y0 < r.y1) return true;
-  return false;
-}
-
-}  // namespace
-
-// The map's bodies are put back and drawn anew every frame; the legend's only where they
-// changed (most frames change the time line at most).
+// Map and legend as one list of shapes, lines cut into segments; only the shapes that changed,
+// and those that meet them, are painted again over their pixels put back (planFrameUpdate).
 void Scene::drawFrame(GlContext& ctx, const SceneState& state) {
-  DrawList legend;
-  if (def_.header) legendBodies(*problem_, layout_, state, legend);
-  const DrawList map = mapBodies(state);
-  std::vector<PixelRect> mapNow;
-  coverOf(map, mapNow);
-  mapNow = mergeRects(mapNow, width_, height_);
-  std::vector<PixelRect> legendDirty;
-  const auto& ops = legend.ops();
-  const auto& before = legend_.ops();
-  const bool fresh = !haveBackground_ || ops.size() != before.size();
-  for (std::size_t i = 0; i < ops.size() && !fresh; ++i)
-    if (!sameOp(ops[i], before[i])) {
-      legendDirty.push_back(boundsOf(before[i]));
-      legendDirty.push_back(boundsOf(ops[i]));
-    }
-  if (fresh && haveBackground_) coverOf(legend_, legendDirty);
-  // What is put back: the map's last bodies and the legend's changes, grown until every legend
-  // shape that meets it lies inside it (a shape is never painted twice over itself).
-  std::vector<PixelRect> restore = covered_;
-  restore.insert(restore.end(), legendDirty.begin(), legendDirty.end());
-  std::vector<std::uint8_t> redo(ops.size(), fresh ? 1 : 0);
-  for (bool grew = true; grew && !fresh;) {
-    grew = false;
-    for (std::size_t i = 0; i < ops.size(); ++i)
-      if (!redo[i] && meetsAny(boundsOf(ops[i]), restore)) {
-        redo[i] = 1;
-        restore.push_back(boundsOf(ops[i]));
-        grew = true;
-      }
-  }
+  DrawList now = splitLines(mapBodies(state));
+  if (def_.header) legendBodies(*problem_, layout_, state, now);
+  std::vector<PixelRect> boxes;
+  boxes.reserve(now.ops().size());
+  for (const DrawOp& op : now.ops()) boxes.push_back(boundsOf(op));
   if (!haveBackground_) {
     drawBackground();
     ctx.saveFrame();
     haveBackground_ = true;
+    painter_.paint(now);
   } else {
-    ctx.restoreRects(restore);
+    const FrameUpdate up =
+        planFrameUpdate(last_.ops(), lastBoxes_, now.ops(), boxes, width_, height_);
+    ctx.restoreRects(up.restore);
+    GlPainter::begin(width_, height_);
+    painter_.paint(now, &up.redraw);
   }
-  DrawList again;
-  for (std::size_t i = 0; i < ops.size(); ++i)
-    if (redo[i]) again.append1(ops[i]);
-  GlPainter::begin(width_, height_);
-  painter_.paint(map);
-  painter_.paint(again);
-  covered_ = std::move(mapNow);
-  legend_ = std::move(legend);
+  last_ = std::move(now);
+  lastBoxes_ = std::move(boxes);
 }
 
 }  // namespace lockstep::render

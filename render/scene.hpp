@@ -59,8 +59,9 @@ class Scene {
   /// contain every pixel drawn.
   void drawBodies(const SceneState& state, std::vector<PixelRect>* covered = nullptr) const;
   /// One frame in `ctx`: the first call draws the background and keeps it in the context;
-  /// later calls put back only what the previous frame's bodies covered, then draw the bodies.
-  /// Same pixels as drawing everything anew.
+  /// later calls paint again only the bodies that changed since the previous call and those
+  /// that meet them, over their pixels put back from the background (planFrameUpdate). Same
+  /// pixels as drawing everything anew.
   void drawFrame(GlContext& ctx, const SceneState& state);
 
   /// The pixel (column, row from the top) showing world point (x, y).
@@ -77,8 +78,11 @@ class Scene {
   void buildBackground();
   void hatchKeepOut(DrawList& bg) const;
   [[nodiscard]] DrawList mapBodies(const SceneState& s) const;
-  void drawRobots(const SceneState& s, DrawList& out, std::vector<PixelRect>& taken) const;
-  void drawObjects(const SceneState& s, DrawList& out, std::vector<PixelRect>& taken) const;
+  [[nodiscard]] std::vector<Eigen::Vector2d> objectPixels(const SceneState& s) const;
+  void drawRobots(const SceneState& s, const std::vector<Eigen::Vector2d>& objectsAt,
+                  DrawList& out, std::vector<PixelRect>& taken) const;
+  void drawObjects(const SceneState& s, const std::vector<Eigen::Vector2d>& at, DrawList& out,
+                   std::vector<PixelRect>& taken) const;
   [[nodiscard]] Eigen::Vector2d px(const Eigen::Vector2d& world) const;
 
   const core::Problem* problem_;
@@ -92,8 +96,8 @@ class Scene {
   PlainLabels plainLabels_;              // default region names, which robots' names may hide
   mutable GlPainter painter_;            // font textures of the current context
   bool haveBackground_ = false;
-  std::vector<PixelRect> covered_;  // by the map's bodies of the last frame drawn with drawFrame
-  DrawList legend_;                 // the legend's bodies of that frame
+  DrawList last_;                     // the bodies of the last frame drawn with drawFrame
+  std::vector<PixelRect> lastBoxes_;  // boundsOf each of them
 };
 
 }  // namespace lockstep::render
