@@ -32,8 +32,8 @@ options:
   --join-timeout S   give up (exit 1) when no executor takes this agent within S seconds
                      (default: wait for ever)
   --bus-faults SPEC  inject faults into what this agent sends (drop=P,dup=P,delay=MIN-MAXms,
-                     seed=S; kill=ROBOT@N: robot ROBOT's agent SIGKILLs itself after N
-                     requests)
+                     seed=S; kill=ROBOT@N / stop=ROBOT@N: robot ROBOT's agent SIGKILLs /
+                     SIGSTOPs itself after N requests)
   -h, --help         show this help
 
 Exit status: 0 the run ended, 1 the executor went away, 2 bad input or no broker.
@@ -82,6 +82,7 @@ ExitCode runAgent(const std::vector<std::string>& args) {
     if (joinTimeout > 0)
       o.joinTimeout = std::chrono::milliseconds(static_cast<long long>(joinTimeout * 1000));
     if (settings.faults.killRobot == robot) o.dieAfter = settings.faults.killAfter;
+    if (settings.faults.stopRobot == robot) o.hangAfter = settings.faults.stopAfter;
     net::AgentHost host(std::move(candidates), std::move(client), o);
     return host.run() == 0 ? ExitCode::Success : ExitCode::Failure;
   } catch (const maps::LoadError& e) {

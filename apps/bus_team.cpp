@@ -25,12 +25,16 @@ const char* const kBusOptionsHelp =
   --agents MODE      with --bus: spawn (default: one `lockstep agent` child per robot) or
                      external (wait for agents started elsewhere, e.g. on other machines)
   --join-timeout S   with --bus: how long to wait for every agent to join (default 30)
+  --reply-timeout S  with --bus: an agent the executor waits for that sends nothing for S
+                     seconds is taken as having left, as a killed one (default 60; 0: wait
+                     for ever; more than the longest an agent plans in one call)
   --run-id ID        with --bus: the run's topics are lockstep/ID/... (default: made up)
   --bus-password-file FILE  the broker password (else LOCKSTEP_BUS_PASSWORD, never a flag)
   --bus-ca FILE      mqtts: the CA certificate that signed the broker's
   --bus-faults SPEC  inject faults into what every client sends, for tests:
                      drop=P,dup=P,delay=MIN-MAXms,seed=S; kill=ROBOT@N: robot ROBOT's
-                     agent SIGKILLs itself after answering N requests (a computer that dies)
+                     agent SIGKILLs itself after answering N requests (a computer that dies);
+                     stop=ROBOT@N: it SIGSTOPs itself instead (a process that hangs)
 )";
 
 std::vector<Option> busOptions(BusArgs& a, bool executor) {
@@ -50,6 +54,10 @@ std::vector<Option> busOptions(BusArgs& a, bool executor) {
     a.joinTimeoutS = s;
     a.agentsOption = true;
   }));
+  o.push_back(numberOption("--reply-timeout", 0.0, "seconds (0: wait for ever)", [&a](double s) {
+    a.replyTimeoutS = s;
+    a.agentsOption = true;
+  }));
   return o;
 }
 
@@ -57,7 +65,7 @@ std::string busSettings(const BusArgs& a, net::BusSettings& s) {
   std::string why;
   if (a.url.empty())
     return a.agentsOption || !a.faults.empty() || !a.runId.empty()
-               ? "--agents, --join-timeout, --run-id and --bus-faults need --bus"
+               ? "--agents, --join-timeout, --reply-timeout, --run-id and --bus-faults need --bus"
                : "";
   const auto url = net::parseBusUrl(a.url, &why);
   if (!url) return "--bus: " + why;
@@ -115,6 +123,9 @@ class BusTeam final : public core::coord::Team {
 
  private:
   void reap() {
+    // A hung agent (stopped, say) does not exit by itself.
+    for (std::size_t r = 0; r < children_.size(); ++r)
+      if (team_->hung(core::RobotId::fromIndex(r))) kill(children_[r], SIGKILL);
     const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(5);
     for (pid_t pid : children_) {
       int status = 0;
@@ -172,6 +183,7 @@ core::coord::TeamFactory busTeamFactory(const BusArgs& a, const net::BusSettings
     if (!client->connect(std::chrono::seconds(10), &why)) throw std::runtime_error(why);
     net::RemoteTeamOptions options;
     options.runId = runId;
+    options.replyTimeout = std::chrono::milliseconds(static_cast<long long>(a.replyTimeoutS * 1000));
     auto team = std::make_unique<net::RemoteTeam>(problem, config, std::move(trace),
                                                   std::move(client), options);
     std::vector<pid_t> children;

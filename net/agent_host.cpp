@@ -109,15 +109,30 @@ void AgentHost::request(const Json& v) {
   }
   if (*seq <= maxSeen_) return;  // being answered, or older than what was answered
   maxSeen_ = *seq;
+  settle(v);
   const std::string type = *stringAt(v, "type");
   const std::string op = stringAt(v, "op").value_or("");
   std::string reply = serve(v, type, op);
   reply = envelope(options_.runId, "reply") + ",\"from\":" + jsonQuote(options_.robot) +
           ",\"seq\":" + std::to_string(*seq) + reply + "}";
-  if (options_.dieAfter != 0 && ++served_ >= options_.dieAfter) std::raise(SIGKILL);
+  ++served_;
+  if (options_.dieAfter != 0 && served_ >= options_.dieAfter) std::raise(SIGKILL);
+  if (options_.hangAfter != 0 && served_ == options_.hangAfter) std::raise(SIGSTOP);
   answered_[*seq] = reply;
   while (answered_.size() > 64) answered_.erase(answered_.begin());
   send(reply);
+}
+
+void AgentHost::settle(const Json& v) {
+  // The executor skipped solicit and step calls while this agent was settled: their effect
+  // comes first, where they would have been made (its copy of the report has it already).
+  const Json* names = v.find("settle");
+  if (names == nullptr || !agent_ || !lastReport_) return;
+  for (const Json& r : names->items())
+    if (r.string() == options_.robot && agent_->settled()) {
+      agent_->settle();
+      lastReport_->waiting = agent_->waiting();
+    }
 }
 
 std::string AgentHost::takeOutbox() {
@@ -140,6 +155,7 @@ std::string AgentHost::report() {
   r.waiting = agent_->waiting();
   r.statesExpanded = agent_->statesExpanded();
   r.planOrder = agent_->planOrder();
+  r.settled = agent_->settled();
   if (lastReport_ == r) return {};
   lastReport_ = r;
   return ",\"report\":" + encodeReport(*names_, r);

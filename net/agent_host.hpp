@@ -28,6 +28,9 @@ struct AgentHostOptions {
   /// When not 0: the process kills itself (SIGKILL) once it answered this many requests
   /// (fault injection: a robot whose computer dies mid-run).
   std::uint64_t dieAfter = 0;
+  /// When not 0: the process stops itself (SIGSTOP) once it answered this many requests
+  /// (fault injection: a process that hangs, its connection open).
+  std::uint64_t hangAfter = 0;
   /// How long to wait for the executor to create the agent before giving up (exit 1).
   std::chrono::milliseconds joinTimeout{0};  ///< 0: for ever
 };
@@ -60,6 +63,7 @@ class AgentHost {
 
   void handle(const Incoming& in);
   void request(const Json& v);
+  void settle(const Json& v);
   std::string serve(const Json& v, const std::string& type, const std::string& op);
   std::string callOp(const Json& v, const std::string& op);
   /// Sends nested request `body` to the executor and waits for its answer.

@@ -98,14 +98,15 @@ std::optional<BusFaults> parseBusFaults(std::string_view text, std::string* why)
       const auto s = whole(value);
       if (!s) return bad("seed needs a whole number");
       f.seed = static_cast<std::uint64_t>(*s);
-    } else if (key == "kill") {
+    } else if (key == "kill" || key == "stop") {
       const auto at = value.rfind('@');
       const auto n = at == std::string_view::npos ? std::nullopt : whole(value.substr(at + 1));
-      if (!n || *n == 0 || at == 0) return bad("kill needs ROBOT@N (N requests answered)");
-      f.killRobot = std::string(value.substr(0, at));
-      f.killAfter = static_cast<std::uint64_t>(*n);
+      if (!n || *n == 0 || at == 0)
+        return bad(std::string(key) + " needs ROBOT@N (N requests answered)");
+      (key == "kill" ? f.killRobot : f.stopRobot) = std::string(value.substr(0, at));
+      (key == "kill" ? f.killAfter : f.stopAfter) = static_cast<std::uint64_t>(*n);
     } else {
-      return bad("unknown fault '" + std::string(key) + "' (drop, dup, delay, seed, kill)");
+      return bad("unknown fault '" + std::string(key) + "' (drop, dup, delay, seed, kill, stop)");
     }
   }
   return f;
@@ -139,7 +140,6 @@ MqttClient::MqttClient(BusSettings settings, std::string clientId)
   mosquitto_int_option(mosq_, MOSQ_OPT_TCP_NODELAY, 1);  // small messages, sent at once
   mosquitto_connect_callback_set(mosq_, &MqttClient::onConnect);
   mosquitto_message_callback_set(mosq_, &MqttClient::onMessage);
-  mosquitto_reconnect_delay_set(mosq_, 1, 2, false);
   mosquitto_max_inflight_messages_set(mosq_, 0);
   if (!settings_.url.user.empty())
     mosquitto_username_pw_set(mosq_, settings_.url.user.c_str(),
@@ -152,10 +152,13 @@ MqttClient::MqttClient(BusSettings settings, std::string clientId)
 
 MqttClient::~MqttClient() {
   if (mosq_ == nullptr) return;
-  if (started_) {
-    mosquitto_disconnect(mosq_);
-    mosquitto_loop_stop(mosq_, true);
+  {
+    std::lock_guard lock(mutex_);
+    stopKeeper_ = true;
   }
+  keeperWake_.notify_all();
+  if (keeper_.joinable()) keeper_.join();
+  if (started_) mosquitto_disconnect(mosq_);
   mosquitto_destroy(mosq_);
 }
 
@@ -170,30 +173,74 @@ bool MqttClient::connect(std::chrono::milliseconds timeout, std::string* why) {
     if (why) *why = "cannot create an MQTT client";
     return false;
   }
-  int rc = mosquitto_connect_async(mosq_, settings_.url.host.c_str(), settings_.url.port, 10);
-  if (rc == MOSQ_ERR_SUCCESS || rc == MOSQ_ERR_ERRNO) {
-    // A refused TCP connection is retried by the network thread until the timeout.
-    rc = mosquitto_loop_start(mosq_);
-    started_ = rc == MOSQ_ERR_SUCCESS;
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  int rc = MOSQ_ERR_UNKNOWN;
+  {
+    std::lock_guard net(netMutex_);
+    // A refused TCP connection is tried again until the timeout.
+    while ((rc = mosquitto_connect(mosq_, settings_.url.host.c_str(), settings_.url.port, 10)) ==
+               MOSQ_ERR_ERRNO &&
+           std::chrono::steady_clock::now() < until)
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    lastReconnect_ = std::chrono::steady_clock::now();
   }
-  if (!started_) {
-    if (why) *why = std::string("cannot reach the broker: ") + mosquitto_strerror(rc);
-    return false;
-  }
-  std::unique_lock lock(mutex_);
-  if (!arrived_.wait_for(lock, timeout, [this] { return connected_ || connectResult_ > 0; })) {
+  if (rc != MOSQ_ERR_SUCCESS) {
     if (why)
-      *why =
-          "no broker answered at " + settings_.url.host + ":" + std::to_string(settings_.url.port);
+      *why = rc == MOSQ_ERR_ERRNO ? "no broker answered at " + settings_.url.host + ":" +
+                                        std::to_string(settings_.url.port)
+                                  : std::string("cannot reach the broker: ") + mosquitto_strerror(rc);
     return false;
   }
+  started_ = true;
+  auto done = [this] {
+    std::lock_guard lock(mutex_);
+    return connected_ || connectResult_ > 0;
+  };
+  while (!done() && std::chrono::steady_clock::now() < until) {
+    std::lock_guard net(netMutex_);
+    serve(std::chrono::milliseconds(50), false);
+  }
+  keeper_ = std::thread([this] { keep(); });
+  std::lock_guard lock(mutex_);
   if (!connected_) {
     if (why)
-      *why = std::string("the broker refused the connection: ") +
-             mosquitto_connack_string(connectResult_);
+      *why = connectResult_ > 0 ? std::string("the broker refused the connection: ") +
+                                      mosquitto_connack_string(connectResult_)
+                                : "no broker answered at " + settings_.url.host + ":" +
+                                      std::to_string(settings_.url.port);
     return false;
   }
   return true;
+}
+
+void MqttClient::serve(std::chrono::milliseconds timeout, bool untilMessage) {
+  if (untilMessage) {
+    std::lock_guard lock(mutex_);
+    if (!inbox_.empty()) return;  // the keeper took one in meanwhile
+  }
+  const int rc = mosquitto_loop(mosq_, static_cast<int>(timeout.count()), 1);
+  if (rc == MOSQ_ERR_SUCCESS || closing_) return;
+  // The broker is away: try again every second (it keeps the last will, QoS 1 messages wait in
+  // libmosquitto's queue and go out once connected).
+  const auto now = std::chrono::steady_clock::now();
+  if (now - lastReconnect_ >= std::chrono::seconds(1)) {
+    lastReconnect_ = now;
+    if (mosquitto_reconnect(mosq_) == MOSQ_ERR_SUCCESS) return;
+  }
+  std::this_thread::sleep_for(std::min(timeout, std::chrono::milliseconds(100)));
+}
+
+void MqttClient::keep() {
+  std::unique_lock lock(mutex_);
+  while (!stopKeeper_) {
+    keeperWake_.wait_for(lock, std::chrono::seconds(1));
+    if (stopKeeper_) break;
+    lock.unlock();
+    // Only while the caller is busy elsewhere (it serves the network itself while it waits).
+    if (std::unique_lock net(netMutex_, std::try_to_lock); net.owns_lock() && started_)
+      serve(std::chrono::milliseconds(0), false);
+    lock.lock();
+  }
 }
 
 void MqttClient::onConnect(mosquitto* m, void* self, int rc) {
@@ -225,6 +272,7 @@ void MqttClient::onMessage(mosquitto*, void* self, const mosquitto_message* msg)
 }
 
 void MqttClient::subscribe(const std::string& pattern) {
+  std::lock_guard net(netMutex_);
   bool now = false;
   {
     std::lock_guard lock(mutex_);
@@ -238,6 +286,7 @@ void MqttClient::send(const std::string& topic, const std::string& payload, bool
   ++stats_.messages;
   stats_.bytes += payload.size();
   // Sent while the broker is away, a QoS 1 message waits in libmosquitto's queue.
+  std::lock_guard net(netMutex_);
   mosquitto_publish(mosq_, nullptr, topic.c_str(), static_cast<int>(payload.size()), payload.data(),
                     1, retain);
 }
@@ -283,24 +332,36 @@ std::optional<Incoming> MqttClient::poll(std::chrono::milliseconds timeout) {
   sendDue();
   auto until = std::chrono::steady_clock::now() + timeout;
   if (!held_.empty()) until = std::min(until, held_.front().due);
-  std::unique_lock lock(mutex_);
-  arrived_.wait_until(lock, until, [this] { return !inbox_.empty(); });
-  if (inbox_.empty()) return std::nullopt;
-  Incoming in = std::move(inbox_.front());
-  inbox_.pop_front();
-  return in;
+  for (;;) {
+    {
+      std::lock_guard lock(mutex_);
+      if (!inbox_.empty()) {
+        Incoming in = std::move(inbox_.front());
+        inbox_.pop_front();
+        return in;
+      }
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (now >= until || !started_) return std::nullopt;
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(until - now);
+    std::lock_guard net(netMutex_);
+    serve(std::clamp(left, std::chrono::milliseconds(1), std::chrono::milliseconds(1000)), true);
+  }
 }
 
 void MqttClient::disconnect() {
   for (const Held& h : held_) send(h.topic, h.payload, false);
   held_.clear();
   if (!started_) return;
+  std::lock_guard net(netMutex_);
   // Let the queue drain (QoS 1 acknowledgements) before the clean disconnect.
-  for (int k = 0; k < 50 && mosquitto_want_write(mosq_); ++k)
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  const auto ms = [](int n) { return std::chrono::milliseconds(n); };
+  for (int k = 0; k < 50 && mosquitto_want_write(mosq_); ++k) serve(ms(10), false);
+  const auto until = std::chrono::steady_clock::now() + ms(20);
+  while (std::chrono::steady_clock::now() < until) serve(ms(5), false);
+  closing_ = true;
   mosquitto_disconnect(mosq_);
-  mosquitto_loop_stop(mosq_, false);
+  for (int k = 0; k < 10 && mosquitto_want_write(mosq_); ++k) serve(ms(5), false);
   started_ = false;
 }
 

@@ -9,6 +9,7 @@
 #include <random>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <vector>
 
 struct mosquitto;
@@ -40,9 +41,13 @@ struct BusFaults {
   /// requests, as a robot's computer that dies mid-run.
   std::string killRobot;
   std::uint64_t killAfter = 0;
+  /// stop=NAME@N: the agent of robot NAME stops itself (SIGSTOP) once it has answered N
+  /// requests, as a process that hangs with its connection open.
+  std::string stopRobot;
+  std::uint64_t stopAfter = 0;
   [[nodiscard]] bool any() const { return drop > 0 || dup > 0 || delayMaxMs > 0; }
 };
-/// Parses "drop=0.05,dup=0.05,delay=0-50ms,seed=S,kill=NAME@N" (any subset); nothing and
+/// Parses "drop=0.05,dup=0.05,delay=0-50ms,seed=S,kill=NAME@N,stop=NAME@N" (any subset); nothing and
 /// `why` when bad.
 std::optional<BusFaults> parseBusFaults(std::string_view text, std::string* why);
 
@@ -69,8 +74,10 @@ struct ClientStats {
 };
 
 /// An MQTT client on libmosquitto: QoS 1 publications, subscriptions renewed on every
-/// (re)connection, an optional last will; the network runs on libmosquitto's thread, and
-/// reconnects by itself when the broker goes away. Received messages queue up for poll().
+/// (re)connection, an optional last will. The network is served on the caller's thread while
+/// it waits in poll() (a message costs one wake-up, not a hand-over between threads), and by
+/// a keeper thread once a second while the caller computes (keep-alive pings, reconnection).
+/// It reconnects by itself when the broker goes away. Received messages queue up for poll().
 class MqttClient {
  public:
   MqttClient(BusSettings settings, std::string clientId);
@@ -99,11 +106,16 @@ class MqttClient {
   static void onMessage(mosquitto* m, void* self, const mosquitto_message* msg);
   void send(const std::string& topic, const std::string& payload, bool retain);
   void sendDue();
+  /// Serves the network for up to `timeout` (or, `untilMessage`, until a message arrives);
+  /// `netMutex_` held. Reconnects when the broker is away.
+  void serve(std::chrono::milliseconds timeout, bool untilMessage);
+  void keep();
 
   BusSettings settings_;
   std::string clientId_;
   mosquitto* mosq_ = nullptr;
-  std::mutex mutex_;
+  std::mutex netMutex_;  // one thread at a time in libmosquitto (the caller or the keeper)
+  std::mutex mutex_;     // inbox_, connected_, connectResult_, patterns_
   std::condition_variable arrived_;
   std::deque<Incoming> inbox_;
   std::vector<std::string> patterns_;
@@ -117,6 +129,11 @@ class MqttClient {
   std::mt19937_64 rng_;
   ClientStats stats_;
   bool started_ = false;
+  bool closing_ = false;  // disconnecting: no reconnection
+  std::chrono::steady_clock::time_point lastReconnect_{};
+  std::thread keeper_;
+  bool stopKeeper_ = false;  // under mutex_
+  std::condition_variable keeperWake_;
 };
 
 /// Reads the bus password: the first line of `file` when given, else the environment's

@@ -1,6 +1,8 @@
 #include "net/remote_team.hpp"
 
+#include <cstdio>
 #include <iostream>
+#include <utility>
 
 namespace lockstep::net {
 
@@ -25,8 +27,17 @@ class RemoteAgent final : public core::coord::AgentLink {
   void lead() override { team_.call(r_, "lead"); }
   void coordinate() override { team_.call(r_, "coordinate"); }
   void clearReorder() override { team_.call(r_, "clear_reorder"); }
-  void solicit() override { team_.call(r_, "solicit"); }
+  // A settled agent's solicit and step would only set what it waits for: not called, the
+  // agent is told at its next request (see RobotAgent::settled).
+  void solicit() override {
+    if (!settledNow()) team_.call(r_, "solicit");
+  }
   bool step(const core::coord::ActFn& act) override {
+    if (settledNow()) {
+      report_.waiting = *report_.settled;
+      owesSettle_ = true;
+      return false;
+    }
     team_.act_ = &act;
     const Json reply = team_.call(r_, "step");
     team_.act_ = nullptr;
@@ -71,7 +82,10 @@ class RemoteAgent final : public core::coord::AgentLink {
   core::plan::RobotPlan::Order planOrder() const override { return report_.planOrder; }
 
   AgentReport report_;
-  std::string gone_;  // why its process left the team, when it did
+  std::string gone_;         // why its process left the team, when it did
+  bool owesSettle_ = false;  // a step was skipped: the next request says so
+
+  [[nodiscard]] bool settledNow() const { return gone_.empty() && report_.settled.has_value(); }
 
  private:
   RemoteTeam& team_;
@@ -101,6 +115,8 @@ RemoteTeam::RemoteTeam(const core::Problem& problem, const core::coord::AgentCon
       bus_(*this),
       agents_(problem.robots.size()),
       joined_(problem.robots.size(), 0),
+      hung_(problem.robots.size(), 0),
+      waitingSince_(problem.robots.size()),
       nested_(problem.robots.size()),
       unannounced_(problem.robots.size()) {
   if (!options_.log)
@@ -170,10 +186,16 @@ std::map<RobotId, Json> RemoteTeam::exchange(const std::string& topic, std::stri
   for (RobotId r : robots)
     if (alive(r)) ex.missing.insert(r);
   if (ex.missing.empty()) return {};
+  std::string settle;
+  for (RobotId r : ex.missing)
+    if (std::exchange(agents_[r.index()]->owesSettle_, false))
+      settle += (settle.empty() ? "" : ",") + names_.robot(r);
+  if (!settle.empty()) body += ",\"settle\":[" + settle + "]";
   const std::string payload = body + ",\"seq\":" + std::to_string(ex.seq) + "}";
   open_.push_back(&ex);
   send(topic, payload);
   const auto first = Clock::now();
+  for (RobotId r : ex.missing) waitingSince_[r.index()] = first;
   auto last = first;
   int repeats = 0;
   while (!ex.missing.empty()) {
@@ -182,6 +204,7 @@ std::map<RobotId, Json> RemoteTeam::exchange(const std::string& topic, std::stri
             client_->poll(std::max(std::chrono::milliseconds(1),
                                    std::chrono::duration_cast<std::chrono::milliseconds>(wait))))
       handle(*in);
+    giveUpSilent(ex);
     for (auto it = ex.missing.begin(); it != ex.missing.end();)
       it = alive(*it) ? std::next(it) : ex.missing.erase(it);
     if (!ex.missing.empty() && Clock::now() - last >= roundTrip_.timeout(repeats)) {
@@ -254,6 +277,25 @@ void RemoteTeam::markGone(RobotId r, const std::string& why) {
   }
 }
 
+void RemoteTeam::giveUpSilent(const Exchange& ex) {
+  if (options_.replyTimeout.count() <= 0) return;
+  const auto now = Clock::now();
+  for (RobotId r : ex.missing) {
+    // Waiting in a nested exchange for the executor's answer is not silence.
+    if (!alive(r) || nested_[r.index()].busy || now - waitingSince_[r.index()] < options_.replyTimeout)
+      continue;
+    hung_[r.index()] = 1;
+    const std::string& name = problem_.robot(r).name;
+    char seconds[32];
+    std::snprintf(seconds, sizeof seconds, "%g",
+                  std::chrono::duration<double>(options_.replyTimeout).count());
+    markGone(r, "the agent of " + name + " left the team (no answer for " + seconds +
+                    " s: taken as hung)");
+    // Should it wake up, it stops instead of acting on a run that went on without it.
+    client_->publish(topics_.agent(name), envelope(options_.runId, "stop") + "}", false, true);
+  }
+}
+
 void RemoteTeam::handleMember(const std::string& robot, const std::string& payload) {
   if (robot == "executor") return;
   const Json name = *Json::parse(jsonQuote(robot));
@@ -301,6 +343,11 @@ void RemoteTeam::handle(const Incoming& in) {
     ignore("a message from an unknown robot or of no type");
     return;
   }
+  if (!alive(*from)) {
+    ignore("a message of " + problem_.robot(*from).name + ", which left the team");
+    return;
+  }
+  waitingSince_[from->index()] = Clock::now();
   if (*type == "reply") {
     const auto seq = countAt(*v, "seq");
     for (Exchange* ex : open_)
@@ -351,6 +398,7 @@ void RemoteTeam::handleNested(RobotId from, const Json& v, const std::string& ty
   answer += "}";
   n.answer = answer;
   n.busy = false;
+  waitingSince_[from.index()] = Clock::now();
   send(to, answer);
 }
 

@@ -34,6 +34,10 @@ struct RemoteTeamOptions {
   /// A request without its answer is sent again after this long at first (lost messages);
   /// then after the measured round trip (see RoundTrip).
   std::chrono::milliseconds retransmit{200};
+  /// An agent that the executor waits for and that sends nothing for this long is taken as
+  /// having left, as if its last will had come (a hung process keeps its connection); 0: wait
+  /// for ever. It must exceed the longest an agent computes in one call (planning).
+  std::chrono::milliseconds replyTimeout{60000};
   /// Receives one line per message it ignores and per agent that leaves (stderr by default).
   std::function<void(const std::string&)> log;
 };
@@ -71,6 +75,8 @@ class RemoteTeam final : public core::coord::Team {
   /// Tells the agents the run is over (they disconnect and exit).
   void finish();
   [[nodiscard]] const TeamTraffic& traffic() const { return traffic_; }
+  /// Whether robot `r`'s agent was given up for not answering (its process may still live).
+  [[nodiscard]] bool hung(core::RobotId r) const { return hung_.at(r.index()) != 0; }
 
  private:
   friend class RemoteAgent;
@@ -102,6 +108,8 @@ class RemoteTeam final : public core::coord::Team {
   void publishOutputs(core::RobotId from, const Json* out);
   void takeReply(core::RobotId from, const Json& reply);
   void markGone(core::RobotId r, const std::string& why);
+  /// Gives up the robots of `ex` that have sent nothing for the reply timeout.
+  void giveUpSilent(const Exchange& ex);
   void flushQueue();
   void ignore(const std::string& why);
   void send(const std::string& topic, const std::string& payload);
@@ -118,6 +126,10 @@ class RemoteTeam final : public core::coord::Team {
   RoutingBus bus_;
   std::vector<std::unique_ptr<RemoteAgent>> agents_;
   std::vector<std::uint8_t> joined_;  // per robot: its membership says it is there
+  std::vector<std::uint8_t> hung_;    // per robot: given up for not answering
+  // Per robot: since when the executor waits for it (its last message, or the last request
+  // or answer sent to it).
+  std::vector<std::chrono::steady_clock::time_point> waitingSince_;
   std::deque<core::coord::Message> queue_;
   bool flushing_ = false;
   std::uint64_t seq_ = 0;

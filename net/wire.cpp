@@ -402,7 +402,8 @@ std::string encodeReport(const WireNames& n, const AgentReport& r) {
          ",\"in_flight\":" + (r.inFlight ? encodeEvent(n, *r.inFlight) : "null") +
          ",\"failure\":" + jsonQuote(r.failure) + ",\"waiting\":" + jsonQuote(r.waiting) +
          ",\"expanded\":" + std::to_string(r.statesExpanded) + ",\"plan_order\":\"" +
-         orderName(r.planOrder) + "\"}";
+         orderName(r.planOrder) + "\"" +
+         (r.settled ? ",\"settled\":" + jsonQuote(*r.settled) : std::string()) + "}";
 }
 
 std::optional<AgentReport> decodeReport(const WireNames& n, const Json& v) {
@@ -432,6 +433,10 @@ std::optional<AgentReport> decodeReport(const WireNames& n, const Json& v) {
   r.satisfied = flagAt(v, "satisfied");
   r.wantsReorder = flagAt(v, "reorder");
   r.busy = flagAt(v, "busy");
+  if (v.find("settled")) {
+    r.settled = stringAt(v, "settled");
+    if (!r.settled) return std::nullopt;
+  }
   if (!flight->isNull()) {
     r.inFlight = decodeEvent(n, *flight);
     if (!r.inFlight) return std::nullopt;

@@ -63,6 +63,8 @@ struct AgentReport {
   std::string waiting;
   std::size_t statesExpanded = 0;
   core::plan::RobotPlan::Order planOrder = core::plan::RobotPlan::Order::Searched;
+  /// RobotAgent::settled(): the executor skips the agent's solicit and step calls then.
+  std::optional<std::string> settled;
   bool operator==(const AgentReport&) const = default;
 };
 std::string encodeReport(const WireNames& n, const AgentReport& r);

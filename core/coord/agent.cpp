@@ -159,17 +159,48 @@ void RobotAgent::coordinate() {
 }
 
 bool RobotAgent::mayStart(const plan::Action& a, bool ignoreHolder) {
-  if (std::optional<std::string> why = ordering_.waitsFor(a)) {
+  if (std::optional<std::string> why = blockedBy(a, ignoreHolder)) {
     waiting_ = std::move(*why);
     return false;
   }
-  const RobotId h = view_.holder(a.object);
-  if (h.valid() && h != self_ && !ignoreHolder) {
-    waiting_ =
-        "waits for " + problem_.robot(h).name + " to put down " + problem_.object(a.object).name;
-    return false;
-  }
   return true;
+}
+
+std::optional<std::string> RobotAgent::blockedBy(const plan::Action& a, bool ignoreHolder) const {
+  if (std::optional<std::string> why = ordering_.waitsFor(a)) return why;
+  const RobotId h = view_.holder(a.object);
+  if (h.valid() && h != self_ && !ignoreHolder)
+    return "waits for " + problem_.robot(h).name + " to put down " + problem_.object(a.object).name;
+  return std::nullopt;
+}
+
+std::string RobotAgent::waitsForHelper(const plan::Action& a) const {
+  return "waits for " + problem_.robot(help_.helper()).name + " to bring " +
+         problem_.object(a.object).name;
+}
+
+std::optional<std::string> RobotAgent::settled() const {
+  // The paths of step() and solicit() that return at once, in their order.
+  if (run_.inFlight()) return waiting_;
+  if (status_ == Status::Gone || status_ == Status::Failed) return std::string();
+  if (run_.putDownDue()) return std::nullopt;
+  if (status_ == Status::ShutDown) return std::string();
+  const bool helpNow = !help_.goalAtoms(true).empty();
+  if (status_ == Status::Idle) return helpNow ? std::nullopt : std::optional(std::string());
+  if (pos_ >= plan_.actions.size()) return std::string();
+  const plan::Action& a = plan_.actions[pos_];
+  if (!a.onObject()) return std::nullopt;
+  if (config_.helping && help_.mayAsk(a) && !blockedBy(a, true)) return std::nullopt;  // it asks
+  if (helpNow) return std::nullopt;
+  if (std::optional<std::string> why = blockedBy(a, false)) return why;
+  if (help_.helped() != HelpProtocol::Helped::No) return waitsForHelper(a);
+  return std::nullopt;  // it acts
+}
+
+void RobotAgent::settle() {
+  std::optional<std::string> w = settled();
+  assert(w && "settle() only in a settled state");
+  if (w) waiting_ = std::move(*w);
 }
 
 // --- hearing ----------------------------------------------------------------------------------
@@ -482,8 +513,7 @@ bool RobotAgent::step(const ActFn& act) {
       return false;
     }
     if (help_.helped() != HelpProtocol::Helped::No) {
-      waiting_ = "waits for " + problem_.robot(help_.helper()).name + " to bring " +
-                 problem_.object(a.object).name;
+      waiting_ = waitsForHelper(a);
       if (!help.empty()) return execute(help, act);
       return false;
     }

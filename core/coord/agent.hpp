@@ -82,6 +82,13 @@ class RobotAgent final : public Endpoint, public AgentLink {
 
   void onMessage(const Message& m) override;
 
+  /// When solicit() and then step() would say nothing, call no ActFn and change nothing but
+  /// waiting(): what waiting() would be after them; else nothing. A team whose agent is
+  /// in another process skips those calls then (the same run, fewer round trips).
+  [[nodiscard]] std::optional<std::string> settled() const;
+  /// What solicit() and step() do in a settled() state: sets waiting() (their only effect).
+  void settle();
+
   [[nodiscard]] Status status() const override { return status_; }
   [[nodiscard]] bool satisfied() const override { return dfa_.accepting(q_); }
   [[nodiscard]] bool wantsReorder() const override { return wantsReorder_; }
@@ -104,6 +111,10 @@ class RobotAgent final : public Endpoint, public AgentLink {
   void publishLocks();
   [[nodiscard]] std::vector<RequestInfo> remainingRequests();
   bool mayStart(const plan::Action& a, bool ignoreHolder = false);
+  // Why action `a` may not start yet (mayStart() without its effect on waiting_).
+  [[nodiscard]] std::optional<std::string> blockedBy(const plan::Action& a,
+                                                     bool ignoreHolder) const;
+  [[nodiscard]] std::string waitsForHelper(const plan::Action& a) const;
   [[nodiscard]] static ltl::Atom atomOf(const plan::Action& a);
   [[nodiscard]] const plan::Action* actionAt(std::size_t k) const {
     return k < plan_.actions.size() ? &plan_.actions[k] : nullptr;

@@ -86,6 +86,8 @@ class RunExecution {
   void putDownFirst(bool on) { putDown_ = on; }
   /// Whether a put-down is due; clears it.
   bool takePutDown() { return std::exchange(putDown_, false); }
+  /// Whether a put-down is due.
+  [[nodiscard]] bool putDownDue() const { return putDown_; }
 
   /// The event under way, if any.
   [[nodiscard]] const std::optional<Event>& inFlight() const { return inFlight_; }

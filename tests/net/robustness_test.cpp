@@ -67,6 +67,34 @@ TEST(MqttFaults, AKilledAgentLeavesTheTeamByItsLastWillAndTheOthersFinish) {
       << r.out;
 }
 
+TEST(MqttFaults, AHungAgentIsTakenAsHavingLeftAfterTheReplyTimeout) {
+  TestBroker broker;
+  ASSERT_TRUE(broker.running());
+  const std::string scenario = (dataDir() / "testvectors" / "vector-02.yaml").string();
+  // r2's agent stops (SIGSTOP) instead of answering its 12th request: its process and its
+  // connection stay, so no last will comes before the broker's keep-alive (15 s) runs out.
+  const auto start = std::chrono::steady_clock::now();
+  const NetRun r = runLockstep("plan " + scenario + " --json --bus " + broker.url() +
+                               " --bus-faults stop=r2@12 --reply-timeout 2");
+  const auto took = std::chrono::steady_clock::now() - start;
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  EXPECT_NE(r.err.find("the agent of r2 left the team (no answer for 2 s: taken as hung)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("its last will"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("\"reason\": \"the agent of r2 left the team (no answer"),
+            std::string::npos)
+      << r.out;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("\"name\": \"r1\"[^}]*\"satisfied\": true")))
+      << r.out;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("\"name\": \"r3\"[^}]*\"satisfied\": true")))
+      << r.out;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("\"name\": \"r2\"[^}]*\"satisfied\": false")))
+      << r.out;
+  // The stopped process was reaped at once, not after the 5 s grace of agents that exit.
+  EXPECT_LT(took, std::chrono::seconds(14));
+}
+
 TEST(MqttFaults, BrokerRestartedMidRunLosesNoTransitionAndAppliesNoneTwice) {
   TestBroker broker;
   ASSERT_TRUE(broker.running());

@@ -155,7 +155,13 @@ TEST(BusFaults, ParsesEveryFaultAndRefusesOthers) {
   EXPECT_EQ(f->seed, 9u);
   EXPECT_EQ(f->killRobot, "r2");
   EXPECT_EQ(f->killAfter, 12u);
-  for (const char* bad : {"drop=2", "delay=50-5ms", "loss=0.1", "drop", "kill=r2", "seed=-1"})
+  const auto g = net::parseBusFaults("stop=r3@7", &why);
+  ASSERT_TRUE(g.has_value()) << why;
+  EXPECT_EQ(g->stopRobot, "r3");
+  EXPECT_EQ(g->stopAfter, 7u);
+  EXPECT_TRUE(g->killRobot.empty());
+  for (const char* bad :
+       {"drop=2", "delay=50-5ms", "loss=0.1", "drop", "kill=r2", "seed=-1", "stop=@3", "stop=r1@0"})
     EXPECT_FALSE(net::parseBusFaults(bad, &why).has_value()) << bad;
 }
 
