@@ -3,7 +3,9 @@
 #include <mosquitto.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
+#include <cstring>
 #include <cstdlib>
 #include <fstream>
 #include <thread>
@@ -175,20 +177,28 @@ bool MqttClient::connect(std::chrono::milliseconds timeout, std::string* why) {
   }
   const auto until = std::chrono::steady_clock::now() + timeout;
   int rc = MOSQ_ERR_UNKNOWN;
+  int error = 0;
   {
     std::lock_guard net(netMutex_);
-    // A refused TCP connection is tried again until the timeout.
-    while ((rc = mosquitto_connect(mosq_, settings_.url.host.c_str(), settings_.url.port, 10)) ==
-               MOSQ_ERR_ERRNO &&
-           std::chrono::steady_clock::now() < until)
+    // A refused TCP connection (no broker yet) is tried again until the timeout.
+    for (;;) {
+      errno = 0;
+      rc = mosquitto_connect(mosq_, settings_.url.host.c_str(), settings_.url.port, 10);
+      error = errno;
+      if (rc != MOSQ_ERR_ERRNO || error != ECONNREFUSED ||
+          std::chrono::steady_clock::now() >= until)
+        break;
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
     lastReconnect_ = std::chrono::steady_clock::now();
   }
   if (rc != MOSQ_ERR_SUCCESS) {
+    const std::string at = settings_.url.host + ":" + std::to_string(settings_.url.port);
     if (why)
-      *why = rc == MOSQ_ERR_ERRNO ? "no broker answered at " + settings_.url.host + ":" +
-                                        std::to_string(settings_.url.port)
-                                  : std::string("cannot reach the broker: ") + mosquitto_strerror(rc);
+      *why = rc == MOSQ_ERR_ERRNO && error == ECONNREFUSED
+                 ? "no broker answered at " + at
+                 : "cannot reach the broker at " + at + ": " +
+                       (rc == MOSQ_ERR_ERRNO ? std::strerror(error) : mosquitto_strerror(rc));
     return false;
   }
   started_ = true;
@@ -196,18 +206,27 @@ bool MqttClient::connect(std::chrono::milliseconds timeout, std::string* why) {
     std::lock_guard lock(mutex_);
     return connected_ || connectResult_ > 0;
   };
-  while (!done() && std::chrono::steady_clock::now() < until) {
+  // The handshake (TLS, then CONNACK): a failure here is not the broker being away.
+  while (!done() && std::chrono::steady_clock::now() < until && rc == MOSQ_ERR_SUCCESS) {
     std::lock_guard net(netMutex_);
-    serve(std::chrono::milliseconds(50), false);
+    errno = 0;
+    rc = mosquitto_loop(mosq_, 50, 1);
+    error = errno;
   }
-  keeper_ = std::thread([this] { keep(); });
+  if (done()) keeper_ = std::thread([this] { keep(); });
   std::lock_guard lock(mutex_);
   if (!connected_) {
+    const std::string at = settings_.url.host + ":" + std::to_string(settings_.url.port);
     if (why)
       *why = connectResult_ > 0 ? std::string("the broker refused the connection: ") +
                                       mosquitto_connack_string(connectResult_)
-                                : "no broker answered at " + settings_.url.host + ":" +
-                                      std::to_string(settings_.url.port);
+             : rc != MOSQ_ERR_SUCCESS
+                 ? "no connection to the broker at " + at + ": " +
+                       (rc == MOSQ_ERR_ERRNO ? std::strerror(error) : mosquitto_strerror(rc)) +
+                       (settings_.url.tls ? " (mqtts: does the broker speak TLS there, and did "
+                                            "the CA of --bus-ca sign its certificate?)"
+                                          : "")
+                 : "no broker answered at " + at;
     return false;
   }
   return true;

@@ -125,6 +125,7 @@ add_executable(net_tests
   net/wire_test.cpp
   net/same_answers_test.cpp
   net/robustness_test.cpp
+  net/secure_test.cpp
 )
 target_link_libraries(net_tests PRIVATE lockstep::net lockstep_test_support GTest::gtest_main
                       lockstep_warnings)

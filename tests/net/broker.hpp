@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <string>
 #include <thread>
 
@@ -24,13 +25,21 @@ namespace lockstep::testing {
 /// started from a config file in a temporary folder; stopped when it goes out of scope.
 class TestBroker {
  public:
-  TestBroker() : port_(freePort()) {
+  /// Receives the broker's folder (to put files in, readable by all: mosquitto run as root
+  /// reads some after dropping its privileges) and returns the listener's settings.
+  using Configure = std::function<std::string(const std::filesystem::path& dir)>;
+
+  TestBroker() : TestBroker([](const std::filesystem::path&) { return "allow_anonymous true\n"; }) {}
+  explicit TestBroker(const Configure& configure) : port_(freePort()) {
     dir_ = std::filesystem::temp_directory_path() /
            ("lockstep-broker-" + std::to_string(getpid()) + "-" + std::to_string(port_));
     std::filesystem::create_directories(dir_);
+    std::filesystem::permissions(dir_, std::filesystem::perms::all &
+                                           ~(std::filesystem::perms::group_write |
+                                             std::filesystem::perms::others_write));
+    const std::string listener = configure(dir_);
     std::ofstream(dir_ / "mosquitto.conf") << "listener " << port_ << " 127.0.0.1\n"
-                                           << "allow_anonymous true\n"
-                                           << "set_tcp_nodelay true\n";
+                                           << listener << "set_tcp_nodelay true\n";
     start();
   }
   ~TestBroker() {
@@ -74,6 +83,8 @@ class TestBroker {
   [[nodiscard]] bool running() const { return pid_ > 0; }
   /// mqtt://127.0.0.1:PORT
   [[nodiscard]] std::string url() const { return "mqtt://127.0.0.1:" + std::to_string(port_); }
+  /// The broker's folder (its configuration, its log, the test's files).
+  [[nodiscard]] const std::filesystem::path& dir() const { return dir_; }
 
  private:
   static int freePort() {
