@@ -156,7 +156,17 @@ std::string AgentHost::report() {
   r.statesExpanded = agent_->statesExpanded();
   r.planOrder = agent_->planOrder();
   r.settled = agent_->settled();
+  r.quiet = agent_->hearsTransitionsQuietly();
   if (lastReport_ == r) return {};
+  if (r.quiet != quiet_) {
+    // Before the reply that says so (the broker keeps a client's order): from now on the
+    // executor sends what is for this agent to its own topic.
+    quiet_ = r.quiet;
+    if (quiet_)
+      client_->unsubscribe(topics_.team());
+    else
+      client_->subscribe(topics_.team());
+  }
   lastReport_ = r;
   return ",\"report\":" + encodeReport(*names_, r);
 }
@@ -167,8 +177,11 @@ std::string AgentHost::serve(const Json& v, const std::string& type, const std::
   std::string out = ",\"out\":[";
   const Json* messages = v.find("messages");
   const std::size_t n = messages ? messages->items().size() : 0;
+  // Transitions held back for quiet agents: each hears them from where it was left.
+  const Json* skip = v.find("skip");
+  const std::size_t from = skip ? countAt(*skip, options_.robot).value_or(0) : 0;
   for (std::size_t i = 0; i < n; ++i) {
-    if (agent_) {
+    if (agent_ && i >= from) {
       std::string why;
       const auto m = decodeMessage(*names_, messages->items()[i], &why);
       if (!m)

@@ -91,6 +91,7 @@ class AgentHost {
   std::uint64_t aseq_ = 0;
   std::optional<Json> answer_;  // the executor's answer to the nested request aseq_
   std::optional<AgentReport> lastReport_;
+  bool quiet_ = false;  // unsubscribed from the team topic (see AgentReport::quiet)
   bool stop_ = false;
   bool executorGone_ = false;
   RoundTrip roundTrip_{std::chrono::milliseconds(200)};

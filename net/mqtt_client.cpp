@@ -192,13 +192,17 @@ bool MqttClient::connect(std::chrono::milliseconds timeout, std::string* why) {
     }
     lastReconnect_ = std::chrono::steady_clock::now();
   }
+  const std::string at = settings_.url.host + ":" + std::to_string(settings_.url.port);
+  auto failed = [&] {
+    return "no connection to the broker at " + at + ": " +
+           (rc == MOSQ_ERR_ERRNO ? std::strerror(error) : mosquitto_strerror(rc)) +
+           (settings_.url.tls ? " (mqtts: does the broker speak TLS there, and did the CA of "
+                                "--bus-ca sign its certificate?)"
+                              : "");
+  };
   if (rc != MOSQ_ERR_SUCCESS) {
-    const std::string at = settings_.url.host + ":" + std::to_string(settings_.url.port);
-    if (why)
-      *why = rc == MOSQ_ERR_ERRNO && error == ECONNREFUSED
-                 ? "no broker answered at " + at
-                 : "cannot reach the broker at " + at + ": " +
-                       (rc == MOSQ_ERR_ERRNO ? std::strerror(error) : mosquitto_strerror(rc));
+    if (why) *why = rc == MOSQ_ERR_ERRNO && error == ECONNREFUSED ? "no broker answered at " + at
+                                                                   : failed();
     return false;
   }
   started_ = true;
@@ -216,17 +220,11 @@ bool MqttClient::connect(std::chrono::milliseconds timeout, std::string* why) {
   if (done()) keeper_ = std::thread([this] { keep(); });
   std::lock_guard lock(mutex_);
   if (!connected_) {
-    const std::string at = settings_.url.host + ":" + std::to_string(settings_.url.port);
     if (why)
       *why = connectResult_ > 0 ? std::string("the broker refused the connection: ") +
                                       mosquitto_connack_string(connectResult_)
-             : rc != MOSQ_ERR_SUCCESS
-                 ? "no connection to the broker at " + at + ": " +
-                       (rc == MOSQ_ERR_ERRNO ? std::strerror(error) : mosquitto_strerror(rc)) +
-                       (settings_.url.tls ? " (mqtts: does the broker speak TLS there, and did "
-                                            "the CA of --bus-ca sign its certificate?)"
-                                          : "")
-                 : "no broker answered at " + at;
+             : rc != MOSQ_ERR_SUCCESS ? failed()
+                                      : "no broker answered at " + at;
     return false;
   }
   return true;
@@ -299,6 +297,17 @@ void MqttClient::subscribe(const std::string& pattern) {
     now = connected_;
   }
   if (now) mosquitto_subscribe(mosq_, nullptr, pattern.c_str(), 1);
+}
+
+void MqttClient::unsubscribe(const std::string& pattern) {
+  std::lock_guard net(netMutex_);
+  bool now = false;
+  {
+    std::lock_guard lock(mutex_);
+    std::erase(patterns_, pattern);
+    now = connected_;
+  }
+  if (now) mosquitto_unsubscribe(mosq_, nullptr, pattern.c_str());
 }
 
 void MqttClient::send(const std::string& topic, const std::string& payload, bool retain) {

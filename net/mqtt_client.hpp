@@ -92,6 +92,8 @@ class MqttClient {
   bool connect(std::chrono::milliseconds timeout, std::string* why);
   /// Subscribes to `pattern` (QoS 1), now and after every reconnection.
   void subscribe(const std::string& pattern);
+  /// Unsubscribes from `pattern`, now and for later reconnections.
+  void unsubscribe(const std::string& pattern);
   /// Publishes `payload` on `topic` at QoS 1 (through the fault injection unless `reliable`).
   void publish(const std::string& topic, const std::string& payload, bool retain = false,
                bool reliable = false);

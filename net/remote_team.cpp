@@ -86,6 +86,7 @@ class RemoteAgent final : public core::coord::AgentLink {
   bool owesSettle_ = false;  // a step was skipped: the next request says so
 
   [[nodiscard]] bool settledNow() const { return gone_.empty() && report_.settled.has_value(); }
+  [[nodiscard]] bool quietNow() const { return gone_.empty() && report_.quiet; }
 
  private:
   RemoteTeam& team_;
@@ -117,6 +118,7 @@ RemoteTeam::RemoteTeam(const core::Problem& problem, const core::coord::AgentCon
       joined_(problem.robots.size(), 0),
       hung_(problem.robots.size(), 0),
       waitingSince_(problem.robots.size()),
+      lateFrom_(problem.robots.size(), std::string::npos),
       nested_(problem.robots.size()),
       unannounced_(problem.robots.size()) {
   if (!options_.log)
@@ -181,6 +183,12 @@ void RemoteTeam::ignore(const std::string& why) {
 
 std::map<RobotId, Json> RemoteTeam::exchange(const std::string& topic, std::string body,
                                              const std::vector<RobotId>& robots) {
+  if (!catchingUp_) {
+    std::vector<RobotId> behind;
+    for (RobotId r : robots)
+      if (alive(r) && lateFrom_[r.index()] != std::string::npos) behind.push_back(r);
+    if (!behind.empty()) catchUp(behind);
+  }
   Exchange ex;
   ex.seq = ++seq_;
   for (RobotId r : robots)
@@ -193,7 +201,11 @@ std::map<RobotId, Json> RemoteTeam::exchange(const std::string& topic, std::stri
   if (!settle.empty()) body += ",\"settle\":[" + settle + "]";
   const std::string payload = body + ",\"seq\":" + std::to_string(ex.seq) + "}";
   open_.push_back(&ex);
-  send(topic, payload);
+  if (!topic.empty()) send(topic, payload);
+  // Quiet agents listen only on their own topics.
+  for (RobotId r : ex.missing)
+    if (topic.empty() || agents_[r.index()]->report_.quiet)
+      send(topics_.agent(problem_.robot(r).name), payload);
   const auto first = Clock::now();
   for (RobotId r : ex.missing) waitingSince_[r.index()] = first;
   auto last = first;
@@ -409,17 +421,23 @@ void RemoteTeam::flushQueue() {
     std::vector<Message> batch(std::make_move_iterator(queue_.begin()),
                                std::make_move_iterator(queue_.end()));
     queue_.clear();
-    std::vector<RobotId> to;
+    // Quiet robots that hear only transitions of this batch hear them later (catchUp).
+    std::vector<RobotId> to, held;
     for (std::size_t r = 0; r < agents_.size(); ++r) {
       const RobotId id = RobotId::fromIndex(r);
       if (!alive(id)) continue;
+      bool hears = false, transitionsOnly = true;
       for (const Message& m : batch)
         if (m.to == id || (!m.to.valid() && m.from != id)) {
-          to.push_back(id);
-          break;
+          hears = true;
+          transitionsOnly = transitionsOnly && m.kind == Message::Kind::Transition;
         }
+      if (hears) (transitionsOnly && agents_[r]->quietNow() ? held : to).push_back(id);
     }
-    if (to.empty()) continue;
+    if (to.empty()) {
+      holdBack(batch, held);
+      continue;
+    }
     std::string body =
         envelope(options_.runId, "deliver") + ",\"robots\":" + robotList(to) + ",\"messages\":[";
     for (std::size_t i = 0; i < batch.size(); ++i)
@@ -435,8 +453,65 @@ void RemoteTeam::flushQueue() {
         if (out && i < out->items().size()) publishOutputs(r, &out->items()[i]);
       }
     for (const auto& [r, reply] : replies) takeReply(r, reply);
+    holdBack(batch, held);
   }
   flushing_ = false;
+}
+
+void RemoteTeam::holdBack(const std::vector<Message>& batch, const std::vector<RobotId>& held) {
+  if (held.empty()) return;
+  for (RobotId r : held)
+    if (lateFrom_[r.index()] == std::string::npos) lateFrom_[r.index()] = late_.size();
+  late_.insert(late_.end(), batch.begin(), batch.end());
+  // Not too many at once: they go out in one message.
+  constexpr std::size_t kMaxLate = 128;
+  std::size_t first = late_.size();
+  std::vector<RobotId> behind;
+  for (std::size_t r = 0; r < lateFrom_.size(); ++r)
+    if (lateFrom_[r] != std::string::npos) {
+      first = std::min(first, lateFrom_[r]);
+      behind.push_back(RobotId::fromIndex(r));
+    }
+  if (late_.size() - first >= kMaxLate) catchUp(behind);
+}
+
+void RemoteTeam::catchUp(const std::vector<RobotId>& robots) {
+  std::size_t first = late_.size();
+  std::vector<RobotId> to;
+  std::string skip;
+  for (RobotId r : robots)
+    if (lateFrom_[r.index()] != std::string::npos) {
+      if (alive(r)) to.push_back(r);
+      first = std::min(first, lateFrom_[r.index()]);
+    }
+  for (RobotId r : to)
+    skip += std::string(skip.empty() ? "" : ",") + names_.robot(r) + ":" +
+            std::to_string(lateFrom_[r.index()] - first);
+  for (RobotId r : robots) lateFrom_[r.index()] = std::string::npos;
+  if (!to.empty()) {
+    std::string body = envelope(options_.runId, "deliver") + ",\"robots\":" + robotList(to) +
+                       ",\"skip\":{" + skip + "},\"messages\":[";
+    for (std::size_t i = first; i < late_.size(); ++i)
+      body += (i > first ? "," : "") + encodeMessage(names_, late_[i]);
+    body += "]";
+    catchingUp_ = true;
+    const auto replies = exchange({}, std::move(body), to);
+    catchingUp_ = false;
+    // Quiet agents say nothing to transitions; what they said anyway is published as usual.
+    for (RobotId r : to)
+      if (const auto it = replies.find(r); it != replies.end()) {
+        if (const Json* out = it->second.find("out"))
+          for (const Json& said : out->items()) publishOutputs(r, &said);
+        takeReply(r, it->second);
+      }
+  }
+  // Forget what every robot has heard.
+  std::size_t keep = late_.size();
+  for (std::size_t f : lateFrom_)
+    if (f != std::string::npos) keep = std::min(keep, f);
+  late_.erase(late_.begin(), late_.begin() + static_cast<std::ptrdiff_t>(keep));
+  for (std::size_t& f : lateFrom_)
+    if (f != std::string::npos) f -= keep;
 }
 
 void RemoteTeam::add(RobotId r, const core::TeamState& world) {

@@ -97,7 +97,8 @@ class RemoteTeam final : public core::coord::Team {
   };
 
   /// Sends request `body` (an envelope without its end) to `robots` and waits for each
-  /// one's reply (or its leaving); retransmits the request meanwhile.
+  /// one's reply (or its leaving); retransmits the request meanwhile. `topic` empty: to
+  /// each robot's own topic.
   std::map<core::RobotId, Json> exchange(const std::string& topic, std::string body,
                                          const std::vector<core::RobotId>& robots);
   /// One call on one agent; its outputs are published; returns its reply (null if it left).
@@ -111,6 +112,11 @@ class RemoteTeam final : public core::coord::Team {
   /// Gives up the robots of `ex` that have sent nothing for the reply timeout.
   void giveUpSilent(const Exchange& ex);
   void flushQueue();
+  /// Holds `batch` back for quiet robots `held`; delivers what is held once it is much.
+  void holdBack(const std::vector<core::coord::Message>& batch,
+                const std::vector<core::RobotId>& held);
+  /// Delivers the transitions held back for quiet robots `robots` (see AgentReport::quiet).
+  void catchUp(const std::vector<core::RobotId>& robots);
   void ignore(const std::string& why);
   void send(const std::string& topic, const std::string& payload);
   std::string robotList(const std::vector<core::RobotId>& robots) const;
@@ -131,6 +137,11 @@ class RemoteTeam final : public core::coord::Team {
   // or answer sent to it).
   std::vector<std::chrono::steady_clock::time_point> waitingSince_;
   std::deque<core::coord::Message> queue_;
+  // Transitions held back for quiet robots, and per robot the first one it has not heard
+  // (npos: none held back).
+  std::vector<core::coord::Message> late_;
+  std::vector<std::size_t> lateFrom_;
+  bool catchingUp_ = false;
   bool flushing_ = false;
   std::uint64_t seq_ = 0;
   std::vector<Exchange*> open_;              // exchanges waiting for replies, innermost last

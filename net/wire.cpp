@@ -403,7 +403,8 @@ std::string encodeReport(const WireNames& n, const AgentReport& r) {
          ",\"failure\":" + jsonQuote(r.failure) + ",\"waiting\":" + jsonQuote(r.waiting) +
          ",\"expanded\":" + std::to_string(r.statesExpanded) + ",\"plan_order\":\"" +
          orderName(r.planOrder) + "\"" +
-         (r.settled ? ",\"settled\":" + jsonQuote(*r.settled) : std::string()) + "}";
+         (r.settled ? ",\"settled\":" + jsonQuote(*r.settled) : std::string()) +
+         (r.quiet ? ",\"quiet\":true" : "") + "}";
 }
 
 std::optional<AgentReport> decodeReport(const WireNames& n, const Json& v) {
@@ -433,6 +434,7 @@ std::optional<AgentReport> decodeReport(const WireNames& n, const Json& v) {
   r.satisfied = flagAt(v, "satisfied");
   r.wantsReorder = flagAt(v, "reorder");
   r.busy = flagAt(v, "busy");
+  r.quiet = flagAt(v, "quiet");
   if (v.find("settled")) {
     r.settled = stringAt(v, "settled");
     if (!r.settled) return std::nullopt;

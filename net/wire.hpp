@@ -65,6 +65,9 @@ struct AgentReport {
   core::plan::RobotPlan::Order planOrder = core::plan::RobotPlan::Order::Searched;
   /// RobotAgent::settled(): the executor skips the agent's solicit and step calls then.
   std::optional<std::string> settled;
+  /// RobotAgent::hearsTransitionsQuietly(): the executor holds transitions back for it, and
+  /// the agent listens only on its own topic.
+  bool quiet = false;
   bool operator==(const AgentReport&) const = default;
 };
 std::string encodeReport(const WireNames& n, const AgentReport& r);

@@ -197,6 +197,15 @@ std::optional<std::string> RobotAgent::settled() const {
   return std::nullopt;  // it acts
 }
 
+bool RobotAgent::hearsTransitionsQuietly() const {
+  // heardTransition(): see() and run_.othersEvent() touch only the view, the automaton (an
+  // accepting state is `true`, it stays) and the run; progress() says nothing without help
+  // goals and changes the status only of an Idle robot under the thesis' rules.
+  if (status_ == Status::Gone) return true;
+  return status_ != Status::Active && !(status_ == Status::Idle && config_.strictThesis) &&
+         dfa_.accepting(q_) && !help_.busy() && !run_.inFlight();
+}
+
 void RobotAgent::settle() {
   std::optional<std::string> w = settled();
   assert(w && "settle() only in a settled state");

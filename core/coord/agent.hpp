@@ -88,6 +88,10 @@ class RobotAgent final : public Endpoint, public AgentLink {
   [[nodiscard]] std::optional<std::string> settled() const;
   /// What solicit() and step() do in a settled() state: sets waiting() (their only effect).
   void settle();
+  /// Whether hearing a Transition would say nothing and change nothing the executor sees (the
+  /// agent only updates its view): it has left, or its spec holds for good and it neither
+  /// helps nor acts. A team whose agent is in another process holds transitions back then.
+  [[nodiscard]] bool hearsTransitionsQuietly() const;
 
   [[nodiscard]] Status status() const override { return status_; }
   [[nodiscard]] bool satisfied() const override { return dfa_.accepting(q_); }
