@@ -183,7 +183,8 @@ core::coord::TeamFactory busTeamFactory(const BusArgs& a, const net::BusSettings
     if (!client->connect(std::chrono::seconds(10), &why)) throw std::runtime_error(why);
     net::RemoteTeamOptions options;
     options.runId = runId;
-    options.replyTimeout = std::chrono::milliseconds(static_cast<long long>(a.replyTimeoutS * 1000));
+    options.replyTimeout =
+        std::chrono::milliseconds(static_cast<long long>(a.replyTimeoutS * 1000));
     auto team = std::make_unique<net::RemoteTeam>(problem, config, std::move(trace),
                                                   std::move(client), options);
     std::vector<pid_t> children;

@@ -16,10 +16,10 @@ struct BusArgs {
   std::string caFile;
   std::string faults;
   std::string runId;
-  bool external = false;       ///< --agents external: wait for agents started elsewhere
-  double joinTimeoutS = 30.0;  ///< --join-timeout
-  double replyTimeoutS = 60.0; ///< --reply-timeout (0: wait for ever)
-  bool agentsOption = false;   ///< set when --agents or --join-timeout was given
+  bool external = false;        ///< --agents external: wait for agents started elsewhere
+  double joinTimeoutS = 30.0;   ///< --join-timeout
+  double replyTimeoutS = 60.0;  ///< --reply-timeout (0: wait for ever)
+  bool agentsOption = false;    ///< set when --agents or --join-timeout was given
 };
 
 /// The options --bus, --bus-password-file, --bus-ca, --bus-faults, --run-id, and (for plan

@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
-#include <cstring>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <thread>
 
@@ -201,8 +201,9 @@ bool MqttClient::connect(std::chrono::milliseconds timeout, std::string* why) {
                               : "");
   };
   if (rc != MOSQ_ERR_SUCCESS) {
-    if (why) *why = rc == MOSQ_ERR_ERRNO && error == ECONNREFUSED ? "no broker answered at " + at
-                                                                   : failed();
+    if (why)
+      *why =
+          rc == MOSQ_ERR_ERRNO && error == ECONNREFUSED ? "no broker answered at " + at : failed();
     return false;
   }
   started_ = true;

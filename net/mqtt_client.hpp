@@ -47,8 +47,8 @@ struct BusFaults {
   std::uint64_t stopAfter = 0;
   [[nodiscard]] bool any() const { return drop > 0 || dup > 0 || delayMaxMs > 0; }
 };
-/// Parses "drop=0.05,dup=0.05,delay=0-50ms,seed=S,kill=NAME@N,stop=NAME@N" (any subset); nothing and
-/// `why` when bad.
+/// Parses "drop=0.05,dup=0.05,delay=0-50ms,seed=S,kill=NAME@N,stop=NAME@N" (any subset); nothing
+/// and `why` when bad.
 std::optional<BusFaults> parseBusFaults(std::string_view text, std::string* why);
 
 /// How to reach the broker.

@@ -294,7 +294,8 @@ void RemoteTeam::giveUpSilent(const Exchange& ex) {
   const auto now = Clock::now();
   for (RobotId r : ex.missing) {
     // Waiting in a nested exchange for the executor's answer is not silence.
-    if (!alive(r) || nested_[r.index()].busy || now - waitingSince_[r.index()] < options_.replyTimeout)
+    if (!alive(r) || nested_[r.index()].busy ||
+        now - waitingSince_[r.index()] < options_.replyTimeout)
       continue;
     hung_[r.index()] = 1;
     const std::string& name = problem_.robot(r).name;

@@ -29,14 +29,15 @@ class TestBroker {
   /// reads some after dropping its privileges) and returns the listener's settings.
   using Configure = std::function<std::string(const std::filesystem::path& dir)>;
 
-  TestBroker() : TestBroker([](const std::filesystem::path&) { return "allow_anonymous true\n"; }) {}
+  TestBroker()
+      : TestBroker([](const std::filesystem::path&) { return "allow_anonymous true\n"; }) {}
   explicit TestBroker(const Configure& configure) : port_(freePort()) {
     dir_ = std::filesystem::temp_directory_path() /
            ("lockstep-broker-" + std::to_string(getpid()) + "-" + std::to_string(port_));
     std::filesystem::create_directories(dir_);
-    std::filesystem::permissions(dir_, std::filesystem::perms::all &
-                                           ~(std::filesystem::perms::group_write |
-                                             std::filesystem::perms::others_write));
+    std::filesystem::permissions(
+        dir_, std::filesystem::perms::all &
+                  ~(std::filesystem::perms::group_write | std::filesystem::perms::others_write));
     const std::string listener = configure(dir_);
     std::ofstream(dir_ / "mosquitto.conf") << "listener " << port_ << " 127.0.0.1\n"
                                            << listener << "set_tcp_nodelay true\n";

@@ -23,6 +23,16 @@ std::uint64_t counter(const std::string& err, const std::string& what) {
   return std::stoull(m[1]);
 }
 
+// vector-02 without r2's agent: the other robots' specs hold; r2's does not.
+void expectOnlyR2Unsatisfied(const std::string& json) {
+  EXPECT_TRUE(std::regex_search(json, std::regex("\"name\": \"r1\"[^}]*\"satisfied\": true")))
+      << json;
+  EXPECT_TRUE(std::regex_search(json, std::regex("\"name\": \"r3\"[^}]*\"satisfied\": true")))
+      << json;
+  EXPECT_TRUE(std::regex_search(json, std::regex("\"name\": \"r2\"[^}]*\"satisfied\": false")))
+      << json;
+}
+
 TEST(MqttFaults, LostDuplicatedAndLateMessagesGiveTheFaultFreePlanAndCost) {
   TestBroker broker;
   ASSERT_TRUE(broker.running());
@@ -57,14 +67,8 @@ TEST(MqttFaults, AKilledAgentLeavesTheTeamByItsLastWillAndTheOthersFinish) {
   EXPECT_EQ(r.status, 1) << r.out << r.err;
   EXPECT_NE(r.err.find("the agent of r2 left the team (its last will"), std::string::npos) << r.err;
   EXPECT_NE(r.out.find("\"reason\": \"the agent of r2 left the team"), std::string::npos) << r.out;
-  // The other robots' specs hold; r2's does not.
   EXPECT_NE(r.out.find("{\"name\": \"r1\", \"cost\""), std::string::npos);
-  EXPECT_TRUE(std::regex_search(r.out, std::regex("\"name\": \"r1\"[^}]*\"satisfied\": true")))
-      << r.out;
-  EXPECT_TRUE(std::regex_search(r.out, std::regex("\"name\": \"r3\"[^}]*\"satisfied\": true")))
-      << r.out;
-  EXPECT_TRUE(std::regex_search(r.out, std::regex("\"name\": \"r2\"[^}]*\"satisfied\": false")))
-      << r.out;
+  expectOnlyR2Unsatisfied(r.out);
 }
 
 TEST(MqttFaults, AHungAgentIsTakenAsHavingLeftAfterTheReplyTimeout) {
@@ -82,15 +86,9 @@ TEST(MqttFaults, AHungAgentIsTakenAsHavingLeftAfterTheReplyTimeout) {
             std::string::npos)
       << r.err;
   EXPECT_EQ(r.err.find("its last will"), std::string::npos) << r.err;
-  EXPECT_NE(r.out.find("\"reason\": \"the agent of r2 left the team (no answer"),
-            std::string::npos)
+  EXPECT_NE(r.out.find("\"reason\": \"the agent of r2 left the team (no answer"), std::string::npos)
       << r.out;
-  EXPECT_TRUE(std::regex_search(r.out, std::regex("\"name\": \"r1\"[^}]*\"satisfied\": true")))
-      << r.out;
-  EXPECT_TRUE(std::regex_search(r.out, std::regex("\"name\": \"r3\"[^}]*\"satisfied\": true")))
-      << r.out;
-  EXPECT_TRUE(std::regex_search(r.out, std::regex("\"name\": \"r2\"[^}]*\"satisfied\": false")))
-      << r.out;
+  expectOnlyR2Unsatisfied(r.out);
   // The stopped process was reaped at once, not after the 5 s grace of agents that exit.
   EXPECT_LT(took, std::chrono::seconds(14));
 }

@@ -69,9 +69,9 @@ TEST(MqttAuth, ThePasswordFromAFileOrTheEnvironmentIsTakenAndAWrongOneRefused) {
   std::ofstream(right) << "s3cret pass\n";
   std::ofstream(wrong) << "guess\n";
 
-  const NetRun fromFile = runLockstep("plan " + scenario + " --json --bus " +
-                                      withUser(broker, "mqtt") + " --bus-password-file " +
-                                      right.string());
+  const NetRun fromFile =
+      runLockstep("plan " + scenario + " --json --bus " + withUser(broker, "mqtt") +
+                  " --bus-password-file " + right.string());
   EXPECT_EQ(fromFile.status, 0) << fromFile.err;
   EXPECT_EQ(withoutTimes(local.out), withoutTimes(fromFile.out));
 
@@ -82,9 +82,9 @@ TEST(MqttAuth, ThePasswordFromAFileOrTheEnvironmentIsTakenAndAWrongOneRefused) {
   EXPECT_EQ(fromEnv.status, 0) << fromEnv.err;
   EXPECT_EQ(withoutTimes(local.out), withoutTimes(fromEnv.out));
 
-  const NetRun refused = runLockstep("plan " + scenario + " --json --bus " +
-                                     withUser(broker, "mqtt") + " --bus-password-file " +
-                                     wrong.string());
+  const NetRun refused =
+      runLockstep("plan " + scenario + " --json --bus " + withUser(broker, "mqtt") +
+                  " --bus-password-file " + wrong.string());
   EXPECT_EQ(refused.status, 2) << refused.err;
   EXPECT_NE(refused.err.find("the broker refused the connection"), std::string::npos)
       << refused.err;
@@ -110,9 +110,8 @@ TEST(MqttTls, MqttsWithTheBrokersCaAndAPasswordGivesTheInProcessRunAndAnotherCaI
   const NetRun local = runLockstep("plan " + scenario + " --json");
   const fs::path pass = broker.dir() / "pass";
   std::ofstream(pass) << "tls-pass\n";
-  const std::string common =
-      "plan " + scenario + " --json --bus " + withUser(broker, "mqtts") + " --bus-password-file " +
-      pass.string() + " --bus-ca ";
+  const std::string common = "plan " + scenario + " --json --bus " + withUser(broker, "mqtts") +
+                             " --bus-password-file " + pass.string() + " --bus-ca ";
 
   const NetRun tls = runLockstep(common + (broker.dir() / "fleet-ca.crt").string());
   EXPECT_EQ(tls.status, 0) << tls.err << slurp(broker.dir() / "broker.log");
@@ -125,10 +124,10 @@ TEST(MqttTls, MqttsWithTheBrokersCaAndAPasswordGivesTheInProcessRunAndAnotherCaI
   EXPECT_NE(other.err.find("TLS"), std::string::npos) << other.err;
   EXPECT_EQ(other.out.find("\"cost\""), std::string::npos) << other.out;
   // Plain MQTT to the TLS listener gets nowhere either.
-  const NetRun plain = runLockstep("plan " + scenario + " --json --bus " +
-                                       withUser(broker, "mqtt") + " --bus-password-file " +
-                                       pass.string(),
-                                   60);
+  const NetRun plain =
+      runLockstep("plan " + scenario + " --json --bus " + withUser(broker, "mqtt") +
+                      " --bus-password-file " + pass.string(),
+                  60);
   EXPECT_EQ(plain.status, 2) << plain.err;
   EXPECT_NE(plain.err.find("no connection to the broker"), std::string::npos) << plain.err;
 }
