@@ -87,6 +87,7 @@ class RemoteAgent final : public core::coord::AgentLink {
 
   [[nodiscard]] bool settledNow() const { return gone_.empty() && report_.settled.has_value(); }
   [[nodiscard]] bool quietNow() const { return gone_.empty() && report_.quiet; }
+  [[nodiscard]] RobotId robot() const { return r_; }
 
  private:
   RemoteTeam& team_;
@@ -137,6 +138,10 @@ void RemoteTeam::finish() {
   finished_ = true;
   const std::string stop = envelope(options_.runId, "stop") + "}";
   for (int k = 0; k < 2; ++k) client_->publish(topics_.team(), stop, false, true);
+  // Quiet agents listen only on their own topics.
+  for (const auto& a : agents_)
+    if (a && a->report_.quiet)
+      client_->publish(topics_.agent(problem_.robot(a->robot()).name), stop, false, true);
   client_->disconnect();
 }
 

@@ -1,8 +1,10 @@
 // The team over a real mosquitto broker, agents as processes, gives the in-process answers.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "tests/net/broker.hpp"
@@ -70,15 +72,27 @@ TEST(MqttTeam, AgentsStartedElsewhereJoinTheRun) {
   const std::string bus = " --bus " + broker.url() + " --run-id ext-test";
   const std::string wait = " --join-timeout 30";
   // The agents first (they wait for the executor), each a process of its own.
-  const std::string agents = std::string(LOCKSTEP_CLI) + " agent " + scenario + " --robot r1" +
-                             bus + wait + " & " + LOCKSTEP_CLI + " agent " + scenario +
-                             " --robot r2" + bus + wait + " & ";
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("lockstep-external-" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  std::string agents;
+  for (const char* robot : {"r1", "r2"})
+    agents += std::string("(") + LOCKSTEP_CLI + " agent " + scenario + " --robot " + robot + bus +
+              wait + "; echo $? > " + (dir / robot).string() + ") & ";
   ASSERT_EQ(std::system(("(" + agents + "wait) > /dev/null 2>&1 &").c_str()), 0);
   const NetRun a = runLockstep("plan " + scenario + " --json");
   const NetRun b =
       runLockstep("plan " + scenario + " --json --agents external --join-timeout 20" + bus);
   EXPECT_EQ(b.status, 0) << b.err;
   EXPECT_EQ(withoutTimes(a.out), withoutTimes(b.out));
+  // The end of the run reaches every agent, those that listen only on their own topic too:
+  // each exits by itself with status 0.
+  for (const char* robot : {"r1", "r2"}) {
+    for (int k = 0; k < 100 && slurp(dir / robot).empty(); ++k)
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    EXPECT_EQ(slurp(dir / robot), "0\n") << robot;
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(MqttTeam, NoAgentJoiningInTimeIsABadSetUp) {
