@@ -8,6 +8,7 @@ add_library(lockstep_net
   protocol.cpp
   mqtt_client.cpp
   remote_team.cpp
+  remote_team_late.cpp
   agent_host.cpp
 )
 add_library(lockstep::net ALIAS lockstep_net)
