@@ -109,15 +109,30 @@ void AgentHost::request(const Json& v) {
   }
   if (*seq <= maxSeen_) return;  // being answered, or older than what was answered
   maxSeen_ = *seq;
+  settle(v);
   const std::string type = *stringAt(v, "type");
   const std::string op = stringAt(v, "op").value_or("");
   std::string reply = serve(v, type, op);
   reply = envelope(options_.runId, "reply") + ",\"from\":" + jsonQuote(options_.robot) +
           ",\"seq\":" + std::to_string(*seq) + reply + "}";
-  if (options_.dieAfter != 0 && ++served_ >= options_.dieAfter) std::raise(SIGKILL);
+  ++served_;
+  if (options_.dieAfter != 0 && served_ >= options_.dieAfter) std::raise(SIGKILL);
+  if (options_.hangAfter != 0 && served_ == options_.hangAfter) std::raise(SIGSTOP);
   answered_[*seq] = reply;
   while (answered_.size() > 64) answered_.erase(answered_.begin());
   send(reply);
+}
+
+void AgentHost::settle(const Json& v) {
+  // The executor skipped solicit and step calls while this agent was settled: their effect
+  // comes first, where they would have been made (its copy of the report has it already).
+  const Json* names = v.find("settle");
+  if (names == nullptr || !agent_ || !lastReport_) return;
+  for (const Json& r : names->items())
+    if (r.string() == options_.robot && agent_->settled()) {
+      agent_->settle();
+      lastReport_->waiting = agent_->waiting();
+    }
 }
 
 std::string AgentHost::takeOutbox() {
@@ -140,7 +155,18 @@ std::string AgentHost::report() {
   r.waiting = agent_->waiting();
   r.statesExpanded = agent_->statesExpanded();
   r.planOrder = agent_->planOrder();
+  r.settled = agent_->settled();
+  r.quiet = agent_->hearsTransitionsQuietly();
   if (lastReport_ == r) return {};
+  if (r.quiet != quiet_) {
+    // Before the reply that says so (the broker keeps a client's order): from now on the
+    // executor sends what is for this agent to its own topic.
+    quiet_ = r.quiet;
+    if (quiet_)
+      client_->unsubscribe(topics_.team());
+    else
+      client_->subscribe(topics_.team());
+  }
   lastReport_ = r;
   return ",\"report\":" + encodeReport(*names_, r);
 }
@@ -151,8 +177,11 @@ std::string AgentHost::serve(const Json& v, const std::string& type, const std::
   std::string out = ",\"out\":[";
   const Json* messages = v.find("messages");
   const std::size_t n = messages ? messages->items().size() : 0;
+  // Transitions held back for quiet agents: each hears them from where it was left.
+  const Json* skip = v.find("skip");
+  const std::size_t from = skip ? countAt(*skip, options_.robot).value_or(0) : 0;
   for (std::size_t i = 0; i < n; ++i) {
-    if (agent_) {
+    if (agent_ && i >= from) {
       std::string why;
       const auto m = decodeMessage(*names_, messages->items()[i], &why);
       if (!m)

@@ -1,6 +1,8 @@
 #include "net/remote_team.hpp"
 
+#include <cstdio>
 #include <iostream>
+#include <utility>
 
 namespace lockstep::net {
 
@@ -25,8 +27,17 @@ class RemoteAgent final : public core::coord::AgentLink {
   void lead() override { team_.call(r_, "lead"); }
   void coordinate() override { team_.call(r_, "coordinate"); }
   void clearReorder() override { team_.call(r_, "clear_reorder"); }
-  void solicit() override { team_.call(r_, "solicit"); }
+  // A settled agent's solicit and step would only set what it waits for: not called, the
+  // agent is told at its next request (see RobotAgent::settled).
+  void solicit() override {
+    if (!settledNow()) team_.call(r_, "solicit");
+  }
   bool step(const core::coord::ActFn& act) override {
+    if (settledNow()) {
+      report_.waiting = *report_.settled;
+      owesSettle_ = true;
+      return false;
+    }
     team_.act_ = &act;
     const Json reply = team_.call(r_, "step");
     team_.act_ = nullptr;
@@ -71,7 +82,12 @@ class RemoteAgent final : public core::coord::AgentLink {
   core::plan::RobotPlan::Order planOrder() const override { return report_.planOrder; }
 
   AgentReport report_;
-  std::string gone_;  // why its process left the team, when it did
+  std::string gone_;         // why its process left the team, when it did
+  bool owesSettle_ = false;  // a step was skipped: the next request says so
+
+  [[nodiscard]] bool settledNow() const { return gone_.empty() && report_.settled.has_value(); }
+  [[nodiscard]] bool quietNow() const { return gone_.empty() && report_.quiet; }
+  [[nodiscard]] RobotId robot() const { return r_; }
 
  private:
   RemoteTeam& team_;
@@ -101,6 +117,9 @@ RemoteTeam::RemoteTeam(const core::Problem& problem, const core::coord::AgentCon
       bus_(*this),
       agents_(problem.robots.size()),
       joined_(problem.robots.size(), 0),
+      hung_(problem.robots.size(), 0),
+      waitingSince_(problem.robots.size()),
+      lateFrom_(problem.robots.size(), std::string::npos),
       nested_(problem.robots.size()),
       unannounced_(problem.robots.size()) {
   if (!options_.log)
@@ -119,6 +138,10 @@ void RemoteTeam::finish() {
   finished_ = true;
   const std::string stop = envelope(options_.runId, "stop") + "}";
   for (int k = 0; k < 2; ++k) client_->publish(topics_.team(), stop, false, true);
+  // Quiet agents listen only on their own topics.
+  for (const auto& a : agents_)
+    if (a && a->report_.quiet)
+      client_->publish(topics_.agent(problem_.robot(a->robot()).name), stop, false, true);
   client_->disconnect();
 }
 
@@ -165,15 +188,31 @@ void RemoteTeam::ignore(const std::string& why) {
 
 std::map<RobotId, Json> RemoteTeam::exchange(const std::string& topic, std::string body,
                                              const std::vector<RobotId>& robots) {
+  if (!catchingUp_) {
+    std::vector<RobotId> behind;
+    for (RobotId r : robots)
+      if (alive(r) && lateFrom_[r.index()] != std::string::npos) behind.push_back(r);
+    if (!behind.empty()) catchUp(behind);
+  }
   Exchange ex;
   ex.seq = ++seq_;
   for (RobotId r : robots)
     if (alive(r)) ex.missing.insert(r);
   if (ex.missing.empty()) return {};
+  std::string settle;
+  for (RobotId r : ex.missing)
+    if (std::exchange(agents_[r.index()]->owesSettle_, false))
+      settle += (settle.empty() ? "" : ",") + names_.robot(r);
+  if (!settle.empty()) body += ",\"settle\":[" + settle + "]";
   const std::string payload = body + ",\"seq\":" + std::to_string(ex.seq) + "}";
   open_.push_back(&ex);
-  send(topic, payload);
+  if (!topic.empty()) send(topic, payload);
+  // Quiet agents listen only on their own topics.
+  for (RobotId r : ex.missing)
+    if (topic.empty() || agents_[r.index()]->report_.quiet)
+      send(topics_.agent(problem_.robot(r).name), payload);
   const auto first = Clock::now();
+  for (RobotId r : ex.missing) waitingSince_[r.index()] = first;
   auto last = first;
   int repeats = 0;
   while (!ex.missing.empty()) {
@@ -182,6 +221,7 @@ std::map<RobotId, Json> RemoteTeam::exchange(const std::string& topic, std::stri
             client_->poll(std::max(std::chrono::milliseconds(1),
                                    std::chrono::duration_cast<std::chrono::milliseconds>(wait))))
       handle(*in);
+    giveUpSilent(ex);
     for (auto it = ex.missing.begin(); it != ex.missing.end();)
       it = alive(*it) ? std::next(it) : ex.missing.erase(it);
     if (!ex.missing.empty() && Clock::now() - last >= roundTrip_.timeout(repeats)) {
@@ -254,6 +294,26 @@ void RemoteTeam::markGone(RobotId r, const std::string& why) {
   }
 }
 
+void RemoteTeam::giveUpSilent(const Exchange& ex) {
+  if (options_.replyTimeout.count() <= 0) return;
+  const auto now = Clock::now();
+  for (RobotId r : ex.missing) {
+    // Waiting in a nested exchange for the executor's answer is not silence.
+    if (!alive(r) || nested_[r.index()].busy ||
+        now - waitingSince_[r.index()] < options_.replyTimeout)
+      continue;
+    hung_[r.index()] = 1;
+    const std::string& name = problem_.robot(r).name;
+    char seconds[32];
+    std::snprintf(seconds, sizeof seconds, "%g",
+                  std::chrono::duration<double>(options_.replyTimeout).count());
+    markGone(r, "the agent of " + name + " left the team (no answer for " + seconds +
+                    " s: taken as hung)");
+    // Should it wake up, it stops instead of acting on a run that went on without it.
+    client_->publish(topics_.agent(name), envelope(options_.runId, "stop") + "}", false, true);
+  }
+}
+
 void RemoteTeam::handleMember(const std::string& robot, const std::string& payload) {
   if (robot == "executor") return;
   const Json name = *Json::parse(jsonQuote(robot));
@@ -301,6 +361,11 @@ void RemoteTeam::handle(const Incoming& in) {
     ignore("a message from an unknown robot or of no type");
     return;
   }
+  if (!alive(*from)) {
+    ignore("a message of " + problem_.robot(*from).name + ", which left the team");
+    return;
+  }
+  waitingSince_[from->index()] = Clock::now();
   if (*type == "reply") {
     const auto seq = countAt(*v, "seq");
     for (Exchange* ex : open_)
@@ -351,6 +416,7 @@ void RemoteTeam::handleNested(RobotId from, const Json& v, const std::string& ty
   answer += "}";
   n.answer = answer;
   n.busy = false;
+  waitingSince_[from.index()] = Clock::now();
   send(to, answer);
 }
 
@@ -361,17 +427,23 @@ void RemoteTeam::flushQueue() {
     std::vector<Message> batch(std::make_move_iterator(queue_.begin()),
                                std::make_move_iterator(queue_.end()));
     queue_.clear();
-    std::vector<RobotId> to;
+    // Quiet robots that hear only transitions of this batch hear them later (catchUp).
+    std::vector<RobotId> to, held;
     for (std::size_t r = 0; r < agents_.size(); ++r) {
       const RobotId id = RobotId::fromIndex(r);
       if (!alive(id)) continue;
+      bool hears = false, transitionsOnly = true;
       for (const Message& m : batch)
         if (m.to == id || (!m.to.valid() && m.from != id)) {
-          to.push_back(id);
-          break;
+          hears = true;
+          transitionsOnly = transitionsOnly && m.kind == Message::Kind::Transition;
         }
+      if (hears) (transitionsOnly && agents_[r]->quietNow() ? held : to).push_back(id);
     }
-    if (to.empty()) continue;
+    if (to.empty()) {
+      holdBack(batch, held);
+      continue;
+    }
     std::string body =
         envelope(options_.runId, "deliver") + ",\"robots\":" + robotList(to) + ",\"messages\":[";
     for (std::size_t i = 0; i < batch.size(); ++i)
@@ -387,6 +459,7 @@ void RemoteTeam::flushQueue() {
         if (out && i < out->items().size()) publishOutputs(r, &out->items()[i]);
       }
     for (const auto& [r, reply] : replies) takeReply(r, reply);
+    holdBack(batch, held);
   }
   flushing_ = false;
 }
