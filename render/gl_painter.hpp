@@ -41,7 +41,7 @@ class GlPainter {
   const FaceTexture& texture(const FontFace& face);
   void paintText(const DrawOp& op, GlBatch& batch);
   std::map<int, FaceTexture> textures_;  // font px -> its atlas
-  std::unique_ptr<GlBatch> batch_;  // its vertex buffer, kept from frame to frame
+  std::unique_ptr<GlBatch> batch_;       // its vertex buffer, kept from frame to frame
 };
 
 }  // namespace lockstep::render

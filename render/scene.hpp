@@ -79,8 +79,8 @@ class Scene {
   void hatchKeepOut(DrawList& bg) const;
   [[nodiscard]] DrawList mapBodies(const SceneState& s) const;
   [[nodiscard]] std::vector<Eigen::Vector2d> objectPixels(const SceneState& s) const;
-  void drawRobots(const SceneState& s, const std::vector<Eigen::Vector2d>& objectsAt,
-                  DrawList& out, std::vector<PixelRect>& taken) const;
+  void drawRobots(const SceneState& s, const std::vector<Eigen::Vector2d>& objectsAt, DrawList& out,
+                  std::vector<PixelRect>& taken) const;
   void drawObjects(const SceneState& s, const std::vector<Eigen::Vector2d>& at, DrawList& out,
                    std::vector<PixelRect>& taken) const;
   [[nodiscard]] Eigen::Vector2d px(const Eigen::Vector2d& world) const;
