@@ -50,14 +50,18 @@ std::size_t movesOf(const core::PlanResult& r, const char* robot, const core::Pr
 }
 
 TEST(ClosedLoopPhysics, LibraryScenariosCostWhatTheDiscreteRunCosts) {
-  // Idle robots make room inside their cell, so nobody has to step out of the way.
+  // Idle robots make room inside their cell, so nobody has to step out of the way. The closed
+  // loop runs the agents online, as the discrete executor does; the improvement pass that
+  // planDecentralized adds after a finished plan is not part of it.
+  core::coord::DecentralizedOptions discrete;
+  discrete.improve.enabled = false;
   for (const char* f :
        {"example-1.yaml", "example-2.yaml", "example-3.yaml", "warehouse-small.yaml"}) {
     SCOPED_TRACE(f);
     const auto p = maps::loadScenario(testing::libraryFile(f));
     const auto r = closedLoop(p);
     expectValidClosedLoop(p, r);
-    EXPECT_EQ(r.plan.cost, core::coord::planDecentralized(p).cost);
+    EXPECT_EQ(r.plan.cost, core::coord::planDecentralized(p, discrete).cost);
   }
 }
 
