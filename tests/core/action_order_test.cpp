@@ -106,8 +106,8 @@ robots:
 objects:
   - {name: o1, start: p13}
 )yaml",
-      // r1's spec is over o1 only, which r2 is cheaper placed to carry; r2's spec asks r1
-      // not to stand in p3 before o2 lies in p11.
+      // r1's spec is over o1 and its own p3; r2 may not stand in p3 itself before o2 lies in
+      // p11, and o2 starts in p2, next to r1's way.
       R"yaml(
 map: {grid: ".....\n.....\n....."}
 robots:
@@ -117,7 +117,7 @@ objects:
   - {name: o1, start: p9}
   - {name: o2, start: p2}
 )yaml",
-      // Three robots, a hand-over in the middle: r1 wants o1 in p15 while it stands in p1.
+      // Three robots, a hand-over in the middle: r1 wants o1 in p8 while it stands in p1.
       R"yaml(
 map: {grid: "....\n...."}
 robots:
