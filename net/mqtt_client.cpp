@@ -272,7 +272,6 @@ void MqttClient::onConnect(mosquitto* m, void* self, int rc) {
   }
   if (rc == 0)
     for (const std::string& p : patterns) mosquitto_subscribe(m, nullptr, p.c_str(), 1);
-  c->arrived_.notify_all();
 }
 
 void MqttClient::onMessage(mosquitto*, void* self, const mosquitto_message* msg) {
@@ -286,7 +285,6 @@ void MqttClient::onMessage(mosquitto*, void* self, const mosquitto_message* msg)
     std::lock_guard lock(c->mutex_);
     c->inbox_.push_back(std::move(in));
   }
-  c->arrived_.notify_all();
 }
 
 void MqttClient::subscribe(const std::string& pattern) {

@@ -118,7 +118,6 @@ class MqttClient {
   mosquitto* mosq_ = nullptr;
   std::mutex netMutex_;  // one thread at a time in libmosquitto (the caller or the keeper)
   std::mutex mutex_;     // inbox_, connected_, connectResult_, patterns_
-  std::condition_variable arrived_;
   std::deque<Incoming> inbox_;
   std::vector<std::string> patterns_;
   bool connected_ = false;

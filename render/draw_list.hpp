@@ -9,6 +9,7 @@ namespace lockstep::render {
 /// A colour with opacity, 8 bits per channel.
 struct Rgba {
   std::uint8_t r = 0, g = 0, b = 0, a = 255;
+  bool operator==(const Rgba&) const = default;
 };
 
 /// One shape of a frame, in pixels (x right, y down from the top-left corner). The same list
@@ -30,6 +31,8 @@ struct DrawOp {
   std::string text;
   int fontPx = 0;
   Rgba halo{255, 255, 255, 0};  ///< alpha 0: no halo
+  /// Every field the pixels depend on is the same.
+  bool operator==(const DrawOp&) const = default;
 };
 
 /// Shapes painted in order, later ones on top.
@@ -78,7 +81,9 @@ class DrawList {
     ops_.push_back(std::move(op));
   }
   void append1(const DrawOp& op) { ops_.push_back(op); }
-  void append(const DrawList& other) { ops_.insert(ops_.end(), other.ops_.begin(), other.ops_.end()); }
+  void append(const DrawList& other) {
+    ops_.insert(ops_.end(), other.ops_.begin(), other.ops_.end());
+  }
   void clear() { ops_.clear(); }
   [[nodiscard]] const std::vector<DrawOp>& ops() const { return ops_; }
 

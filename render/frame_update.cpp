@@ -77,18 +77,7 @@ std::size_t hashOf(const DrawOp& op) {
   return h;
 }
 
-bool sameRgba(Rgba a, Rgba b) {
-  return a.r == b.r && a.g == b.g && a.b == b.b && a.a == b.a;
-}
-
 }  // namespace
-
-bool sameShape(const DrawOp& a, const DrawOp& b) {
-  return a.kind == b.kind && a.x0 == b.x0 && a.y0 == b.y0 && a.x1 == b.x1 && a.y1 == b.y1 &&
-         a.width == b.width && a.smooth == b.smooth && sameRgba(a.colour, b.colour) &&
-         a.fontPx == b.fontPx && sameRgba(a.halo, b.halo) && a.text == b.text &&
-         a.points == b.points;
-}
 
 FrameUpdate planFrameUpdate(const std::vector<DrawOp>& before,
                             const std::vector<PixelRect>& beforeBoxes,
@@ -105,7 +94,7 @@ FrameUpdate planFrameUpdate(const std::vector<DrawOp>& before,
     auto it = byHash.find(hashOf(now[j]));
     if (it == byHash.end()) continue;
     std::deque<std::size_t>& q = it->second;
-    while (!q.empty() && (q.front() < next || !sameShape(before[q.front()], now[j]))) q.pop_front();
+    while (!q.empty() && (q.front() < next || before[q.front()] != now[j])) q.pop_front();
     if (q.empty()) continue;
     keptBefore[q.front()] = 1;
     up.redraw[j] = 0;

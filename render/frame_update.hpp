@@ -29,7 +29,4 @@ FrameUpdate planFrameUpdate(const std::vector<DrawOp>& before,
 /// one by one), finer boxes.
 DrawList splitLines(const DrawList& list);
 
-/// Every field of the two shapes that their pixels depend on is the same.
-bool sameShape(const DrawOp& a, const DrawOp& b);
-
 }  // namespace lockstep::render

@@ -44,22 +44,6 @@ Rgba withAlpha(Rgba c, int a) {
   return c;
 }
 
-// Rectangles covering each shape of `list` (each segment of a line on its own).
-void coverOf(const DrawList& list, std::vector<PixelRect>& out) {
-  for (const DrawOp& op : list.ops()) {
-    if (op.kind != DrawOp::Kind::Polyline) {
-      out.push_back(boundsOf(op));
-      continue;
-    }
-    for (std::size_t i = 0; i + 3 < op.points.size(); i += 2) {
-      DrawOp seg = op;
-      seg.points.assign(op.points.begin() + static_cast<std::ptrdiff_t>(i),
-                        op.points.begin() + static_cast<std::ptrdiff_t>(i + 4));
-      out.push_back(boundsOf(seg));
-    }
-  }
-}
-
 }  // namespace
 
 Rgba Scene::robotColour(std::size_t r) {
@@ -351,11 +335,9 @@ void Scene::drawBackground() const {
   painter_.paint(background_);
 }
 
-void Scene::drawBodies(const SceneState& state, std::vector<PixelRect>* covered) const {
+void Scene::drawBodies(const SceneState& state) const {
   GlPainter::begin(width_, height_);
-  const DrawList list = bodies(state);
-  painter_.paint(list);
-  if (covered) coverOf(list, *covered);
+  painter_.paint(bodies(state));
 }
 
 // Map and legend as one list of shapes, lines cut into segments; only the shapes that changed,

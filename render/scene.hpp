@@ -55,9 +55,8 @@ class Scene {
 
   /// Paints the background into the current context.
   void drawBackground() const;
-  /// Paints the bodies over the background; `covered`, when given, receives rectangles that
-  /// contain every pixel drawn.
-  void drawBodies(const SceneState& state, std::vector<PixelRect>* covered = nullptr) const;
+  /// Paints the bodies over the background.
+  void drawBodies(const SceneState& state) const;
   /// One frame in `ctx`: the first call draws the background and keeps it in the context;
   /// later calls paint again only the bodies that changed since the previous call and those
   /// that meet them, over their pixels put back from the background (planFrameUpdate). Same
