@@ -69,24 +69,30 @@ std::vector<Group> candidateGroups(const Problem& p, const std::vector<Event>& e
   if (team.size() <= opt.wholeTeamSize) groups.push_back(team);
   const auto objects = objectsOfRobots(p, events);
   const auto regions = regionsOfRobots(p, events);
-  auto linked = [&](RobotId a, RobotId b) {
-    return share(objects[a.index()], objects[b.index()]) ||
-           share(regions[a.index()], regions[b.index()]);
+  // Per pair of team robots (i < j, indices into team), computed on first use.
+  std::vector<std::int8_t> links(team.size() * team.size(), -1);
+  auto linked = [&](std::size_t i, std::size_t j) {
+    std::int8_t& l = links[i * team.size() + j];
+    if (l < 0) {
+      const RobotId a = team[i], b = team[j];
+      l = share(objects[a.index()], objects[b.index()]) ||
+          share(regions[a.index()], regions[b.index()]);
+    }
+    return l == 1;
   };
   auto add = [&](Group g) {
     if (groups.size() < opt.maxGroups && std::find(groups.begin(), groups.end(), g) == groups.end())
       groups.push_back(std::move(g));
   };
-  for (std::size_t i = 0; i < team.size(); ++i)
+  for (std::size_t i = 0; i < team.size() && groups.size() < opt.maxGroups; ++i)
     for (std::size_t j = i + 1; j < team.size(); ++j)
-      if (linked(team[i], team[j])) add({team[i], team[j]});
+      if (linked(i, j)) add({team[i], team[j]});
   if (opt.groupSize < 3) return groups;
-  for (std::size_t i = 0; i < team.size(); ++i)
+  for (std::size_t i = 0; i < team.size() && groups.size() < opt.maxGroups; ++i)
     for (std::size_t j = i + 1; j < team.size(); ++j)
       for (std::size_t k = j + 1; k < team.size(); ++k) {
-        const int links = int(linked(team[i], team[j])) + int(linked(team[j], team[k])) +
-                          int(linked(team[i], team[k]));
-        if (links >= 2) add({team[i], team[j], team[k]});
+        const int count = int(linked(i, j)) + int(linked(j, k)) + int(linked(i, k));
+        if (count >= 2) add({team[i], team[j], team[k]});
       }
   return groups;
 }

@@ -47,6 +47,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::size_t kMaxGoals = 16;         // per alternative, as read off the formula
 constexpr std::size_t kMaxAlternatives = 16;  // per formula
 constexpr std::size_t kMaxStops = 9;          // regions of one tour (the DP is 2^n n^2)
+constexpr std::size_t kMaxTours = 1u << 14;   // stops keys remembered (see tours_)
 
 using Goal = SequenceBound::Goal;
 using Goals = SequenceBound::Goals;
@@ -253,36 +254,78 @@ double SequenceBound::price(const Goals& goals, const Problem& p, RobotId robot,
   const bool hands = !capped;
   if (capped && held.valid() && !heldDelivered && picksOther) actions += w.drop;
   const std::uint8_t start = held.valid() && hands ? 1 : 0;
-  double tour = shortestTour(here, start, hands, w, dist);
+  double tour = shortestTour(robot, here, start, hands, w, dist);
   if (tour == kInf) {  // the orders are acyclic by construction; unreachable stops remain
     for (Stop& stop : stops_) stop.after = 0;
-    tour = shortestTour(here, start, hands, w, dist);
+    tour = shortestTour(robot, here, start, hands, w, dist);
   }
   return tour + actions;
 }
 
-// The cheapest sequence of stops from `from`, each after its `after` stops: a DP over (stops
-// visited, last stop, slot of the object R holds). Legs cost `move` per shortest-path step.
-// With `hands`, reaching a pick stop, or another object's drop stop, while R holds an object
-// that it picked at its pick stop (or held at the start) and has not dropped at any of its
-// drop stops since, costs a drop of that object in between that none of its drop stops
-// makes, and a pick again if it must still reach one of them: each object pays this at most
-// once, since it is held in this sense only from its one pick stop (or the start) on.
-double SequenceBound::shortestTour(RegionId from, std::uint8_t holding, bool hands, const Costs& w,
-                                   DistanceCache& dist) {
+std::size_t SequenceBound::KeyHash::operator()(const std::vector<std::uint64_t>& key) const {
+  std::uint64_t h = 0x9e3779b97f4a7c15ull;
+  for (std::uint64_t k : key) h ^= k + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+  return static_cast<std::size_t>(h);
+}
+
+// The cheapest sequence of stops from `from`, each after its `after` stops. Everything but the
+// first leg is looked up by the stops (tourFromStops computes it on a miss).
+double SequenceBound::shortestTour(RobotId robot, RegionId from, std::uint8_t holding, bool hands,
+                                   const Costs& w, DistanceCache& dist) {
   const std::size_t n = stops_.size();
   if (n == 0) return 0.0;
+  key_.clear();
+  key_.push_back(std::uint64_t{robot.index()} | std::uint64_t{holding} << 32 |
+                 std::uint64_t{hands} << 40 | std::uint64_t{hasDrop_.size()} << 48);
+  std::uint64_t drops = 0;
+  for (std::size_t h = 0; h < hasDrop_.size(); ++h) drops |= std::uint64_t{hasDrop_[h]} << h;
+  key_.push_back(drops);
+  for (const Stop& stop : stops_)
+    key_.push_back(std::uint64_t{stop.region.index()} | std::uint64_t{stop.after} << 32 |
+                   std::uint64_t{stop.slot} << 48 | std::uint64_t{stop.pick} << 56);
+  auto it = tours_.find(key_);
+  if (it == tours_.end()) {
+    if (tours_.size() >= kMaxTours) tours_.clear();
+    std::vector<double> first;
+    tourFromStops(holding, hands, w, dist, first);
+    it = tours_.emplace(key_, std::move(first)).first;
+  }
+  double best = kInf;
+  for (std::size_t j = 0; j < n; ++j) {
+    if (it->second[j] == kInf) continue;
+    const RegionId to = stops_[j].region;
+    if (from == to) {
+      best = std::min(best, it->second[j]);
+      continue;
+    }
+    const std::uint32_t v = dist.distance(from, to);
+    if (v != Workspace::kUnreachable)
+      best = std::min(best, static_cast<double>(v) * w.move + it->second[j]);
+  }
+  return best;
+}
+
+// Per stop j, the cheapest tour of all stops that reaches j first, without the leg to j: a DP
+// over (stops visited, last stop, slot of the object R holds), from the full set back, of the
+// cost still to pay. Legs cost `move` per shortest-path step. With `hands`, reaching a pick
+// stop, or another object's drop stop, while R holds an object that it picked at its pick stop
+// (or held at the start) and has not dropped at any of its drop stops since, costs a drop of
+// that object in between that none of its drop stops makes, and a pick again if it must still
+// reach one of them: each object pays this at most once, since it is held in this sense only
+// from its one pick stop (or the start) on.
+void SequenceBound::tourFromStops(std::uint8_t holding, bool hands, const Costs& w,
+                                  DistanceCache& dist, std::vector<double>& first) {
+  const std::size_t n = stops_.size();
   // The cache makes a table for the second region when neither has one: that is the more
-  // lasting one (targets, then where objects lie, then the robot), not a place an object was
-  // just dropped on the way. Distances are symmetric.
+  // lasting one (targets, then where objects lie), not a place an object was just dropped on
+  // the way. Distances are symmetric.
   auto d = [&](RegionId a, RegionId b) {
     if (a == b) return 0.0;
     const std::uint32_t v = dist.distance(a, b);
     return v == Workspace::kUnreachable ? kInf : static_cast<double>(v) * w.move;
   };
-  legs_.resize((n + 1) * n);
+  legs_.resize(n * n);
   for (std::size_t j = 0; j < n; ++j) {
-    legs_[n * n + j] = d(from, stops_[j].region);
     legs_[j * n + j] = 0.0;
     for (std::size_t i = 0; i < j; ++i) {
       const bool iLasts = !stops_[i].pick && stops_[j].pick;
@@ -291,6 +334,11 @@ double SequenceBound::shortestTour(RegionId from, std::uint8_t holding, bool han
     }
   }
   const std::size_t slots = hands ? hasDrop_.size() : 1;
+  // Per slot: its pick stops. R can hold slot h after the stops of `mask` only if h is
+  // nothing, what it held at the start, or one of them is h's pick stop.
+  std::vector<std::uint32_t> pickStops(slots, 0);
+  for (std::size_t j = 0; j < n; ++j)
+    if (hands && stops_[j].pick) pickStops[stops_[j].slot] |= 1u << j;
   auto at = [&](std::size_t mask, std::size_t last, std::size_t slot) -> double& {
     return tour_[(mask * n + last) * slots + slot];
   };
@@ -305,32 +353,35 @@ double SequenceBound::shortestTour(RegionId from, std::uint8_t holding, bool han
   };
   const std::size_t full = (std::size_t{1} << n) - 1;
   tour_.assign((full + 1) * n * slots, kInf);
-  for (std::size_t j = 0; j < n; ++j) {
-    if (stops_[j].after != 0) continue;
-    double extra;
-    const std::size_t h = reach(hands ? holding : 0, j, extra);
-    at(std::size_t{1} << j, j, h) = legs_[n * n + j] + extra;
-  }
-  for (std::size_t mask = 1; mask < full; ++mask) {
+  for (std::size_t last = 0; last < n; ++last)
+    for (std::size_t h = 0; h < slots; ++h) at(full, last, h) = 0.0;
+  const std::size_t start = hands ? holding : 0;
+  for (std::size_t mask = full - 1; mask >= 1; --mask) {
     for (std::size_t i = 0; i < n; ++i) {
       if (!(mask >> i & 1u)) continue;
       for (std::size_t h = 0; h < slots; ++h) {
-        const double here = at(mask, i, h);
-        if (here == kInf) continue;
+        if (h != 0 && h != start && (pickStops[h] & mask) == 0) continue;
+        double best = kInf;
         for (std::size_t j = 0; j < n; ++j) {
           if ((mask >> j & 1u) || (stops_[j].after & ~mask) != 0) continue;
           double extra;
           const std::size_t next = reach(h, j, extra);
-          double& to = at(mask | std::size_t{1} << j, j, next);
-          to = std::min(to, here + legs_[i * n + j] + extra);
+          const double rest = at(mask | std::size_t{1} << j, j, next);
+          if (rest == kInf) continue;
+          best = std::min(best, legs_[i * n + j] + extra + rest);
         }
+        at(mask, i, h) = best;
       }
     }
   }
-  double best = kInf;
-  for (std::size_t j = 0; j < n; ++j)
-    for (std::size_t h = 0; h < slots; ++h) best = std::min(best, at(full, j, h));
-  return best;
+  first.assign(n, kInf);
+  for (std::size_t j = 0; j < n; ++j) {
+    if (stops_[j].after != 0) continue;
+    double extra;
+    const std::size_t h = reach(start, j, extra);
+    const double rest = at(std::size_t{1} << j, j, h);
+    if (rest != kInf) first[j] = extra + rest;
+  }
 }
 
 }  // namespace lockstep::core::search

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include "core/ltl/formula.hpp"
@@ -44,10 +45,22 @@ class SequenceBound {
   };
   double price(const Goals& goals, const Problem& p, RobotId robot, const TeamState& s,
                DistanceCache& dist);
-  double shortestTour(RegionId from, std::uint8_t holding, bool hands, const Costs& w,
-                      DistanceCache& dist);
+  double shortestTour(RobotId robot, RegionId from, std::uint8_t holding, bool hands,
+                      const Costs& w, DistanceCache& dist);
+  void tourFromStops(std::uint8_t holding, bool hands, const Costs& w, DistanceCache& dist,
+                     std::vector<double>& first);
 
+  // The stops and what R holds, packed: the key of a tour's costs after its first leg.
+  struct KeyHash {
+    std::size_t operator()(const std::vector<std::uint64_t>& key) const;
+  };
   std::vector<Goals> alternatives_;
+  // Per stops key: per stop j, the cheapest cost of the tour from reaching j first (what
+  // reaching j costs beyond the leg there, then the rest), infinite where j cannot be first.
+  // Only the first leg depends on where R stands, so a search that walks R around meets the
+  // same stops again and again. Cleared when it grows past a bound.
+  std::unordered_map<std::vector<std::uint64_t>, std::vector<double>, KeyHash> tours_;
+  std::vector<std::uint64_t> key_;
   // Scratch of price() and shortestTour(), kept between calls.
   std::vector<Stop> stops_;
   std::vector<std::uint8_t> met_, hasDrop_;  // per goal; per slot

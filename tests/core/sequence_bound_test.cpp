@@ -4,6 +4,7 @@
 // teams; and it must make two- and three-object searches on the 22,599-region warehouse small.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -190,6 +191,46 @@ TEST(SequenceBound, NeverExceedsTheCostLeftOnSequencedDeliveries) {
   }
   EXPECT_GT(alone.runs, 100u);
   EXPECT_GT(team.runs, 100u);
+}
+
+// The bound remembers the cost of each set of stops after the first leg: a bound used in many
+// states (a robot walking, picking, dropping, objects in and out of place) must give exactly
+// what a new bound gives in each of them.
+TEST(SequenceBound, ReusedBoundEqualsANewOneInEveryState) {
+  const char* specs[] = {
+      "F in(o1, p3) & F in(o2, p12)",
+      "F (in(o1, p5) & F at(p9))",
+      "F (at(p2) & F (in(o1, p11) & F at(p4)))",
+      "F carry(o3) & F in(o2, p1) & F in(o1, p7)",
+      "F in(o1, p6) & F in(o1, p10)",
+  };
+  testing::SeededChoices c(20261221);
+  std::size_t compared = 0, distinct = 0;
+  for (const char* spec : specs) {
+    std::string yaml = "map: {grid: \"....\\n....\\n....\"}\nrobots:\n";
+    yaml += "  - {name: r1, start: p1, spec: \"" + std::string(spec) +
+            "\", costs: {move: 2, pick: 3, drop: 1}}\n";
+    yaml +=
+        "objects:\n  - {name: o1, start: p4}\n  - {name: o2, start: p9}\n"
+        "  - {name: o3, start: p12}\n";
+    const core::Problem p = testing::scenarioFromText(yaml);
+    SCOPED_TRACE(spec);
+    core::DistanceCache dist(p.workspace);
+    core::search::SequenceBound reused(p.formulas, p.robots[0].spec);
+    std::vector<double> seen;
+    for (std::size_t k = 0; k < 300; ++k) {
+      const core::TeamState s = randomStart(p, c, k % 40);
+      core::search::SequenceBound fresh(p.formulas, p.robots[0].spec);
+      core::DistanceCache own(p.workspace);
+      const double a = reused(p, RobotId::fromIndex(0), s, dist);
+      EXPECT_EQ(a, fresh(p, RobotId::fromIndex(0), s, own)) << "state " << k;
+      if (std::find(seen.begin(), seen.end(), a) == seen.end()) seen.push_back(a);
+      ++compared;
+    }
+    distinct += seen.size();
+  }
+  EXPECT_EQ(compared, 1500u);
+  EXPECT_GT(distinct, 25u) << "the states should give many different bounds";
 }
 
 // One robot on the 22,599-region map, where the generator puts the robot of a one-robot team
