@@ -2,6 +2,7 @@
 //   build/bench/lockstep_bench --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
+#include "bench/warehouse_scenario.hpp"
 #include "core/baseline/centralized.hpp"
 #include "maps/scenario_loader.hpp"
 
@@ -90,6 +91,26 @@ BENCHMARK(BM_ExhaustiveDijkstra)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ExhaustiveAStar)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FeasibleDijkstra)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FeasibleAStar)->Unit(benchmark::kMillisecond);
+
+// The exact planner on a real map: n robots and n objects with mixed specs on MovingAI's
+// random-32-32-10 (`lockstep generate --map data/movingai/random-32-32-10.map --robots n
+// --objects n --mix --seed 3`, `lockstep plan --planner centralized`).
+void BM_ExactOnRandom32(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const core::Problem p = bench::warehouseScenario("random-32-32-10.map", n, n, 3);
+  core::search::SearchOptions opt = core::search::defaultSearchOptions();
+  opt.maxStates = 100'000'000;
+  core::PlanResult r;
+  for (auto _ : state) {
+    r = core::baseline::planCentralized(p, opt);
+    benchmark::DoNotOptimize(r.cost);
+  }
+  if (!r.satisfied) state.SkipWithError(r.reason.c_str());
+  state.counters["cost"] = r.cost;
+  state.counters["expanded"] = static_cast<double>(r.statesExpanded);
+  state.counters["stored"] = static_cast<double>(r.statesStored);
+}
+BENCHMARK(BM_ExactOnRandom32)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 

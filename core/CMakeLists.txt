@@ -18,6 +18,7 @@ add_library(lockstep_core
   search/walk_bound.cpp
   search/lower_bound.cpp
   search/sequence_bound.cpp
+  search/pick_walks.cpp
   search/team_bound.cpp
   search/task_tables.cpp
   search/team_graph.cpp

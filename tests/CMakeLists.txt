@@ -27,6 +27,7 @@ add_executable(core_tests
   core/centralized_test.cpp
   core/selfish_test.cpp
   core/heuristic_test.cpp
+  core/pick_walks_test.cpp
   core/sequence_bound_test.cpp
   core/decentralized_test.cpp
   core/plan_improvement_test.cpp

@@ -341,7 +341,8 @@ JointHeuristic::JointHeuristic(const Problem& problem, ltl::FormulaStore& store,
       dfas_(std::move(dfas)),
       objectNeed_(problem.objects.size(), 0.0),
       objectTouched_(problem.objects.size(), 0),
-      objectsOf_(tracked_.size()) {
+      objectsOf_(tracked_.size()),
+      objectTarget_(problem.objects.size()) {
   assert(dfas_.size() == tracked_.size() && "one automaton per tracked robot");
   if (active_.size() == 1) {
     const auto it = std::find(tracked_.begin(), tracked_.end(), active_[0]);
@@ -350,7 +351,7 @@ JointHeuristic::JointHeuristic(const Problem& problem, ltl::FormulaStore& store,
 }
 
 double JointHeuristic::Parts::largest() const {
-  return std::max({ownSum, teamMax, objectSum});
+  return std::max({ownSum, teamMax, objectSum + walks});
 }
 
 JointHeuristic::Parts JointHeuristic::parts(const TeamState& s,
@@ -376,41 +377,61 @@ JointHeuristic::Parts JointHeuristic::parts(const TeamState& s,
       infinite = true;
       break;
     }
-    for (ObjectId o : objectsOf(t, q[t])) {
+    const FormulaObjects& fo = formulaObjects(t, q[t]);
+    for (std::size_t i = 0; i < fo.objects.size(); ++i) {
+      const ObjectId o = fo.objects[i];
       const double need = objectLowerBound(p_, store_, f, tracked_[t], s, active_, dist_, o);
       if (!objectTouched_[o.index()]) {
         objectTouched_[o.index()] = 1;
         touched_.push_back(o.index());
       }
       objectNeed_[o.index()] = std::max(objectNeed_[o.index()], need);
+      if (!objectTarget_[o.index()].valid()) objectTarget_[o.index()] = fo.targets[i];
     }
   }
   std::sort(touched_.begin(), touched_.end());
   double objectSum = 0.0;
+  for (std::size_t o : touched_) objectSum += objectNeed_[o];
+  double walks = 0.0;
+  if (!infinite && active_.size() > 1 && objectSum > 0.0) {
+    needs_.clear();
+    for (std::size_t o : touched_)
+      needs_.push_back({ObjectId::fromIndex(o), objectNeed_[o], objectTarget_[o]});
+    walks = walksToFirstPicks(p_, s, active_, needs_, dist_, assignment_);
+  }
   for (std::size_t o : touched_) {
-    objectSum += objectNeed_[o];
     objectNeed_[o] = 0.0;
     objectTouched_[o] = 0;
+    objectTarget_[o] = RegionId();
   }
   touched_.clear();
-  if (infinite) return {kInf, kInf, kInf};
-  return {ownSum, objectSum, teamMax};
+  if (infinite) return {kInf, kInf, kInf, 0.0};
+  return {ownSum, objectSum, teamMax, walks};
 }
 
-const std::vector<ObjectId>& JointHeuristic::objectsOf(std::size_t t, ltl::Dfa::State q) {
+const JointHeuristic::FormulaObjects& JointHeuristic::formulaObjects(std::size_t t,
+                                                                     ltl::Dfa::State q) {
   auto& cache = objectsOf_[t];
   if (cache.size() <= q) cache.resize(q + 1);
-  auto& entry = cache[q];
-  if (!entry.first) {
-    entry.first = true;
-    for (ltl::AtomId a : store_.atomsOf(dfas_[t]->formula(q))) {
+  FormulaObjects& entry = cache[q];
+  if (!entry.computed) {
+    entry.computed = true;
+    const ltl::FormulaId f = dfas_[t]->formula(q);
+    for (ltl::AtomId a : store_.atomsOf(f)) {
       const ltl::Atom& atom = store_.atomInfo(a);
-      if (atom.kind != ltl::AtomKind::At &&
-          std::find(entry.second.begin(), entry.second.end(), atom.object) == entry.second.end())
-        entry.second.push_back(atom.object);
+      if (atom.kind == ltl::AtomKind::At) continue;
+      auto it = std::find(entry.objects.begin(), entry.objects.end(), atom.object);
+      if (it == entry.objects.end()) {
+        entry.objects.push_back(atom.object);
+        entry.targets.emplace_back();
+        it = entry.objects.end() - 1;
+      }
+      RegionId& target = entry.targets[static_cast<std::size_t>(it - entry.objects.begin())];
+      if (atom.kind == ltl::AtomKind::In && !target.valid() && demands(store_, f, a))
+        target = atom.region;
     }
   }
-  return entry.second;
+  return entry;
 }
 
 }  // namespace lockstep::core::search

@@ -8,6 +8,7 @@
 #include "core/ltl/dfa.hpp"
 #include "core/model/problem.hpp"
 #include "core/model/run.hpp"
+#include "core/search/pick_walks.hpp"
 #include "core/search/sequence_bound.hpp"
 
 namespace lockstep::core::search {
@@ -37,8 +38,10 @@ double objectLowerBound(const Problem& problem, const ltl::FormulaStore& store, 
 /// left, robots' own costs summed over robots (lowerBound's `own`), object-attributable costs
 /// summed over objects (objectLowerBound) and the largest team bound of a single spec. When a
 /// single robot acts and its spec is tracked, its own and team bounds are raised to the
-/// SequenceBound of its spec (its goals in their cheapest order). Every reference given to the
-/// constructor must outlive the object.
+/// SequenceBound of its spec (its goals in their cheapest order); when several act, the object
+/// sum is raised by the walks to the objects' first picks (walksToFirstPicks: which robot
+/// fetches which object, by assignment). Every reference given to the constructor must outlive
+/// the object.
 class JointHeuristic {
  public:
   /// `dfas[t]` is the automaton (over `store`) of tracked robot `tracked[t]`; the automata may
@@ -53,6 +56,9 @@ class JointHeuristic {
     double ownSum = 0.0;     ///< robots' own costs, summed over the tracked robots
     double objectSum = 0.0;  ///< object-attributable costs, summed over objects
     double teamMax = 0.0;    ///< the largest team bound of a single spec
+    /// Empty-handed walks to first picks, which add to objectSum (0 unless several robots act)
+    double walks = 0.0;
+    /// The largest of ownSum, teamMax and objectSum + walks.
     [[nodiscard]] double largest() const;
   };
 
@@ -61,12 +67,10 @@ class JointHeuristic {
   double operator()(const TeamState& s, const std::vector<ltl::Dfa::State>& q) {
     return parts(s, q).largest();
   }
-  /// The three bounds of operator() separately.
+  /// The bounds of operator() separately.
   Parts parts(const TeamState& s, const std::vector<ltl::Dfa::State>& q);
 
  private:
-  const std::vector<ObjectId>& objectsOf(std::size_t t, ltl::Dfa::State q);
-
   const Problem& p_;
   ltl::FormulaStore& store_;
   const std::vector<RobotId>& active_;
@@ -79,8 +83,19 @@ class JointHeuristic {
   std::vector<double> objectNeed_;
   std::vector<std::uint8_t> objectTouched_;  // per object: in touched_
   std::vector<std::size_t> touched_;
-  // Per tracked robot and automaton state: (computed, the objects its formula mentions).
-  std::vector<std::vector<std::pair<bool, std::vector<ObjectId>>>> objectsOf_;
+  // What a tracked robot's formula in one automaton state asks of objects.
+  struct FormulaObjects {
+    bool computed = false;
+    std::vector<ObjectId> objects;  // the objects it mentions
+    std::vector<RegionId> targets;  // per object there: a region it demands it visit, or none
+  };
+  const FormulaObjects& formulaObjects(std::size_t t, ltl::Dfa::State q);
+  // Per tracked robot and automaton state.
+  std::vector<std::vector<FormulaObjects>> objectsOf_;
+  // Per object: a region some spec demands it visit, invalid between calls.
+  std::vector<RegionId> objectTarget_;
+  std::vector<ObjectNeed> needs_;  // scratch of the walks
+  AssignmentScratch assignment_;
   // The tracked robot that is the only one acting (an index of tracked_), or none: its
   // automaton states' sequence bounds, made on first use.
   std::size_t alone_ = static_cast<std::size_t>(-1);

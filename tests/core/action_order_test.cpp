@@ -148,14 +148,16 @@ objects:
 
 // Two robots with independent deliveries on a 32 x 32 MovingAI map: the full search stores
 // the interleavings of their walks, the reduced one lets each walk end in its robot's next
-// pick or drop and orders the robots' independent blocks.
+// pick or drop and orders the robots' independent blocks. (Seed 7 was used before the
+// heuristic priced the walks to the first picks: its A* now stores few interleavings either
+// way; seed 1's does, 27,744 states expanded in full against 664.)
 TEST(ActionOrder, IndependentDeliveriesOnARealMapExpandFewerStates) {
   const auto map = testing::dataDir() / "movingai" / "random-32-32-10.map";
   const core::Workspace ws = maps::loadMap(map.string());
   maps::GenerateOptions opt;
   opt.robots = 2;
   opt.objects = 2;
-  opt.seed = 7;
+  opt.seed = 1;
   std::string yaml = maps::generateScenario(ws, map.string(), opt);
   SCOPED_TRACE(yaml);
   const core::Problem p = testing::scenarioFromText(yaml);
