@@ -69,16 +69,17 @@ ExitCode runAgent(const std::vector<std::string>& args) {
     // The executor may plan the team without robots whose specs cannot hold.
     core::TeamSplit split = core::splitTeam(candidates.front());
     if (split.kept) candidates.push_back(std::move(*split.kept));
-    auto client = std::make_unique<net::MqttClient>(
-        settings, "lockstep-" + bus.runId + "-" + robot + "-" + std::to_string(getpid()));
+    const std::string process =
+        "lockstep-" + bus.runId + "-" + robot + "-" + std::to_string(getpid());
+    auto client = std::make_unique<net::MqttClient>(settings, process);
     const net::Topics topics(bus.runId);
-    client->will(topics.member(robot), net::envelope(bus.runId, "member") + ",\"robot\":" +
-                                           net::jsonQuote(robot) + ",\"state\":\"left\"}");
+    client->will(topics.member(robot), net::membershipMessage(bus.runId, robot, process, "left"));
     std::string why;
     if (!client->connect(std::chrono::seconds(10), &why)) return inputError(why);
     net::AgentHostOptions o;
     o.runId = bus.runId;
     o.robot = robot;
+    o.process = process;
     if (joinTimeout > 0)
       o.joinTimeout = std::chrono::milliseconds(static_cast<long long>(joinTimeout * 1000));
     if (settings.faults.killRobot == robot) o.dieAfter = settings.faults.killAfter;

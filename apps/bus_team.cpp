@@ -5,10 +5,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -28,13 +30,18 @@ const char* const kBusOptionsHelp =
   --reply-timeout S  with --bus: an agent the executor waits for that sends nothing for S
                      seconds is taken as having left, as a killed one (default 60; 0: wait
                      for ever; more than the longest an agent plans in one call)
+  --respawn N        with --bus, spawned agents: an agent process that dies or is given up
+                     before the run ends is started again, up to N times per robot
+                     (default 0); the new process rejoins the team at the start of the next
+                     round, where the robot stood when it left
   --run-id ID        with --bus: the run's topics are lockstep/ID/... (default: made up)
   --bus-password-file FILE  the broker password (else LOCKSTEP_BUS_PASSWORD, never a flag)
   --bus-ca FILE      mqtts: the CA certificate that signed the broker's
   --bus-faults SPEC  inject faults into what every client sends, for tests:
                      drop=P,dup=P,delay=MIN-MAXms,seed=S; kill=ROBOT@N: robot ROBOT's
                      agent SIGKILLs itself after answering N requests (a computer that dies);
-                     stop=ROBOT@N: it SIGSTOPs itself instead (a process that hangs)
+                     stop=ROBOT@N: it SIGSTOPs itself instead (a process that hangs);
+                     kill and stop act on the robot's first process only (not a respawned one)
 )";
 
 std::vector<Option> busOptions(BusArgs& a, bool executor) {
@@ -58,6 +65,11 @@ std::vector<Option> busOptions(BusArgs& a, bool executor) {
     a.replyTimeoutS = s;
     a.agentsOption = true;
   }));
+  o.push_back(integerOption("--respawn", 0, 1000, "a count of restarts from 0 to 1000",
+                            QuoteValue::Yes, [&a](long long n) {
+                              a.respawn = static_cast<int>(n);
+                              a.agentsOption = true;
+                            }));
   return o;
 }
 
@@ -65,8 +77,11 @@ std::string busSettings(const BusArgs& a, net::BusSettings& s) {
   std::string why;
   if (a.url.empty())
     return a.agentsOption || !a.faults.empty() || !a.runId.empty()
-               ? "--agents, --join-timeout, --reply-timeout, --run-id and --bus-faults need --bus"
+               ? "--agents, --join-timeout, --reply-timeout, --respawn, --run-id and "
+                 "--bus-faults need --bus"
                : "";
+  if (a.external && a.respawn > 0)
+    return "--respawn restarts spawned agents: not with --agents external";
   const auto url = net::parseBusUrl(a.url, &why);
   if (!url) return "--bus: " + why;
   s.url = *url;
@@ -85,10 +100,58 @@ std::string busSettings(const BusArgs& a, net::BusSettings& s) {
 
 namespace {
 
+pid_t spawnAgent(const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  for (const std::string& s : args) argv.push_back(const_cast<char*>(s.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  if (posix_spawn(&pid, "/proc/self/exe", nullptr, nullptr, argv.data(), environ) != 0)
+    throw std::runtime_error("cannot start an agent process");
+  return pid;
+}
+
+// `spec` without its kill= and stop= entries (they act on a robot's first process only).
+std::string withoutProcessFaults(const std::string& spec) {
+  std::string out, item;
+  std::istringstream in(spec);
+  while (std::getline(in, item, ','))
+    if (!item.starts_with("kill=") && !item.starts_with("stop="))
+      out += (out.empty() ? "" : ",") + item;
+  return out;
+}
+
+// The agent processes a run started (per robot, the latest), and how to start one again.
+struct Children {
+  std::vector<std::vector<std::string>> args;  // per robot: its command line
+  std::vector<pid_t> pids;                     // per robot: its latest process
+  std::vector<int> restartsLeft;               // per robot (--respawn)
+
+  // Robot r's agent left the team: its process is ended (it may only hang) and, while
+  // restarts are left, a new one started without the fault injection of its first.
+  bool restart(std::size_t r) {
+    if (r >= pids.size() || restartsLeft[r] <= 0) return false;
+    --restartsLeft[r];
+    kill(pids[r], SIGKILL);
+    waitpid(pids[r], nullptr, 0);
+    std::vector<std::string> again = args[r];
+    const auto f = std::find(again.begin(), again.end(), "--bus-faults");
+    if (f != again.end() && std::next(f) != again.end()) {
+      const std::string rest = withoutProcessFaults(*std::next(f));
+      if (rest.empty())
+        again.erase(f, f + 2);
+      else
+        *std::next(f) = rest;
+    }
+    pids[r] = spawnAgent(again);
+    return true;
+  }
+};
+
 // The team of one run plus the agent processes it started.
 class BusTeam final : public core::coord::Team {
  public:
-  BusTeam(std::unique_ptr<net::RemoteTeam> team, std::vector<pid_t> children, std::string url)
+  BusTeam(std::unique_ptr<net::RemoteTeam> team, std::shared_ptr<Children> children,
+          std::string url)
       : team_(std::move(team)), children_(std::move(children)), url_(std::move(url)) {}
   ~BusTeam() override {
     team_->finish();
@@ -119,15 +182,17 @@ class BusTeam final : public core::coord::Team {
     team_->each(phase, robots, epoch, members);
   }
   void closed(core::RegionId b) override { team_->closed(b); }
+  std::vector<core::RobotId> returning() override { return team_->returning(); }
   std::size_t agents_ = 0;
 
  private:
   void reap() {
     // A hung agent (stopped, say) does not exit by itself.
-    for (std::size_t r = 0; r < children_.size(); ++r)
-      if (team_->hung(core::RobotId::fromIndex(r))) kill(children_[r], SIGKILL);
+    const std::vector<pid_t>& pids = children_->pids;
+    for (std::size_t r = 0; r < pids.size(); ++r)
+      if (team_->hung(core::RobotId::fromIndex(r))) kill(pids[r], SIGKILL);
     const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(5);
-    for (pid_t pid : children_) {
+    for (pid_t pid : pids) {
       int status = 0;
       while (waitpid(pid, &status, WNOHANG) == 0) {
         if (std::chrono::steady_clock::now() >= until) {
@@ -141,19 +206,9 @@ class BusTeam final : public core::coord::Team {
   }
 
   std::unique_ptr<net::RemoteTeam> team_;
-  std::vector<pid_t> children_;
+  std::shared_ptr<Children> children_;
   std::string url_;
 };
-
-pid_t spawnAgent(const std::vector<std::string>& args) {
-  std::vector<char*> argv;
-  for (const std::string& s : args) argv.push_back(const_cast<char*>(s.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  if (posix_spawn(&pid, "/proc/self/exe", nullptr, nullptr, argv.data(), environ) != 0)
-    throw std::runtime_error("cannot start an agent process");
-  return pid;
-}
 
 std::string madeUpRunId() {
   const auto now = std::chrono::system_clock::now().time_since_epoch();
@@ -185,9 +240,14 @@ core::coord::TeamFactory busTeamFactory(const BusArgs& a, const net::BusSettings
     options.runId = runId;
     options.replyTimeout =
         std::chrono::milliseconds(static_cast<long long>(a.replyTimeoutS * 1000));
+    const auto timeout = std::chrono::milliseconds(static_cast<long long>(a.joinTimeoutS * 1000));
+    auto children = std::make_shared<Children>();
+    if (a.respawn > 0) {
+      options.restart = [children](core::RobotId r) { return children->restart(r.index()); };
+      options.rejoinTimeout = timeout;
+    }
     auto team = std::make_unique<net::RemoteTeam>(problem, config, std::move(trace),
                                                   std::move(client), options);
-    std::vector<pid_t> children;
     if (!a.external || *runs > 1) {
       for (const auto& robot : problem.robots) {
         std::vector<std::string> args{"lockstep", "agent", scenario,   "--robot", robot.name,
@@ -196,7 +256,9 @@ core::coord::TeamFactory busTeamFactory(const BusArgs& a, const net::BusSettings
           args.insert(args.end(), {"--bus-password-file", a.passwordFile});
         if (!a.caFile.empty()) args.insert(args.end(), {"--bus-ca", a.caFile});
         if (!a.faults.empty()) args.insert(args.end(), {"--bus-faults", a.faults});
-        children.push_back(spawnAgent(args));
+        children->pids.push_back(spawnAgent(args));
+        children->args.push_back(std::move(args));
+        children->restartsLeft.push_back(a.respawn);
       }
     } else {
       std::fprintf(stderr,
@@ -205,10 +267,9 @@ core::coord::TeamFactory busTeamFactory(const BusArgs& a, const net::BusSettings
                    runId.c_str(), a.joinTimeoutS, problem.robots.size(), scenario.c_str(),
                    a.url.c_str(), runId.c_str());
     }
-    const auto timeout = std::chrono::milliseconds(static_cast<long long>(a.joinTimeoutS * 1000));
     if (!team->awaitMembers(timeout, &why)) {
-      for (pid_t pid : children) kill(pid, SIGKILL);
-      for (pid_t pid : children) waitpid(pid, nullptr, 0);
+      for (pid_t pid : children->pids) kill(pid, SIGKILL);
+      for (pid_t pid : children->pids) waitpid(pid, nullptr, 0);
       throw std::runtime_error(why + " within " + std::to_string(a.joinTimeoutS) + " s");
     }
     auto out = std::make_unique<BusTeam>(std::move(team), std::move(children), a.url);

@@ -19,11 +19,12 @@ struct BusArgs {
   bool external = false;        ///< --agents external: wait for agents started elsewhere
   double joinTimeoutS = 30.0;   ///< --join-timeout
   double replyTimeoutS = 60.0;  ///< --reply-timeout (0: wait for ever)
+  int respawn = 0;              ///< --respawn: restarts per robot of a spawned agent that left
   bool agentsOption = false;    ///< set when --agents or --join-timeout was given
 };
 
 /// The options --bus, --bus-password-file, --bus-ca, --bus-faults, --run-id, and (for plan
-/// and simulate, `executor`) --agents and --join-timeout.
+/// and simulate, `executor`) --agents, --join-timeout, --reply-timeout and --respawn.
 std::vector<Option> busOptions(BusArgs& a, bool executor);
 /// The help lines of those options.
 extern const char* const kBusOptionsHelp;

@@ -108,8 +108,10 @@ std::string planJson(const core::Problem& p, const core::PlanResult& r,
     w.key("noticed").beginArray();
     for (const core::Disturbance& d : r.noticed) {
       w.beginObject();
-      if (d.kind == core::Disturbance::Kind::Stall || d.kind == core::Disturbance::Kind::Leave) {
-        w.key("kind").value(d.kind == core::Disturbance::Kind::Stall ? "stall" : "left");
+      if (d.kind != core::Disturbance::Kind::Displace) {
+        w.key("kind").value(d.kind == core::Disturbance::Kind::Stall  ? "stall"
+                            : d.kind == core::Disturbance::Kind::Join ? "joined"
+                                                                      : "left");
         w.key("robot").value(p.robot(d.robot).name);
       } else {
         w.key("kind").value("displaced");

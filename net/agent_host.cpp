@@ -36,9 +36,8 @@ void AgentHost::send(const std::string& payload) {
 
 void AgentHost::publishMembership(const char* state) {
   client_->publish(topics_.member(options_.robot),
-                   envelope(options_.runId, "member") + ",\"robot\":" + jsonQuote(options_.robot) +
-                       ",\"state\":\"" + state + "\"}",
-                   true, true);
+                   membershipMessage(options_.runId, options_.robot, options_.process, state), true,
+                   true);
 }
 
 int AgentHost::run() {
@@ -56,7 +55,7 @@ int AgentHost::run() {
     }
   }
   if (executorGone_) {
-    options_.log("the executor left the run");
+    if (!ended_) options_.log("the executor left the run");
     publishMembership("left");
   } else {
     // Gone for good: no retained membership of this run stays behind.
@@ -69,7 +68,14 @@ int AgentHost::run() {
 void AgentHost::handle(const Incoming& in) {
   if (in.topic == topics_.member("executor")) {
     const auto v = Json::parse(in.payload);
-    if (v && stringAt(*v, "state") == std::optional<std::string>("left")) executorGone_ = true;
+    const auto state = v ? stringAt(*v, "state") : std::nullopt;
+    if (state == std::optional<std::string>("left")) executorGone_ = true;
+    if (state == std::optional<std::string>("ended") && !agent_ && !problem_) {
+      // Started (or restarted) after the run: nothing to join.
+      options_.log("ignored: run " + options_.runId + " has ended already");
+      executorGone_ = true;
+      ended_ = true;
+    }
     return;
   }
   std::string err;
@@ -108,6 +114,14 @@ void AgentHost::request(const Json& v) {
     return;
   }
   if (*seq <= maxSeen_) return;  // being answered, or older than what was answered
+  // Until the executor creates this agent, the requests it hears are another process's (of
+  // this robot, which is in the team) or another robot's: only a create for it counts.
+  if (!problem_) {
+    const auto to = stringAt(v, "agent");
+    if (stringAt(v, "op") != std::optional<std::string>("create") ||
+        (to && *to != options_.process))
+      return;
+  }
   maxSeen_ = *seq;
   settle(v);
   const std::string type = *stringAt(v, "type");

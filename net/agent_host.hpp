@@ -22,6 +22,8 @@ namespace lockstep::net {
 struct AgentHostOptions {
   std::string runId;
   std::string robot;  ///< the robot's name
+  /// Names this process in its membership (its client id): a restarted agent is another.
+  std::string process;
   /// A request without its answer is sent again after this long.
   std::chrono::milliseconds retransmit{200};
   std::function<void(const std::string&)> log;  ///< diagnostics (stderr by default)
@@ -94,6 +96,7 @@ class AgentHost {
   bool quiet_ = false;  // unsubscribed from the team topic (see AgentReport::quiet)
   bool stop_ = false;
   bool executorGone_ = false;
+  bool ended_ = false;  // the executor had ended the run before this agent was created
   RoundTrip roundTrip_{std::chrono::milliseconds(200)};
 };
 

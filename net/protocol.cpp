@@ -10,4 +10,10 @@ std::string envelope(const std::string& runId, const char* type) {
          ",\"type\":\"" + type + "\"";
 }
 
+std::string membershipMessage(const std::string& runId, const std::string& robot,
+                              const std::string& process, const char* state) {
+  return envelope(runId, "member") + ",\"robot\":" + jsonQuote(robot) +
+         ",\"agent\":" + jsonQuote(process) + ",\"state\":\"" + state + "\"}";
+}
+
 }  // namespace lockstep::net

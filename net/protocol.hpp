@@ -61,4 +61,9 @@ class RoundTrip {
 /// The envelope's common start: {"v":1,"run":"<id>","type":"<type>"
 std::string envelope(const std::string& runId, const char* type);
 
+/// A membership message: robot `robot`'s agent process `process` (its client id) is in state
+/// `state` ("joined", or "left": its last will).
+std::string membershipMessage(const std::string& runId, const std::string& robot,
+                              const std::string& process, const char* state);
+
 }  // namespace lockstep::net

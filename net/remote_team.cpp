@@ -1,5 +1,6 @@
 #include "net/remote_team.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <utility>
@@ -118,6 +119,10 @@ RemoteTeam::RemoteTeam(const core::Problem& problem, const core::coord::AgentCon
       agents_(problem.robots.size()),
       joined_(problem.robots.size(), 0),
       hung_(problem.robots.size(), 0),
+      current_(problem.robots.size()),
+      latest_(problem.robots.size()),
+      left_(problem.robots.size(), 0),
+      expected_(problem.robots.size(), 0),
       waitingSince_(problem.robots.size()),
       lateFrom_(problem.robots.size(), std::string::npos),
       nested_(problem.robots.size()),
@@ -127,6 +132,11 @@ RemoteTeam::RemoteTeam(const core::Problem& problem, const core::coord::AgentCon
   roundTrip_ = RoundTrip(options_.retransmit);
   client_->subscribe(topics_.executor());
   client_->subscribe(topics_.members());
+  // The run is on (an "ended" of an earlier run with this id no longer holds).
+  client_->publish(
+      topics_.member("executor"),
+      envelope(options_.runId, "member") + ",\"robot\":\"executor\",\"state\":\"running\"}", true,
+      true);
 }
 
 RemoteTeam::~RemoteTeam() {
@@ -142,6 +152,11 @@ void RemoteTeam::finish() {
   for (const auto& a : agents_)
     if (a && a->report_.quiet)
       client_->publish(topics_.agent(problem_.robot(a->robot()).name), stop, false, true);
+  // Retained: an agent that starts (or comes back) after the run learns it is over.
+  client_->publish(
+      topics_.member("executor"),
+      envelope(options_.runId, "member") + ",\"robot\":\"executor\",\"state\":\"ended\"}", true,
+      true);
   client_->disconnect();
 }
 
@@ -281,6 +296,7 @@ void RemoteTeam::markGone(RobotId r, const std::string& why) {
   RemoteAgent* a = agents_[r.index()].get();
   if (a == nullptr || !a->gone_.empty()) return;
   a->gone_ = why;
+  left_[r.index()] = 1;
   options_.log(why);
   // An event it did that the team has not heard of yet: the executor committed it, so the
   // team hears it now, as the agent would have told it.
@@ -291,6 +307,10 @@ void RemoteTeam::markGone(RobotId r, const std::string& why) {
     m.event = *e;
     e.reset();
     bus_.publish(std::move(m));
+  }
+  if (options_.restart && options_.restart(r)) {
+    expected_[r.index()] = 1;
+    options_.log("started a new agent process for " + problem_.robot(r).name);
   }
 }
 
@@ -329,11 +349,59 @@ void RemoteTeam::handleMember(const std::string& robot, const std::string& paylo
     ignore("a malformed membership message of " + robot);
     return;
   }
-  if (*state == "joined") joined_[r->index()] = 1;
+  // Which process: a restarted agent is another client than the one that left.
+  const std::string process = stringAt(*v, "agent").value_or("");
+  const std::size_t i = r->index();
+  if (*state == "joined") {
+    joined_[i] = 1;
+    if (process == latest_[i] && !latest_[i].empty()) return;  // heard again (a reconnection)
+    latest_[i] = process;
+    if (current_[i].empty() && !left_[i]) return;  // before it is in the team
+    if (left_[i]) {
+      expected_[i] = 0;
+      options_.log("a new agent process of " + robot +
+                   " joined; it rejoins the team at the start of the next round");
+    } else if (alive(*r)) {
+      options_.log("a new agent process of " + robot +
+                   " joined while its agent is in the team: it is taken only if that one leaves");
+    } else {
+      options_.log("ignored a new agent process of " + robot + ": " + robot +
+                   " left the team for good");
+    }
+    return;
+  }
   if (*state == "left") {
-    joined_[r->index()] = 0;
+    if (!process.empty() && process != current_[i]) {
+      // A process the team does not use: one that came back and went again before it was
+      // taken, or the last will of one replaced already.
+      if (process == latest_[i]) latest_[i] = current_[i];
+      return;
+    }
+    joined_[i] = 0;
     markGone(*r, "the agent of " + robot + " left the team (its last will: connection lost)");
   }
+}
+
+std::vector<RobotId> RemoteTeam::returning() {
+  std::vector<RobotId> back;
+  if (finished_ || std::none_of(left_.begin(), left_.end(), [](std::uint8_t l) { return l != 0; }))
+    return back;  // nobody's process left: nothing to hear
+  // Memberships that came in meanwhile, then the restarted processes, which join soon.
+  while (auto in = client_->poll(std::chrono::milliseconds(0))) handle(*in);
+  const auto until = Clock::now() + options_.rejoinTimeout;
+  auto expecting = [this] {
+    return std::any_of(expected_.begin(), expected_.end(), [](std::uint8_t e) { return e != 0; });
+  };
+  while (expecting() && Clock::now() < until)
+    if (auto in = client_->poll(std::chrono::milliseconds(100))) handle(*in);
+  for (std::size_t r = 0; r < expected_.size(); ++r)
+    if (std::exchange(expected_[r], 0))
+      options_.log("the new agent process of " + problem_.robots[r].name +
+                   " did not join in time; it rejoins when it does");
+  for (std::size_t r = 0; r < left_.size(); ++r)
+    if (left_[r] && !latest_[r].empty() && latest_[r] != current_[r])
+      back.push_back(RobotId::fromIndex(r));
+  return back;
 }
 
 void RemoteTeam::handle(const Incoming& in) {
@@ -465,9 +533,22 @@ void RemoteTeam::flushQueue() {
 }
 
 void RemoteTeam::add(RobotId r, const core::TeamState& world) {
-  agents_[r.index()] = std::make_unique<RemoteAgent>(*this, r);
+  const std::size_t i = r.index();
+  if (left_[i]) {
+    // A new process of a robot that left: nothing of the old one carries over.
+    options_.log("the agent of " + problem_.robot(r).name + " joined the team again");
+    left_[i] = 0;
+    hung_[i] = 0;
+    nested_[i] = Nested{};
+    unannounced_[i].reset();
+    lateFrom_[i] = std::string::npos;
+  }
+  current_[i] = latest_[i];
+  agents_[i] = std::make_unique<RemoteAgent>(*this, r);
+  // To the process that joined last: another one of the robot (a second start) stays idle.
   call(r, "create",
-       ",\"fingerprint\":" + jsonQuote(problemFingerprint(problem_)) +
+       (current_[i].empty() ? std::string() : ",\"agent\":" + jsonQuote(current_[i])) +
+           ",\"fingerprint\":" + jsonQuote(problemFingerprint(problem_)) +
            ",\"config\":" + encodeConfig(config_) + ",\"state\":" + encodeState(names_, world));
 }
 

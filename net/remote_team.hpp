@@ -38,8 +38,14 @@ struct RemoteTeamOptions {
   /// having left, as if its last will had come (a hung process keeps its connection); 0: wait
   /// for ever. It must exceed the longest an agent computes in one call (planning).
   std::chrono::milliseconds replyTimeout{60000};
-  /// Receives one line per message it ignores and per agent that leaves (stderr by default).
+  /// Receives one line per message it ignores and per agent that leaves or joins again
+  /// (stderr by default).
   std::function<void(const std::string&)> log;
+  /// When set: called once for each robot whose agent is taken as having left (its last will,
+  /// or no answer); true when it started a new agent process for the robot, which the team
+  /// then waits for at the start of the next round, up to `rejoinTimeout` (see returning()).
+  std::function<bool(core::RobotId)> restart;
+  std::chrono::milliseconds rejoinTimeout{30000};
 };
 
 class RemoteAgent;
@@ -71,6 +77,10 @@ class RemoteTeam final : public core::coord::Team {
   void each(core::coord::Phase phase, const std::vector<core::RobotId>& robots, std::uint32_t epoch,
             const std::vector<core::RobotId>& members) override;
   void closed(core::RegionId b) override;
+  /// Robots whose agent process left the run (its last will, or no answer) and for which a
+  /// new agent process has joined since (a membership of another process); first waits for
+  /// the ones restarted by RemoteTeamOptions::restart. The next add() takes the new process.
+  std::vector<core::RobotId> returning() override;
 
   /// Tells the agents the run is over (they disconnect and exit).
   void finish();
@@ -133,6 +143,11 @@ class RemoteTeam final : public core::coord::Team {
   std::vector<std::unique_ptr<RemoteAgent>> agents_;
   std::vector<std::uint8_t> joined_;  // per robot: its membership says it is there
   std::vector<std::uint8_t> hung_;    // per robot: given up for not answering
+  // Per robot: the agent process (its client id, as its membership names it) that add() took
+  // last, the one that joined last, whether its process left the team while in it, and
+  // whether a new process was started for it that has not joined yet.
+  std::vector<std::string> current_, latest_;
+  std::vector<std::uint8_t> left_, expected_;
   // Per robot: since when the executor waits for it (its last message, or the last request
   // or answer sent to it).
   std::vector<std::chrono::steady_clock::time_point> waitingSince_;

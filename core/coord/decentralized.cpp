@@ -5,6 +5,9 @@
 #include <chrono>
 #include <memory>
 #include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "core/coord/agent.hpp"
 #include "core/coord/bus.hpp"
@@ -45,7 +48,9 @@ class Executor {
     PlanResult res;
     res.planner = "decentralized";
     std::string reason = execute();
-    if (!failures_.empty()) reason = reason.empty() ? failures_ : failures_ + "; " + reason;
+    std::string failures;
+    for (const auto& [robot, why] : failures_) failures += (failures.empty() ? "" : "; ") + why;
+    if (!failures.empty()) reason = reason.empty() ? failures : failures + "; " + reason;
     res.events = events_;
     res.noticed = noticed_;
     res.blocked = blocked_;
@@ -286,6 +291,7 @@ class Executor {
         return "the time limit was reached after " + std::to_string(events_.size()) +
                " events (--time-limit)";
       if (retireFailed()) reorder();
+      if (rejoin()) reorder();
       const bool moving = physical_ && physical_->busy();
       if (allDone() && !moving && nextDisturbance_ >= p_.disturbances.size()) return {};
       bool acted = false;
@@ -342,6 +348,44 @@ class Executor {
     return "the run stopped after " + std::to_string(maxRounds) + " rounds";
   }
 
+  // Robots whose agents left the team without meaning to (a process that died) and are back
+  // join again, as a robot that joins does, where they stood when they left: the team hears
+  // it, and they plan again from the world as it is now (their spec evaluated afresh, from
+  // the moment they join). In the closed loop a robot's region may hold another body: it
+  // waits for a round where no other robot stands in it or moves into it. The run no longer
+  // fails for their leaving. True when one joined.
+  bool rejoin() {
+    bool any = false;
+    for (RobotId r : team_->returning()) {
+      if (agent(r.index()) != nullptr || world_.present[r.index()] != 0) continue;
+      const RegionId at = world_.robotAt[r.index()];
+      if (physical_ && regionTaken(r, at)) continue;
+      Disturbance d;
+      d.kind = Disturbance::Kind::Join;
+      d.robot = r;
+      d.to = at;
+      d.after = events_.size();
+      noticed_.push_back(d);
+      applyDisturbance(world_, d);
+      if (physical_) physical_->disturbed(d, world_);
+      std::erase_if(failures_, [r](const auto& f) { return f.first == r; });
+      announce(d);
+      any = true;
+    }
+    return any;
+  }
+
+  // Whether a robot but `r` stands in region `b` or is moving into it.
+  bool regionTaken(RobotId r, RegionId b) const {
+    for (RobotId o : present()) {
+      if (o == r) continue;
+      if (world_.robotAt[o.index()] == b) return true;
+      const auto& e = team_->agent(o)->inFlight();
+      if (e && e->kind == ActionKind::Move && e->to == b) return true;
+    }
+    return false;
+  }
+
   // A robot whose spec can no longer hold leaves the team (it puts down what it carries, as a
   // robot that leaves does) so that the others finish theirs; the run ends unsatisfied with
   // its reason. True when one left.
@@ -350,7 +394,7 @@ class Executor {
     for (std::size_t r = 0; r < p_.robots.size(); ++r) {
       AgentLink* a = agent(r);
       if (!a || a->status() != AgentStatus::Failed) continue;
-      failures_ += (failures_.empty() ? "" : "; ") + a->failure();
+      failures_.emplace_back(RobotId::fromIndex(r), a->failure());
       Disturbance d;
       d.kind = Disturbance::Kind::Leave;
       d.robot = RobotId::fromIndex(r);
@@ -383,7 +427,8 @@ class Executor {
   std::size_t retiredExpanded_ = 0;
   std::vector<Disturbance> noticed_;  // what the world noticed, with event counts
   std::vector<RegionId> blocked_;
-  std::string failures_;                // why robots whose specs could no longer hold left
+  // Why robots whose specs could no longer hold left, in the order they left.
+  std::vector<std::pair<RobotId, std::string>> failures_;
   std::vector<std::string> planOrder_;  // per robot, once some plan was not searched
 
   void notePlanOrder(std::size_t robot, plan::RobotPlan::Order order) {

@@ -87,6 +87,11 @@ class Team {
   /// Region `b` was closed (a stalled robot stands in it): agents that plan on their own copy
   /// of the map close it too. The in-process agents share the executor's map.
   virtual void closed(RegionId b) { (void)b; }
+  /// Robots that left the team without meaning to (their agent's process died or hung, see
+  /// net/) and whose agents are back, ready to join again; asked at the start of every round,
+  /// where the executor admits them (a robot whose agent is still in the team is not one).
+  /// Never any in-process.
+  [[nodiscard]] virtual std::vector<RobotId> returning() { return {}; }
 };
 
 /// Makes the team of a run: `problem` and `config` outlive it; `trace`, when set, receives

@@ -25,8 +25,16 @@ void RunReplay::readLetter() {
 bool RunReplay::settle() {
   const std::size_t first = nextDisturbance_;
   while (nextDisturbance_ < p_->disturbances.size() &&
-         p_->disturbances[nextDisturbance_].after <= eventsDone_)
-    applyDisturbance(state_, p_->disturbances[nextDisturbance_++]);
+         p_->disturbances[nextDisturbance_].after <= eventsDone_) {
+    const Disturbance& d = p_->disturbances[nextDisturbance_++];
+    applyDisturbance(state_, d);
+    // A robot's spec is evaluated from the moment it joins: one that left and joins again
+    // (its agent came back) starts its automaton afresh, as its new agent does.
+    if (d.kind == Disturbance::Kind::Join) {
+      q_[d.robot.index()] = ltl::Dfa::kInitial;
+      started_[d.robot.index()] = 0;
+    }
+  }
   settled_ =
       std::span<const Disturbance>(p_->disturbances).subspan(first, nextDisturbance_ - first);
   if (settled_.empty() && initialRead_) return false;
