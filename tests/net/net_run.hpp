@@ -2,6 +2,7 @@
 
 #include <sys/wait.h>
 
+#include <atomic>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -25,7 +26,7 @@ inline std::string slurp(const std::filesystem::path& p) {
 
 /// Runs `lockstep ARGS` (a shell command line) with a time limit of `seconds`.
 inline NetRun runLockstep(const std::string& args, int seconds = 120) {
-  static int count = 0;
+  static std::atomic<int> count{0};  // tests run commands from several threads
   const auto dir = std::filesystem::temp_directory_path();
   const std::string tag =
       "lockstep-net-" + std::to_string(getpid()) + "-" + std::to_string(++count);

@@ -1,6 +1,6 @@
 // The team over a real mosquitto broker survives what networks and robots do: lost,
-// duplicated and late messages, an agent process killed mid-run, the broker restarted,
-// messages that do not belong to the run.
+// duplicated and late messages, an agent process killed mid-run (and restarted: it rejoins),
+// the broker restarted, messages that do not belong to the run.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -8,6 +8,7 @@
 #include <regex>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "net/mqtt_client.hpp"
 #include "tests/net/broker.hpp"
@@ -91,6 +92,147 @@ TEST(MqttFaults, AHungAgentIsTakenAsHavingLeftAfterTheReplyTimeout) {
   expectOnlyR2Unsatisfied(r.out);
   // The stopped process was reaped at once, not after the 5 s grace of agents that exit.
   EXPECT_LT(took, std::chrono::seconds(14));
+}
+
+// One entry of the JSON's "noticed" list: the robot's region and event count.
+struct NoticedEntry {
+  bool found = false;
+  std::string region;
+  std::size_t after = 0;
+};
+
+NoticedEntry noticed(const std::string& json, const std::string& kind, const std::string& robot) {
+  std::smatch m;
+  NoticedEntry e;
+  if (!std::regex_search(json, m,
+                         std::regex("\\{\"kind\": \"" + kind + "\", \"robot\": \"" + robot +
+                                    "\", \"region\": \"([^\"]+)\", \"after\": ([0-9]+)\\}")))
+    return e;
+  e.found = true;
+  e.region = m[1];
+  e.after = std::stoul(m[2]);
+  return e;
+}
+
+// The event of the JSON with step `step`, as its line says it, or "".
+std::string eventAt(const std::string& json, std::size_t step) {
+  std::smatch m;
+  if (!std::regex_search(
+          json, m, std::regex("\\{\"robot\": [^\\n]*\"step\": " + std::to_string(step) + "\\}")))
+    return {};
+  return m[0];
+}
+
+// warehouse-small: r1 carries tote_1 to the packing station (r2 has nothing of it to do). Its
+// agent dies (SIGKILL after 29 requests) while it carries the tote in an aisle.
+void expectR1LeftDroppedAndRejoined(const NetRun& r) {
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("\"satisfied\": true,\n  \"cost\""), std::string::npos) << r.out;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("\"name\": \"r1\"[^}]*\"satisfied\": true")));
+  EXPECT_EQ(r.out.find("\"reason\""), std::string::npos) << r.out;
+  const NoticedEntry left = noticed(r.out, "left", "r1");
+  const NoticedEntry joined = noticed(r.out, "joined", "r1");
+  ASSERT_TRUE(left.found) << r.out;
+  ASSERT_TRUE(joined.found) << r.out;
+  // It put the tote down where it stood (the event right after it left), and came back there.
+  EXPECT_EQ(eventAt(r.out, left.after + 1),
+            "{\"robot\": \"r1\", \"action\": \"drop\", \"object\": \"tote_1\", \"region\": \"" +
+                left.region + "\", \"step\": " + std::to_string(left.after + 1) + "}")
+      << r.out;
+  EXPECT_EQ(joined.region, left.region);
+  EXPECT_EQ(joined.after, left.after + 1);
+  // Back in the team, it picks the tote up again and finishes.
+  EXPECT_EQ(eventAt(r.out, joined.after + 1).find("{\"robot\": \"r1\""), 0u) << r.out;
+  EXPECT_NE(r.out.find("\"action\": \"pick\", \"object\": \"tote_1\", \"region\": \"" +
+                       left.region + "\""),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.err.find("lockstep: bus: started a new agent process for r1"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("lockstep: bus: the agent of r1 joined the team again"), std::string::npos)
+      << r.err;
+}
+
+TEST(MqttFaults, AKilledAgentRestartedRejoinsWhereItStoodAndEverySpecHolds) {
+  TestBroker broker;
+  ASSERT_TRUE(broker.running());
+  const std::string scenario = libraryFile("warehouse-small.yaml").string();
+  const auto dir = std::filesystem::temp_directory_path();
+  std::vector<std::string> outs, traces;
+  for (int k = 0; k < 5; ++k) {
+    SCOPED_TRACE("repetition " + std::to_string(k));
+    const std::string trace =
+        (dir / ("rejoin-" + std::to_string(getpid()) + "-" + std::to_string(k))).string();
+    const NetRun r = runLockstep("plan " + scenario + " --json --trace " + trace + " --bus " +
+                                 broker.url() + " --bus-faults kill=r1@29 --respawn 1");
+    EXPECT_NE(r.err.find("the agent of r1 left the team (its last will"), std::string::npos)
+        << r.err;
+    expectR1LeftDroppedAndRejoined(r);
+    outs.push_back(withoutTimes(r.out));
+    traces.push_back(slurp(trace));
+    std::filesystem::remove(trace);
+  }
+  // It rejoins at the first round after it left, whenever its process comes back: the same
+  // run every time, message for message.
+  for (std::size_t k = 1; k < outs.size(); ++k) {
+    EXPECT_EQ(outs[0], outs[k]);
+    EXPECT_EQ(traces[0], traces[k]);
+  }
+  EXPECT_FALSE(traces[0].empty());
+}
+
+TEST(MqttFaults, AHungAgentGivenUpAndRestartedRejoins) {
+  TestBroker broker;
+  ASSERT_TRUE(broker.running());
+  const std::string scenario = libraryFile("warehouse-small.yaml").string();
+  const NetRun r = runLockstep("plan " + scenario + " --json --bus " + broker.url() +
+                               " --bus-faults stop=r1@29 --reply-timeout 2 --respawn 1");
+  EXPECT_NE(r.err.find("the agent of r1 left the team (no answer for 2 s: taken as hung)"),
+            std::string::npos)
+      << r.err;
+  expectR1LeftDroppedAndRejoined(r);
+}
+
+TEST(MqttFaults, ASecondAgentOfARobotStillInTheTeamIsLoggedAndChangesNothing) {
+  TestBroker broker;
+  ASSERT_TRUE(broker.running());
+  const std::string scenario = libraryFile("warehouse-small.yaml").string();
+  const std::string run = "second-agent";
+  const NetRun a = runLockstep("plan " + scenario + " --json");
+  // Late messages stretch the run to several seconds; a second r1 agent starts in the middle.
+  NetRun b;
+  std::thread planner([&] {
+    b = runLockstep("plan " + scenario + " --json --run-id " + run + " --bus " + broker.url() +
+                    " --bus-faults delay=20-40ms");
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  const NetRun second = runLockstep("agent " + scenario + " --robot r1 --bus " + broker.url() +
+                                    " --run-id " + run + " --join-timeout 60");
+  planner.join();
+  EXPECT_EQ(b.status, 0) << b.err;
+  EXPECT_EQ(withoutTimes(a.out), withoutTimes(b.out));
+  EXPECT_NE(b.err.find("a new agent process of r1 joined while its agent is in the team"),
+            std::string::npos)
+      << b.err;
+  EXPECT_EQ(b.err.find("joined the team again"), std::string::npos) << b.err;
+  // It was never taken: it ends with the run (its stop), having answered nothing.
+  EXPECT_EQ(second.status, 0) << second.err;
+}
+
+TEST(MqttFaults, AnAgentStartedAfterTheRunEndedIsToldSoAndLeaves) {
+  TestBroker broker;
+  ASSERT_TRUE(broker.running());
+  const std::string scenario = libraryFile("example-2.yaml").string();
+  const NetRun r = runLockstep("plan " + scenario + " --json --run-id ended --bus " + broker.url());
+  EXPECT_EQ(r.status, 0) << r.err;
+  const auto start = std::chrono::steady_clock::now();
+  const NetRun late = runLockstep(
+      "agent " + scenario + " --robot r2 --bus " + broker.url() + " --run-id ended", 30);
+  EXPECT_EQ(late.status, 1) << late.err;
+  EXPECT_NE(late.err.find("lockstep: agent r2: ignored: run ended has ended already"),
+            std::string::npos)
+      << late.err;
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
 }
 
 TEST(MqttFaults, BrokerRestartedMidRunLosesNoTransitionAndAppliesNoneTwice) {
