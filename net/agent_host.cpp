@@ -140,11 +140,13 @@ void AgentHost::request(const Json& v) {
 void AgentHost::settle(const Json& v) {
   // The executor skipped solicit and step calls while this agent was settled: their effect
   // comes first, where they would have been made (its copy of the report has it already).
+  // Its state has not changed since its last report (only requests change it), so what that
+  // report said settled() gives is what it gives now.
   const Json* names = v.find("settle");
-  if (names == nullptr || !agent_ || !lastReport_) return;
+  if (names == nullptr || !agent_ || !lastReport_ || !lastReport_->settled) return;
   for (const Json& r : names->items())
-    if (r.string() == options_.robot && agent_->settled()) {
-      agent_->settle();
+    if (r.string() == options_.robot) {
+      agent_->settle(*lastReport_->settled);
       lastReport_->waiting = agent_->waiting();
     }
 }

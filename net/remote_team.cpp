@@ -495,17 +495,33 @@ void RemoteTeam::flushQueue() {
     std::vector<Message> batch(std::make_move_iterator(queue_.begin()),
                                std::make_move_iterator(queue_.end()));
     queue_.clear();
-    // Quiet robots that hear only transitions of this batch hear them later (catchUp).
+    // Quiet robots that hear only transitions of this batch hear them later (catchUp). Who
+    // hears what, in one pass over the batch: a message to one robot, or to all but its
+    // sender; counted per robot, and for all (other: not a transition).
+    const std::size_t n = agents_.size();
+    std::vector<std::size_t> direct(n, 0), directOther(n, 0), ownToAll(n, 0), ownOther(n, 0);
+    std::size_t toAll = 0, toAllOther = 0;
+    for (const Message& m : batch) {
+      const bool other = m.kind != Message::Kind::Transition;
+      if (m.to.valid()) {
+        if (m.to.index() >= n) continue;
+        ++direct[m.to.index()];
+        directOther[m.to.index()] += other;
+        continue;
+      }
+      ++toAll;
+      toAllOther += other;
+      if (m.from.valid() && m.from.index() < n) {
+        ++ownToAll[m.from.index()];
+        ownOther[m.from.index()] += other;
+      }
+    }
     std::vector<RobotId> to, held;
-    for (std::size_t r = 0; r < agents_.size(); ++r) {
+    for (std::size_t r = 0; r < n; ++r) {
       const RobotId id = RobotId::fromIndex(r);
       if (!alive(id)) continue;
-      bool hears = false, transitionsOnly = true;
-      for (const Message& m : batch)
-        if (m.to == id || (!m.to.valid() && m.from != id)) {
-          hears = true;
-          transitionsOnly = transitionsOnly && m.kind == Message::Kind::Transition;
-        }
+      const bool hears = direct[r] > 0 || toAll > ownToAll[r];
+      const bool transitionsOnly = directOther[r] == 0 && toAllOther == ownOther[r];
       if (hears) (transitionsOnly && agents_[r]->quietNow() ? held : to).push_back(id);
     }
     if (to.empty()) {

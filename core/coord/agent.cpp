@@ -206,10 +206,9 @@ bool RobotAgent::hearsTransitionsQuietly() const {
          dfa_.accepting(q_) && !help_.busy() && !run_.inFlight();
 }
 
-void RobotAgent::settle() {
-  std::optional<std::string> w = settled();
-  assert(w && "settle() only in a settled state");
-  if (w) waiting_ = std::move(*w);
+void RobotAgent::settle(std::string waiting) {
+  assert(settled() == waiting && "settle() only in a settled state, with what settled() says");
+  waiting_ = std::move(waiting);
 }
 
 // --- hearing ----------------------------------------------------------------------------------

@@ -86,8 +86,9 @@ class RobotAgent final : public Endpoint, public AgentLink {
   /// waiting(): what waiting() would be after them; else nothing. A team whose agent is
   /// in another process skips those calls then (the same run, fewer round trips).
   [[nodiscard]] std::optional<std::string> settled() const;
-  /// What solicit() and step() do in a settled() state: sets waiting() (their only effect).
-  void settle();
+  /// What solicit() and step() do in a settled() state, given `waiting`, what settled() said
+  /// in it (not computed again): sets waiting() to it (their only effect).
+  void settle(std::string waiting);
   /// Whether hearing a Transition would say nothing and change nothing the executor sees (the
   /// agent only updates its view): it has left, or its spec holds for good and it neither
   /// helps nor acts. A team whose agent is in another process holds transitions back then.
