@@ -92,5 +92,31 @@ TEST(RunReplay, AnIllegalEventChangesNothingAndIsReported) {
   EXPECT_FALSE(rep.error.empty());
 }
 
+TEST(RunReplay, ARobotThatLeavesAndJoinsAgainHasItsSpecEvaluatedFromItsJoin) {
+  // "!at(p1) U at(p3)" fails at once from p1; seen from p2, where r1 joins again (its agent
+  // came back, see Team::returning), it holds once r1 reaches p3.
+  const Problem p = testing::scenarioFromText(R"yaml(
+map: {grid: "....."}
+robots:
+  - {name: r1, start: p1, spec: "!at(p1) U at(p3)"}
+)yaml");
+  const RegionId p1 = *p.workspace.findRegion("p1"), p2 = *p.workspace.findRegion("p2"),
+                 p3 = *p.workspace.findRegion("p3");
+  const RobotId r1 = RobotId::fromIndex(0);
+  const std::vector<Event> events{{r1, ActionKind::Move, p1, p2, ObjectId()},
+                                  {r1, ActionKind::Move, p2, p3, ObjectId()}};
+  EXPECT_FALSE(replay(p, events).robotSatisfied[0]);
+  Disturbance left, joined;
+  left.kind = Disturbance::Kind::Leave;
+  joined.kind = Disturbance::Kind::Join;
+  left.robot = joined.robot = r1;
+  left.to = joined.to = p2;
+  left.after = joined.after = 1;
+  const RunReport rep = replay(withNoticed(p, {left, joined}), events);
+  EXPECT_TRUE(rep.legal) << rep.error;
+  EXPECT_TRUE(rep.robotSatisfied[0]);
+  EXPECT_TRUE(rep.allSatisfied());
+}
+
 }  // namespace
 }  // namespace lockstep::core
