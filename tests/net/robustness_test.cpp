@@ -114,43 +114,49 @@ NoticedEntry noticed(const std::string& json, const std::string& kind, const std
   return e;
 }
 
-// The event of the JSON with step `step`, as its line says it, or "".
+// The event of the JSON with step `step`, as its line begins, or "".
 std::string eventAt(const std::string& json, std::size_t step) {
   std::smatch m;
   if (!std::regex_search(
-          json, m, std::regex("\\{\"robot\": [^\\n]*\"step\": " + std::to_string(step) + "\\}")))
+          json, m, std::regex("\\{\"robot\": [^\\n]*\"step\": " + std::to_string(step) + "[,}]")))
     return {};
   return m[0];
 }
 
 // warehouse-small: r1 carries tote_1 to the packing station (r2 has nothing of it to do). Its
-// agent dies (SIGKILL after 29 requests) while it carries the tote in an aisle.
-void expectR1LeftDroppedAndRejoined(const NetRun& r) {
-  EXPECT_EQ(r.status, 0) << r.out << r.err;
-  EXPECT_NE(r.out.find("\"satisfied\": true,\n  \"cost\""), std::string::npos) << r.out;
-  EXPECT_TRUE(std::regex_search(r.out, std::regex("\"name\": \"r1\"[^}]*\"satisfied\": true")));
-  EXPECT_EQ(r.out.find("\"reason\""), std::string::npos) << r.out;
-  const NoticedEntry left = noticed(r.out, "left", "r1");
-  const NoticedEntry joined = noticed(r.out, "joined", "r1");
-  ASSERT_TRUE(left.found) << r.out;
-  ASSERT_TRUE(joined.found) << r.out;
+// agent dies while it carries the tote in an aisle. `json`: plan --json or simulate's
+// events.json; `err`: the executor's stderr.
+void expectR1LeftDroppedAndRejoined(const std::string& json, const std::string& err) {
+  EXPECT_NE(json.find("\"satisfied\": true,\n  \"cost\""), std::string::npos) << json;
+  EXPECT_TRUE(std::regex_search(json, std::regex("\"name\": \"r1\"[^}]*\"satisfied\": true")));
+  EXPECT_EQ(json.find("\"reason\""), std::string::npos) << json;
+  const NoticedEntry left = noticed(json, "left", "r1");
+  const NoticedEntry joined = noticed(json, "joined", "r1");
+  ASSERT_TRUE(left.found) << json;
+  ASSERT_TRUE(joined.found) << json;
   // It put the tote down where it stood (the event right after it left), and came back there.
-  EXPECT_EQ(eventAt(r.out, left.after + 1),
-            "{\"robot\": \"r1\", \"action\": \"drop\", \"object\": \"tote_1\", \"region\": \"" +
-                left.region + "\", \"step\": " + std::to_string(left.after + 1) + "}")
-      << r.out;
+  const std::string drop =
+      "{\"robot\": \"r1\", \"action\": \"drop\", \"object\": \"tote_1\", "
+      "\"region\": \"" +
+      left.region + "\", \"step\": " + std::to_string(left.after + 1);
+  EXPECT_EQ(eventAt(json, left.after + 1).find(drop), 0u) << json;
   EXPECT_EQ(joined.region, left.region);
   EXPECT_EQ(joined.after, left.after + 1);
   // Back in the team, it picks the tote up again and finishes.
-  EXPECT_EQ(eventAt(r.out, joined.after + 1).find("{\"robot\": \"r1\""), 0u) << r.out;
-  EXPECT_NE(r.out.find("\"action\": \"pick\", \"object\": \"tote_1\", \"region\": \"" +
-                       left.region + "\""),
+  EXPECT_EQ(eventAt(json, joined.after + 1).find("{\"robot\": \"r1\""), 0u) << json;
+  EXPECT_NE(json.find("\"action\": \"pick\", \"object\": \"tote_1\", \"region\": \"" + left.region +
+                      "\""),
             std::string::npos)
-      << r.out;
-  EXPECT_NE(r.err.find("lockstep: bus: started a new agent process for r1"), std::string::npos)
-      << r.err;
-  EXPECT_NE(r.err.find("lockstep: bus: the agent of r1 joined the team again"), std::string::npos)
-      << r.err;
+      << json;
+  EXPECT_NE(err.find("lockstep: bus: started a new agent process for r1"), std::string::npos)
+      << err;
+  EXPECT_NE(err.find("lockstep: bus: the agent of r1 joined the team again"), std::string::npos)
+      << err;
+}
+
+void expectR1LeftDroppedAndRejoined(const NetRun& r) {
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  expectR1LeftDroppedAndRejoined(r.out, r.err);
 }
 
 TEST(MqttFaults, AKilledAgentRestartedRejoinsWhereItStoodAndEverySpecHolds) {
@@ -191,6 +197,19 @@ TEST(MqttFaults, AHungAgentGivenUpAndRestartedRejoins) {
             std::string::npos)
       << r.err;
   expectR1LeftDroppedAndRejoined(r);
+}
+
+TEST(MqttFaults, AKilledAgentRestartedRejoinsInClosedLoop) {
+  TestBroker broker;
+  ASSERT_TRUE(broker.running());
+  const std::string scenario = libraryFile("warehouse-small.yaml").string();
+  const auto out =
+      std::filesystem::temp_directory_path() / ("rejoin-sim-" + std::to_string(getpid()));
+  const NetRun r = runLockstep("simulate " + scenario + " --out " + out.string() + " --bus " +
+                               broker.url() + " --bus-faults kill=r1@40 --respawn 1");
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  expectR1LeftDroppedAndRejoined(slurp(out / "events.json"), r.err);
+  std::filesystem::remove_all(out);
 }
 
 TEST(MqttFaults, ASecondAgentOfARobotStillInTheTeamIsLoggedAndChangesNothing) {
