@@ -58,6 +58,14 @@ bool demands(const ltl::FormulaStore& store, ltl::FormulaId f, ltl::AtomId a) {
 double cheapestAssignment(const std::vector<double>& cost, std::size_t n, std::size_t m,
                           AssignmentScratch& scratch) {
   if (n == 0) return 0.0;
+  if (n == 1) return *std::min_element(cost.begin(), cost.begin() + static_cast<long>(m));
+  if (n == 2) {  // the common case of a search's states: every pair of distinct columns
+    double best = kInf;
+    for (std::size_t j = 0; j < m; ++j)
+      for (std::size_t k = 0; k < m; ++k)
+        if (j != k) best = std::min(best, cost[j] + cost[m + k]);
+    return best;
+  }
   auto& u = scratch.u;
   auto& v = scratch.v;
   auto& minv = scratch.minv;
@@ -136,14 +144,27 @@ double walksToFirstPicks(const Problem& p, const TeamState& s, const std::vector
   // The assignment is cubic: 0.2 s for 500 objects; beyond this many, no walks are claimed.
   constexpr std::size_t kMaxAssigned = 1000;
   if (rows == 0 || rows > kMaxAssigned) return 0.0;
+  // Columns: the empty-handed robots' places, the last drops of the objects of D, and (at no
+  // cost) the last drops of the other objects. With as many free columns as rows, nothing.
+  const std::size_t others = std::min(p.objects.size() - rows, rows);
+  std::size_t zeros = others;
+  for (std::size_t i : picked) zeros += needs[i].target.valid() ? 0 : 1;
+  if (zeros >= rows) return 0.0;
   std::size_t free = 0;
   for (RobotId r : active)
     if (!s.carrying[r.index()].valid()) ++free;
-  // Columns: the empty-handed robots' places, the last drops of the objects of D, and (at no
-  // cost) the last drops of the other objects.
   const double big = 1e15;
-  const std::size_t others = std::min(p.objects.size() - rows, rows);
   const std::size_t columns = free + rows + others;
+  // Per object of D with a target: what its bound claims of the way on from there.
+  std::vector<double>& claimed = scratch.claimed;
+  claimed.clear();
+  for (std::size_t k : picked) {
+    const ObjectNeed& other = needs[k];
+    const RegionId from = s.objectAt[other.object.index()];
+    claimed.push_back(other.target.valid()
+                          ? std::max(0.0, other.need - pick - drop - move * d(from, other.target))
+                          : 0.0);
+  }
   std::vector<double>& cost = scratch.cost;
   cost.clear();
   for (std::size_t i : picked) {
@@ -151,16 +172,9 @@ double walksToFirstPicks(const Problem& p, const TeamState& s, const std::vector
     for (RobotId r : active)
       if (!s.carrying[r.index()].valid())
         cost.push_back(std::min(big, move * d(s.robotAt[r.index()], at)));
-    for (std::size_t k : picked) {
-      const ObjectNeed& other = needs[k];
-      if (!other.target.valid()) {
-        cost.push_back(0.0);
-      } else {
-        const RegionId from = s.objectAt[other.object.index()];
-        const double claimed =
-            std::max(0.0, other.need - pick - drop - move * d(from, other.target));
-        cost.push_back(std::min(big, std::max(0.0, move * d(other.target, at) - claimed)));
-      }
+    for (std::size_t c = 0; c < rows; ++c) {
+      const RegionId t = needs[picked[c]].target;
+      cost.push_back(t.valid() ? std::min(big, std::max(0.0, move * d(t, at) - claimed[c])) : 0.0);
     }
     cost.resize(cost.size() + others, 0.0);
   }

@@ -19,6 +19,7 @@ bool demands(const ltl::FormulaStore& store, ltl::FormulaId f, ltl::AtomId a);
 /// Buffers of cheapestAssignment and walksToFirstPicks, kept between calls.
 struct AssignmentScratch {
   std::vector<double> cost, u, v, minv;
+  std::vector<double> claimed;
   std::vector<std::size_t> picked;  // indices into the needs
   std::vector<std::size_t> rowOf, way;
   std::vector<std::uint8_t> used;
