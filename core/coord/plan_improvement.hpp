@@ -14,7 +14,7 @@ namespace lockstep::core::coord {
 struct ImproveOptions {
   bool enabled = true;            ///< run the pass (`--no-improve` turns it off)
   std::size_t groupSize = 3;      ///< robots re-solved together (besides the whole team), at most
-  std::size_t wholeTeamSize = 4;  ///< the whole team is re-solved first when it is this small
+  std::size_t wholeTeamSize = 6;  ///< the whole team is re-solved first when it is this small
   std::size_t maxGroups = 48;     ///< groups of robots tried per plan
   /// Groups whose part of the plan has more actions than this are not re-solved (an exact
   /// joint search over parts that long does not finish within the bounds below).
