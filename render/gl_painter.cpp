@@ -1,172 +1,234 @@
 #include "render/gl_painter.hpp"
 
+#define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
+#include <GL/glext.h>
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
+#include <cstring>
+#include <string>
+#include <unordered_map>
 
 #include "render/font.hpp"
 
 namespace lockstep::render {
 namespace {
-// x, y, u, v and a colour.
+
+// Every shape is one quad (two triangles) whose fragments compute their own coverage: the
+// coverage of a box filter one pixel wide, which is what the anti-aliasing strips drawn
+// before approximated with several triangles each. A text is one quad sampling its own image
+// (halo and ink composed once, premultiplied) in the sprite atlas.
+enum Kind : int { kBox = 0, kRound = 1, kSprite = 2 };
+
+// Position (pixels), `at` (pixels from the shape's centre, or atlas texels for a sprite),
+// `shape` (box: half width and height; round: outer and inner radius, peak opacity), kind and
+// colour.
 struct Vertex {
-  float x, y, u, v;
+  float x, y;
+  float atX, atY;
+  float shape[3];
+  float kind;
   std::uint8_t c[4];
 };
+
+constexpr float kFar = 1e6f;  // a half extent no pixel reaches
+
+const char* const kVertexShader = R"(#version 330
+uniform vec2 frame;
+in vec2 position;
+in vec2 atIn;
+in vec3 shapeIn;
+in float kindIn;
+in vec4 colourIn;
+out vec2 at;
+flat out vec3 shape;
+flat out float kind;
+flat out vec4 colour;
+void main() {
+  gl_Position = vec4(position * 2.0 / frame - 1.0, 0.0, 1.0);
+  at = atIn;
+  shape = shapeIn;
+  kind = kindIn;
+  colour = colourIn;
+}
+)";
+
+// Box: coverage of the pixel's square by the box, per axis. Round: the pixel's centre
+// distance from the circle's, ramped over one pixel at each radius.
+const char* const kFragmentShader = R"(#version 330
+uniform sampler2D sprites;
+in vec2 at;
+flat in vec3 shape;
+flat in float kind;
+flat in vec4 colour;
+out vec4 frag;
+float span(float s, float h) { return clamp(min(s + 0.5, h) - max(s - 0.5, -h), 0.0, 1.0); }
+void main() {
+  if (kind > 1.5) {
+    frag = texelFetch(sprites, ivec2(at), 0);
+    return;
+  }
+  float cover;
+  if (kind > 0.5) {
+    float d = length(at);
+    cover = min(clamp(shape.x + 0.5 - d, 0.0, 1.0) - clamp(shape.y + 0.5 - d, 0.0, 1.0), shape.z);
+  } else {
+    cover = span(at.x, shape.x) * span(at.y, shape.y);
+  }
+  float a = colour.a * cover;
+  frag = vec4(colour.rgb * a, a);
+}
+)";
+
+constexpr int kAtlasW = 2048, kAtlasH = 1024;  // sprite atlas, texels
+
+unsigned compile(GLenum type, const char* src) {
+  const GLuint s = glCreateShader(type);
+  glShaderSource(s, 1, &src, nullptr);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  assert(ok && "the painter's shader compiles");
+  return s;
+}
+
 }  // namespace
 
-// Triangles drawn with one call: shapes untextured, text from one font atlas. A switch between
-// the two (or between atlases) is a new call.
+// The quads of one paint call, drawn with one call (or more when the sprite atlas fills up).
 class GlBatch {
  public:
-  /// Triangles that follow sample the atlas `texture`.
-  void use(unsigned texture) {
-    if (texture != texture_) flush();
-    texture_ = texture;
+  /// A quad with corners a b c d (in order around it), each with its own `at`.
+  void quad(const float (&xy)[4][2], const float (&at)[4][2], const float (&shape)[3], Kind k,
+            Rgba c) {
+    Vertex v[4];
+    for (int i = 0; i < 4; ++i)
+      v[i] = {xy[i][0],
+              xy[i][1],
+              at[i][0],
+              at[i][1],
+              {shape[0], shape[1], shape[2]},
+              static_cast<float>(k),
+              {c.r, c.g, c.b, c.a}};
+    vs_.insert(vs_.end(), {v[0], v[1], v[2], v[0], v[2], v[3]});
   }
-  /// Triangles that follow are shapes (their vertices' colours only).
-  void solid() { use(0); }
-  void tri(const Vertex& a, const Vertex& b, const Vertex& c) { vs_.insert(vs_.end(), {a, b, c}); }
-  // Two triangles: a b c, a c d.
-  void quad(const Vertex& a, const Vertex& b, const Vertex& c, const Vertex& d) {
-    vs_.insert(vs_.end(), {a, b, c, a, c, d});
+  /// An axis-aligned quad x0..x1, y0..y1 with `at` from (ax0, ay0) to (ax1, ay1).
+  void box(double x0, double y0, double x1, double y1, double ax0, double ay0, double ax1,
+           double ay1, const float (&shape)[3], Kind k, Rgba c) {
+    const auto f = [](double v) { return static_cast<float>(v); };
+    quad({{f(x0), f(y0)}, {f(x1), f(y0)}, {f(x1), f(y1)}, {f(x0), f(y1)}},
+         {{f(ax0), f(ay0)}, {f(ax1), f(ay0)}, {f(ax1), f(ay1)}, {f(ax0), f(ay1)}}, shape, k, c);
   }
-  void flush() {
+  void flush(unsigned program, unsigned buffer, unsigned atlas) {
     if (vs_.empty()) return;
-    if (texture_ != 0) {
-      glEnable(GL_TEXTURE_2D);
-      glBindTexture(GL_TEXTURE_2D, texture_);
-      glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
-      glEnableClientState(GL_TEXTURE_COORD_ARRAY);
-      glTexCoordPointer(2, GL_FLOAT, sizeof(Vertex), &vs_[0].u);
-    }
-    glEnableClientState(GL_VERTEX_ARRAY);
-    glEnableClientState(GL_COLOR_ARRAY);
-    glVertexPointer(2, GL_FLOAT, sizeof(Vertex), &vs_[0].x);
-    glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Vertex), vs_[0].c);
+    GLint view[4];
+    glGetIntegerv(GL_VIEWPORT, view);
+    glUseProgram(program);
+    glUniform2f(glGetUniformLocation(program, "frame"), static_cast<float>(view[2]),
+                static_cast<float>(view[3]));
+    glUniform1i(glGetUniformLocation(program, "sprites"), 0);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, atlas);
+    glBindBuffer(GL_ARRAY_BUFFER, buffer);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vs_.size() * sizeof(Vertex)), vs_.data(),
+                 GL_STREAM_DRAW);
+    const auto at = [](std::size_t offset) { return reinterpret_cast<const void*>(offset); };
+    for (GLuint i = 0; i < 5; ++i) glEnableVertexAttribArray(i);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex), at(offsetof(Vertex, x)));
+    glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex), at(offsetof(Vertex, atX)));
+    glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), at(offsetof(Vertex, shape)));
+    glVertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, sizeof(Vertex), at(offsetof(Vertex, kind)));
+    glVertexAttribPointer(4, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(Vertex), at(offsetof(Vertex, c)));
     glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vs_.size()));
-    glDisableClientState(GL_COLOR_ARRAY);
-    glDisableClientState(GL_VERTEX_ARRAY);
-    if (texture_ != 0) {
-      glDisableClientState(GL_TEXTURE_COORD_ARRAY);
-      glDisable(GL_TEXTURE_2D);
-    }
+    for (GLuint i = 0; i < 5; ++i) glDisableVertexAttribArray(i);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glUseProgram(0);
     vs_.clear();
   }
-  void forget() {
-    vs_.clear();
-    texture_ = 0;
-  }
-  /// A vertex of a shape.
-  [[nodiscard]] static Vertex v(double x, double y, Rgba c, double alpha) {
-    return vt(x, y, c, alpha, 0, 0);
-  }
-  /// A vertex sampling the texture at (u, v).
-  [[nodiscard]] static Vertex vt(double x, double y, Rgba c, double alpha, double u, double w) {
-    const auto a = static_cast<std::uint8_t>(std::lround(c.a * std::clamp(alpha, 0.0, 1.0)));
-    return {static_cast<float>(x),
-            static_cast<float>(y),
-            static_cast<float>(u),
-            static_cast<float>(w),
-            {c.r, c.g, c.b, a}};
-  }
+  void forget() { vs_.clear(); }
 
  private:
-  unsigned texture_ = 0;  // 0: shapes
   std::vector<Vertex> vs_;
+};
+
+// Text images in one texture, packed in shelves; when it is full it is emptied and filled
+// again (what the next frames need is made anew).
+struct GlPainter::Sprites {
+  struct Piece {
+    int ax, ay, w, h;  // in the atlas
+    int dx, dy;        // top-left corner from the text's rounded top-left corner (pixels)
+  };
+  unsigned texture = 0;
+  std::unordered_map<std::string, std::vector<Piece>> cache;
+  int x = 0, y = 0, shelf = 0;  // the packing's next free spot
+  void clear() {
+    cache.clear();
+    x = y = shelf = 0;
+  }
+  // A spot of w x h texels; false when the atlas is full.
+  bool place(int w, int h, int& ax, int& ay) {
+    if (x + w > kAtlasW) {
+      x = 0;
+      y += shelf;
+      shelf = 0;
+    }
+    if (y + h > kAtlasH) return false;
+    ax = x;
+    ay = y;
+    x += w;
+    shelf = std::max(shelf, h);
+    return true;
+  }
 };
 
 namespace {
 
-// A band between two concentric circles: radius r0 with opacity a0 to r1 with opacity a1.
-void band(GlBatch& b, double cx, double cy, double r0, double a0, double r1, double a1, Rgba c,
-          int n) {
-  for (int k = 0; k < n; ++k) {
-    const double t0 = 2.0 * M_PI * k / n, t1 = 2.0 * M_PI * (k + 1) / n;
-    const double c0 = std::cos(t0), s0 = std::sin(t0), c1 = std::cos(t1), s1 = std::sin(t1);
-    b.quad(b.v(cx + r0 * c0, cy + r0 * s0, c, a0), b.v(cx + r1 * c0, cy + r1 * s0, c, a1),
-           b.v(cx + r1 * c1, cy + r1 * s1, c, a1), b.v(cx + r0 * c1, cy + r0 * s1, c, a0));
-  }
-}
-
-int segments(double r) {
-  return std::clamp(static_cast<int>(std::ceil(r * 0.6)) + 6, 8, 48);
-}
-
 void disc(GlBatch& b, const DrawOp& op) {
-  const double r = op.x1, cx = op.x0, cy = op.y0;
-  const int n = segments(r);
-  const double inner = std::max(0.0, r - 0.5), peak = std::min(1.0, r * 2.0);
-  if (inner > 0) {
-    const Vertex centre = b.v(cx, cy, op.colour, peak);
-    for (int k = 0; k < n; ++k) {
-      const double t0 = 2.0 * M_PI * k / n, t1 = 2.0 * M_PI * (k + 1) / n;
-      const Vertex p0 = b.v(cx + inner * std::cos(t0), cy + inner * std::sin(t0), op.colour, peak);
-      const Vertex p1 = b.v(cx + inner * std::cos(t1), cy + inner * std::sin(t1), op.colour, peak);
-      b.tri(centre, p0, p1);
-    }
-  }
-  band(b, cx, cy, inner, peak, r + 0.5, 0.0, op.colour, n);
+  const double r = op.x1, e = r + 0.5;
+  const float shape[3] = {static_cast<float>(r), -kFar, static_cast<float>(std::min(1.0, 2 * r))};
+  b.box(op.x0 - e, op.y0 - e, op.x0 + e, op.y0 + e, -e, -e, e, e, shape, kRound, op.colour);
 }
 
 void ring(GlBatch& b, const DrawOp& op) {
-  const double r = op.x1, w = std::min(op.width, r), cx = op.x0, cy = op.y0;
-  const int n = segments(r);
-  if (w >= 1.0) {
-    band(b, cx, cy, r - w - 0.5, 0.0, r - w + 0.5, 1.0, op.colour, n);
-    band(b, cx, cy, r - w + 0.5, 1.0, r - 0.5, 1.0, op.colour, n);
-    band(b, cx, cy, r - 0.5, 1.0, r + 0.5, 0.0, op.colour, n);
-  } else {
-    band(b, cx, cy, r - w - 0.5, 0.0, r - w / 2, w, op.colour, n);
-    band(b, cx, cy, r - w / 2, w, r + 0.5, 0.0, op.colour, n);
-  }
+  const double r = op.x1, w = std::min(op.width, r), e = r + 0.5;
+  const float shape[3] = {static_cast<float>(r), static_cast<float>(r - w), 1.0f};
+  b.box(op.x0 - e, op.y0 - e, op.x0 + e, op.y0 + e, -e, -e, e, e, shape, kRound, op.colour);
 }
 
 void rect(GlBatch& b, const DrawOp& op) {
-  const Rgba c = op.colour;
   if (!op.smooth) {
-    const double x0 = std::round(op.x0), y0 = std::round(op.y0);
-    const double x1 = std::round(op.x1), y1 = std::round(op.y1);
-    b.quad(b.v(x0, y0, c, 1), b.v(x1, y0, c, 1), b.v(x1, y1, c, 1), b.v(x0, y1, c, 1));
+    const float shape[3] = {kFar, kFar, 1.0f};
+    b.box(std::round(op.x0), std::round(op.y0), std::round(op.x1), std::round(op.y1), 0, 0, 0, 0,
+          shape, kBox, op.colour);
     return;
   }
-  // Inner box fully opaque, a one-pixel ramp around it.
-  const double cxm = (op.x0 + op.x1) / 2, cym = (op.y0 + op.y1) / 2;
-  const double ix0 = std::min(op.x0 + 0.5, cxm), ix1 = std::max(op.x1 - 0.5, cxm);
-  const double iy0 = std::min(op.y0 + 0.5, cym), iy1 = std::max(op.y1 - 0.5, cym);
-  const double peak = std::min({1.0, op.x1 - op.x0, op.y1 - op.y0});
-  const double ox0 = op.x0 - 0.5, ox1 = op.x1 + 0.5, oy0 = op.y0 - 0.5, oy1 = op.y1 + 0.5;
-  const Vertex in[4] = {b.v(ix0, iy0, c, peak), b.v(ix1, iy0, c, peak), b.v(ix1, iy1, c, peak),
-                        b.v(ix0, iy1, c, peak)};
-  const Vertex out[4] = {b.v(ox0, oy0, c, 0), b.v(ox1, oy0, c, 0), b.v(ox1, oy1, c, 0),
-                         b.v(ox0, oy1, c, 0)};
-  b.quad(in[0], in[1], in[2], in[3]);
-  for (int k = 0; k < 4; ++k) b.quad(in[k], out[k], out[(k + 1) % 4], in[(k + 1) % 4]);
+  // The box and the one-pixel ramp around it.
+  const double hx = (op.x1 - op.x0) / 2, hy = (op.y1 - op.y0) / 2;
+  const double ex = hx + 0.5, ey = hy + 0.5, cx = op.x0 + hx, cy = op.y0 + hy;
+  const float shape[3] = {static_cast<float>(hx), static_cast<float>(hy), 1.0f};
+  b.box(cx - ex, cy - ey, cx + ex, cy + ey, -ex, -ey, ex, ey, shape, kBox, op.colour);
 }
 
-// Each segment as a strip across the line: opacity rising from the edge to the centre line and
-// falling again (a tent, the coverage of a thin line), or ramp, full opacity, ramp when wide.
+// Each segment as a quad across the line, one pixel of ramp beyond each side; the ends are
+// cut square at the points.
 void polyline(GlBatch& b, const DrawOp& op) {
-  const double hw = op.width / 2, peak = std::min(1.0, op.width);
-  const bool wide = op.width > 2.0;
-  const double core = wide ? hw - 0.5 : 0.0;
+  const double hw = op.width / 2, e = hw + 0.5;
+  const float shape[3] = {static_cast<float>(hw), kFar, 1.0f};
+  const float fe = static_cast<float>(e);
   const std::vector<float>& p = op.points;
-  const double offs[4] = {-(core + (wide ? 1.0 : hw + 0.5)), -core, core,
-                          core + (wide ? 1.0 : hw + 0.5)};
-  const double alphas[4] = {0.0, peak, peak, 0.0};
   for (std::size_t i = 0; i + 3 < p.size(); i += 2) {
     const double ax = p[i], ay = p[i + 1], bx = p[i + 2], by = p[i + 3];
     const double len = std::hypot(bx - ax, by - ay);
     if (len < 1e-6) continue;
-    const double nx = -(by - ay) / len, ny = (bx - ax) / len;
-    for (int k = 0; k < 3; ++k) {
-      if (k == 1 && !wide) continue;  // no flat core
-      b.quad(b.v(ax + nx * offs[k], ay + ny * offs[k], op.colour, alphas[k]),
-             b.v(bx + nx * offs[k], by + ny * offs[k], op.colour, alphas[k]),
-             b.v(bx + nx * offs[k + 1], by + ny * offs[k + 1], op.colour, alphas[k + 1]),
-             b.v(ax + nx * offs[k + 1], ay + ny * offs[k + 1], op.colour, alphas[k + 1]));
-    }
+    const double nx = -(by - ay) / len * e, ny = (bx - ax) / len * e;
+    const auto f = [](double v) { return static_cast<float>(v); };
+    b.quad({{f(ax - nx), f(ay - ny)},
+            {f(bx - nx), f(by - ny)},
+            {f(bx + nx), f(by + ny)},
+            {f(ax + nx), f(ay + ny)}},
+           {{-fe, 0}, {-fe, 0}, {fe, 0}, {fe, 0}}, shape, kBox, op.colour);
   }
 }
 
@@ -182,17 +244,6 @@ void eachGlyph(const FontFace& f, const DrawOp& op, Visit&& visit) {
     if (g.w <= 0 || codes[i] == U' ') continue;
     visit(g, left + xs[i] + g.dx, base + g.dy);
   }
-}
-
-unsigned upload(const std::vector<std::uint8_t>& alpha, int w, int h) {
-  GLuint id = 0;
-  glGenTextures(1, &id);
-  glBindTexture(GL_TEXTURE_2D, id);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_ALPHA, w, h, 0, GL_ALPHA, GL_UNSIGNED_BYTE, alpha.data());
-  return id;
 }
 
 }  // namespace
@@ -239,51 +290,62 @@ PixelRect boundsOf(const DrawOp& op) {
   return {};
 }
 
-GlPainter::GlPainter() : batch_(std::make_unique<GlBatch>()) {}
+GlPainter::GlPainter()
+    : batch_(std::make_unique<GlBatch>()), sprites_(std::make_unique<Sprites>()) {}
 
-GlPainter::~GlPainter() = default;  // textures go with their context
+GlPainter::~GlPainter() = default;  // GL objects go with their context
 
 void GlPainter::reset() {
-  textures_.clear();
+  program_ = buffer_ = 0;
+  sprites_->texture = 0;
+  sprites_->clear();
   batch_->forget();
 }
 
-// The face's atlas as one texture: glyph coverage in the top rows, the halo below it.
-const GlPainter::FaceTexture& GlPainter::texture(const FontFace& f) {
-  auto it = textures_.find(f.px);
-  if (it != textures_.end()) return it->second;
-  batch_->flush();  // uploading binds a texture
-  std::vector<std::uint8_t> all = f.ink;
-  all.insert(all.end(), f.glow.begin(), f.glow.end());
-  const int h = 2 * f.atlasH;
-  FaceTexture t{upload(all, f.atlasW, h), static_cast<double>(f.atlasW), static_cast<double>(h),
-                f.atlasH};
-  return textures_.emplace(f.px, t).first->second;
+void GlPainter::prepare() {
+  if (program_ != 0) return;
+  const GLuint program = glCreateProgram();
+  const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader);
+  const GLuint fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
+  glAttachShader(program, vs);
+  glAttachShader(program, fs);
+  const char* const names[] = {"position", "atIn", "shapeIn", "kindIn", "colourIn"};
+  for (GLuint i = 0; i < 5; ++i) glBindAttribLocation(program, i, names[i]);
+  glLinkProgram(program);
+  GLint ok = 0;
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  assert(ok && "the painter's shaders link");
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  program_ = program;
+  GLuint buffer = 0;
+  glGenBuffers(1, &buffer);
+  buffer_ = buffer;
+  GLuint tex = 0;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, kAtlasW, kAtlasH, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  sprites_->texture = tex;
 }
 
 void GlPainter::begin(int width, int height) {
   glViewport(0, 0, width, height);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  // Pixels, y down: row 0 of the framebuffer (a texture, see GlContext) is the frame's top row.
-  glOrtho(0, width, 0, height, -1, 1);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
   glDisable(GL_DEPTH_TEST);
-  glDisable(GL_LIGHTING);
-  glDisable(GL_TEXTURE_2D);
-  glShadeModel(GL_SMOOTH);
   glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  // The painter's fragments are premultiplied by their opacity.
+  glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
 }
 
 void GlPainter::paint(const DrawList& list, const std::vector<std::uint8_t>* only) {
+  prepare();
   GlBatch& batch = *batch_;
   const std::vector<DrawOp>& ops = list.ops();
   for (std::size_t i = 0; i < ops.size(); ++i) {
     if (only && !(*only)[i]) continue;
     const DrawOp& op = ops[i];
-    if (op.kind != DrawOp::Kind::Text) batch.solid();
     switch (op.kind) {
       case DrawOp::Kind::Rect:
         rect(batch, op);
@@ -298,30 +360,99 @@ void GlPainter::paint(const DrawList& list, const std::vector<std::uint8_t>* onl
         polyline(batch, op);
         break;
       case DrawOp::Kind::Text:
-        paintText(op, batch);
+        paintText(op);
         break;
     }
   }
-  batch.flush();
+  batch.flush(program_, buffer_, sprites_->texture);
 }
 
-void GlPainter::paintText(const DrawOp& op, GlBatch& batch) {
+// The text's image: the halo of every glyph, then every glyph's ink, each blended over what is
+// there (as painting the glyphs one by one would), premultiplied by opacity.
+void GlPainter::paintText(const DrawOp& op) {
   const Font* font = Font::system();
   if (!font || op.text.empty()) return;
-  const FontFace& f = font->face(op.fontPx);
-  const FaceTexture& t = texture(f);
-  batch.use(t.id);
-  for (int pass = op.halo.a > 0 ? 0 : 1; pass < 2; ++pass) {
-    const Rgba c = pass == 0 ? op.halo : op.colour;
-    const int row = pass == 0 ? t.glowRow : 0;
-    eachGlyph(f, op, [&](const Glyph& g, double x0, double y0) {
-      const double u0 = g.ax / t.w, u1 = (g.ax + g.w) / t.w;
-      const double v0 = (row + g.ay) / t.h, v1 = (row + g.ay + g.h) / t.h;
-      batch.quad(GlBatch::vt(x0, y0, c, 1, u0, v0), GlBatch::vt(x0 + g.w, y0, c, 1, u1, v0),
-                 GlBatch::vt(x0 + g.w, y0 + g.h, c, 1, u1, v1),
-                 GlBatch::vt(x0, y0 + g.h, c, 1, u0, v1));
+  std::string key = op.text;
+  key.push_back('\0');
+  key += std::to_string(op.fontPx);
+  for (Rgba c : {op.colour, op.halo})
+    for (std::uint8_t v : {c.r, c.g, c.b, c.a}) key.push_back(static_cast<char>(v));
+  Sprites& sp = *sprites_;
+  auto it = sp.cache.find(key);
+  if (it == sp.cache.end()) {
+    const FontFace& f = font->face(op.fontPx);
+    DrawOp at0 = op;  // the glyphs from the rounded top-left corner
+    at0.x0 = at0.y0 = 0;
+    struct Quad {
+      const Glyph* g;
+      int x, y;
+    };
+    std::vector<Quad> quads;
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    eachGlyph(f, at0, [&](const Glyph& g, double gx, double gy) {
+      const Quad q{&g, static_cast<int>(gx), static_cast<int>(gy)};
+      x0 = quads.empty() ? q.x : std::min(x0, q.x);
+      y0 = quads.empty() ? q.y : std::min(y0, q.y);
+      x1 = quads.empty() ? q.x + g.w : std::max(x1, q.x + g.w);
+      y1 = quads.empty() ? q.y + g.h : std::max(y1, q.y + g.h);
+      quads.push_back(q);
     });
+    if (quads.empty()) return;
+    const int w = x1 - x0, h = y1 - y0;
+    std::vector<float> img(static_cast<std::size_t>(w) * h * 4, 0.0f);
+    for (int pass = op.halo.a > 0 ? 0 : 1; pass < 2; ++pass) {
+      const Rgba c = pass == 0 ? op.halo : op.colour;
+      const std::vector<std::uint8_t>& cover = pass == 0 ? f.glow : f.ink;
+      const float rgb[3] = {c.r / 255.0f, c.g / 255.0f, c.b / 255.0f};
+      for (const Quad& q : quads)
+        for (int gy = 0; gy < q.g->h; ++gy)
+          for (int gx = 0; gx < q.g->w; ++gx) {
+            const std::uint8_t v =
+                cover[static_cast<std::size_t>(q.g->ay + gy) * f.atlasW + q.g->ax + gx];
+            if (v == 0) continue;
+            const float a = (c.a / 255.0f) * (v / 255.0f);
+            float* d = &img[(static_cast<std::size_t>(q.y - y0 + gy) * w + (q.x - x0 + gx)) * 4];
+            for (int k = 0; k < 3; ++k) d[k] = rgb[k] * a + d[k] * (1 - a);
+            d[3] = a + d[3] * (1 - a);
+          }
+    }
+    std::vector<std::uint8_t> bytes(img.size());
+    for (std::size_t k = 0; k < img.size(); ++k)
+      bytes[k] = static_cast<std::uint8_t>(std::lround(std::clamp(img[k], 0.0f, 1.0f) * 255));
+    // Pieces at most the atlas wide; a full atlas is emptied once what uses it is drawn.
+    assert(h <= kAtlasH && "a line of text is lower than the sprite atlas");
+    std::vector<Sprites::Piece> pieces;
+    for (int from = 0; from < w; from += kAtlasW) {
+      const int pw = std::min(kAtlasW, w - from);
+      Sprites::Piece piece{0, 0, pw, h, x0 + from, y0};
+      if (!sp.place(pw, h, piece.ax, piece.ay)) {
+        batch_->flush(program_, buffer_, sp.texture);
+        sp.clear();
+        pieces.clear();
+        from = -kAtlasW;  // start this text again in the emptied atlas
+        continue;
+      }
+      pieces.push_back(piece);
+    }
+    glBindTexture(GL_TEXTURE_2D, sp.texture);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, w);
+    for (const Sprites::Piece& piece : pieces) {
+      glPixelStorei(GL_UNPACK_SKIP_PIXELS, piece.dx - x0);
+      glTexSubImage2D(GL_TEXTURE_2D, 0, piece.ax, piece.ay, piece.w, piece.h, GL_RGBA,
+                      GL_UNSIGNED_BYTE, bytes.data());
+    }
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    it = sp.cache.emplace(std::move(key), std::move(pieces)).first;
   }
+  const double left = std::round(op.x0), top = std::round(op.y0);
+  const float none[3] = {0, 0, 0};
+  for (const Sprites::Piece& piece : it->second)
+    batch_->box(left + piece.dx, top + piece.dy, left + piece.dx + piece.w,
+                top + piece.dy + piece.h, piece.ax, piece.ay, piece.ax + piece.w,
+                piece.ay + piece.h, none, kSprite, op.colour);
 }
 
 }  // namespace lockstep::render

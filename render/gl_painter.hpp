@@ -1,6 +1,5 @@
 #pragma once
 
-#include <map>
 #include <memory>
 #include <utility>
 
@@ -10,14 +9,15 @@
 namespace lockstep::render {
 
 class GlBatch;
-struct FontFace;
 
 /// Box (pixels) that contains every pixel `op` touches, anti-aliasing and halo included.
 PixelRect boundsOf(const DrawOp& op);
 
-/// Paints draw lists with OpenGL 1.x into the current context. Edges are anti-aliased by
-/// coverage: each shape's outline is drawn as a one-pixel ramp of opacity (a box filter of the
-/// shape), which both Mesa back-ends rasterize identically. Text comes from the font atlas.
+/// Paints draw lists with OpenGL into the current context. Edges are anti-aliased by coverage:
+/// each shape is one quad whose fragment shader computes how much of the pixel the shape
+/// covers (a box filter one pixel wide), which both Mesa back-ends rasterize identically. Each
+/// text is one quad of its own image (halo and glyphs composed once from the font atlas and
+/// kept while it is used).
 class GlPainter {
  public:
   GlPainter();
@@ -25,23 +25,21 @@ class GlPainter {
   GlPainter(const GlPainter&) = delete;
   GlPainter& operator=(const GlPainter&) = delete;
 
-  /// Sets a pixel projection (y down) of `width` x `height` with blending on.
+  /// Sets a viewport of `width` x `height` pixels (y down in the painter's coordinates) with
+  /// blending on.
   static void begin(int width, int height);
   /// Paints every shape of `list` in order; with `only`, the shapes i where only[i] != 0.
   void paint(const DrawList& list, const std::vector<std::uint8_t>* only = nullptr);
-  /// Forgets the font textures (call when the current context is new).
+  /// Forgets the shaders, buffers and text images (call when the current context is new).
   void reset();
 
  private:
-  struct FaceTexture {
-    unsigned id;
-    double w, h;  // texels
-    int glowRow;  // first row of the halo glyphs
-  };
-  const FaceTexture& texture(const FontFace& face);
-  void paintText(const DrawOp& op, GlBatch& batch);
-  std::map<int, FaceTexture> textures_;  // font px -> its atlas
-  std::unique_ptr<GlBatch> batch_;       // its vertex buffer, kept from frame to frame
+  struct Sprites;
+  void prepare();  // makes the shaders, the vertex buffer and the sprite atlas once
+  void paintText(const DrawOp& op);
+  std::unique_ptr<GlBatch> batch_;     // the quads of a paint call, kept from frame to frame
+  std::unique_ptr<Sprites> sprites_;   // the texts' images
+  unsigned program_ = 0, buffer_ = 0;  // 0: not made in the current context
 };
 
 }  // namespace lockstep::render
