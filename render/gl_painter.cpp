@@ -28,8 +28,7 @@ enum Kind : int { kBox = 0, kRound = 1, kSprite = 2 };
 struct Vertex {
   float x, y;
   float atX, atY;
-  float shape[3];
-  float kind;
+  float shape[4];  // and the kind
   std::uint8_t c[4];
 };
 
@@ -39,18 +38,15 @@ const char* const kVertexShader = R"(#version 330
 uniform vec2 frame;
 in vec2 position;
 in vec2 atIn;
-in vec3 shapeIn;
-in float kindIn;
+in vec4 shapeIn;
 in vec4 colourIn;
 out vec2 at;
-flat out vec3 shape;
-flat out float kind;
+flat out vec4 shape;
 flat out vec4 colour;
 void main() {
   gl_Position = vec4(position * 2.0 / frame - 1.0, 0.0, 1.0);
   at = atIn;
   shape = shapeIn;
-  kind = kindIn;
   colour = colourIn;
 }
 )";
@@ -60,18 +56,17 @@ void main() {
 const char* const kFragmentShader = R"(#version 330
 uniform sampler2D sprites;
 in vec2 at;
-flat in vec3 shape;
-flat in float kind;
+flat in vec4 shape;  // w: the kind
 flat in vec4 colour;
 out vec4 frag;
 float span(float s, float h) { return clamp(min(s + 0.5, h) - max(s - 0.5, -h), 0.0, 1.0); }
 void main() {
-  if (kind > 1.5) {
+  if (shape.w > 1.5) {
     frag = texelFetch(sprites, ivec2(at), 0);
     return;
   }
   float cover;
-  if (kind > 0.5) {
+  if (shape.w > 0.5) {
     float d = length(at);
     cover = min(clamp(shape.x + 0.5 - d, 0.0, 1.0) - clamp(shape.y + 0.5 - d, 0.0, 1.0), shape.z);
   } else {
@@ -108,8 +103,7 @@ class GlBatch {
               xy[i][1],
               at[i][0],
               at[i][1],
-              {shape[0], shape[1], shape[2]},
-              static_cast<float>(k),
+              {shape[0], shape[1], shape[2], static_cast<float>(k)},
               {c.r, c.g, c.b, c.a}};
     vs_.insert(vs_.end(), {v[0], v[1], v[2], v[0], v[2], v[3]});
   }
@@ -134,14 +128,13 @@ class GlBatch {
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vs_.size() * sizeof(Vertex)), vs_.data(),
                  GL_STREAM_DRAW);
     const auto at = [](std::size_t offset) { return reinterpret_cast<const void*>(offset); };
-    for (GLuint i = 0; i < 5; ++i) glEnableVertexAttribArray(i);
+    for (GLuint i = 0; i < 4; ++i) glEnableVertexAttribArray(i);
     glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex), at(offsetof(Vertex, x)));
     glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex), at(offsetof(Vertex, atX)));
-    glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), at(offsetof(Vertex, shape)));
-    glVertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, sizeof(Vertex), at(offsetof(Vertex, kind)));
-    glVertexAttribPointer(4, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(Vertex), at(offsetof(Vertex, c)));
+    glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, sizeof(Vertex), at(offsetof(Vertex, shape)));
+    glVertexAttribPointer(3, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(Vertex), at(offsetof(Vertex, c)));
     glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vs_.size()));
-    for (GLuint i = 0; i < 5; ++i) glDisableVertexAttribArray(i);
+    for (GLuint i = 0; i < 4; ++i) glDisableVertexAttribArray(i);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     glBindTexture(GL_TEXTURE_2D, 0);
     glUseProgram(0);
@@ -309,8 +302,8 @@ void GlPainter::prepare() {
   const GLuint fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
   glAttachShader(program, vs);
   glAttachShader(program, fs);
-  const char* const names[] = {"position", "atIn", "shapeIn", "kindIn", "colourIn"};
-  for (GLuint i = 0; i < 5; ++i) glBindAttribLocation(program, i, names[i]);
+  const char* const names[] = {"position", "atIn", "shapeIn", "colourIn"};
+  for (GLuint i = 0; i < 4; ++i) glBindAttribLocation(program, i, names[i]);
   glLinkProgram(program);
   GLint ok = 0;
   glGetProgramiv(program, GL_LINK_STATUS, &ok);
@@ -419,17 +412,29 @@ void GlPainter::paintText(const DrawOp& op) {
     std::vector<std::uint8_t> bytes(img.size());
     for (std::size_t k = 0; k < img.size(); ++k)
       bytes[k] = static_cast<std::uint8_t>(std::lround(std::clamp(img[k], 0.0f, 1.0f) * 255));
+    // Only the texels with some opacity are drawn (the glyphs' quads have empty margins).
+    int ix0 = w, iy0 = h, ix1 = 0, iy1 = 0;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        if (bytes[(static_cast<std::size_t>(y) * w + x) * 4 + 3] != 0) {
+          ix0 = std::min(ix0, x), iy0 = std::min(iy0, y);
+          ix1 = std::max(ix1, x + 1), iy1 = std::max(iy1, y + 1);
+        }
+    if (ix1 <= ix0) {
+      sp.cache.emplace(std::move(key), std::vector<Sprites::Piece>{});
+      return;
+    }
     // Pieces at most the atlas wide; a full atlas is emptied once what uses it is drawn.
     assert(h <= kAtlasH && "a line of text is lower than the sprite atlas");
     std::vector<Sprites::Piece> pieces;
-    for (int from = 0; from < w; from += kAtlasW) {
-      const int pw = std::min(kAtlasW, w - from);
-      Sprites::Piece piece{0, 0, pw, h, x0 + from, y0};
-      if (!sp.place(pw, h, piece.ax, piece.ay)) {
+    for (int from = ix0; from < ix1; from += kAtlasW) {
+      const int pw = std::min(kAtlasW, ix1 - from);
+      Sprites::Piece piece{0, 0, pw, iy1 - iy0, x0 + from, y0 + iy0};
+      if (!sp.place(pw, iy1 - iy0, piece.ax, piece.ay)) {
         batch_->flush(program_, buffer_, sp.texture);
         sp.clear();
         pieces.clear();
-        from = -kAtlasW;  // start this text again in the emptied atlas
+        from = ix0 - kAtlasW;  // start this text again in the emptied atlas
         continue;
       }
       pieces.push_back(piece);
@@ -439,10 +444,12 @@ void GlPainter::paintText(const DrawOp& op) {
     glPixelStorei(GL_UNPACK_ROW_LENGTH, w);
     for (const Sprites::Piece& piece : pieces) {
       glPixelStorei(GL_UNPACK_SKIP_PIXELS, piece.dx - x0);
+      glPixelStorei(GL_UNPACK_SKIP_ROWS, piece.dy - y0);
       glTexSubImage2D(GL_TEXTURE_2D, 0, piece.ax, piece.ay, piece.w, piece.h, GL_RGBA,
                       GL_UNSIGNED_BYTE, bytes.data());
     }
     glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+    glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
     glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
     glBindTexture(GL_TEXTURE_2D, 0);
     it = sp.cache.emplace(std::move(key), std::move(pieces)).first;

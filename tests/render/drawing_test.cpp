@@ -7,6 +7,7 @@
 #include "maps/scenario_loader.hpp"
 #include "render/font.hpp"
 #include "render/gl_context.hpp"
+#include "render/gl_painter.hpp"
 #include "render/run_notes.hpp"
 #include "render/sampled_motion.hpp"
 #include "render/scene.hpp"
@@ -140,6 +141,59 @@ TEST(Drawing, DiscEdgesAreAntiAliased) {
       between += inside(v.r, ring.r, floor.r) && inside(v.b, ring.b, floor.b) && !(v == ring);
     }
   EXPECT_GT(between, 8) << "blended colours along the disc's edge";
+}
+
+// Frames of more different texts than the painter's atlas of text images holds (it is emptied
+// while a frame is painted), painted by one painter, are the same as each painted anew.
+TEST(Text, TextsBeyondWhatTheAtlasHoldsDrawTheSameAsInAFreshPainter) {
+  const int w = 2560, h = 1440;
+  auto ctx = createGlContext(w, h, GlBackend::Auto);
+  ASSERT_TRUE(ctx);
+  auto frame = [&](GlPainter& painter, int k) {
+    DrawList list;
+    list.rect(0, 0, w, h, {255, 255, 255, 255});
+    for (int y = 0; y + 30 <= h; y += 30)
+      for (int x = 0; x + 64 <= w; x += 64)
+        list.text(x + 2, y + 2, 20, "t" + std::to_string(k * 10000 + x / 64 * 100 + y / 30),
+                  {20, 50, 170, 255}, {255, 255, 255, 235});
+    GlPainter::begin(w, h);
+    painter.paint(list);
+    Image img;
+    ctx->read(img);
+    return img;
+  };
+  GlPainter kept;
+  for (int k = 0; k < 3; ++k) {  // 1,920 texts a frame, about 1,600 fit in the atlas
+    const Image a = frame(kept, k);
+    GlPainter fresh;
+    const Image b = frame(fresh, k);
+    ASSERT_EQ(a.rgb, b.rgb) << "frame " << k;
+  }
+}
+
+// A line of text wider than the atlas is drawn to its end.
+TEST(Text, ALineWiderThanTheAtlasIsDrawnWhole) {
+  const int w = 3000, h = 60;
+  auto ctx = createGlContext(w, h, GlBackend::Auto);
+  ASSERT_TRUE(ctx);
+  DrawList list;
+  list.rect(0, 0, w, h, {255, 255, 255, 255});
+  list.text(4, 4, 40, std::string(70, 'W'), {0, 0, 0, 255}, {255, 255, 255, 235});
+  const int textW = Font::system()->face(40).width(std::string(70, 'W'));
+  ASSERT_GT(textW, 2100);
+  ASSERT_LT(textW, w - 8);
+  GlPainter painter;
+  GlPainter::begin(w, h);
+  painter.paint(list);
+  Image img;
+  ctx->read(img);
+  // Every stretch of 40 columns along the line has ink (each holds part of a W).
+  for (int x0 = 4; x0 + 40 <= 4 + textW; x0 += 40) {
+    int darkest = 0;
+    for (int x = x0; x < x0 + 40; ++x)
+      for (int y = 0; y < h; ++y) darkest = std::max(darkest, ink(pixel(img, x, y)));
+    EXPECT_GT(darkest, 600) << "no ink at columns " << x0 << "..";
+  }
 }
 
 TEST(Drawing, NoRobotIsDrawnLargerThanItsBody) {
