@@ -16,19 +16,21 @@
 namespace lockstep::render {
 namespace {
 
-// Every shape is one quad (two triangles) whose fragments compute their own coverage: the
-// coverage of a box filter one pixel wide, which is what the anti-aliasing strips drawn
-// before approximated with several triangles each. A text is one quad sampling its own image
-// (halo and ink composed once, premultiplied) in the sprite atlas.
-enum Kind : int { kBox = 0, kRound = 1, kSprite = 2 };
+// Every shape is one quad (two triangles) whose fragments compute their own coverage from the
+// pixel's centre: the coverage of a box filter one pixel wide, which is what the
+// anti-aliasing strips drawn before approximated with several triangles each. A text is one
+// quad sampling its own image (halo and ink composed once, premultiplied) in the sprite atlas.
+// What a fragment computes depends only on its pixel and the shape, never on the triangles,
+// so an axis-aligned quad cut into smaller ones gives exactly the same pixels.
+enum Kind : int { kBox = 0, kRound = 1, kSprite = 2, kLine = 3 };
 
-// Position (pixels), `at` (pixels from the shape's centre, or atlas texels for a sprite),
-// `shape` (box: half width and height; round: outer and inner radius, peak opacity), kind and
-// colour.
+// Position (pixels); `origin`: the shape's centre (box, round), a point of a line and its unit
+// normal, or the atlas texel shown at pixel (0, 0) for a sprite; `shape`: box: half width and
+// height; round: outer and inner radius, peak opacity; line: half width; then the kind.
 struct Vertex {
   float x, y;
-  float atX, atY;
-  float shape[4];  // and the kind
+  float origin[4];
+  float shape[4];
   std::uint8_t c[4];
 };
 
@@ -37,36 +39,40 @@ constexpr float kFar = 1e6f;  // a half extent no pixel reaches
 const char* const kVertexShader = R"(#version 330
 uniform vec2 frame;
 in vec2 position;
-in vec2 atIn;
+in vec4 originIn;
 in vec4 shapeIn;
 in vec4 colourIn;
-out vec2 at;
+flat out vec4 origin;
 flat out vec4 shape;
 flat out vec4 colour;
 void main() {
   gl_Position = vec4(position * 2.0 / frame - 1.0, 0.0, 1.0);
-  at = atIn;
+  origin = originIn;
   shape = shapeIn;
   colour = colourIn;
 }
 )";
 
-// Box: coverage of the pixel's square by the box, per axis. Round: the pixel's centre
-// distance from the circle's, ramped over one pixel at each radius.
+// gl_FragCoord is the pixel's centre in the painter's coordinates (row 0 of the framebuffer
+// is the frame's top row). Box: coverage of the pixel's square by the box, per axis. Round:
+// the pixel's centre distance from the circle's, ramped over one pixel at each radius. Line:
+// a box across the line, unbounded along it (the quad cuts its ends).
 const char* const kFragmentShader = R"(#version 330
 uniform sampler2D sprites;
-in vec2 at;
+flat in vec4 origin;
 flat in vec4 shape;  // w: the kind
 flat in vec4 colour;
 out vec4 frag;
 float span(float s, float h) { return clamp(min(s + 0.5, h) - max(s - 0.5, -h), 0.0, 1.0); }
 void main() {
-  if (shape.w > 1.5) {
+  vec2 at = gl_FragCoord.xy - origin.xy;
+  if (shape.w > 1.5 && shape.w < 2.5) {
     frag = texelFetch(sprites, ivec2(at), 0);
     return;
   }
+  if (shape.w > 2.5) at = vec2(dot(at, origin.zw), 0.0);
   float cover;
-  if (shape.w > 0.5) {
+  if (shape.w > 0.5 && shape.w < 1.5) {
     float d = length(at);
     cover = min(clamp(shape.x + 0.5 - d, 0.0, 1.0) - clamp(shape.y + 0.5 - d, 0.0, 1.0), shape.z);
   } else {
@@ -94,25 +100,35 @@ unsigned compile(GLenum type, const char* src) {
 // The quads of one paint call, drawn with one call (or more when the sprite atlas fills up).
 class GlBatch {
  public:
-  /// A quad with corners a b c d (in order around it), each with its own `at`.
-  void quad(const float (&xy)[4][2], const float (&at)[4][2], const float (&shape)[3], Kind k,
-            Rgba c) {
+  using Params = float[4];
+  /// Axis-aligned quads that follow are cut to `clip` (null: drawn whole).
+  void clipTo(const std::vector<PixelRect>* clip) { clip_ = clip; }
+  [[nodiscard]] bool clipping() const { return clip_ != nullptr; }
+  /// A quad with corners a b c d, in order around it.
+  void quad(const float (&xy)[4][2], const Params& origin, const Params& shape, Rgba c) {
     Vertex v[4];
-    for (int i = 0; i < 4; ++i)
-      v[i] = {xy[i][0],
-              xy[i][1],
-              at[i][0],
-              at[i][1],
-              {shape[0], shape[1], shape[2], static_cast<float>(k)},
-              {c.r, c.g, c.b, c.a}};
+    for (int i = 0; i < 4; ++i) {
+      v[i] = {xy[i][0], xy[i][1], {}, {}, {c.r, c.g, c.b, c.a}};
+      std::memcpy(v[i].origin, origin, sizeof origin);
+      std::memcpy(v[i].shape, shape, sizeof shape);
+    }
     vs_.insert(vs_.end(), {v[0], v[1], v[2], v[0], v[2], v[3]});
   }
-  /// An axis-aligned quad x0..x1, y0..y1 with `at` from (ax0, ay0) to (ax1, ay1).
-  void box(double x0, double y0, double x1, double y1, double ax0, double ay0, double ax1,
-           double ay1, const float (&shape)[3], Kind k, Rgba c) {
+  /// The axis-aligned quad x0..x1, y0..y1, or its parts inside the clip rectangles.
+  void box(double x0, double y0, double x1, double y1, const Params& origin, const Params& shape,
+           Rgba c) {
     const auto f = [](double v) { return static_cast<float>(v); };
-    quad({{f(x0), f(y0)}, {f(x1), f(y0)}, {f(x1), f(y1)}, {f(x0), f(y1)}},
-         {{f(ax0), f(ay0)}, {f(ax1), f(ay0)}, {f(ax1), f(ay1)}, {f(ax0), f(ay1)}}, shape, k, c);
+    if (!clip_) {
+      quad({{f(x0), f(y0)}, {f(x1), f(y0)}, {f(x1), f(y1)}, {f(x0), f(y1)}}, origin, shape, c);
+      return;
+    }
+    for (const PixelRect& r : *clip_) {
+      const double cx0 = std::max<double>(x0, r.x0), cx1 = std::min<double>(x1, r.x1);
+      const double cy0 = std::max<double>(y0, r.y0), cy1 = std::min<double>(y1, r.y1);
+      if (cx0 >= cx1 || cy0 >= cy1) continue;
+      quad({{f(cx0), f(cy0)}, {f(cx1), f(cy0)}, {f(cx1), f(cy1)}, {f(cx0), f(cy1)}}, origin, shape,
+           c);
+    }
   }
   void flush(unsigned program, unsigned buffer, unsigned atlas) {
     if (vs_.empty()) return;
@@ -130,7 +146,7 @@ class GlBatch {
     const auto at = [](std::size_t offset) { return reinterpret_cast<const void*>(offset); };
     for (GLuint i = 0; i < 4; ++i) glEnableVertexAttribArray(i);
     glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex), at(offsetof(Vertex, x)));
-    glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex), at(offsetof(Vertex, atX)));
+    glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(Vertex), at(offsetof(Vertex, origin)));
     glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, sizeof(Vertex), at(offsetof(Vertex, shape)));
     glVertexAttribPointer(3, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(Vertex), at(offsetof(Vertex, c)));
     glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vs_.size()));
@@ -144,6 +160,7 @@ class GlBatch {
 
  private:
   std::vector<Vertex> vs_;
+  const std::vector<PixelRect>* clip_ = nullptr;
 };
 
 // Text images in one texture, packed in shelves; when it is full it is emptied and filled
@@ -178,50 +195,69 @@ struct GlPainter::Sprites {
 
 namespace {
 
+float f32(double v) {
+  return static_cast<float>(v);
+}
+
 void disc(GlBatch& b, const DrawOp& op) {
   const double r = op.x1, e = r + 0.5;
-  const float shape[3] = {static_cast<float>(r), -kFar, static_cast<float>(std::min(1.0, 2 * r))};
-  b.box(op.x0 - e, op.y0 - e, op.x0 + e, op.y0 + e, -e, -e, e, e, shape, kRound, op.colour);
+  const float origin[4] = {f32(op.x0), f32(op.y0), 0, 0};
+  const float shape[4] = {f32(r), -kFar, f32(std::min(1.0, 2 * r)), kRound};
+  b.box(op.x0 - e, op.y0 - e, op.x0 + e, op.y0 + e, origin, shape, op.colour);
 }
 
 void ring(GlBatch& b, const DrawOp& op) {
   const double r = op.x1, w = std::min(op.width, r), e = r + 0.5;
-  const float shape[3] = {static_cast<float>(r), static_cast<float>(r - w), 1.0f};
-  b.box(op.x0 - e, op.y0 - e, op.x0 + e, op.y0 + e, -e, -e, e, e, shape, kRound, op.colour);
+  const float origin[4] = {f32(op.x0), f32(op.y0), 0, 0};
+  const float shape[4] = {f32(r), f32(r - w), 1.0f, kRound};
+  b.box(op.x0 - e, op.y0 - e, op.x0 + e, op.y0 + e, origin, shape, op.colour);
 }
 
 void rect(GlBatch& b, const DrawOp& op) {
   if (!op.smooth) {
-    const float shape[3] = {kFar, kFar, 1.0f};
-    b.box(std::round(op.x0), std::round(op.y0), std::round(op.x1), std::round(op.y1), 0, 0, 0, 0,
-          shape, kBox, op.colour);
+    const float origin[4] = {0, 0, 0, 0};
+    const float shape[4] = {kFar, kFar, 1.0f, kBox};
+    b.box(std::round(op.x0), std::round(op.y0), std::round(op.x1), std::round(op.y1), origin, shape,
+          op.colour);
     return;
   }
   // The box and the one-pixel ramp around it.
   const double hx = (op.x1 - op.x0) / 2, hy = (op.y1 - op.y0) / 2;
   const double ex = hx + 0.5, ey = hy + 0.5, cx = op.x0 + hx, cy = op.y0 + hy;
-  const float shape[3] = {static_cast<float>(hx), static_cast<float>(hy), 1.0f};
-  b.box(cx - ex, cy - ey, cx + ex, cy + ey, -ex, -ey, ex, ey, shape, kBox, op.colour);
+  const float origin[4] = {f32(cx), f32(cy), 0, 0};
+  const float shape[4] = {f32(hx), f32(hy), 1.0f, kBox};
+  b.box(cx - ex, cy - ey, cx + ex, cy + ey, origin, shape, op.colour);
+}
+
+bool axisAligned(double ax, double ay, double bx, double by) {
+  return ax == bx || ay == by;
 }
 
 // Each segment as a quad across the line, one pixel of ramp beyond each side; the ends are
 // cut square at the points.
 void polyline(GlBatch& b, const DrawOp& op) {
   const double hw = op.width / 2, e = hw + 0.5;
-  const float shape[3] = {static_cast<float>(hw), kFar, 1.0f};
-  const float fe = static_cast<float>(e);
+  const float shape[4] = {f32(hw), kFar, 1.0f, kLine};
   const std::vector<float>& p = op.points;
   for (std::size_t i = 0; i + 3 < p.size(); i += 2) {
     const double ax = p[i], ay = p[i + 1], bx = p[i + 2], by = p[i + 3];
     const double len = std::hypot(bx - ax, by - ay);
     if (len < 1e-6) continue;
-    const double nx = -(by - ay) / len * e, ny = (bx - ax) / len * e;
-    const auto f = [](double v) { return static_cast<float>(v); };
-    b.quad({{f(ax - nx), f(ay - ny)},
-            {f(bx - nx), f(by - ny)},
-            {f(bx + nx), f(by + ny)},
-            {f(ax + nx), f(ay + ny)}},
-           {{-fe, 0}, {-fe, 0}, {fe, 0}, {fe, 0}}, shape, kBox, op.colour);
+    const double ux = -(by - ay) / len, uy = (bx - ax) / len;  // the unit normal
+    const float origin[4] = {f32(ax), f32(ay), f32(ux), f32(uy)};
+    if (axisAligned(ax, ay, bx, by)) {
+      b.box(std::min(ax, bx) - std::abs(ux) * e, std::min(ay, by) - std::abs(uy) * e,
+            std::max(ax, bx) + std::abs(ux) * e, std::max(ay, by) + std::abs(uy) * e, origin, shape,
+            op.colour);
+      continue;
+    }
+    assert(!b.clipping() && "only axis-aligned quads are cut");
+    const double nx = ux * e, ny = uy * e;
+    b.quad({{f32(ax - nx), f32(ay - ny)},
+            {f32(bx - nx), f32(by - ny)},
+            {f32(bx + nx), f32(by + ny)},
+            {f32(ax + nx), f32(ay + ny)}},
+           origin, shape, op.colour);
   }
 }
 
@@ -283,6 +319,14 @@ PixelRect boundsOf(const DrawOp& op) {
   return {};
 }
 
+bool clipsExactly(const DrawOp& op) {
+  if (op.kind != DrawOp::Kind::Polyline) return true;
+  for (std::size_t i = 0; i + 3 < op.points.size(); i += 2)
+    if (!axisAligned(op.points[i], op.points[i + 1], op.points[i + 2], op.points[i + 3]))
+      return false;
+  return true;
+}
+
 GlPainter::GlPainter()
     : batch_(std::make_unique<GlBatch>()), sprites_(std::make_unique<Sprites>()) {}
 
@@ -302,7 +346,7 @@ void GlPainter::prepare() {
   const GLuint fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
   glAttachShader(program, vs);
   glAttachShader(program, fs);
-  const char* const names[] = {"position", "atIn", "shapeIn", "colourIn"};
+  const char* const names[] = {"position", "originIn", "shapeIn", "colourIn"};
   for (GLuint i = 0; i < 4; ++i) glBindAttribLocation(program, i, names[i]);
   glLinkProgram(program);
   GLint ok = 0;
@@ -332,12 +376,14 @@ void GlPainter::begin(int width, int height) {
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
 }
 
-void GlPainter::paint(const DrawList& list, const std::vector<std::uint8_t>* only) {
+void GlPainter::paint(const DrawList& list, const std::vector<std::uint8_t>* only,
+                      const std::vector<PixelRect>* clip) {
   prepare();
   GlBatch& batch = *batch_;
   const std::vector<DrawOp>& ops = list.ops();
   for (std::size_t i = 0; i < ops.size(); ++i) {
     if (only && !(*only)[i]) continue;
+    batch.clipTo(only && (*only)[i] == 2 ? clip : nullptr);
     const DrawOp& op = ops[i];
     switch (op.kind) {
       case DrawOp::Kind::Rect:
@@ -357,6 +403,7 @@ void GlPainter::paint(const DrawList& list, const std::vector<std::uint8_t>* onl
         break;
     }
   }
+  batch.clipTo(nullptr);
   batch.flush(program_, buffer_, sprites_->texture);
 }
 
@@ -455,11 +502,12 @@ void GlPainter::paintText(const DrawOp& op) {
     it = sp.cache.emplace(std::move(key), std::move(pieces)).first;
   }
   const double left = std::round(op.x0), top = std::round(op.y0);
-  const float none[3] = {0, 0, 0};
-  for (const Sprites::Piece& piece : it->second)
-    batch_->box(left + piece.dx, top + piece.dy, left + piece.dx + piece.w,
-                top + piece.dy + piece.h, piece.ax, piece.ay, piece.ax + piece.w,
-                piece.ay + piece.h, none, kSprite, op.colour);
+  const float shape[4] = {0, 0, 0, kSprite};
+  for (const Sprites::Piece& piece : it->second) {
+    const double x = left + piece.dx, y = top + piece.dy;
+    const float origin[4] = {f32(x - piece.ax), f32(y - piece.ay), 0, 0};
+    batch_->box(x, y, x + piece.w, y + piece.h, origin, shape, op.colour);
+  }
 }
 
 }  // namespace lockstep::render
