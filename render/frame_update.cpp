@@ -1,5 +1,7 @@
 #include "render/frame_update.hpp"
 
+#include "render/gl_painter.hpp"
+
 #include <algorithm>
 #include <cstring>
 #include <deque>
@@ -43,10 +45,13 @@ class TileMask {
         if (set_[static_cast<std::size_t>(y) * tw_ + x]) return true;
     return false;
   }
-  // The marked tiles as runs along rows.
+  // The marked tiles as runs along rows, a run joined with the one just above it when both
+  // span the same columns.
   [[nodiscard]] std::vector<PixelRect> runs() const {
     std::vector<PixelRect> out;
-    for (int y = 0; y < th_; ++y)
+    std::vector<std::size_t> above, here;  // runs of the row above and of this row
+    for (int y = 0; y < th_; ++y) {
+      here.clear();
       for (int x = 0; x < tw_;) {
         if (!set_[static_cast<std::size_t>(y) * tw_ + x]) {
           ++x;
@@ -54,10 +59,22 @@ class TileMask {
         }
         int e = x;
         while (e < tw_ && set_[static_cast<std::size_t>(y) * tw_ + e]) ++e;
-        out.push_back(
-            {x * kTile, y * kTile, std::min(w_, e * kTile), std::min(h_, (y + 1) * kTile)});
+        const PixelRect r{x * kTile, y * kTile, std::min(w_, e * kTile),
+                          std::min(h_, (y + 1) * kTile)};
+        auto same = std::find_if(above.begin(), above.end(), [&](std::size_t k) {
+          return out[k].x0 == r.x0 && out[k].x1 == r.x1;
+        });
+        if (same != above.end()) {
+          out[*same].y1 = r.y1;
+          here.push_back(*same);
+        } else {
+          here.push_back(out.size());
+          out.push_back(r);
+        }
         x = e;
       }
+      std::swap(above, here);
+    }
     return out;
   }
 
@@ -101,17 +118,23 @@ FrameUpdate planFrameUpdate(const std::vector<DrawOp>& before,
     next = q.front() + 1;
     q.pop_front();
   }
-  // Pixels of the shapes gone or new are put back; so are those of every shape that meets
-  // them, which is then painted again, until no kept shape meets what is put back.
+  // Pixels of the shapes gone or new are put back.
   TileMask mask(width, height);
   for (std::size_t i = 0; i < before.size(); ++i)
     if (!keptBefore[i]) mask.mark(beforeBoxes[i]);
   for (std::size_t j = 0; j < now.size(); ++j)
     if (up.redraw[j]) mask.mark(nowBoxes[j]);
+  // A kept shape that meets them is painted again only there (clipped) when the painter cuts
+  // it exactly; otherwise it is painted whole, so its pixels are put back too, until no kept
+  // shape meets what is put back.
   for (bool grew = true; grew;) {
     grew = false;
     for (std::size_t j = 0; j < now.size(); ++j)
       if (!up.redraw[j] && mask.meets(nowBoxes[j])) {
+        if (clipsExactly(now[j])) {
+          up.redraw[j] = 2;
+          continue;
+        }
         up.redraw[j] = 1;
         mask.mark(nowBoxes[j]);
         grew = true;

@@ -11,11 +11,15 @@ namespace lockstep::render {
 /// How to turn the last frame into the next one when both are the same background with shapes
 /// painted over it: which pixels to put back (from the background) and which shapes to paint
 /// again. Shapes in both frames, in the same order, that touch no changed pixel are left as
-/// they are; every shape painted again lies inside what is put back, so no shape is painted
-/// twice over itself. The result is the same pixels as painting the next frame anew.
+/// they are; every shape painted again is painted only inside what is put back (whole when it
+/// lies inside, else cut to it, which the painter does exactly for shapes that clipsExactly),
+/// so no shape is painted twice over itself. The result is the same pixels as painting the
+/// next frame anew.
 struct FrameUpdate {
-  std::vector<PixelRect> restore;    ///< runs of 16-pixel tiles, not overlapping
-  std::vector<std::uint8_t> redraw;  ///< per shape of the next frame: paint it
+  std::vector<PixelRect> restore;  ///< rectangles of 16-pixel tiles, not overlapping
+  /// Per shape of the next frame: 0 leave it, 1 paint it (it lies inside `restore`), 2 paint
+  /// it only inside `restore` (GlPainter::paint's `clip`).
+  std::vector<std::uint8_t> redraw;
 };
 
 /// The update from shapes `before` (boxes `beforeBoxes`, as boundsOf gives them) to `now`

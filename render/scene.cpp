@@ -358,7 +358,7 @@ void Scene::drawFrame(GlContext& ctx, const SceneState& state) {
         planFrameUpdate(last_.ops(), lastBoxes_, now.ops(), boxes, width_, height_);
     ctx.restoreRects(up.restore);
     GlPainter::begin(width_, height_);
-    painter_.paint(now, &up.redraw);
+    painter_.paint(now, &up.redraw, &up.restore);
   }
   last_ = std::move(now);
   lastBoxes_ = std::move(boxes);

@@ -45,9 +45,10 @@ TEST(FrameUpdate, AShapeFarFromTheOneThatMovedIsLeftAsItIs) {
 TEST(FrameUpdate, AShapeThatMeetsAChangeIsPaintedAgainAndSoIsWhatMeetsIt) {
   DrawList before, now;
   // A chain: the disc meets the first line, which meets the second; the second disc is alone.
+  // The lines are at an angle: the painter cannot cut them exactly to what is put back.
   for (DrawList* l : {&before, &now}) {
-    l->polyline({100, 100, 200, 100}, 2.0, {0, 0, 0, 255});
-    l->polyline({200, 100, 300, 100}, 2.0, {0, 0, 0, 255});
+    l->polyline({100, 100, 200, 140}, 2.0, {0, 0, 0, 255});
+    l->polyline({200, 140, 300, 180}, 2.0, {0, 0, 0, 255});
     l->disc(600, 300, 8, {0, 0, 200, 255});
   }
   before.disc(90, 100, 12, {200, 0, 0, 255});
@@ -62,6 +63,24 @@ TEST(FrameUpdate, AShapeThatMeetsAChangeIsPaintedAgainAndSoIsWhatMeetsIt) {
     }
 }
 
+TEST(FrameUpdate, AnAxisAlignedShapeThatMeetsAChangeIsPaintedAgainOnlyWhereItIsPutBack) {
+  DrawList before, now;
+  // The same chain with level lines: the first is painted again inside what is put back, so
+  // nothing of it outside is put back, and the second line stays as it is.
+  for (DrawList* l : {&before, &now}) {
+    l->polyline({100, 100, 200, 100}, 2.0, {0, 0, 0, 255});
+    l->polyline({200, 100, 300, 100}, 2.0, {0, 0, 0, 255});
+    l->disc(600, 300, 8, {0, 0, 200, 255});
+  }
+  before.disc(90, 100, 12, {200, 0, 0, 255});
+  now.disc(92, 100, 12, {200, 0, 0, 255});
+  const FrameUpdate up =
+      planFrameUpdate(before.ops(), boxesOf(before), now.ops(), boxesOf(now), 640, 360);
+  EXPECT_EQ(up.redraw, (std::vector<std::uint8_t>{2, 0, 0, 1}));
+  EXPECT_TRUE(inside(boundsOf(now.ops()[3]), up.restore));
+  EXPECT_FALSE(inside(boundsOf(now.ops()[0]), up.restore));
+}
+
 TEST(FrameUpdate, ShapesInAnotherOrderArePaintedAgain) {
   DrawList before, now;
   before.disc(100, 100, 10, {200, 0, 0, 255});
@@ -70,7 +89,9 @@ TEST(FrameUpdate, ShapesInAnotherOrderArePaintedAgain) {
   now.disc(100, 100, 10, {200, 0, 0, 255});
   const FrameUpdate up =
       planFrameUpdate(before.ops(), boxesOf(before), now.ops(), boxesOf(now), 640, 360);
-  EXPECT_EQ(up.redraw, (std::vector<std::uint8_t>{1, 1}));
+  // The blue one is kept in the match and painted again where the red one's pixels are put
+  // back.
+  EXPECT_EQ(up.redraw, (std::vector<std::uint8_t>{2, 1}));
 }
 
 TEST(FrameUpdate, SplitLinesKeepsEverySegmentInOrder) {

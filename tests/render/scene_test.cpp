@@ -2,13 +2,16 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 
+#include "core/coord/decentralized.hpp"
 #include "render/gl_context.hpp"
 #include "render/render_run.hpp"
+#include "render/run_notes.hpp"
 #include "render/sampled_motion.hpp"
 #include "render/scene.hpp"
 #include "render/timeline.hpp"
@@ -91,6 +94,50 @@ TEST(Scene, RestoringOnlyWhatBodiesCoveredGivesTheSameFrames) {
     Image incremental;
     ctx->read(incremental);
     EXPECT_EQ(incremental.rgb, fresh[k].rgb) << "t = " << times[k];
+  }
+}
+
+// Four robots crossing a small grid with their paths, 10 s trails (nudged off the cell
+// centres, so some segments are at an angle) and the legend: each frame drawn over the last
+// one is the frame drawn anew.
+TEST(Scene, FrameByFrameWithPathsAndTrailsIsTheSameAsDrawingAnew) {
+  const auto p = testing::scenarioFromText(R"yaml(
+map: {grid: "......\n.#..#.\n......\n......"}
+robots:
+  - {name: r1, start: p1, spec: "F in(o1, p24)"}
+  - {name: r2, start: p24, spec: "F in(o2, p1)"}
+  - {name: r3, start: p6, spec: "F at(p19)"}
+  - {name: r4, start: p19, spec: "F at(p6)"}
+objects:
+  - {name: o1, start: p3}
+  - {name: o2, start: p22}
+)yaml");
+  const Timeline timeline(p, core::coord::planDecentralized(p).events);
+  const RunNotes notes(p, timeline.events(), timeline.eventTimes());
+  Trails trails(p.robots.size(), 10.0, 0.4);
+  SceneDef def;
+  def.trailSeconds = 10.0;
+  std::vector<SceneState> states;
+  for (double t = 0.0; t <= timeline.duration() + 0.5; t += 0.3) {
+    SceneState s = timeline.at(t);
+    for (std::size_t r = 0; r < s.robotAt.size(); ++r)
+      s.robotAt[r] += Eigen::Vector2d(0.03 * std::sin(3 * t + r), 0.02 * std::cos(2 * t));
+    notes.annotate(s, states.empty() ? nullptr : &states.back());
+    trails.add(s);
+    trails.fill(s);
+    states.push_back(s);
+  }
+  ASSERT_GT(states.size(), 20u);
+  std::vector<Image> fresh;  // each drawn anew, in its own context
+  for (const SceneState& s : states) fresh.push_back(draw(p, s, 480, 270, def));
+  auto ctx = createGlContext(480, 270, GlBackend::Auto);
+  ASSERT_TRUE(ctx);
+  Scene scene(p, 480, 270, def);
+  for (std::size_t k = 0; k < states.size(); ++k) {
+    scene.drawFrame(*ctx, states[k]);
+    Image incremental;
+    ctx->read(incremental);
+    ASSERT_EQ(incremental.rgb, fresh[k].rgb) << "t = " << states[k].time;
   }
 }
 
