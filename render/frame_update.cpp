@@ -4,10 +4,8 @@
 
 #include <algorithm>
 #include <cstring>
-#include <deque>
 #include <functional>
 #include <string_view>
-#include <unordered_map>
 
 namespace lockstep::render {
 namespace {
@@ -100,23 +98,33 @@ FrameUpdate planFrameUpdate(const std::vector<DrawOp>& before,
                             const std::vector<PixelRect>& beforeBoxes,
                             const std::vector<DrawOp>& now, const std::vector<PixelRect>& nowBoxes,
                             int width, int height) {
-  // Shapes of both frames in the same order (a common subsequence, matched greedily).
-  std::unordered_map<std::size_t, std::deque<std::size_t>> byHash;
-  for (std::size_t i = 0; i < before.size(); ++i) byHash[hashOf(before[i])].push_back(i);
+  // Shapes of both frames in the same order (a common subsequence, matched greedily): the
+  // shapes of `before` sorted by hash, each group of one hash in order, with a cursor per
+  // group past the shapes no longer to be matched.
+  std::vector<std::pair<std::size_t, std::size_t>> byHash;  // (hash, index in before)
+  byHash.reserve(before.size());
+  for (std::size_t i = 0; i < before.size(); ++i) byHash.emplace_back(hashOf(before[i]), i);
+  std::sort(byHash.begin(), byHash.end());
+  std::vector<std::size_t> cursor(byHash.size());  // per group's first entry
+  for (std::size_t k = 0; k < byHash.size(); ++k) cursor[k] = k;
   std::vector<std::uint8_t> keptBefore(before.size(), 0);
   FrameUpdate up;
   up.redraw.assign(now.size(), 1);
   std::size_t next = 0;  // matches come from before[next...]
   for (std::size_t j = 0; j < now.size(); ++j) {
-    auto it = byHash.find(hashOf(now[j]));
-    if (it == byHash.end()) continue;
-    std::deque<std::size_t>& q = it->second;
-    while (!q.empty() && (q.front() < next || before[q.front()] != now[j])) q.pop_front();
-    if (q.empty()) continue;
-    keptBefore[q.front()] = 1;
+    const std::size_t h = hashOf(now[j]);
+    const auto first =
+        std::lower_bound(byHash.begin(), byHash.end(), std::make_pair(h, std::size_t{0}));
+    if (first == byHash.end() || first->first != h) continue;
+    std::size_t& c = cursor[static_cast<std::size_t>(first - byHash.begin())];
+    while (c < byHash.size() && byHash[c].first == h &&
+           (byHash[c].second < next || before[byHash[c].second] != now[j]))
+      ++c;
+    if (c == byHash.size() || byHash[c].first != h) continue;
+    keptBefore[byHash[c].second] = 1;
     up.redraw[j] = 0;
-    next = q.front() + 1;
-    q.pop_front();
+    next = byHash[c].second + 1;
+    ++c;
   }
   // Pixels of the shapes gone or new are put back.
   TileMask mask(width, height);

@@ -30,15 +30,34 @@ std::optional<PixelRect> placeLabel(const Eigen::Vector2d& c, double clearance, 
                                     std::initializer_list<const std::vector<PixelRect>*> avoid,
                                     std::vector<PixelRect>& taken) {
   const double cl = clearance;
-  const double spots[8][2] = {
-      {c.x() - w / 2.0, c.y() + cl},      {c.x() - w / 2.0, c.y() - cl - h},
-      {c.x() + cl, c.y() - h / 2.0},      {c.x() - cl - w, c.y() - h / 2.0},
-      {c.x() + cl * 0.7, c.y() + cl * 0.7}, {c.x() - cl * 0.7 - w, c.y() + cl * 0.7},
-      {c.x() + cl * 0.7, c.y() - cl * 0.7 - h}, {c.x() - cl * 0.7 - w, c.y() - cl * 0.7 - h}};
-  for (const auto& s : spots) {
-    const int x = static_cast<int>(std::lround(s[0])), y = static_cast<int>(std::lround(s[1]));
-    const PixelRect r{x, y, x + w, y + h};
-    if (!inside(r, area) || !isFree(r, avoid) || !isFree(r, {&taken})) continue;
+  const double spots[8][2] = {{c.x() - w / 2.0, c.y() + cl},
+                              {c.x() - w / 2.0, c.y() - cl - h},
+                              {c.x() + cl, c.y() - h / 2.0},
+                              {c.x() - cl - w, c.y() - h / 2.0},
+                              {c.x() + cl * 0.7, c.y() + cl * 0.7},
+                              {c.x() - cl * 0.7 - w, c.y() + cl * 0.7},
+                              {c.x() + cl * 0.7, c.y() - cl * 0.7 - h},
+                              {c.x() - cl * 0.7 - w, c.y() - cl * 0.7 - h}};
+  PixelRect rects[8];
+  PixelRect near{0, 0, 0, 0};  // every spot's pixels
+  for (int k = 0; k < 8; ++k) {
+    const int x = static_cast<int>(std::lround(spots[k][0]));
+    const int y = static_cast<int>(std::lround(spots[k][1]));
+    rects[k] = {x, y, x + w, y + h};
+    near = k == 0 ? rects[k]
+                  : PixelRect{std::min(near.x0, x), std::min(near.y0, y), std::max(near.x1, x + w),
+                              std::max(near.y1, y + h)};
+  }
+  // Only the rectangles near the mark can meet a spot.
+  thread_local std::vector<PixelRect> close;
+  close.clear();
+  for (const std::vector<PixelRect>* list : avoid)
+    for (const PixelRect& o : *list)
+      if (meets(near, o)) close.push_back(o);
+  for (const PixelRect& o : taken)
+    if (meets(near, o)) close.push_back(o);
+  for (const PixelRect& r : rects) {
+    if (!inside(r, area) || !isFree(r, {&close})) continue;
     taken.push_back(r);
     return r;
   }
@@ -52,8 +71,8 @@ void regionLabels(const core::Workspace& ws, const Layout& L,
   const Font* font = Font::system();
   if (!font) return;
   const double cell = ws.cellSize() * L.scale;
-  const int namedPx = std::clamp(static_cast<int>(std::min(L.fontPx * 0.85, cell * 0.34)), 9,
-                                 L.fontPx);
+  const int namedPx =
+      std::clamp(static_cast<int>(std::min(L.fontPx * 0.85, cell * 0.34)), 9, L.fontPx);
   const int plainPx = static_cast<int>(std::min(std::max(9.0, L.fontPx * 0.85), cell * 0.3));
   const FontFace& named = font->face(namedPx);
   std::vector<std::size_t> order;
