@@ -1,11 +1,11 @@
 #include "render/frame_update.hpp"
 
+#include "render/gl_painter.hpp"
+
 #include <algorithm>
 #include <cstring>
-#include <deque>
 #include <functional>
 #include <string_view>
-#include <unordered_map>
 
 namespace lockstep::render {
 namespace {
@@ -43,10 +43,13 @@ class TileMask {
         if (set_[static_cast<std::size_t>(y) * tw_ + x]) return true;
     return false;
   }
-  // The marked tiles as runs along rows.
+  // The marked tiles as runs along rows, a run joined with the one just above it when both
+  // span the same columns.
   [[nodiscard]] std::vector<PixelRect> runs() const {
     std::vector<PixelRect> out;
-    for (int y = 0; y < th_; ++y)
+    std::vector<std::size_t> above, here;  // runs of the row above and of this row
+    for (int y = 0; y < th_; ++y) {
+      here.clear();
       for (int x = 0; x < tw_;) {
         if (!set_[static_cast<std::size_t>(y) * tw_ + x]) {
           ++x;
@@ -54,10 +57,22 @@ class TileMask {
         }
         int e = x;
         while (e < tw_ && set_[static_cast<std::size_t>(y) * tw_ + e]) ++e;
-        out.push_back(
-            {x * kTile, y * kTile, std::min(w_, e * kTile), std::min(h_, (y + 1) * kTile)});
+        const PixelRect r{x * kTile, y * kTile, std::min(w_, e * kTile),
+                          std::min(h_, (y + 1) * kTile)};
+        auto same = std::find_if(above.begin(), above.end(), [&](std::size_t k) {
+          return out[k].x0 == r.x0 && out[k].x1 == r.x1;
+        });
+        if (same != above.end()) {
+          out[*same].y1 = r.y1;
+          here.push_back(*same);
+        } else {
+          here.push_back(out.size());
+          out.push_back(r);
+        }
         x = e;
       }
+      std::swap(above, here);
+    }
     return out;
   }
 
@@ -83,35 +98,51 @@ FrameUpdate planFrameUpdate(const std::vector<DrawOp>& before,
                             const std::vector<PixelRect>& beforeBoxes,
                             const std::vector<DrawOp>& now, const std::vector<PixelRect>& nowBoxes,
                             int width, int height) {
-  // Shapes of both frames in the same order (a common subsequence, matched greedily).
-  std::unordered_map<std::size_t, std::deque<std::size_t>> byHash;
-  for (std::size_t i = 0; i < before.size(); ++i) byHash[hashOf(before[i])].push_back(i);
+  // Shapes of both frames in the same order (a common subsequence, matched greedily): the
+  // shapes of `before` sorted by hash, each group of one hash in order, with a cursor per
+  // group past the shapes no longer to be matched.
+  std::vector<std::pair<std::size_t, std::size_t>> byHash;  // (hash, index in before)
+  byHash.reserve(before.size());
+  for (std::size_t i = 0; i < before.size(); ++i) byHash.emplace_back(hashOf(before[i]), i);
+  std::sort(byHash.begin(), byHash.end());
+  std::vector<std::size_t> cursor(byHash.size());  // per group's first entry
+  for (std::size_t k = 0; k < byHash.size(); ++k) cursor[k] = k;
   std::vector<std::uint8_t> keptBefore(before.size(), 0);
   FrameUpdate up;
   up.redraw.assign(now.size(), 1);
   std::size_t next = 0;  // matches come from before[next...]
   for (std::size_t j = 0; j < now.size(); ++j) {
-    auto it = byHash.find(hashOf(now[j]));
-    if (it == byHash.end()) continue;
-    std::deque<std::size_t>& q = it->second;
-    while (!q.empty() && (q.front() < next || before[q.front()] != now[j])) q.pop_front();
-    if (q.empty()) continue;
-    keptBefore[q.front()] = 1;
+    const std::size_t h = hashOf(now[j]);
+    const auto first =
+        std::lower_bound(byHash.begin(), byHash.end(), std::make_pair(h, std::size_t{0}));
+    if (first == byHash.end() || first->first != h) continue;
+    std::size_t& c = cursor[static_cast<std::size_t>(first - byHash.begin())];
+    while (c < byHash.size() && byHash[c].first == h &&
+           (byHash[c].second < next || before[byHash[c].second] != now[j]))
+      ++c;
+    if (c == byHash.size() || byHash[c].first != h) continue;
+    keptBefore[byHash[c].second] = 1;
     up.redraw[j] = 0;
-    next = q.front() + 1;
-    q.pop_front();
+    next = byHash[c].second + 1;
+    ++c;
   }
-  // Pixels of the shapes gone or new are put back; so are those of every shape that meets
-  // them, which is then painted again, until no kept shape meets what is put back.
+  // Pixels of the shapes gone or new are put back.
   TileMask mask(width, height);
   for (std::size_t i = 0; i < before.size(); ++i)
     if (!keptBefore[i]) mask.mark(beforeBoxes[i]);
   for (std::size_t j = 0; j < now.size(); ++j)
     if (up.redraw[j]) mask.mark(nowBoxes[j]);
+  // A kept shape that meets them is painted again only there (clipped) when the painter cuts
+  // it exactly; otherwise it is painted whole, so its pixels are put back too, until no kept
+  // shape meets what is put back.
   for (bool grew = true; grew;) {
     grew = false;
     for (std::size_t j = 0; j < now.size(); ++j)
       if (!up.redraw[j] && mask.meets(nowBoxes[j])) {
+        if (clipsExactly(now[j])) {
+          up.redraw[j] = 2;
+          continue;
+        }
         up.redraw[j] = 1;
         mask.mark(nowBoxes[j]);
         grew = true;
