@@ -164,9 +164,13 @@ DistanceCache::DistanceCache(const Workspace& ws, std::size_t maxTableBytes)
     narrowOf_.assign(ws.regionCount(), nullptr);
   else
     wideOf_.assign(ws.regionCount(), nullptr);
+  used_.assign(ws.regionCount(), 0);
+  pinned_.assign(ws.regionCount(), 0);
+  if (ws.regionCount() < kLargeMap) missedFor_.assign(ws.regionCount(), 0);
 }
 
 DistanceCache::Row DistanceCache::table(RegionId from) {
+  pinned_[from.index()] = 1;
   Row row;
   if (narrow_) {
     row.narrow_ = narrowOf_[from.index()];
@@ -190,6 +194,12 @@ std::uint32_t DistanceCache::missing(RegionId from, RegionId to) {
     return makeTable(to, wideOf_, wideTables_, Workspace::kUnreachable)[from.index()];
   }
   if (from == to) return 0;
+  if (n < kLargeMap && ++missedFor_[to.index()] >= kMoveAfterQuestions) {
+    missedFor_[to.index()] = 0;
+    if (narrow_ ? moveTable(to, narrowOf_, narrowTables_, kNarrowUnreachable)
+                : moveTable(to, wideOf_, wideTables_, Workspace::kUnreachable))
+      return distance(from, to);
+  }
   const std::uint64_t lo = std::min(from.value, to.value), hi = std::max(from.value, to.value);
   const std::uint64_t key = (lo << 32) | hi;
   if (auto it = pairs_.find(key); it != pairs_.end()) return it->second;
@@ -212,13 +222,47 @@ std::uint32_t DistanceCache::blockedDistance(RegionId from, RegionId to) {
 }
 
 template <class T>
+bool DistanceCache::moveTable(RegionId to, std::vector<const T*>& of,
+                              std::vector<std::unique_ptr<T[]>>& owned, T unreachable) {
+  // Second chance: a table used since the hand last passed is passed again (its mark
+  // cleared); two full turns without an unused one leave the tables as they are.
+  for (std::size_t step = 0; step < 2 * owned.size(); ++step) {
+    const std::size_t k = hand_++ % owned.size();
+    const RegionId owner = ownerOf_[k];
+    if (pinned_[owner.index()]) continue;
+    if (used_[owner.index()]) {
+      used_[owner.index()] = 0;
+      continue;
+    }
+    of[owner.index()] = nullptr;
+    fill(to, owned[k].get(), unreachable);
+    of[to.index()] = owned[k].get();
+    ownerOf_[k] = to;
+    used_[to.index()] = 1;
+    return true;
+  }
+  return false;
+}
+
+template <class T>
 const T* DistanceCache::makeTable(RegionId from, std::vector<const T*>& of,
                                   std::vector<std::unique_ptr<T[]>>& owned, T unreachable) {
-  // The breadth-first search of Workspace::bfs, written straight into the table's width with
-  // a queue kept between tables.
   const std::size_t n = ws_->regionCount();
   auto table = std::make_unique_for_overwrite<T[]>(n);
   T* t = table.get();
+  fill(from, t, unreachable);
+  of[from.index()] = t;
+  owned.push_back(std::move(table));
+  ownerOf_.push_back(from);
+  tableBytes_ += n * sizeof(T);
+  return t;
+}
+
+template <class T>
+void DistanceCache::fill(RegionId from, T* t, T unreachable) {
+  // The breadth-first search of Workspace::bfs, written straight into the table's width with
+  // a queue kept between tables.
+  const std::size_t n = ws_->regionCount();
   std::fill(t, t + n, unreachable);
   queue_.clear();
   queue_.push_back(from);
@@ -232,10 +276,6 @@ const T* DistanceCache::makeTable(RegionId from, std::vector<const T*>& of,
       queue_.push_back(v);
     }
   }
-  of[from.index()] = t;
-  owned.push_back(std::move(table));
-  tableBytes_ += n * sizeof(T);
-  return t;
 }
 
 std::uint32_t DistanceCache::pointToPoint(RegionId from, RegionId to) {

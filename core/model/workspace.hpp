@@ -121,10 +121,13 @@ class Workspace {
 /// most once, so every distance fits), larger ones 32-bit tables. The tables' memory is
 /// bounded (`maxTableBytes`): once it is used up, a distance between two regions that have no
 /// table is found by a point-to-point A* search on the grid (Manhattan bound; exact, kept in a
-/// small pair cache), and on maps of 2^18 regions or more a table is made only for a region
-/// asked for again and again, so multi-million-region maps answer in time and memory
-/// proportional to what is asked. Every answer is the exact distance either way. Not thread-safe.
-/// The workspace must outlive the cache.
+/// small pair cache); a region asked for again and again then takes the table of one not
+/// used since the clock hand last passed it (second-chance eviction), so the tables follow
+/// what a run keeps asking for (its targets) rather than what it asked for first (places an
+/// object was dropped on the way in some search). On maps of 2^18 regions or more a table
+/// is made only for a region asked for again and again, so multi-million-region maps answer
+/// in time and memory proportional to what is asked. Every answer is the exact distance
+/// whichever way it is found. Not thread-safe. The workspace must outlive the cache.
 class DistanceCache {
  public:
   /// Default bound of the tables' memory: 256 MiB (a 5,699-region warehouse never reaches it;
@@ -141,11 +144,23 @@ class DistanceCache {
     if (ws_->anyBlocked() && (ws_->blocked(from) || ws_->blocked(to)))
       return blockedDistance(from, to);
     if (narrow_) {
-      if (const std::uint16_t* t = narrowOf_[to.index()]) return widen(t[from.index()]);
-      if (const std::uint16_t* t = narrowOf_[from.index()]) return widen(t[to.index()]);
+      if (const std::uint16_t* t = narrowOf_[to.index()]) {
+        used_[to.index()] = 1;
+        return widen(t[from.index()]);
+      }
+      if (const std::uint16_t* t = narrowOf_[from.index()]) {
+        used_[from.index()] = 1;
+        return widen(t[to.index()]);
+      }
     } else {
-      if (const std::uint32_t* t = wideOf_[to.index()]) return t[from.index()];
-      if (const std::uint32_t* t = wideOf_[from.index()]) return t[to.index()];
+      if (const std::uint32_t* t = wideOf_[to.index()]) {
+        used_[to.index()] = 1;
+        return t[from.index()];
+      }
+      if (const std::uint32_t* t = wideOf_[from.index()]) {
+        used_[from.index()] = 1;
+        return t[to.index()];
+      }
     }
     return missing(from, to);
   }
@@ -160,9 +175,14 @@ class DistanceCache {
     const std::uint16_t* narrow_ = nullptr;
     const std::uint32_t* wide_ = nullptr;
   };
-  /// All distances from `from` (valid as long as the cache lives). Always computes the table,
-  /// past the memory bound too.
+  /// All distances from `from` (valid as long as the cache lives: such a table is never
+  /// evicted). Always computes the table, past the memory bound too.
   Row table(RegionId from);
+
+  /// Whether `r` has a table now (tables move between regions once the bound is reached).
+  [[nodiscard]] bool hasTable(RegionId r) const {
+    return narrow_ ? narrowOf_[r.index()] != nullptr : wideOf_[r.index()] != nullptr;
+  }
 
   /// Bytes held by distance tables.
   [[nodiscard]] std::size_t tableBytes() const { return tableBytes_; }
@@ -179,6 +199,12 @@ class DistanceCache {
   template <class T>
   const T* makeTable(RegionId from, std::vector<const T*>& of,
                      std::vector<std::unique_ptr<T[]>>& owned, T unreachable);
+  // Gives the table of a region not used lately (nor pinned) to `to`; false when none is.
+  template <class T>
+  bool moveTable(RegionId to, std::vector<const T*>& of, std::vector<std::unique_ptr<T[]>>& owned,
+                 T unreachable);
+  template <class T>
+  void fill(RegionId from, T* t, T unreachable);
   std::uint32_t pointToPoint(RegionId from, RegionId to);
 
   const Workspace* ws_;
@@ -199,6 +225,14 @@ class DistanceCache {
   static constexpr std::size_t kLargeMap = std::size_t{1} << 18;
   static constexpr std::uint32_t kTableAfterQuestions = 32;
   std::unordered_map<std::uint32_t, std::uint32_t> askedFor_;  // region -> questions, large maps
+  // Eviction (maps below kLargeMap, once the bound is reached): per region, whether its table
+  // answered since the clock hand last passed it, whether it is pinned (made by table()), and
+  // how often it was asked for without one; per owned table, its region; the clock hand.
+  std::vector<std::uint8_t> used_, pinned_;
+  std::vector<std::uint16_t> missedFor_;
+  std::vector<RegionId> ownerOf_;
+  std::size_t hand_ = 0;
+  static constexpr std::uint16_t kMoveAfterQuestions = 8;
 };
 
 }  // namespace lockstep::core

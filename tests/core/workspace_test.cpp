@@ -174,4 +174,35 @@ TEST(DistanceCache, TablesStayWithinTheirMemoryBound) {
   EXPECT_EQ(cache.tableBytes(), 3 * perTable);
 }
 
+// Once the bound is reached, a region asked for again and again takes the table of one not
+// used lately; a table made by table() stays; every answer is still the breadth-first one.
+TEST(DistanceCache, TablesMoveToRegionsAskedForAgainAndAgain) {
+  const Workspace w("open", std::vector<std::vector<bool>>(40, std::vector<bool>(50, true)), 1.0,
+                    {});
+  const std::size_t perTable = w.regionCount() * 2;
+  DistanceCache cache(w, 3 * perTable);
+  const RegionId pinned = RegionId::fromIndex(5), a = RegionId::fromIndex(900),
+                 b = RegionId::fromIndex(1500), target = RegionId::fromIndex(1999);
+  (void)cache.table(pinned);
+  EXPECT_EQ(cache.distance(RegionId::fromIndex(0), a), w.bfs(a)[0]);
+  EXPECT_EQ(cache.distance(RegionId::fromIndex(0), b), w.bfs(b)[0]);
+  ASSERT_EQ(cache.tableBytes(), 3 * perTable);
+  const std::vector<std::uint32_t> bfs = w.bfs(target);
+  for (std::size_t k = 1; k <= 40; ++k) {
+    const RegionId from = RegionId::fromIndex(k * 37);
+    ASSERT_EQ(cache.distance(from, target), bfs[from.index()]) << k;
+  }
+  EXPECT_TRUE(cache.hasTable(target));
+  EXPECT_TRUE(cache.hasTable(pinned));
+  EXPECT_NE(cache.hasTable(a), cache.hasTable(b)) << "one of the two gave its table";
+  EXPECT_EQ(cache.tableBytes(), 3 * perTable);
+  // Every answer stays exact whichever tables are held.
+  for (std::size_t k = 0; k < w.regionCount(); k += 7) {
+    const RegionId from = RegionId::fromIndex(k);
+    ASSERT_EQ(cache.distance(from, a), w.bfs(a)[k]);
+    ASSERT_EQ(cache.distance(from, b), w.bfs(b)[k]);
+    ASSERT_EQ(cache.distance(from, target), bfs[k]);
+  }
+}
+
 }  // namespace lockstep::core
