@@ -232,7 +232,7 @@ class DistanceCache {
   std::vector<std::uint16_t> missedFor_;
   std::vector<RegionId> ownerOf_;
   std::size_t hand_ = 0;
-  static constexpr std::uint16_t kMoveAfterQuestions = 8;
+  static constexpr std::uint16_t kMoveAfterQuestions = 64;
 };
 
 }  // namespace lockstep::core

@@ -188,8 +188,8 @@ TEST(DistanceCache, TablesMoveToRegionsAskedForAgainAndAgain) {
   EXPECT_EQ(cache.distance(RegionId::fromIndex(0), b), w.bfs(b)[0]);
   ASSERT_EQ(cache.tableBytes(), 3 * perTable);
   const std::vector<std::uint32_t> bfs = w.bfs(target);
-  for (std::size_t k = 1; k <= 40; ++k) {
-    const RegionId from = RegionId::fromIndex(k * 37);
+  for (std::size_t k = 1; k <= 100; ++k) {
+    const RegionId from = RegionId::fromIndex(k * 19);
     ASSERT_EQ(cache.distance(from, target), bfs[from.index()]) << k;
   }
   EXPECT_TRUE(cache.hasTable(target));
