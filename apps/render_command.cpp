@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -262,6 +263,8 @@ ExitCode runRender(const std::vector<std::string>& args) {
     return renderScenario(a);
   } catch (const maps::LoadError& e) {
     return loadFailure(e);
+  } catch (const std::runtime_error& e) {  // e.g. a GL driver without the painter's shaders
+    return inputError(std::string("render: ") + e.what());
   }
 }
 

@@ -8,6 +8,7 @@
 #include <cassert>
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 #include <string>
 #include <unordered_map>
 
@@ -91,7 +92,12 @@ unsigned compile(GLenum type, const char* src) {
   glCompileShader(s);
   GLint ok = 0;
   glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  assert(ok && "the painter's shader compiles");
+  if (!ok) {
+    char log[1024] = {};
+    glGetShaderInfoLog(s, sizeof log, nullptr, log);
+    throw std::runtime_error(
+        std::string("the OpenGL driver did not compile the painter's shader: ") + log);
+  }
   return s;
 }
 
@@ -351,7 +357,12 @@ void GlPainter::prepare() {
   glLinkProgram(program);
   GLint ok = 0;
   glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  assert(ok && "the painter's shaders link");
+  if (!ok) {
+    char log[1024] = {};
+    glGetProgramInfoLog(program, sizeof log, nullptr, log);
+    throw std::runtime_error(std::string("the OpenGL driver did not link the painter's shaders: ") +
+                             log);
+  }
   glDeleteShader(vs);
   glDeleteShader(fs);
   program_ = program;
@@ -474,10 +485,14 @@ void GlPainter::paintText(const DrawOp& op) {
     // Pieces at most the atlas wide; a full atlas is emptied once what uses it is drawn.
     assert(h <= kAtlasH && "a line of text is lower than the sprite atlas");
     std::vector<Sprites::Piece> pieces;
+    bool emptied = false;
     for (int from = ix0; from < ix1; from += kAtlasW) {
       const int pw = std::min(kAtlasW, ix1 - from);
       Sprites::Piece piece{0, 0, pw, iy1 - iy0, x0 + from, y0 + iy0};
       if (!sp.place(pw, iy1 - iy0, piece.ax, piece.ay)) {
+        // A text that does not fit even the emptied atlas keeps the pieces that fit.
+        if (emptied) break;
+        emptied = true;
         batch_->flush(program_, buffer_, sp.texture);
         sp.clear();
         pieces.clear();
