@@ -91,7 +91,9 @@ void AgentHost::handle(const Incoming& in) {
   }
   const auto type = stringAt(*v, "type");
   if (type == std::optional<std::string>("stop")) {
-    stop_ = true;
+    // A stop naming another process of this robot (the one given up) is not for this one.
+    const auto to = stringAt(*v, "agent");
+    if (!to || *to == options_.process) stop_ = true;
   } else if (type == std::optional<std::string>("answer")) {
     if (stringAt(*v, "to") == options_.robot && countAt(*v, "aseq") == aseq_) answer_ = *v;
   } else if (type == std::optional<std::string>("call") ||

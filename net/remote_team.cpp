@@ -329,8 +329,15 @@ void RemoteTeam::giveUpSilent(const Exchange& ex) {
                   std::chrono::duration<double>(options_.replyTimeout).count());
     markGone(r, "the agent of " + name + " left the team (no answer for " + seconds +
                     " s: taken as hung)");
-    // Should it wake up, it stops instead of acting on a run that went on without it.
-    client_->publish(topics_.agent(name), envelope(options_.runId, "stop") + "}", false, true);
+    // Should it wake up, it stops instead of acting on a run that went on without it; the
+    // stop names its process, so that another process of the robot (one that is to take over)
+    // stays.
+    const std::string& process = current_[r.index()];
+    client_->publish(topics_.agent(name),
+                     envelope(options_.runId, "stop") +
+                         (process.empty() ? std::string() : ",\"agent\":" + jsonQuote(process)) +
+                         "}",
+                     false, true);
   }
 }
 
