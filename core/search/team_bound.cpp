@@ -74,7 +74,8 @@ double walksToFirstPicks(const Problem& p, const ltl::FormulaStore& store,
 //
 // 1. The exact planner's heuristic in the initial state (JointHeuristic): robots' own costs
 //    summed, one spec's team cost, or the object-attributable costs summed over objects (each
-//    object's picks, drops and the moves of whoever carries it).
+//    object's picks, drops and the moves of whoever carries it), in a team of several robots
+//    with the walks of 3 added (the heuristic computes them the same way).
 // 2. That object sum plus the walk to the first pick of the run (firstWalk).
 // 3. That object sum plus the walks to the first pick of every object the run must pick
 //    (walksToFirstPicks: an assignment of those objects to robots' starts and objects' last
@@ -95,8 +96,9 @@ std::optional<double> teamLowerBound(const Problem& p, DistanceCache& distances)
     if (replay.dfa(id).dead(q.back())) return kInf;
   }
   // The A* heuristic of the exact planner is admissible in every state, the initial one too:
-  // each of its three parts is a lower bound on the cost of every run that satisfies all
-  // specs (see JointHeuristic), so its largest part is one on the optimum.
+  // each of its parts (ownSum, teamMax, objectSum + walks) is a lower bound on the cost of
+  // every run that satisfies all specs (see JointHeuristic), so the largest is one on the
+  // optimum.
   JointHeuristic heuristic(p, replay.store(), team, distances, team, dfas);
   const JointHeuristic::Parts parts = heuristic.parts(replay.state(), q);
   double bound = parts.largest();

@@ -1,6 +1,8 @@
-// The walks to the objects' first picks: the assignment is the cheapest one, the bound never
-// exceeds what is left in any state of an optimal run (robots carrying included), and it lets
-// the exact planner solve the 2 x 2 case of a real map in a few thousand states.
+// The walks to the objects' first picks: the assignment is the cheapest one, and the bound lets
+// the exact planner solve the 2 x 2 case of a real map in a few thousand states. That the
+// joint heuristic with the walks never exceeds what is left is checked in every state of
+// Dijkstra's optimal runs from starts where robots carry (sequence_bound_test.cpp, teams) and
+// by the exact planner's agreement with an unpruned Dijkstra (planner checks).
 #include <gtest/gtest.h>
 
 #include <algorithm>
