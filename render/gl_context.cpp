@@ -127,9 +127,7 @@ std::unique_ptr<GlContext> make(int w, int h, std::string* why) {
 
 }  // namespace
 
-namespace {
-
-unsigned newTexture(int w, int h) {
+unsigned newRgbaTexture(int w, int h) {
   GLuint tex = 0;
   glGenTextures(1, &tex);
   glBindTexture(GL_TEXTURE_2D, tex);
@@ -140,8 +138,6 @@ unsigned newTexture(int w, int h) {
   return tex;
 }
 
-}  // namespace
-
 // Both back-ends draw into a texture of the frame's size bound as the framebuffer: copies
 // between it and the saved background are plain memory copies in Mesa (glCopyImageSubData),
 // where a textured quad would shade every pixel, and reading it back is the same on both.
@@ -149,7 +145,7 @@ unsigned newTexture(int w, int h) {
 // texture holds the frame top-down, as a window's framebuffer is held (the rasterizer sees the
 // same coordinates as it did drawing into a window, so the pixels are the same).
 bool GlContext::makeTarget(std::string* why) {
-  target_ = newTexture(width_, height_);
+  target_ = newRgbaTexture(width_, height_);
   GLuint fbo = 0;
   glGenFramebuffers(1, &fbo);
   glBindFramebuffer(GL_FRAMEBUFFER, fbo);
@@ -179,7 +175,7 @@ void GlContext::read(Image& out) {
 }
 
 void GlContext::saveFrame() {
-  if (savedTexture_ == 0) savedTexture_ = newTexture(width_, height_);
+  if (savedTexture_ == 0) savedTexture_ = newRgbaTexture(width_, height_);
   glBindTexture(GL_TEXTURE_2D, 0);
   glCopyImageSubData(target_, GL_TEXTURE_2D, 0, 0, 0, 0, savedTexture_, GL_TEXTURE_2D, 0, 0, 0, 0,
                      width_, height_, 1);

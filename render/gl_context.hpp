@@ -9,6 +9,10 @@
 
 namespace lockstep::render {
 
+/// A new RGBA8 texture of `w` x `h` texels in the current context, one level with nearest
+/// filtering (complete, as image copies require), bound to GL_TEXTURE_2D; its id.
+unsigned newRgbaTexture(int w, int h);
+
 /// Which offscreen OpenGL implementation to use.
 enum class GlBackend {
   Auto,    ///< OSMesa when it is available, else EGL surfaceless

@@ -13,6 +13,7 @@
 #include <unordered_map>
 
 #include "render/font.hpp"
+#include "render/gl_context.hpp"
 
 namespace lockstep::render {
 namespace {
@@ -369,14 +370,8 @@ void GlPainter::prepare() {
   GLuint buffer = 0;
   glGenBuffers(1, &buffer);
   buffer_ = buffer;
-  GLuint tex = 0;
-  glGenTextures(1, &tex);
-  glBindTexture(GL_TEXTURE_2D, tex);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, kAtlasW, kAtlasH, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  sprites_->texture = newRgbaTexture(kAtlasW, kAtlasH);
   glBindTexture(GL_TEXTURE_2D, 0);
-  sprites_->texture = tex;
 }
 
 void GlPainter::begin(int width, int height) {

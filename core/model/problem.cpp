@@ -1,6 +1,7 @@
 #include "core/model/problem.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace lockstep::core {
 
@@ -52,6 +53,18 @@ Problem withNoticed(Problem p, const std::vector<Disturbance>& noticed) {
     p.disturbances.insert(at, d);
   }
   return p;
+}
+
+Costs Problem::cheapestCosts(const std::vector<RobotId>& team) const {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  Costs c{inf, inf, inf};
+  for (RobotId r : team) {
+    const Costs& w = robot(r).costs;
+    c.move = std::min(c.move, w.move);
+    c.pick = std::min(c.pick, w.pick);
+    c.drop = std::min(c.drop, w.drop);
+  }
+  return c;
 }
 
 }  // namespace lockstep::core

@@ -109,6 +109,9 @@ struct Problem {
   [[nodiscard]] std::optional<ObjectId> findObject(std::string_view n) const;
   [[nodiscard]] const RobotDef& robot(RobotId r) const { return robots[r.index()]; }
   [[nodiscard]] const ObjectDef& object(ObjectId o) const { return objects[o.index()]; }
+  /// The cheapest move, pick and drop weights among `team` (each taken separately; infinite
+  /// when `team` is empty).
+  [[nodiscard]] Costs cheapestCosts(const std::vector<RobotId>& team) const;
   /// An atom in the contract's syntax, e.g. `in(o1, p3)`.
   [[nodiscard]] std::string atomText(const ltl::Atom& a) const;
   /// A formula of `store` (this problem's or a copy of it) in the contract's syntax.

@@ -207,13 +207,7 @@ struct BoundContext {
     if (a.kind == ltl::AtomKind::At || a.object != o) return 0.0;
     const RegionId at = s.objectAt[o.index()];
     const ObjectId held = s.carrying[robot.index()];
-    double pick = kInf, drop = kInf, move = kInf;
-    for (RobotId j : active) {
-      const Costs& w = p.robot(j).costs;
-      pick = std::min(pick, w.pick);
-      drop = std::min(drop, w.drop);
-      move = std::min(move, w.move);
-    }
+    const auto [move, pick, drop] = p.cheapestCosts(active);
     if (a.kind == ltl::AtomKind::Carry) {
       if (positive) return held == o ? 0.0 : (robotActive ? p.robot(robot).costs.pick : kInf);
       return held == o ? p.robot(robot).costs.drop : 0.0;

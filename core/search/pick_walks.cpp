@@ -123,13 +123,7 @@ double cheapestAssignment(const std::vector<double>& cost, std::size_t n, std::s
 double walksToFirstPicks(const Problem& p, const TeamState& s, const std::vector<RobotId>& active,
                          const std::vector<ObjectNeed>& needs, DistanceCache& dist,
                          AssignmentScratch& scratch) {
-  double move = kInf, pick = kInf, drop = kInf;
-  for (RobotId r : active) {
-    const Costs& w = p.robot(r).costs;
-    move = std::min(move, w.move);
-    pick = std::min(pick, w.pick);
-    drop = std::min(drop, w.drop);
-  }
+  const auto [move, pick, drop] = p.cheapestCosts(active);
   auto d = [&](RegionId a, RegionId b) {
     if (a == b) return 0.0;
     const std::uint32_t v = dist.distance(a, b);
