@@ -301,12 +301,14 @@ TEST(MqttFaults, MessagesOfOtherRunsUnknownRobotsAndMalformedJsonAreLoggedAndIgn
         junk.publish(topic, R"({"v":7,"run":"junk-test","type":"call","robots":["r1"],"seq":1})");
         junk.publish(topic, R"([1,2,3])");
       }
-      junk.poll(std::chrono::milliseconds(100));
+      junk.poll(std::chrono::milliseconds(5));
     }
   });
   const NetRun a = runLockstep("plan " + scenario + " --json");
-  const NetRun b =
-      runLockstep("plan " + scenario + " --json --run-id " + run + " --bus " + broker.url());
+  // Late messages stretch the run to a second or more, so that junk reaches every process while
+  // it listens (an undelayed run can exchange all its messages between two batches of junk).
+  const NetRun b = runLockstep("plan " + scenario + " --json --run-id " + run + " --bus " +
+                               broker.url() + " --bus-faults delay=10-20ms");
   done = true;
   sender.join();
   EXPECT_EQ(b.status, 0) << b.err;
