@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cstdlib>
 #include <deque>
+#include <limits>
 #include <tuple>
 
 namespace lockstep::core {
@@ -166,7 +167,7 @@ DistanceCache::DistanceCache(const Workspace& ws, std::size_t maxTableBytes)
     wideOf_.assign(ws.regionCount(), nullptr);
   used_.assign(ws.regionCount(), 0);
   pinned_.assign(ws.regionCount(), 0);
-  if (ws.regionCount() < kLargeMap) missedFor_.assign(ws.regionCount(), 0);
+  if (ws.regionCount() < kLargeMap) effortFor_.assign(ws.regionCount(), 0);
 }
 
 DistanceCache::Row DistanceCache::table(RegionId from) {
@@ -183,27 +184,37 @@ DistanceCache::Row DistanceCache::table(RegionId from) {
 }
 
 std::uint32_t DistanceCache::missing(RegionId from, RegionId to) {
-  // A table costs a search of the whole map: on large maps it is made for a region that keeps
-  // being asked for, and the first questions are answered point to point.
+  if (from == to) return 0;
   const std::size_t n = ws_->regionCount();
   const std::size_t bytes = n * (narrow_ ? 2 : 4);
-  const bool worthIt = n < kLargeMap || ++askedFor_[to.value] >= kTableAfterQuestions;
-  if (worthIt && tableBytes_ + bytes <= maxTableBytes_) {
-    if (narrow_)
-      return widen(makeTable(to, narrowOf_, narrowTables_, kNarrowUnreachable)[from.index()]);
-    return makeTable(to, wideOf_, wideTables_, Workspace::kUnreachable)[from.index()];
-  }
-  if (from == to) return 0;
-  if (n < kLargeMap && ++missedFor_[to.index()] >= kMoveAfterQuestions) {
-    missedFor_[to.index()] = 0;
+  const std::uint64_t lo = std::min(from.value, to.value), hi = std::max(from.value, to.value);
+  const std::uint64_t key = (lo << 32) | hi;
+  if (n >= kLargeMap) {
+    // A table costs a search of the whole map: on large maps it is made for a region that
+    // keeps being asked for, and the first questions are answered point to point.
+    if (++askedFor_[to.value] >= kTableAfterQuestions && tableBytes_ + bytes <= maxTableBytes_)
+      return narrow_
+                 ? widen(makeTable(to, narrowOf_, narrowTables_, kNarrowUnreachable)[from.index()])
+                 : makeTable(to, wideOf_, wideTables_, Workspace::kUnreachable)[from.index()];
+  } else if (effortFor_[to.index()] >= n / kEffortPerRegion) {
+    // Rent or buy: once the point-to-point searches about `to` have cost as much as its table
+    // would, it gets one (a new one within the bound, past it one not used lately).
+    effortFor_[to.index()] = 0;
+    if (tableBytes_ + bytes <= maxTableBytes_) {
+      return narrow_
+                 ? widen(makeTable(to, narrowOf_, narrowTables_, kNarrowUnreachable)[from.index()])
+                 : makeTable(to, wideOf_, wideTables_, Workspace::kUnreachable)[from.index()];
+    }
     if (narrow_ ? moveTable(to, narrowOf_, narrowTables_, kNarrowUnreachable)
                 : moveTable(to, wideOf_, wideTables_, Workspace::kUnreachable))
       return distance(from, to);
   }
-  const std::uint64_t lo = std::min(from.value, to.value), hi = std::max(from.value, to.value);
-  const std::uint64_t key = (lo << 32) | hi;
   if (auto it = pairs_.find(key); it != pairs_.end()) return it->second;
-  const std::uint32_t d = pointToPoint(from, to);
+  std::size_t reached = 0;
+  const std::uint32_t d = pointToPoint(from, to, reached);
+  if (n < kLargeMap)
+    effortFor_[to.index()] = static_cast<std::uint32_t>(std::min<std::size_t>(
+        effortFor_[to.index()] + reached, std::numeric_limits<std::uint32_t>::max()));
   if (pairs_.size() >= (std::size_t{1} << 20)) pairs_.clear();
   pairs_.emplace(key, d);
   return d;
@@ -278,7 +289,7 @@ void DistanceCache::fill(RegionId from, T* t, T unreachable) {
   }
 }
 
-std::uint32_t DistanceCache::pointToPoint(RegionId from, RegionId to) {
+std::uint32_t DistanceCache::pointToPoint(RegionId from, RegionId to, std::size_t& reached) {
   // A* over the 4-connected grid: the Manhattan distance between cells is a consistent bound
   // on the moves left, so the first time `to` is taken from the queue its distance is exact.
   const std::size_t n = ws_->regionCount();
@@ -303,6 +314,7 @@ std::uint32_t DistanceCache::pointToPoint(RegionId from, RegionId to) {
   };
   std::vector<Entry> open;
   auto push = [&](RegionId r, std::uint32_t g) {
+    ++reached;
     seenBy_[r.index()] = searchNo_;
     seenAt_[r.index()] = g;
     open.emplace_back(g + bound(r), g, r.value);

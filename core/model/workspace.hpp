@@ -118,16 +118,19 @@ class Workspace {
 
 /// Lazily computed, cached BFS distance tables (moves between regions), one per source.
 /// Maps of fewer than 65,535 regions keep 16-bit tables (a shortest path visits a region at
-/// most once, so every distance fits), larger ones 32-bit tables. The tables' memory is
-/// bounded (`maxTableBytes`): once it is used up, a distance between two regions that have no
-/// table is found by a point-to-point A* search on the grid (Manhattan bound; exact, kept in a
-/// small pair cache); a region asked for again and again then takes the table of one not
-/// used since the clock hand last passed it (second-chance eviction), so the tables follow
-/// what a run keeps asking for (its targets) rather than what it asked for first (places an
-/// object was dropped on the way in some search). On maps of 2^18 regions or more a table
-/// is made only for a region asked for again and again, so multi-million-region maps answer
-/// in time and memory proportional to what is asked. Every answer is the exact distance
-/// whichever way it is found. Not thread-safe. The workspace must outlive the cache.
+/// most once, so every distance fits), larger ones 32-bit tables. A distance between two
+/// regions that have no table is found by a point-to-point A* search on the grid (Manhattan
+/// bound; exact, kept in a pair cache). Rent or buy: a region gets a table once the
+/// point-to-point searches about it have reached as many regions as 1/16 of the map (a
+/// table's breadth-first search costs about that many of their steps), so a place where an
+/// object was put down in one search, asked about from next door, costs a few short searches
+/// instead of a search of the whole map, while a target every state asks about soon has its
+/// table. The tables' memory is bounded (`maxTableBytes`): past it, such a region takes the
+/// table of one not used since the clock hand last passed it (second-chance eviction), so the
+/// tables follow what a run keeps asking for. On maps of 2^18 regions or more a table is made
+/// only for a region asked for 32 times, so multi-million-region maps answer in time and
+/// memory proportional to what is asked. Every answer is the exact distance whichever way it
+/// is found. Not thread-safe. The workspace must outlive the cache.
 class DistanceCache {
  public:
   /// Default bound of the tables' memory: 256 MiB (a 5,699-region warehouse never reaches it;
@@ -205,7 +208,8 @@ class DistanceCache {
                  T unreachable);
   template <class T>
   void fill(RegionId from, T* t, T unreachable);
-  std::uint32_t pointToPoint(RegionId from, RegionId to);
+  // Exact distance by A*; adds to `reached` the regions it put on its queue (its effort).
+  std::uint32_t pointToPoint(RegionId from, RegionId to, std::size_t& reached);
 
   const Workspace* ws_;
   bool narrow_;
@@ -225,14 +229,16 @@ class DistanceCache {
   static constexpr std::size_t kLargeMap = std::size_t{1} << 18;
   static constexpr std::uint32_t kTableAfterQuestions = 32;
   std::unordered_map<std::uint32_t, std::uint32_t> askedFor_;  // region -> questions, large maps
-  // Eviction (maps below kLargeMap, once the bound is reached): per region, whether its table
-  // answered since the clock hand last passed it, whether it is pinned (made by table()), and
-  // how often it was asked for without one; per owned table, its region; the clock hand.
+  // Maps below kLargeMap: per region, whether its table answered since the clock hand last
+  // passed it (eviction once the bound is reached), whether it is pinned (made by table()),
+  // and the regions the point-to-point searches about it reached since it last got a table;
+  // per owned table, its region; the clock hand. A point-to-point step (a heap push) costs
+  // about kEffortPerRegion steps of a breadth-first search.
   std::vector<std::uint8_t> used_, pinned_;
-  std::vector<std::uint16_t> missedFor_;
+  std::vector<std::uint32_t> effortFor_;
   std::vector<RegionId> ownerOf_;
   std::size_t hand_ = 0;
-  static constexpr std::uint16_t kMoveAfterQuestions = 64;
+  static constexpr std::size_t kEffortPerRegion = 16;
 };
 
 }  // namespace lockstep::core

@@ -38,6 +38,15 @@
 // it first. An atom already true in s is taken as met (its moment may be now); an `at` goal is
 // met when R stands there and its `after` goals are met. Objects carried by an idle robot can
 // never be moved, so their goals are dropped (the formula cannot then be satisfied at all).
+//
+// Orders of first picks. A conjunct `h U g` of f at the top level (under conjunctions and
+// disjunctions only, so evaluated from the run's first state on), with `!carry(o)` a conjunct of
+// h, and R not carrying o now: g holds at some moment t with carry(o) false at every moment
+// before t. R's first pick of o makes carry(o) true, so it leads to a moment >= t, while each
+// event of a goal of g that holds at t (a `now` goal of g not met in s) leads to a moment <= t;
+// one action is not both, so the pick stop of o (if o must be picked at all) comes after those
+// goals' stops. Such an order is not a goal (`pickOrder`): it asks nothing when o need not be
+// picked.
 
 namespace lockstep::core::search {
 namespace {
@@ -78,8 +87,26 @@ Goals conjoin(const Goals& x, const Goals& y) {
   return out;
 }
 
-// The alternatives of f (see the argument at the top).
-std::vector<Goals> alternativesOf(const ltl::FormulaStore& store, ltl::FormulaId f) {
+// The objects whose carrying conjunct h forbids (`!carry(o)`, alone or in a conjunction).
+std::vector<ObjectId> forbiddenCarries(const ltl::FormulaStore& store, ltl::FormulaId h) {
+  std::vector<ObjectId> out;
+  auto take = [&](ltl::FormulaId k) {
+    if (store.op(k) != ltl::Op::NotAtom) return;
+    const ltl::Atom& a = store.atomInfo(store.atomOf(k));
+    if (a.kind == ltl::AtomKind::Carry) out.push_back(a.object);
+  };
+  if (store.op(h) == ltl::Op::And) {
+    for (ltl::FormulaId k : store.kids(h)) take(k);
+  } else {
+    take(h);
+  }
+  return out;
+}
+
+// The alternatives of f (see the argument at the top). `fromNow`: f is evaluated from the
+// run's first state on (f is the formula itself or under conjunctions and disjunctions of it).
+std::vector<Goals> alternativesOf(const ltl::FormulaStore& store, ltl::FormulaId f,
+                                  bool fromNow = true) {
   using ltl::Op;
   switch (store.op(f)) {
     case Op::False:
@@ -89,7 +116,7 @@ std::vector<Goals> alternativesOf(const ltl::FormulaStore& store, ltl::FormulaId
     case Op::And: {
       std::vector<Goals> acc{Goals{}};
       for (ltl::FormulaId k : store.kids(f)) {
-        const std::vector<Goals> kid = alternativesOf(store, k);
+        const std::vector<Goals> kid = alternativesOf(store, k, fromNow);
         if (kid.empty()) return {};
         if (acc.size() * kid.size() > kMaxAlternatives) continue;  // that conjunct is dropped
         std::vector<Goals> next;
@@ -102,7 +129,7 @@ std::vector<Goals> alternativesOf(const ltl::FormulaStore& store, ltl::FormulaId
     case Op::Or: {
       std::vector<Goals> acc;
       for (ltl::FormulaId k : store.kids(f)) {
-        std::vector<Goals> kid = alternativesOf(store, k);
+        std::vector<Goals> kid = alternativesOf(store, k, fromNow);
         acc.insert(acc.end(), kid.begin(), kid.end());
         if (acc.size() > kMaxAlternatives) return {Goals{}};
       }
@@ -111,7 +138,10 @@ std::vector<Goals> alternativesOf(const ltl::FormulaStore& store, ltl::FormulaId
     case Op::Finally:
     case Op::Until: {
       const auto kids = store.kids(f);
-      std::vector<Goals> alts = alternativesOf(store, kids[kids.size() - 1]);
+      std::vector<Goals> alts = alternativesOf(store, kids[kids.size() - 1], false);
+      const std::vector<ObjectId> unpicked = fromNow && store.op(f) == Op::Until
+                                                 ? forbiddenCarries(store, kids[0])
+                                                 : std::vector<ObjectId>{};
       for (Goals& goals : alts) {
         std::uint32_t now = 0;
         for (std::size_t i = 0; i < goals.size(); ++i)
@@ -120,6 +150,10 @@ std::vector<Goals> alternativesOf(const ltl::FormulaStore& store, ltl::FormulaId
           if (!g.now && g.atom.kind == ltl::AtomKind::At) g.after |= now;
           g.now = false;
         }
+        if (now == 0) continue;
+        for (ObjectId o : unpicked)
+          if (goals.size() < kMaxGoals)
+            goals.push_back(Goal{{ltl::AtomKind::Carry, o, {}}, now, false, true});
       }
       return alts;
     }
@@ -156,6 +190,10 @@ double SequenceBound::price(const Goals& goals, const Problem& p, RobotId robot,
   std::uint32_t metBits = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const ltl::Atom& a = goals[i].atom;
+    if (goals[i].pickOrder) {
+      met_[i] = 1;  // asks nothing itself (and no goal's `after` names it)
+      continue;
+    }
     if (a.kind == ltl::AtomKind::At) continue;
     const RegionId at = s.objectAt[a.object.index()];
     const bool idleHolder = !at.valid() && held != a.object;
@@ -177,6 +215,7 @@ double SequenceBound::price(const Goals& goals, const Problem& p, RobotId robot,
   // a visit per `at` goal (after the stops of its `after` goals). Slot 0 is "nothing", slot 1
   // the object R carries now (if any), then one per object to pick.
   stops_.clear();
+  pickStops_.clear();
   stopOf_.assign(n, -1);
   hasDrop_.assign(1, 0);
   bool capped = false;
@@ -224,6 +263,7 @@ double SequenceBound::price(const Goals& goals, const Problem& p, RobotId robot,
     }
     hasDrop_[slot] = regions > 0;
     const int pick = carried ? -1 : addStop(s.objectAt[a.object.index()], 0, slot, true);
+    if (pick >= 0) pickStops_.emplace_back(a.object, pick);
     const std::uint32_t afterPick = pick >= 0 ? 1u << pick : 0u;
     for (std::size_t j = i; j < n; ++j) {
       const ltl::Atom& b = goals[j].atom;
@@ -248,6 +288,17 @@ double SequenceBound::price(const Goals& goals, const Problem& p, RobotId robot,
     for (std::size_t j = 0; j < n; ++j)
       if ((goals[i].after >> j & 1u) && !met_[j] && stopOf_[j] >= 0) after |= 1u << stopOf_[j];
     stops_[static_cast<std::size_t>(stopOf_[i])].after = after;
+  }
+  // First picks after the goals their `!carry(o) U g` names (R carries o now: no pick stop).
+  for (const Goal& g : goals) {
+    if (!g.pickOrder) continue;
+    const auto pick = std::find_if(pickStops_.begin(), pickStops_.end(),
+                                   [&](const auto& ps) { return ps.first == g.atom.object; });
+    if (pick == pickStops_.end()) continue;
+    std::uint32_t after = 0;
+    for (std::size_t j = 0; j < n; ++j)
+      if ((g.after >> j & 1u) && !met_[j] && stopOf_[j] >= 0) after |= 1u << stopOf_[j];
+    stops_[static_cast<std::size_t>(pick->second)].after |= after;
   }
   // Without every stop the tour cannot tell what R holds; then only this is sure: carrying an
   // object that need not go anywhere, R drops it before it picks another.

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "core/ltl/formula.hpp"
@@ -27,10 +28,13 @@ class SequenceBound {
   /// A goal: a moment at which `atom` holds. `now`: while the goals are read, the atom holds
   /// at the moment the enclosing subformula is evaluated; `after`: bits of the goals whose
   /// moments come first (only `at` goals have them: the walk there follows those moments).
+  /// `pickOrder`: not a goal but an order: if R picks `atom.object` at all, its first pick
+  /// comes after the moments of the `after` goals (from `!carry(o) U g` at the top level).
   struct Goal {
     ltl::Atom atom;
     std::uint32_t after = 0;
     bool now = false;
+    bool pickOrder = false;
     bool operator==(const Goal&) const = default;
   };
   /// Goals that must all be met; a formula is a disjunction of these.
@@ -63,8 +67,9 @@ class SequenceBound {
   std::vector<std::uint64_t> key_;
   // Scratch of price() and shortestTour(), kept between calls.
   std::vector<Stop> stops_;
-  std::vector<std::uint8_t> met_, hasDrop_;  // per goal; per slot
-  std::vector<int> stopOf_;                  // per goal: its stop, or -1
+  std::vector<std::uint8_t> met_, hasDrop_;          // per goal; per slot
+  std::vector<int> stopOf_;                          // per goal: its stop, or -1
+  std::vector<std::pair<ObjectId, int>> pickStops_;  // objects with a pick stop, and the stop
   std::vector<double> legs_, tour_;
 };
 

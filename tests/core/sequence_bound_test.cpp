@@ -155,6 +155,13 @@ TEST(SequenceBound, NeverExceedsTheCostLeftOnSequencedDeliveries) {
       "F (in(o1, A) & in(o2, B))",
       "F in(o1, A) & F in(o2, B) & F in(o3, C)",
       "F (in(o1, A) | in(o2, B)) & F at(C)",
+      // Orders of first picks from `!carry(o) U g` at the top level, and nested (no order).
+      "(!carry(o2) U in(o1, A)) & F in(o2, B)",
+      "(!in(o1, A) U in(o1, B)) & (!carry(o1) U in(o2, C))",
+      "((!carry(o2) & !carry(o3)) U in(o1, A)) & F in(o2, B) & F in(o3, C)",
+      "(!carry(o1) U (in(o2, A) & F at(B))) & F in(o1, C)",
+      "F (at(A) & (!carry(o1) U in(o2, B))) & F in(o1, C)",
+      "(!carry(o1) U in(o2, A)) | (!carry(o2) U in(o1, B))",
   };
   Checked alone, team;
   testing::SeededChoices c(20261215);
@@ -283,6 +290,13 @@ TEST(SequenceBound, TwoAndThreeObjectSpecsOnTheBigWarehouseExpandFewStates) {
       {"F in(o1, T1) & F in(o2, T2)", 4},
       {"F (in(o1, T1) & F in(o2, T2))", 4},
       {"F in(o1, T1) & F in(o2, T2) & F in(o3, T3)", 3},
+      // With the order given (as an agent's run that must deliver one object before it
+      // touches its own), every placement is fast: the two orders' gap no longer opens up.
+      {"(!carry(o2) U in(o1, T1)) & F in(o2, T2)", 1},
+      {"(!carry(o2) U in(o1, T1)) & F in(o2, T2)", 2},
+      {"(!carry(o2) U in(o1, T1)) & F in(o2, T2)", 3},
+      {"(!carry(o2) U in(o1, T1)) & F in(o2, T2)", 4},
+      {"(!in(o2, T3) U in(o2, T2)) & (!carry(o2) U in(o1, T1))", 1},
   };
   for (const auto& [spec, seed] : cases) {
     core::Problem p = onWarehouse(spec, seed);

@@ -163,15 +163,48 @@ TEST(DistanceCache, PointToPointAnswersAgreeWithBreadthFirstSearch) {
   EXPECT_EQ(cache.tableBytes(), 0u);
 }
 
+// Asks for `to` from regions spread over the map until it has a table; the questions asked.
+std::size_t askUntilTable(DistanceCache& cache, const Workspace& w, RegionId to) {
+  const std::vector<std::uint32_t> bfs = w.bfs(to);
+  std::size_t k = 0;
+  for (; k < 10'000 && !cache.hasTable(to); ++k) {
+    const RegionId from = RegionId::fromIndex((k * 7919) % w.regionCount());
+    EXPECT_EQ(cache.distance(from, to), bfs[from.index()]);
+  }
+  return k;
+}
+
 TEST(DistanceCache, TablesStayWithinTheirMemoryBound) {
   const Workspace w("open", std::vector<std::vector<bool>>(40, std::vector<bool>(50, true)), 1.0,
                     {});
   const std::size_t perTable = w.regionCount() * 2;
   DistanceCache cache(w, 3 * perTable);
-  const std::vector<std::uint32_t> bfs = w.bfs(RegionId::fromIndex(7));
-  for (std::size_t b = 0; b < w.regionCount(); ++b)
-    ASSERT_EQ(cache.distance(RegionId::fromIndex(7), RegionId::fromIndex(b)), bfs[b]);
+  for (std::size_t to = 0; to < w.regionCount(); to += 97) {
+    const std::vector<std::uint32_t> bfs = w.bfs(RegionId::fromIndex(to));
+    for (std::size_t b = 0; b < w.regionCount(); b += 3)
+      ASSERT_EQ(cache.distance(RegionId::fromIndex(b), RegionId::fromIndex(to)), bfs[b]);
+  }
   EXPECT_EQ(cache.tableBytes(), 3 * perTable);
+}
+
+// Rent or buy: questions about a region are answered point to point until what they cost
+// reaches a table's breadth-first search of the map; then the region gets a table.
+TEST(DistanceCache, ARegionGetsATableOnceItsQuestionsCostAsMuchAsOne) {
+  const Workspace w("open", std::vector<std::vector<bool>>(40, std::vector<bool>(50, true)), 1.0,
+                    {});
+  DistanceCache cache(w);
+  const RegionId dropped = RegionId::fromIndex(1025), target = RegionId::fromIndex(3);
+  // A few questions from next door (a robot around a place it just put an object down).
+  for (RegionId from : w.neighbours(dropped)) EXPECT_EQ(cache.distance(from, dropped), 1u);
+  EXPECT_EQ(cache.distance(dropped, dropped), 0u);
+  EXPECT_FALSE(cache.hasTable(dropped));
+  EXPECT_EQ(cache.tableBytes(), 0u);
+  // Many questions from afar (a target every state asks about).
+  const std::size_t asked = askUntilTable(cache, w, target);
+  EXPECT_TRUE(cache.hasTable(target));
+  EXPECT_GT(asked, 1u);
+  EXPECT_LT(asked, 100u);
+  EXPECT_FALSE(cache.hasTable(dropped));
 }
 
 // Once the bound is reached, a region asked for again and again takes the table of one not
@@ -184,8 +217,9 @@ TEST(DistanceCache, TablesMoveToRegionsAskedForAgainAndAgain) {
   const RegionId pinned = RegionId::fromIndex(5), a = RegionId::fromIndex(900),
                  b = RegionId::fromIndex(1500), target = RegionId::fromIndex(1999);
   (void)cache.table(pinned);
-  EXPECT_EQ(cache.distance(RegionId::fromIndex(0), a), w.bfs(a)[0]);
-  EXPECT_EQ(cache.distance(RegionId::fromIndex(0), b), w.bfs(b)[0]);
+  askUntilTable(cache, w, a);
+  askUntilTable(cache, w, b);
+  ASSERT_TRUE(cache.hasTable(a) && cache.hasTable(b));
   ASSERT_EQ(cache.tableBytes(), 3 * perTable);
   const std::vector<std::uint32_t> bfs = w.bfs(target);
   for (std::size_t k = 1; k <= 100; ++k) {
