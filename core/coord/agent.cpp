@@ -217,9 +217,36 @@ void RobotAgent::see(const Event& e) {
   [[maybe_unused]] auto err = applyEvent(problem_, view_, e);
   assert(!err && "agents hear only legal events");
   if (status_ == Status::Gone) return;
-  const ltl::Dfa::State next = dfa_.step(q_, letterOf(store_, dfa_, self_, view_));
+  // Another robot's move, or its pick or drop of an object the spec does not mention, leaves
+  // the letter as it was (`at` and `carry` atoms are about this robot): in a large team most
+  // events are such, and the automaton's step from the same state with it is remembered.
+  const bool same =
+      letterKnown_ && e.robot != self_ && (e.kind == ActionKind::Move || !specMentions(e.object));
+  ltl::Dfa::State next;
+  if (same && stepFrom_ == q_) {
+    next = stepTo_;
+  } else {
+    if (!same) letter_ = letterOf(store_, dfa_, self_, view_);
+    letterKnown_ = true;
+    next = dfa_.step(q_, letter_);
+    stepFrom_ = q_;
+    stepTo_ = next;
+  }
   qBefore_ = q_;
   q_ = next;
+}
+
+bool RobotAgent::specMentions(ObjectId o) {
+  if (mentioned_.empty()) {
+    mentioned_.assign(problem_.objects.size() + 1, 0);
+    mentioned_.back() = 1;  // computed
+    for (ltl::AtomId a : dfa_.atoms()) {
+      const ltl::Atom& atom = store_.atomInfo(a);
+      if (atom.kind != ltl::AtomKind::At && atom.object.valid())
+        mentioned_[atom.object.index()] = 1;
+    }
+  }
+  return !o.valid() || o.index() >= problem_.objects.size() || mentioned_[o.index()] != 0;
 }
 
 void RobotAgent::onMessage(const Message& m) {
@@ -255,12 +282,14 @@ void RobotAgent::onMessage(const Message& m) {
       if (help_.hear(m)) run_.invalidate();
       break;
     case K::Joined:
+      letterKnown_ = false;
       if (m.from.index() < view_.present.size()) {
         view_.present[m.from.index()] = 1;
         view_.robotAt[m.from.index()] = m.region;
       }
       break;
     case K::Left:
+      letterKnown_ = false;
       if (m.from.index() < view_.present.size()) view_.present[m.from.index()] = 0;
       ordering_.hear(m);
       help_.hear(m);
@@ -282,6 +311,7 @@ void RobotAgent::heardTransition(const Message& m) {
 }
 
 void RobotAgent::heardDisplaced(const Message& m) {
+  letterKnown_ = false;
   const RobotId h = view_.holder(m.object);
   if (h.valid()) view_.carrying[h.index()] = ObjectId();
   view_.objectAt[m.object.index()] = m.region;
@@ -390,13 +420,14 @@ bool RobotAgent::execute(const std::vector<ltl::Atom>& goals, const ActFn& act) 
       search::SearchOptions withSpec = config_.search;
       if (config_.specSearchStates != 0)
         withSpec.maxStates = std::min(withSpec.maxStates, config_.specSearchStates);
-      o = searchRun(problem_, store_, self_, view_, dist_, {goals, spec, avoid}, withSpec,
-                    expanded_);
+      o = searchRun(problem_, store_, self_, view_, dist_,
+                    {goals, spec, avoid, config_.sequencedAfterStates}, withSpec, expanded_);
     }
     if (!o.found) {
       // A run for the goals alone, when the spec needs others too: never one that breaks it.
-      o = searchRun(problem_, store_, self_, view_, dist_, {goals, store_.trueF(), avoid},
-                    config_.search, expanded_);
+      o = searchRun(problem_, store_, self_, view_, dist_,
+                    {goals, store_.trueF(), avoid, config_.sequencedAfterStates}, config_.search,
+                    expanded_);
       limit_ = o.limit;
       if (o.found && breaksSpec(o.events)) {
         o = GoalRun{};

@@ -145,6 +145,14 @@ class RobotAgent final : public Endpoint, public AgentLink {
   std::string limit_;        // the limit that stopped the last search for the goals alone, or ""
   ltl::Dfa::State q_ = ltl::Dfa::kInitial, qBefore_ = ltl::Dfa::kInitial;
   TeamState view_;
+  // see(): the letter of view_ (while letterKnown_), the last step taken with it, and per
+  // object whether the spec mentions it (filled on first use, last entry marks that).
+  bool letterKnown_ = false;
+  std::uint64_t letter_ = 0;
+  ltl::Dfa::State stepFrom_ = ltl::Dfa::kInitial, stepTo_ = ltl::Dfa::kInitial;
+  std::vector<std::uint8_t> mentioned_;
+  // Whether the spec has an atom about object `o` (an invalid or unknown one counts as yes).
+  bool specMentions(ObjectId o);
   std::unique_ptr<DistanceCache> ownDist_;  // when config_.distances is null
   DistanceCache& dist_;
   AgentContext ctx_;  // what the parts share; ctx_.epoch is the current ordering round

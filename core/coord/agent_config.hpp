@@ -30,6 +30,11 @@ struct AgentConfig {
   /// Bound of the search that also completes the own spec; beyond it the robot searches for
   /// its current goals alone (and keeps its spec by the automaton's dead states).
   std::size_t specSearchStates = 200'000;
+  /// Bound of the search of a run with several deliveries: the cheapest run may put an object
+  /// down on the way and fetch it later, which the search's bound does not price, so beyond
+  /// this many states the deliveries are made one after the other, the cheapest order taken
+  /// (coord::searchRun); 0: the search alone.
+  std::size_t sequencedAfterStates = 250'000;
   /// Distance tables of the map shared by the team's agents (must outlive them); each agent
   /// keeps its own when null. The map is the same for every robot, and so are its distances:
   /// sharing them changes no plan, only how often the same breadth-first search runs.

@@ -7,10 +7,41 @@
 
 namespace lockstep::core::coord {
 
+namespace {
+
+// One search of the run for formula `f` (over `store`) with `movable` the objects it may touch.
+GoalRun searchFormula(const Problem& problem, ltl::FormulaStore& store, RobotId self,
+                      const TeamState& view, DistanceCache& dist, ltl::FormulaId f,
+                      const std::vector<ObjectId>& movable, RegionId avoid,
+                      const search::SearchOptions& options, std::size_t& expanded) {
+  GoalRun out;
+  if (f == store.falseF()) return out;
+  ltl::Dfa dfa(store, f);
+  search::SearchTask task;
+  task.start = view;
+  task.active = {self};
+  task.tracked = {self};
+  task.dfaStart = {dfa.step(ltl::Dfa::kInitial, letterOf(store, dfa, self, view))};
+  task.movable = movable;
+  task.restrictObjects = true;
+  task.distances = &dist;
+  if (avoid.valid()) task.avoid.push_back({self, avoid});
+  search::SearchResult r = search::searchRobot(problem, store, dfa, task, options);
+  expanded += r.stats.expanded;
+  if (r.status == search::SearchStatus::LimitReached) out.limit = r.reason;
+  if (r.status != search::SearchStatus::Found) return out;
+  out.found = true;
+  out.objects = movable;
+  out.cost = r.cost;
+  out.events = std::move(r.events);
+  return out;
+}
+
+}  // namespace
+
 GoalRun searchRun(const Problem& problem, ltl::FormulaStore& store, RobotId self,
                   const TeamState& view, DistanceCache& dist, const RunGoals& want,
                   const search::SearchOptions& options, std::size_t& expanded) {
-  GoalRun out;
   std::vector<ObjectId> movable;
   for (const ltl::Atom& g : want.goals)
     if (g.kind != ltl::AtomKind::At) movable.push_back(g.object);
@@ -28,26 +59,47 @@ GoalRun searchRun(const Problem& problem, ltl::FormulaStore& store, RobotId self
   std::vector<ltl::FormulaId> parts{want.spec};
   for (const ltl::Atom& goal : want.goals) parts.push_back(store.until(g, store.atom(goal)));
   const ltl::FormulaId f = store.andOf(parts);
-  if (f == store.falseF()) return out;
-  ltl::Dfa dfa(store, f);
-  search::SearchTask task;
-  task.start = view;
-  task.active = {self};
-  task.tracked = {self};
-  task.dfaStart = {dfa.step(ltl::Dfa::kInitial, letterOf(store, dfa, self, view))};
-  task.movable = movable;
-  task.restrictObjects = true;
-  task.distances = &dist;
-  if (want.avoid.valid()) task.avoid.push_back({self, want.avoid});
-  search::SearchResult r = search::searchRobot(problem, store, dfa, task, options);
-  expanded += r.stats.expanded;
-  if (r.status == search::SearchStatus::LimitReached) out.limit = r.reason;
-  if (r.status != search::SearchStatus::Found) return out;
-  out.found = true;
-  out.objects = movable;
-  out.cost = r.cost;
-  out.events = std::move(r.events);
-  return out;
+  // Deliveries of distinct objects, for the runs that make them one after the other.
+  std::vector<std::size_t> deliveries;
+  for (std::size_t i = 0; i < want.goals.size(); ++i) {
+    const ltl::Atom& a = want.goals[i];
+    bool distinct = a.kind == ltl::AtomKind::In;
+    for (std::size_t j : deliveries) distinct = distinct && want.goals[j].object != a.object;
+    if (distinct) deliveries.push_back(i);
+  }
+  if (deliveries.size() < 2 || want.sequencedAfterStates == 0 ||
+      want.sequencedAfterStates >= options.maxStates)
+    return searchFormula(problem, store, self, view, dist, f, movable, want.avoid, options,
+                         expanded);
+  // Several deliveries: the cheapest run may put an object down on the way and fetch it again
+  // later, which the search's bound does not price, so its search can explode. Past a first
+  // bound, the deliveries are made one after the other instead (no object of a later one is
+  // carried before the earlier ones hold), in every order for up to three, else in the order
+  // given; the cheapest such run is taken, the earliest order on ties.
+  search::SearchOptions first = options;
+  first.maxStates = want.sequencedAfterStates;
+  GoalRun exact =
+      searchFormula(problem, store, self, view, dist, f, movable, want.avoid, first, expanded);
+  if (exact.found || exact.limit.empty()) return exact;
+  std::vector<std::size_t> order = deliveries;
+  GoalRun best;
+  best.limit = exact.limit;
+  do {
+    std::vector<ltl::FormulaId> seq{f};
+    for (std::size_t k = 0; k + 1 < order.size(); ++k) {
+      std::vector<ltl::FormulaId> later;
+      for (std::size_t j = k + 1; j < order.size(); ++j)
+        later.push_back(store.notAtom({ltl::AtomKind::Carry, want.goals[order[j]].object, {}}));
+      seq.push_back(store.until(store.andOf(later), store.atom(want.goals[order[k]])));
+    }
+    GoalRun run = searchFormula(problem, store, self, view, dist, store.andOf(seq), movable,
+                                want.avoid, options, expanded);
+    if (run.found && (!best.found || run.cost < best.cost)) {
+      best = std::move(run);
+      best.sequenced = true;
+    }
+  } while (deliveries.size() <= 3 && std::next_permutation(order.begin(), order.end()));
+  return best;
 }
 
 bool canBeViolated(const ltl::FormulaStore& store, ltl::FormulaId f) {

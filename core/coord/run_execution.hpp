@@ -23,6 +23,8 @@ struct GoalRun {
   std::vector<Event> events;
   std::vector<ObjectId> objects;  ///< the objects the run may touch (sorted)
   std::string limit;              ///< when not found: the search's limit that stopped it, or ""
+  /// Found as deliveries one after the other (see searchRun), not by the search of every run.
+  bool sequenced = false;
 };
 
 /// What a robot's run must achieve.
@@ -31,11 +33,18 @@ struct RunGoals {
   /// What must hold as well: the robot's remaining spec, or true (the store's trueF()).
   ltl::FormulaId spec;
   RegionId avoid;  ///< when valid: a region the run keeps out of
+  /// With several deliveries (`in` goals of distinct objects): the states the search of every
+  /// run may store before the deliveries are made one after the other instead (see
+  /// searchRun); 0: no such bound.
+  std::size_t sequencedAfterStates = 0;
 };
 
 /// Searches robot `self`'s cheapest run from `view` for `want` (thesis Section 5: the other
 /// objects are not carried until the goals hold), within `options`; adds the states it
-/// expanded to `expanded`. `store` receives the formulas of the search.
+/// expanded to `expanded`. `store` receives the formulas of the search. With several
+/// deliveries and `want.sequencedAfterStates` reached, the run is the cheapest that makes the
+/// deliveries one after the other (every order for up to three, else the order of the goals),
+/// each such search within `options`; its `sequenced` says so.
 GoalRun searchRun(const Problem& problem, ltl::FormulaStore& store, RobotId self,
                   const TeamState& view, DistanceCache& dist, const RunGoals& want,
                   const search::SearchOptions& options, std::size_t& expanded);

@@ -192,5 +192,52 @@ TEST(RunExecution, TheSearchedRunMakesTheGoalTrueAndKeepsOutOfTheAvoidedRegion) 
   EXPECT_FALSE(around.found) << "on a line there is no way around p3";
 }
 
+// Two deliveries on a line, given dearer first: o1 (at p2, for p8) then o2 (at p7, for p3)
+// costs 12 moves, the other order 17; putting o1 down on the way helps nothing here.
+constexpr const char* kTwoDeliveries = R"yaml(
+map: {grid: "........"}
+robots:
+  - {name: r1, start: p1, spec: "F in(o1, p8) & F in(o2, p3)"}
+objects:
+  - {name: o1, start: p2}
+  - {name: o2, start: p7}
+)yaml";
+
+TEST(RunExecution, PastItsBoundTheSearchOfSeveralDeliveriesMakesThemInTheCheapestOrder) {
+  const auto p = testing::scenarioFromText(kTwoDeliveries);
+  core::ltl::FormulaStore store = p.formulas;
+  core::DistanceCache dist(p.workspace);
+  const core::TeamState s = core::TeamState::initial(p);
+  const RegionId p3 = *p.workspace.findRegion("p3"), p8 = *p.workspace.findRegion("p8");
+  const std::vector<core::ltl::Atom> goals{{core::ltl::AtomKind::In, kO2, p3},
+                                           {core::ltl::AtomKind::In, kO1, p8}};
+  core::search::SearchOptions opt;
+  std::size_t expanded = 0;
+  const GoalRun exact = core::coord::searchRun(p, store, kR1, s, dist,
+                                               {goals, store.trueF(), RegionId()}, opt, expanded);
+  ASSERT_TRUE(exact.found);
+  EXPECT_FALSE(exact.sequenced);
+  EXPECT_EQ(exact.cost, 16.0) << "12 moves, 2 picks, 2 drops";
+  // The search of every run stops at once: the deliveries are made in turn, in both orders.
+  const GoalRun inTurn = core::coord::searchRun(
+      p, store, kR1, s, dist, {goals, store.trueF(), RegionId(), 1}, opt, expanded);
+  ASSERT_TRUE(inTurn.found);
+  EXPECT_TRUE(inTurn.sequenced);
+  EXPECT_EQ(inTurn.cost, 16.0) << "the cheaper order, not the order of the goals";
+  core::TeamState end = s;
+  bool o1First = false;
+  for (const Event& e : inTurn.events) {
+    ASSERT_FALSE(core::applyEvent(p, end, e).has_value());
+    if (e.kind == ActionKind::Drop && e.object == kO1) o1First = !core::holds(goals[0], kR1, end);
+  }
+  EXPECT_TRUE(o1First);
+  for (const core::ltl::Atom& g : goals) EXPECT_TRUE(core::holds(g, kR1, end));
+  // A run that cannot exist is not looked for again in turn.
+  const RegionId p5 = *p.workspace.findRegion("p5");
+  const GoalRun none =
+      core::coord::searchRun(p, store, kR1, s, dist, {goals, store.trueF(), p5, 1}, opt, expanded);
+  EXPECT_FALSE(none.found);
+}
+
 }  // namespace
 }  // namespace lockstep
