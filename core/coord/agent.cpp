@@ -68,6 +68,7 @@ void RobotAgent::plan() {
     plan_.states = {plan::planStateOf(view_, self_)};
     plan_.locks = {{}};
     pos_ = 0;
+    announceFrom_ = 0;
     finishAll();
     return;
   }
@@ -103,23 +104,25 @@ void RobotAgent::plan() {
   plan::lockPlan(plan_, problem_, store_, dfa_, qBefore_, q_, planOptions());
   pos_ = 0;
   announced_.clear();
+  announceFrom_ = 0;
   run_.invalidate();
   help_.forgetRequest();
   status_ = Status::Active;
   publishLocks();
 }
 
-std::vector<ObjectId> RobotAgent::currentLocks() const {
-  if (status_ != Status::Active || pos_ >= plan_.locks.size()) return {};
+const std::vector<ObjectId>& RobotAgent::currentLocks() const {
+  static const std::vector<ObjectId> kNone;
+  if (status_ != Status::Active || pos_ >= plan_.locks.size()) return kNone;
   return plan_.locks[pos_];
 }
 
 void RobotAgent::publishLocks() {
-  std::vector<ObjectId> now = currentLocks();
+  const std::vector<ObjectId>& now = currentLocks();
   if (now == lastLocks_) return;
   lastLocks_ = now;
   Message m = ctx_.message(Message::Kind::Locks);
-  m.objects = std::move(now);
+  m.objects = now;
   ctx_.bus.publish(std::move(m));
 }
 
@@ -356,8 +359,9 @@ void RobotAgent::fail(std::string why) {
 }
 
 void RobotAgent::announceDone() {
-  const std::vector<ObjectId> locks = currentLocks();
-  for (std::size_t k = 0; k < pos_ && k < plan_.actions.size(); ++k) {
+  const std::vector<ObjectId>& locks = currentLocks();
+  const std::size_t done = std::min(pos_, plan_.actions.size());
+  for (std::size_t k = announceFrom_; k < done; ++k) {
     const plan::Action& a = plan_.actions[k];
     if (!a.onObject() || announced_.count(a.index) ||
         std::find(locks.begin(), locks.end(), a.object) != locks.end())
@@ -369,6 +373,10 @@ void RobotAgent::announceDone() {
     m.index = a.index;
     ctx_.bus.publish(std::move(m));
   }
+  // The actions before announceFrom_ are announced (or not on an object): not looked at again.
+  while (announceFrom_ < done && (!plan_.actions[announceFrom_].onObject() ||
+                                  announced_.count(plan_.actions[announceFrom_].index)))
+    ++announceFrom_;
 }
 
 void RobotAgent::finishAll() {

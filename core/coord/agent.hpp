@@ -134,7 +134,7 @@ class RobotAgent final : public Endpoint, public AgentLink {
   [[nodiscard]] bool needsPlanSearch() const;
   [[nodiscard]] plan::PlanOptions planOptions() const;
   [[nodiscard]] plan::RobotPlan searchPlan(DistanceCache& distances);
-  [[nodiscard]] std::vector<ObjectId> currentLocks() const;
+  [[nodiscard]] const std::vector<ObjectId>& currentLocks() const;
 
   const Problem& problem_;
   RobotId self_;
@@ -166,6 +166,7 @@ class RobotAgent final : public Endpoint, public AgentLink {
   std::size_t pos_ = 0;                      // actions of plan_ done
   plan::RobotPlan::Order planOrder_ = plan::RobotPlan::Order::Searched;
   std::set<std::uint32_t> announced_;  // action indices reported done
+  std::size_t announceFrom_ = 0;       // actions before it are announced or not on an object
   std::vector<ObjectId> lastLocks_;
 
   OrderingRounds ordering_;
