@@ -1,5 +1,6 @@
 // `lockstep simulate SCENARIO --out DIR [--planner ...]`
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -153,12 +154,19 @@ std::optional<ExitCode> compareWithRecord(const SimulateArgs& a, const core::Pro
   return std::nullopt;
 }
 
+// Appends `v` with `decimals` digits after the point, as printf's "%.Nf" writes it.
+void appendFixed(std::string& out, double v, int decimals) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
+  out.append(buf, r.ptr);
+}
+
 // The rows print times with 4 decimals: samples closer than that share a row.
 bool sameTime(double a, double b) {
-  char x[32], y[32];
-  std::snprintf(x, sizeof x, "%.4f", a);
-  std::snprintf(y, sizeof y, "%.4f", b);
-  return std::string_view(x) == std::string_view(y);
+  std::string x, y;
+  appendFixed(x, a, 4);
+  appendFixed(y, b, 4);
+  return x == y;
 }
 
 // t,kind,name,x,y,holder: one row per present robot and per object and time, at every
@@ -168,7 +176,7 @@ bool sameTime(double a, double b) {
 void writeTrajectory(std::ostream& tr, const core::Problem& problem,
                      const physics::SimulationResult& sim, double gridSeconds) {
   tr << "t,kind,name,x,y,holder\n";
-  char line[256];
+  std::string line;
   for (std::size_t k = 0; k < sim.samples.size(); ++k) {
     const physics::Sample& smp = sim.samples[k];
     const bool last = k + 1 == sim.samples.size();
@@ -176,18 +184,31 @@ void writeTrajectory(std::ostream& tr, const core::Problem& problem,
     if (!last &&
         (sameTime(smp.t, sim.samples[k + 1].t) || std::fabs(ticks - std::round(ticks)) > 1e-6))
       continue;
-    for (std::size_t r = 0; r < smp.robots.size(); ++r) {
-      if (!smp.present[r]) continue;
-      std::snprintf(line, sizeof line, "%.4f,robot,%s,%.5f,%.5f,\n", smp.t,
-                    problem.robots[r].name.c_str(), smp.robots[r].x(), smp.robots[r].y());
+    // One row: "t,kind,name,x,y,holder" with t to 4 decimals and x, y to 5.
+    auto row = [&](const char* kind, const std::string& name, const physics::Vec& at,
+                   const std::string& holder) {
+      line.clear();
+      appendFixed(line, smp.t, 4);
+      line += ',';
+      line += kind;
+      line += ',';
+      line += name;
+      line += ',';
+      appendFixed(line, at.x(), 5);
+      line += ',';
+      appendFixed(line, at.y(), 5);
+      line += ',';
+      line += holder;
+      line += '\n';
       tr << line;
-    }
+    };
+    static const std::string kNobody;
+    for (std::size_t r = 0; r < smp.robots.size(); ++r)
+      if (smp.present[r]) row("robot", problem.robots[r].name, smp.robots[r], kNobody);
     for (std::size_t o = 0; o < smp.objects.size(); ++o) {
       const int h = smp.holder[o];
-      std::snprintf(line, sizeof line, "%.4f,object,%s,%.5f,%.5f,%s\n", smp.t,
-                    problem.objects[o].name.c_str(), smp.objects[o].x(), smp.objects[o].y(),
-                    h >= 0 ? problem.robots[static_cast<std::size_t>(h)].name.c_str() : "");
-      tr << line;
+      row("object", problem.objects[o].name, smp.objects[o],
+          h >= 0 ? problem.robots[static_cast<std::size_t>(h)].name : kNobody);
     }
   }
 }
