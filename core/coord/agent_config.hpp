@@ -34,7 +34,7 @@ struct AgentConfig {
   /// down on the way and fetch it later, which the search's bound does not price, so beyond
   /// this many states the deliveries are made one after the other, the cheapest order taken
   /// (coord::searchRun); 0: the search alone.
-  std::size_t sequencedAfterStates = 100'000;
+  std::size_t sequencedAfterStates = 30'000;
   /// Distance tables of the map shared by the team's agents (must outlive them); each agent
   /// keeps its own when null. The map is the same for every robot, and so are its distances:
   /// sharing them changes no plan, only how often the same breadth-first search runs.

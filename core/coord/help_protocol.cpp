@@ -289,6 +289,7 @@ bool HelpProtocol::hear(const Message& m) {
 }
 
 bool HelpProtocol::reportDone() {
+  if (goals_.empty()) return false;  // without reading the view: called on every event
   bool any = false;
   const bool handsFree = !ctx_.view.carrying[ctx_.self.index()].valid();
   for (auto it = goals_.begin(); it != goals_.end();) {
