@@ -65,13 +65,14 @@ void OrderingRounds::sendPairCosts() {
 }
 
 void OrderingRounds::lead() {
-  // Objects this robot leads: the lowest robot with a request on it.
-  std::set<ObjectId> objects;
+  // Objects this robot leads: the lowest robot with a request on it (leaderOf, for every
+  // object in one pass over the requests).
+  std::map<ObjectId, RobotId> leaders;
   for (const auto& [r, m] : heard_)
     for (const RequestInfo& q : m.requests)
-      if (q.action.onObject()) objects.insert(q.action.object);
-  for (const ObjectId o : objects) {
-    if (leaderOf(o) != ctx_.self) continue;
+      if (q.action.onObject()) leaders.emplace(q.action.object, r);
+  for (const auto& [o, leader] : leaders) {
+    if (leader != ctx_.self) continue;
     ObjectRequests req;
     std::map<std::pair<RobotId, std::uint32_t>, std::size_t> slot;  // (robot, index) -> request
     for (const auto& [r, m] : heard_)

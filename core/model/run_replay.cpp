@@ -12,12 +12,45 @@ RunReplay::RunReplay(const Problem& p) : p_(&p), store_(p.formulas), state_(Team
   q_.assign(p.robots.size(), ltl::Dfa::kInitial);
   started_.assign(p.robots.size(), 0);
   robotCost_.assign(p.robots.size(), 0.0);
+  letter_.assign(p.robots.size(), 0);
+  letterKnown_.assign(p.robots.size(), 0);
+  stepFrom_.assign(p.robots.size(), ltl::Dfa::kInitial);
+  stepTo_.assign(p.robots.size(), ltl::Dfa::kInitial);
+  dirty_.assign(p.robots.size(), 0);
+  mentionedBy_.resize(p.objects.size());
+  for (std::size_t i = 0; i < dfas_.size(); ++i) {
+    for (ltl::AtomId a : dfas_[i].atoms()) {
+      const ltl::Atom& atom = store_.atomInfo(a);
+      if (atom.kind == ltl::AtomKind::At || !atom.object.valid()) continue;
+      auto& robots = mentionedBy_[atom.object.index()];
+      if (robots.empty() || robots.back() != RobotId::fromIndex(i))
+        robots.push_back(RobotId::fromIndex(i));
+    }
+  }
 }
 
-void RunReplay::readLetter() {
+void RunReplay::readLetter(const Event* e) {
+  // After event e, only the letters of its robot and of the robots whose specs mention its
+  // object can change (`at` and `carry` atoms are about the robot itself); the others read the
+  // letter they read before, and their step from the same state with it is remembered.
+  if (e) {
+    dirty_[e->robot.index()] = 1;
+    if (e->kind != ActionKind::Move && e->object.valid())
+      for (RobotId r : mentionedBy_[e->object.index()]) dirty_[r.index()] = 1;
+  }
   for (std::size_t i = 0; i < dfas_.size(); ++i) {
+    const bool same = e && letterKnown_[i] && !dirty_[i];
+    dirty_[i] = 0;
     if (state_.present[i] == 0) continue;
-    q_[i] = dfas_[i].step(q_[i], letterOf(store_, dfas_[i], RobotId::fromIndex(i), state_));
+    if (!same) {
+      letter_[i] = letterOf(store_, dfas_[i], RobotId::fromIndex(i), state_);
+      letterKnown_[i] = 1;
+    }
+    if (!same || stepFrom_[i] != q_[i]) {
+      stepFrom_[i] = q_[i];
+      stepTo_[i] = dfas_[i].step(q_[i], letter_[i]);
+    }
+    q_[i] = stepTo_[i];
     started_[i] = 1;
   }
 }
@@ -39,7 +72,7 @@ bool RunReplay::settle() {
       std::span<const Disturbance>(p_->disturbances).subspan(first, nextDisturbance_ - first);
   if (settled_.empty() && initialRead_) return false;
   initialRead_ = true;
-  readLetter();
+  readLetter(nullptr);
   return true;
 }
 
@@ -58,7 +91,7 @@ std::optional<std::string> RunReplay::apply(const Event& e) {
   cost_ += c;
   ++eventsDone_;
   settled_ = {};
-  readLetter();
+  readLetter(&e);
   return std::nullopt;
 }
 

@@ -74,7 +74,9 @@ class RunReplay {
   [[nodiscard]] RunReport report() const;
 
  private:
-  void readLetter();
+  // Every present robot's automaton reads the state; `e`: the event that led to it, or null
+  // when anything may have changed (the start, disturbances).
+  void readLetter(const Event* e);
 
   const Problem* p_;
   ltl::FormulaStore store_;
@@ -83,6 +85,12 @@ class RunReplay {
   std::vector<ltl::Dfa::State> q_;     // per robot
   std::vector<std::uint8_t> started_;  // per robot: its automaton has read a letter
   std::vector<double> robotCost_;      // per robot
+  // readLetter(): per robot its last letter (while letterKnown_), the last step taken with it
+  // and whether the current event may change it; per object the robots whose specs mention it.
+  std::vector<std::uint64_t> letter_;
+  std::vector<std::uint8_t> letterKnown_, dirty_;
+  std::vector<ltl::Dfa::State> stepFrom_, stepTo_;
+  std::vector<std::vector<RobotId>> mentionedBy_;
   double cost_ = 0.0;
   std::size_t eventsDone_ = 0;
   std::size_t nextDisturbance_ = 0;
