@@ -1,4 +1,5 @@
 // `lockstep simulate SCENARIO --out DIR [--planner ...]`
+#include <cassert>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -156,8 +157,9 @@ std::optional<ExitCode> compareWithRecord(const SimulateArgs& a, const core::Pro
 
 // Appends `v` with `decimals` digits after the point, as printf's "%.Nf" writes it.
 void appendFixed(std::string& out, double v, int decimals) {
-  char buf[64];
+  char buf[400];  // the longest double in fixed notation has 309 digits before the point
   const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
+  assert(r.ec == std::errc());
   out.append(buf, r.ptr);
 }
 

@@ -83,7 +83,6 @@ GoalRun searchRun(const Problem& problem, ltl::FormulaStore& store, RobotId self
   if (exact.found || exact.limit.empty()) return exact;
   std::vector<std::size_t> order = deliveries;
   GoalRun best;
-  best.limit = exact.limit;
   do {
     std::vector<ltl::FormulaId> seq{f};
     for (std::size_t k = 0; k + 1 < order.size(); ++k) {
@@ -99,7 +98,10 @@ GoalRun searchRun(const Problem& problem, ltl::FormulaStore& store, RobotId self
       best.sequenced = true;
     }
   } while (deliveries.size() <= 3 && std::next_permutation(order.begin(), order.end()));
-  return best;
+  if (best.found) return best;
+  // No order works (the robot holds a later delivery's object, or the spec asks for an order
+  // not tried): the search of every run, within the whole bound, as without the first one.
+  return searchFormula(problem, store, self, view, dist, f, movable, want.avoid, options, expanded);
 }
 
 bool canBeViolated(const ltl::FormulaStore& store, ltl::FormulaId f) {

@@ -44,7 +44,8 @@ struct RunGoals {
 /// expanded to `expanded`. `store` receives the formulas of the search. With several
 /// deliveries and `want.sequencedAfterStates` reached, the run is the cheapest that makes the
 /// deliveries one after the other (every order for up to three, else the order of the goals),
-/// each such search within `options`; its `sequenced` says so.
+/// each such search within `options`; its `sequenced` says so. When no order has a run, the
+/// search of every run is made again within `options`.
 GoalRun searchRun(const Problem& problem, ltl::FormulaStore& store, RobotId self,
                   const TeamState& view, DistanceCache& dist, const RunGoals& want,
                   const search::SearchOptions& options, std::size_t& expanded);

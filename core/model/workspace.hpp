@@ -141,8 +141,9 @@ class DistanceCache {
 
   /// Moves from `from` to `to`, or Workspace::kUnreachable. Adjacency is symmetric, so a
   /// table of either end answers. Callers pass the more stable end (a target region, an
-  /// object) second: its table is preferred, and computed when neither end has one (within the
-  /// memory bound), so that lookups keep hitting a few tables that stay in cache.
+  /// object) second: its table is preferred, and it is the one made when neither end has one
+  /// and the questions about it have cost enough (see above), so that lookups keep hitting a
+  /// few tables that stay in cache.
   std::uint32_t distance(RegionId from, RegionId to) {
     if (ws_->anyBlocked() && (ws_->blocked(from) || ws_->blocked(to)))
       return blockedDistance(from, to);

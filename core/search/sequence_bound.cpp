@@ -43,10 +43,12 @@
 // disjunctions only, so evaluated from the run's first state on), with `!carry(o)` a conjunct of
 // h, and R not carrying o now: g holds at some moment t with carry(o) false at every moment
 // before t. R's first pick of o makes carry(o) true, so it leads to a moment >= t, while each
-// event of a goal of g that holds at t (a `now` goal of g not met in s) leads to a moment <= t;
-// one action is not both, so the pick stop of o (if o must be picked at all) comes after those
-// goals' stops. Such an order is not a goal (`pickOrder`): it asks nothing when o need not be
-// picked.
+// event of a goal of g that holds at t (a `now` goal of g not met in s) leads to a moment <= t.
+// For a goal about another object or an `at` goal, one action is not both (a pick moves nothing
+// else and does not move R), so the pick stop of o (if o must be picked at all) comes after
+// that goal's stop. Goals of g about o itself are left out of the order (o's first pick is the
+// event of carry(o), and an in(o, a) not met needs a pick first). Such an order is not a goal
+// (`pickOrder`): it asks nothing when o need not be picked.
 
 namespace lockstep::core::search {
 namespace {
@@ -151,9 +153,14 @@ std::vector<Goals> alternativesOf(const ltl::FormulaStore& store, ltl::FormulaId
           g.now = false;
         }
         if (now == 0) continue;
-        for (ObjectId o : unpicked)
-          if (goals.size() < kMaxGoals)
-            goals.push_back(Goal{{ltl::AtomKind::Carry, o, {}}, now, false, true});
+        for (ObjectId o : unpicked) {
+          std::uint32_t before = now;
+          for (std::size_t i = 0; i < goals.size(); ++i)
+            if (goals[i].atom.kind != ltl::AtomKind::At && goals[i].atom.object == o)
+              before &= ~(1u << i);
+          if (before != 0 && goals.size() < kMaxGoals)
+            goals.push_back(Goal{{ltl::AtomKind::Carry, o, {}}, before, false, true});
+        }
       }
       return alts;
     }
@@ -307,6 +314,8 @@ double SequenceBound::price(const Goals& goals, const Problem& p, RobotId robot,
   const std::uint8_t start = held.valid() && hands ? 1 : 0;
   double tour = shortestTour(robot, here, start, hands, w, dist);
   if (tour == kInf) {  // the orders are acyclic by construction; unreachable stops remain
+    // (every order is a goal's stop before a later one: `at` visits after the goals of their
+    // enclosing F, drops after their object's pick, picks after other objects' stops)
     for (Stop& stop : stops_) stop.after = 0;
     tour = shortestTour(robot, here, start, hands, w, dist);
   }
@@ -367,9 +376,9 @@ double SequenceBound::shortestTour(RobotId robot, RegionId from, std::uint8_t ho
 void SequenceBound::tourFromStops(std::uint8_t holding, bool hands, const Costs& w,
                                   DistanceCache& dist, std::vector<double>& first) {
   const std::size_t n = stops_.size();
-  // The cache makes a table for the second region when neither has one: that is the more
-  // lasting one (targets, then where objects lie), not a place an object was just dropped on
-  // the way. Distances are symmetric.
+  // The cache prefers the table of the second region (and makes that one when neither has a
+  // table and the questions have cost enough): the more lasting one (targets, then where
+  // objects lie), not a place an object was just dropped on the way. Distances are symmetric.
   auto d = [&](RegionId a, RegionId b) {
     if (a == b) return 0.0;
     const std::uint32_t v = dist.distance(a, b);

@@ -27,7 +27,7 @@ class SequenceBound {
 
   /// A goal: a moment at which `atom` holds. `now`: while the goals are read, the atom holds
   /// at the moment the enclosing subformula is evaluated; `after`: bits of the goals whose
-  /// moments come first (only `at` goals have them: the walk there follows those moments).
+  /// moments come first (`at` goals: the walk there follows those moments; and pickOrder).
   /// `pickOrder`: not a goal but an order: if R picks `atom.object` at all, its first pick
   /// comes after the moments of the `after` goals (from `!carry(o) U g` at the top level).
   struct Goal {

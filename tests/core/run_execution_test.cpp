@@ -232,11 +232,55 @@ TEST(RunExecution, PastItsBoundTheSearchOfSeveralDeliveriesMakesThemInTheCheapes
   }
   EXPECT_TRUE(o1First);
   for (const core::ltl::Atom& g : goals) EXPECT_TRUE(core::holds(g, kR1, end));
-  // A run that cannot exist is not looked for again in turn.
+  // A run that cannot exist (p5 avoided on a line): once the first search has seen every
+  // state, nothing is searched again in turn.
   const RegionId p5 = *p.workspace.findRegion("p5");
-  const GoalRun none =
-      core::coord::searchRun(p, store, kR1, s, dist, {goals, store.trueF(), p5, 1}, opt, expanded);
-  EXPECT_FALSE(none.found);
+  std::size_t plain = 0, first = 0;
+  EXPECT_FALSE(
+      core::coord::searchRun(p, store, kR1, s, dist, {goals, store.trueF(), p5}, opt, plain).found);
+  EXPECT_FALSE(
+      core::coord::searchRun(p, store, kR1, s, dist, {goals, store.trueF(), p5, 10'000}, opt, first)
+          .found);
+  EXPECT_EQ(first, plain);
+}
+
+// With more than three deliveries only the order of the goals is tried; when it has no run
+// (the robot holds the last one's object, so the first cannot come first), the search of
+// every run is made again within the whole bound and finds what it finds without the first.
+TEST(RunExecution, WhenNoOrderOfTheDeliveriesHasARunTheWholeSearchIsMadeAgain) {
+  const auto p = testing::scenarioFromText(R"yaml(
+map: {grid: "........"}
+robots:
+  - {name: r1, start: p1, spec: "F in(o4, p8)"}
+objects:
+  - {name: o1, start: p2}
+  - {name: o2, start: p4}
+  - {name: o3, start: p6}
+  - {name: o4, start: p1}
+)yaml");
+  core::ltl::FormulaStore store = p.formulas;
+  core::DistanceCache dist(p.workspace);
+  core::TeamState s = core::TeamState::initial(p);
+  const ObjectId o4 = ObjectId::fromIndex(3);
+  s.carrying[kR1.index()] = o4;
+  s.objectAt[o4.index()] = RegionId();
+  auto at = [&](const char* name) { return *p.workspace.findRegion(name); };
+  const std::vector<core::ltl::Atom> goals{
+      {core::ltl::AtomKind::In, kO1, at("p3")},
+      {core::ltl::AtomKind::In, kO2, at("p5")},
+      {core::ltl::AtomKind::In, ObjectId::fromIndex(2), at("p7")},
+      {core::ltl::AtomKind::In, o4, at("p8")}};
+  core::search::SearchOptions opt;
+  std::size_t expanded = 0;
+  const GoalRun exact = core::coord::searchRun(p, store, kR1, s, dist,
+                                               {goals, store.trueF(), RegionId()}, opt, expanded);
+  ASSERT_TRUE(exact.found);
+  const GoalRun again = core::coord::searchRun(
+      p, store, kR1, s, dist, {goals, store.trueF(), RegionId(), 1}, opt, expanded);
+  ASSERT_TRUE(again.found);
+  EXPECT_FALSE(again.sequenced);
+  EXPECT_EQ(again.cost, exact.cost);
+  EXPECT_EQ(again.events, exact.events);
 }
 
 }  // namespace

@@ -210,6 +210,7 @@ TEST(SequenceBound, ReusedBoundEqualsANewOneInEveryState) {
       "F (at(p2) & F (in(o1, p11) & F at(p4)))",
       "F carry(o3) & F in(o2, p1) & F in(o1, p7)",
       "F in(o1, p6) & F in(o1, p10)",
+      "(!carry(o2) U in(o1, p3)) & F in(o2, p12)",
   };
   testing::SeededChoices c(20261221);
   std::size_t compared = 0, distinct = 0;
@@ -236,8 +237,29 @@ TEST(SequenceBound, ReusedBoundEqualsANewOneInEveryState) {
     }
     distinct += seen.size();
   }
-  EXPECT_EQ(compared, 1500u);
+  EXPECT_EQ(compared, 1800u);
   EXPECT_GT(distinct, 25u) << "the states should give many different bounds";
+}
+
+// An order of o's first pick after goals about o itself would point at itself (o's first pick
+// is carry(o)'s event) and make the tour impossible, which dropped every order of the tour:
+// such goals are left out, and the bound is the one of the same spec without the Until.
+TEST(SequenceBound, AnUntilAboutItsOwnObjectKeepsTheOtherOrders) {
+  const std::string objects = "objects:\n  - {name: o1, start: p3}\n";
+  auto bound = [&](const std::string& spec) {
+    const core::Problem p = testing::scenarioFromText(
+        "map: {grid: \"......\"}\nrobots:\n  - {name: r1, start: p1, spec: \"" + spec + "\"}\n" +
+        objects);
+    core::DistanceCache dist(p.workspace);
+    core::search::SequenceBound b(p.formulas, p.robots[0].spec);
+    return b(p, RobotId::fromIndex(0), core::TeamState::initial(p), dist);
+  };
+  const double plain = bound("F carry(o1) & F (at(p6) & F at(p1))");
+  EXPECT_EQ(plain, 11.0) << "10 moves and a pick";
+  EXPECT_EQ(bound("(!carry(o1) U carry(o1)) & F (at(p6) & F at(p1))"), plain);
+  EXPECT_EQ(bound("(!carry(o1) U in(o1, p4)) & F (at(p6) & F at(p1))"),
+            bound("F in(o1, p4) & F (at(p6) & F at(p1))"))
+      << "no order of o1's pick after its own drop: the goals alone count";
 }
 
 // One robot on the 22,599-region map, where the generator puts the robot of a one-robot team
