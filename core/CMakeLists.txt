@@ -41,6 +41,7 @@ add_library(lockstep_core
   coord/agent.cpp
   coord/team.cpp
   coord/decentralized.cpp
+  coord/delivery_exchange.cpp
   coord/plan_improvement.cpp
   coord/lasso_team.cpp
 )

@@ -30,6 +30,7 @@ add_executable(core_tests
   core/pick_walks_test.cpp
   core/sequence_bound_test.cpp
   core/decentralized_test.cpp
+  core/delivery_exchange_test.cpp
   core/plan_improvement_test.cpp
   core/ordering_rounds_test.cpp
   core/help_protocol_test.cpp

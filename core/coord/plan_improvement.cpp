@@ -226,6 +226,8 @@ ImproveStats improvePlan(const Problem& problem, PlanResult& plan, const Improve
     return stats;
   std::optional<DistanceCache> own;
   if (!distances) distances = &own.emplace(problem.workspace);
+  stats.exchange = exchangeDeliveries(problem, plan, *distances, options.exchange);
+  stats.saved += stats.exchange.saved;
   const std::vector<Group> groups = candidateGroups(problem, plan.events, options);
   const auto team =
       std::size_t(std::count_if(problem.robots.begin(), problem.robots.end(),

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstddef>
 
+#include "core/coord/delivery_exchange.hpp"
 #include "core/model/plan_result.hpp"
 #include "core/model/problem.hpp"
 #include "core/model/workspace.hpp"
@@ -25,6 +26,8 @@ struct ImproveOptions {
   std::size_t totalStates = 1'000'000;
   /// Bytes one exact re-solve may hold (state table, index, open list).
   std::size_t bytesPerSearch = std::size_t{256} << 20;
+  /// The exchange of whole deliveries between robots that comes first (exchangeDeliveries).
+  ExchangeOptions exchange;
   /// The pass stops at this time (a plan's time limit; the default never comes).
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
 };
@@ -35,10 +38,13 @@ struct ImproveStats {
   std::size_t accepted = 0;  ///< re-solves that made the plan cheaper
   std::size_t expanded = 0;  ///< states expanded by the re-solves
   std::size_t stored = 0;    ///< states stored by the re-solves
-  double saved = 0.0;        ///< team cost saved
+  double saved = 0.0;        ///< team cost saved, by both parts
+  ExchangeStats exchange;    ///< what the exchange of deliveries did
 };
 
-/// Anytime improvement of a satisfied plan of a co-safe team without disturbances. Takes
+/// Anytime improvement of a satisfied plan of a co-safe team without disturbances. First
+/// gives whole deliveries to the robots that reach them cheapest (exchangeDeliveries), then
+/// takes
 /// small groups of robots whose plans interact (they handle or need the same objects; the
 /// whole team when it is small), removes the group's events and re-solves the group exactly
 /// with the joint search (search::searchJoint, the other robots idle) at a few points of the

@@ -1,5 +1,6 @@
 #include "core/model/run_replay.hpp"
 
+#include <algorithm>
 #include <cassert>
 
 #include "core/model/plan_result.hpp"
@@ -17,6 +18,7 @@ RunReplay::RunReplay(const Problem& p) : p_(&p), store_(p.formulas), state_(Team
   stepFrom_.assign(p.robots.size(), ltl::Dfa::kInitial);
   stepTo_.assign(p.robots.size(), ltl::Dfa::kInitial);
   dirty_.assign(p.robots.size(), 0);
+  listed_.assign(p.robots.size(), 0);
   mentionedBy_.resize(p.objects.size());
   for (std::size_t i = 0; i < dfas_.size(); ++i) {
     for (ltl::AtomId a : dfas_[i].atoms()) {
@@ -29,30 +31,58 @@ RunReplay::RunReplay(const Problem& p) : p_(&p), store_(p.formulas), state_(Team
   }
 }
 
+bool RunReplay::stepRobot(std::size_t i, bool same) {
+  if (state_.present[i] == 0) return false;
+  if (!same) {
+    letter_[i] = letterOf(store_, dfas_[i], RobotId::fromIndex(i), state_);
+    letterKnown_[i] = 1;
+  }
+  if (!same || stepFrom_[i] != q_[i]) {
+    stepFrom_[i] = q_[i];
+    stepTo_[i] = dfas_[i].step(q_[i], letter_[i]);
+  }
+  q_[i] = stepTo_[i];
+  started_[i] = 1;
+  return stepFrom_[i] != q_[i];
+}
+
 void RunReplay::readLetter(const Event* e) {
+  if (!e) {
+    moving_.clear();
+    for (std::size_t i = 0; i < dfas_.size(); ++i) {
+      dirty_[i] = 0;
+      listed_[i] = stepRobot(i, false);
+      if (listed_[i]) moving_.push_back(i);
+    }
+    return;
+  }
   // After event e, only the letters of its robot and of the robots whose specs mention its
-  // object can change (`at` and `carry` atoms are about the robot itself); the others read the
-  // letter they read before, and their step from the same state with it is remembered.
-  if (e) {
-    dirty_[e->robot.index()] = 1;
-    if (e->kind != ActionKind::Move && e->object.valid())
-      for (RobotId r : mentionedBy_[e->object.index()]) dirty_[r.index()] = 1;
-  }
-  for (std::size_t i = 0; i < dfas_.size(); ++i) {
-    const bool same = e && letterKnown_[i] && !dirty_[i];
+  // object can change (`at` and `carry` atoms are about the robot itself). Every other robot
+  // reads the letter it read before: one whose automaton took a loop with it stays where it
+  // is, so only the robots still moving and those e concerns step (in index order, as a pass
+  // over every robot would).
+  const std::size_t before = moving_.size();
+  auto concern = [&](std::size_t i) {
+    dirty_[i] = 1;
+    if (!listed_[i]) {
+      listed_[i] = 1;
+      moving_.push_back(i);
+    }
+  };
+  concern(e->robot.index());
+  if (e->kind != ActionKind::Move && e->object.valid())
+    for (RobotId r : mentionedBy_[e->object.index()]) concern(r.index());
+  if (moving_.size() > before) std::sort(moving_.begin(), moving_.end());
+  std::size_t kept = 0;
+  for (std::size_t i : moving_) {
+    const bool same = letterKnown_[i] && !dirty_[i];
     dirty_[i] = 0;
-    if (state_.present[i] == 0) continue;
-    if (!same) {
-      letter_[i] = letterOf(store_, dfas_[i], RobotId::fromIndex(i), state_);
-      letterKnown_[i] = 1;
-    }
-    if (!same || stepFrom_[i] != q_[i]) {
-      stepFrom_[i] = q_[i];
-      stepTo_[i] = dfas_[i].step(q_[i], letter_[i]);
-    }
-    q_[i] = stepTo_[i];
-    started_[i] = 1;
+    if (stepRobot(i, same))
+      moving_[kept++] = i;
+    else
+      listed_[i] = 0;
   }
+  moving_.resize(kept);
 }
 
 bool RunReplay::settle() {

@@ -77,6 +77,9 @@ class RunReplay {
   // Every present robot's automaton reads the state; `e`: the event that led to it, or null
   // when anything may have changed (the start, disturbances).
   void readLetter(const Event* e);
+  // Robot i reads the state (its letter again unless `same`) and steps; whether the step left
+  // its automaton state (it must step again on the next event even with the same letter).
+  bool stepRobot(std::size_t i, bool same);
 
   const Problem* p_;
   ltl::FormulaStore store_;
@@ -91,6 +94,11 @@ class RunReplay {
   std::vector<std::uint8_t> letterKnown_, dirty_;
   std::vector<ltl::Dfa::State> stepFrom_, stepTo_;
   std::vector<std::vector<RobotId>> mentionedBy_;
+  // The robots whose automata may still move with the letter they read (their last step left
+  // its state), in index order, and per robot whether it is listed: the others are at a loop
+  // of their letter, and only an event that can change their letter moves them.
+  std::vector<std::size_t> moving_;
+  std::vector<std::uint8_t> listed_;
   double cost_ = 0.0;
   std::size_t eventsDone_ = 0;
   std::size_t nextDisturbance_ = 0;

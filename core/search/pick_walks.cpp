@@ -55,17 +55,12 @@ bool demands(const ltl::FormulaStore& store, ltl::FormulaId f, ltl::AtomId a) {
   }
 }
 
-double cheapestAssignment(const std::vector<double>& cost, std::size_t n, std::size_t m,
-                          AssignmentScratch& scratch) {
-  if (n == 0) return 0.0;
-  if (n == 1) return *std::min_element(cost.begin(), cost.begin() + static_cast<long>(m));
-  if (n == 2) {  // the common case of a search's states: every pair of distinct columns
-    double best = kInf;
-    for (std::size_t j = 0; j < m; ++j)
-      for (std::size_t k = 0; k < m; ++k)
-        if (j != k) best = std::min(best, cost[j] + cost[m + k]);
-    return best;
-  }
+namespace {
+
+// The Hungarian method with potentials: fills scratch.rowOf (per column, 1-based, its row,
+// 1-based, or 0) with a cheapest assignment of the n rows to distinct columns of the m.
+void hungarian(const std::vector<double>& cost, std::size_t n, std::size_t m,
+               AssignmentScratch& scratch) {
   auto& u = scratch.u;
   auto& v = scratch.v;
   auto& minv = scratch.minv;
@@ -114,10 +109,37 @@ double cheapestAssignment(const std::vector<double>& cost, std::size_t n, std::s
       j0 = j1;
     } while (j0 != 0);
   }
+}
+
+}  // namespace
+
+double cheapestAssignment(const std::vector<double>& cost, std::size_t n, std::size_t m,
+                          AssignmentScratch& scratch) {
+  if (n == 0) return 0.0;
+  if (n == 1) return *std::min_element(cost.begin(), cost.begin() + static_cast<long>(m));
+  if (n == 2) {  // the common case of a search's states: every pair of distinct columns
+    double best = kInf;
+    for (std::size_t j = 0; j < m; ++j)
+      for (std::size_t k = 0; k < m; ++k)
+        if (j != k) best = std::min(best, cost[j] + cost[m + k]);
+    return best;
+  }
+  hungarian(cost, n, m, scratch);
+  const auto& rowOf = scratch.rowOf;
   double total = 0.0;
   for (std::size_t j = 1; j <= m; ++j)
     if (rowOf[j] != 0) total += cost[(rowOf[j] - 1) * m + (j - 1)];
   return total;
+}
+
+std::vector<std::size_t> cheapestColumns(const std::vector<double>& cost, std::size_t n,
+                                         std::size_t m, AssignmentScratch& scratch) {
+  std::vector<std::size_t> column(n);
+  if (n == 0) return column;
+  hungarian(cost, n, m, scratch);
+  for (std::size_t j = 1; j <= m; ++j)
+    if (scratch.rowOf[j] != 0) column[scratch.rowOf[j] - 1] = j - 1;
+  return column;
 }
 
 double walksToFirstPicks(const Problem& p, const TeamState& s, const std::vector<RobotId>& active,

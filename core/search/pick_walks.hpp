@@ -30,6 +30,10 @@ struct AssignmentScratch {
 double cheapestAssignment(const std::vector<double>& cost, std::size_t rows, std::size_t columns,
                           AssignmentScratch& scratch);
 
+/// A cheapest assignment itself, by the same method at every size: per row, its column.
+std::vector<std::size_t> cheapestColumns(const std::vector<double>& cost, std::size_t rows,
+                                         std::size_t columns, AssignmentScratch& scratch);
+
 /// What a state asks of one object, for walksToFirstPicks.
 struct ObjectNeed {
   ObjectId object;

@@ -111,4 +111,4 @@ physics:
 expect:
   planner: decentralized
   satisfied: true
-  cost: 6073
+  cost: 4865

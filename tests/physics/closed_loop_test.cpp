@@ -145,7 +145,11 @@ TEST(ClosedLoopPhysics, ThirtyRobotsOnAnOpenMapFinishAndNoStartedActionIsLost) {
                                               "crowd.yaml", file.parent_path());
   const auto r = closedLoop(p);
   expectValidClosedLoop(p, r);
-  EXPECT_LE(r.plan.cost, 1.01 * core::coord::planDecentralized(p).cost);
+  // The closed loop commits events as they happen, so it runs no improvement pass: it costs
+  // about what the agents' plan costs before that pass.
+  core::coord::DecentralizedOptions agentsOnly;
+  agentsOnly.improve.enabled = false;
+  EXPECT_LE(r.plan.cost, 1.01 * core::coord::planDecentralized(p, agentsOnly).cost);
 }
 
 TEST(ClosedLoopPhysics, AStandoffThatCannotBeResolvedEndsWithAReason) {

@@ -1,0 +1,164 @@
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "core/coord/delivery_exchange.hpp"
+#include "core/model/plan_result.hpp"
+#include "tests/support/paths.hpp"
+#include "tests/support/replay_checker.hpp"
+
+namespace lockstep {
+namespace {
+
+using core::ActionKind;
+using core::Event;
+using core::ObjectId;
+using core::RegionId;
+using core::RobotId;
+
+// A corridor p1 .. p10. Each robot fetches the object at the far end: r1 walks from p1 to o1
+// in p9, r2 from p10 to o2 in p2, though each starts next to the other's object.
+std::string corridor(const std::string& r1Spec, const std::string& r2Spec = "F in(o2, p6)") {
+  return "map: {grid: \"..........\"}\n"
+         "robots:\n"
+         "  - {name: r1, start: p1, spec: \"" +
+         r1Spec +
+         "\"}\n"
+         "  - {name: r2, start: p10, spec: \"" +
+         r2Spec +
+         "\"}\n"
+         "objects:\n"
+         "  - {name: o1, start: p9}\n"
+         "  - {name: o2, start: p2}\n";
+}
+
+RegionId region(const core::Problem& p, int k) {
+  return *p.workspace.findRegion("p" + std::to_string(k));
+}
+
+// Moves of robot r along the corridor from p`from` to p`to`.
+void walk(const core::Problem& p, int r, int from, int to, std::vector<Event>& out) {
+  const int step = to > from ? 1 : -1;
+  for (int k = from; k != to; k += step)
+    out.push_back(Event{RobotId::fromIndex(std::size_t(r)), ActionKind::Move, region(p, k),
+                        region(p, k + step), ObjectId()});
+}
+
+void deliver(const core::Problem& p, int r, int from, int object, int at, int to,
+             std::vector<Event>& out) {
+  const RobotId id = RobotId::fromIndex(std::size_t(r));
+  const ObjectId o = ObjectId::fromIndex(std::size_t(object));
+  walk(p, r, from, at, out);
+  out.push_back(Event{id, ActionKind::Pick, region(p, at), region(p, at), o});
+  walk(p, r, at, to, out);
+  out.push_back(Event{id, ActionKind::Drop, region(p, to), region(p, to), o});
+}
+
+// Each robot delivers its own object: r1 from p1 via o1 (p9) to p5, r2 from p10 via o2 (p2)
+// to p6; 14 actions each.
+core::PlanResult farPlan(const core::Problem& p) {
+  core::PlanResult plan;
+  deliver(p, 0, 1, 0, 9, 5, plan.events);
+  deliver(p, 1, 10, 1, 2, 6, plan.events);
+  core::scoreRun(p, plan);
+  return plan;
+}
+
+TEST(DeliveryExchange, GivesEachDeliveryToTheRobotThatReachesItCheapest) {
+  const auto p = testing::scenarioFromText(corridor("F in(o1, p5)"));
+  core::PlanResult plan = farPlan(p);
+  ASSERT_TRUE(plan.satisfied);
+  ASSERT_DOUBLE_EQ(plan.cost, 28.0);
+  core::DistanceCache dist(p.workspace);
+  const auto stats = core::coord::exchangeDeliveries(p, plan, dist);
+  EXPECT_EQ(stats.robots, 2u);
+  EXPECT_EQ(stats.deliveries, 2u);
+  EXPECT_EQ(stats.accepted, 1u);
+  testing::expectValidRun(p, plan);
+  // r1 takes o2 one cell away to p6, r2 takes o1 one cell away to p5: 7 actions each.
+  EXPECT_DOUBLE_EQ(plan.cost, 14.0);
+  EXPECT_DOUBLE_EQ(stats.saved, 14.0);
+  EXPECT_DOUBLE_EQ(plan.robotCost[0], 7.0);
+  for (const Event& e : plan.events) {
+    if (e.kind == ActionKind::Pick) {
+      EXPECT_EQ(e.object, ObjectId::fromIndex(1 - e.robot.index())) << "each takes the other's";
+    }
+  }
+}
+
+TEST(DeliveryExchange, ARobotThatMustVisitARegionStillEndsThereAfterTheExchange) {
+  const auto p = testing::scenarioFromText(corridor("F (in(o1, p5) & F at(p1))"));
+  core::PlanResult plan = farPlan(p);
+  walk(p, 0, 5, 1, plan.events);  // r1's visit of p1 after o1 is in p5
+  core::scoreRun(p, plan);
+  ASSERT_TRUE(plan.satisfied);
+  ASSERT_DOUBLE_EQ(plan.cost, 32.0);
+  core::DistanceCache dist(p.workspace);
+  const auto stats = core::coord::exchangeDeliveries(p, plan, dist);
+  EXPECT_EQ(stats.accepted, 1u);
+  testing::expectValidRun(p, plan);
+  // r1: p1 -> p2, o2 to p6, back to p1 (1 + 1 + 4 + 1 + 5); r2: p10 -> p9, o1 to p5 (7).
+  EXPECT_DOUBLE_EQ(plan.cost, 19.0);
+  EXPECT_EQ(plan.events.back().robot, RobotId::fromIndex(0));
+  EXPECT_EQ(plan.events.back().to, region(p, 1));
+}
+
+TEST(DeliveryExchange, KeepsThePlanWhenTheExchangeWouldBreakASpec) {
+  // r2 may not enter p9 before o1 is in p5: fetching o1 from p9 breaks its spec.
+  const auto p =
+      testing::scenarioFromText(corridor("F in(o1, p5)", "(!at(p9) U in(o1, p5)) & F in(o2, p6)"));
+  core::PlanResult plan = farPlan(p);
+  ASSERT_TRUE(plan.satisfied);
+  const auto before = plan.events;
+  core::DistanceCache dist(p.workspace);
+  const auto stats = core::coord::exchangeDeliveries(p, plan, dist);
+  EXPECT_EQ(stats.groups, 1u);
+  EXPECT_EQ(stats.replays, 1u);
+  EXPECT_EQ(stats.accepted, 0u);
+  EXPECT_EQ(plan.events, before);
+  EXPECT_DOUBLE_EQ(plan.cost, 28.0);
+}
+
+TEST(DeliveryExchange, TheExchangedDeliveriesKeepTheirOrderInThePlan) {
+  // o2 may not be in p6 before o1 is in p5; the plan delivers o1 first and so does the
+  // exchange, though r1, which now delivers o2, comes first among the robots.
+  const auto p = testing::scenarioFromText(corridor("!in(o2, p6) U in(o1, p5)"));
+  core::PlanResult plan = farPlan(p);
+  ASSERT_TRUE(plan.satisfied);
+  core::DistanceCache dist(p.workspace);
+  const auto stats = core::coord::exchangeDeliveries(p, plan, dist);
+  EXPECT_EQ(stats.accepted, 1u);
+  testing::expectValidRun(p, plan);
+  EXPECT_DOUBLE_EQ(plan.cost, 14.0);
+  EXPECT_EQ(plan.events[0].robot, RobotId::fromIndex(1));
+}
+
+TEST(DeliveryExchange, LeavesAPlanWhoseDeliveriesAreAlreadyWithTheNearestRobots) {
+  const auto p = testing::scenarioFromText(corridor("F in(o1, p5)"));
+  core::PlanResult plan;
+  deliver(p, 0, 1, 1, 2, 6, plan.events);   // r1 takes o2, next to it
+  deliver(p, 1, 10, 0, 9, 5, plan.events);  // r2 takes o1, next to it
+  core::scoreRun(p, plan);
+  ASSERT_TRUE(plan.satisfied);
+  const auto before = plan.events;
+  core::DistanceCache dist(p.workspace);
+  const auto stats = core::coord::exchangeDeliveries(p, plan, dist);
+  EXPECT_EQ(stats.groups, 0u);
+  EXPECT_EQ(stats.replays, 0u);
+  EXPECT_EQ(plan.events, before);
+}
+
+TEST(DeliveryExchange, RobotsThatCarryTwiceOrMustCarryAreLeftAlone) {
+  // r1 must hold o1 at some point: its spec is about carrying, so its delivery is its own.
+  const auto p = testing::scenarioFromText(corridor("F (carry(o1) & F in(o1, p5))"));
+  core::PlanResult plan = farPlan(p);
+  ASSERT_TRUE(plan.satisfied);
+  core::DistanceCache dist(p.workspace);
+  const auto stats = core::coord::exchangeDeliveries(p, plan, dist);
+  EXPECT_EQ(stats.robots, 1u);
+  EXPECT_EQ(stats.accepted, 0u);
+}
+
+}  // namespace
+}  // namespace lockstep
