@@ -27,8 +27,11 @@ struct Delivery {
 // A robot whose plan has the simple shape.
 struct Simple {
   RobotId robot;
-  RegionId start, end;   // where it starts, where its plan ends
-  bool keepEnd = false;  // its spec mentions `at`: it still ends where its plan ended
+  RegionId start;
+  // The last region of its spec's `at` atoms its plan visits (its start when none), where it
+  // still walks after an exchange when keepEnd (its spec demands a visit of a region).
+  RegionId end;
+  bool keepEnd = false;
   std::size_t delivery = kNone;
   double cost = 0.0;  // of its events in the plan
 };
@@ -58,6 +61,14 @@ void findSimple(const Problem& p, const std::vector<Event>& events, std::vector<
   // Per robot: 0 walking empty-handed, 1 carrying, 2 walking after its drop, 3 not simple.
   std::vector<std::uint8_t> phase(nr, 0);
   std::vector<RegionId> end(s0.robotAt);
+  // Per robot: the regions of its spec's `at` atoms, and the last of them its plan visits
+  // (where it still goes after an exchange; its start when it visits none).
+  std::vector<std::vector<RegionId>> atRegions(nr);
+  std::vector<RegionId> lastVisit(s0.robotAt);
+  for (std::size_t r = 0; r < nr; ++r)
+    for (ltl::AtomId a : p.formulas.atomsOf(p.robots[r].spec))
+      if (p.formulas.atomInfo(a).kind == ltl::AtomKind::At)
+        atRegions[r].push_back(p.formulas.atomInfo(a).region);
   std::vector<double> cost(nr, 0.0);
   std::vector<Delivery> of(nr);
   for (std::size_t r = 0; r < nr; ++r) {
@@ -75,6 +86,8 @@ void findSimple(const Problem& p, const std::vector<Event>& events, std::vector<
     switch (e.kind) {
       case ActionKind::Move:
         end[r] = e.to;
+        if (std::find(atRegions[r].begin(), atRegions[r].end(), e.to) != atRegions[r].end())
+          lastVisit[r] = e.to;
         if (ph == 1) {
           of[r].carrying.push_back(e);
           ++of[r].moves;
@@ -106,7 +119,7 @@ void findSimple(const Problem& p, const std::vector<Event>& events, std::vector<
     Simple sr;
     sr.robot = RobotId::fromIndex(r);
     sr.start = s0.robotAt[r];
-    sr.end = end[r];
+    sr.end = lastVisit[r];
     sr.keepEnd = demandsAt(p, p.robots[r].spec);
     sr.cost = cost[r];
     if (phase[r] == 2) {
@@ -155,67 +168,60 @@ struct Groups {
   }
 };
 
+// Per simple robot, the deliveries it makes, in order.
+using Chains = std::vector<std::vector<std::size_t>>;
+
 class Exchange {
  public:
   Exchange(const Problem& p, DistanceCache& dist, std::vector<Simple> simple,
            std::vector<Delivery> deliveries)
       : p_(p), dist_(dist), simple_(std::move(simple)), deliveries_(std::move(deliveries)) {}
 
-  // The cheapest assignment of the deliveries to the simple robots: per simple robot, its
-  // delivery (kNone for none). Empty when no assignment is cheaper than the plan's.
-  std::vector<std::size_t> assign() {
-    const std::size_t n = simple_.size();
-    const std::size_t m = deliveries_.size();
-    // Rows: deliveries; columns: robots; entry: what the robot's events cost with that
-    // delivery, less what they cost with none (shifted to be non-negative).
-    std::vector<double> idle(n), cost(m * n);
-    for (std::size_t r = 0; r < n; ++r) idle[r] = idleCost(r);
-    double lowest = 0.0;
-    for (std::size_t k = 0; k < m; ++k)
-      for (std::size_t r = 0; r < n; ++r) {
-        cost[k * n + r] = deliveryCost(r, k) - idle[r];
-        lowest = std::min(lowest, cost[k * n + r]);
-      }
-    for (double& c : cost) c -= lowest;
-    search::AssignmentScratch scratch;
-    const std::vector<std::size_t> column = search::cheapestColumns(cost, m, n, scratch);
-    std::vector<std::size_t> to(n, kNone);
-    for (std::size_t k = 0; k < m; ++k) to[column[k]] = k;
-    double total = 0.0, before = 0.0;
-    for (std::size_t r = 0; r < n; ++r) {
-      total += newCost(r, to[r]);
-      before += simple_[r].cost;
+  // New distributions of the deliveries that cost less than the plan, cheapest first: one
+  // delivery per robot at most (the cheapest assignment), and chains of deliveries (the
+  // cheapest path cover, repaired).
+  std::vector<Chains> candidates() {
+    double before = 0.0;
+    for (const Simple& s : simple_) before += s.cost;
+    std::vector<std::pair<double, Chains>> found;
+    for (Chains c : {oneEach(), chained()}) {
+      if (c.empty()) continue;
+      const double t = total(c);
+      if (t < before - kEps) found.emplace_back(t, std::move(c));
     }
-    if (!(total < before - kEps)) return {};
-    return to;
+    std::stable_sort(found.begin(), found.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<Chains> out;
+    for (auto& f : found) out.push_back(std::move(f.second));
+    return out;
   }
 
-  // The groups of robots the assignment `to` changes, largest saving first: robots joined
-  // with the robot whose plan made the delivery they are given.
-  std::vector<std::vector<std::size_t>> groupsOf(const std::vector<std::size_t>& to) {
+  // The groups of robots the distribution `chains` changes, largest saving first: robots
+  // joined with the robots whose plans made the deliveries they are given.
+  std::vector<std::vector<std::size_t>> groupsOf(const Chains& chains) {
     const std::size_t n = simple_.size();
     Groups g(n);
     for (std::size_t r = 0; r < n; ++r)
-      if (to[r] != kNone) g.join(r, deliveries_[to[r]].owner);
+      for (std::size_t k : chains[r]) g.join(r, deliveries_[k].owner);
     std::vector<std::vector<std::size_t>> members(n);
     for (std::size_t r = 0; r < n; ++r) members[g.find(r)].push_back(r);
     std::vector<std::pair<double, std::size_t>> saving;
     for (std::size_t root = 0; root < n; ++root) {
       if (members[root].size() < 2) continue;
-      double s = 0.0;
-      for (std::size_t r : members[root]) s += simple_[r].cost - newCost(r, to[r]);
-      if (s > kEps) saving.emplace_back(-s, root);
+      double sv = 0.0;
+      for (std::size_t r : members[root]) sv += simple_[r].cost - chainCost(r, chains[r]);
+      if (sv > kEps) saving.emplace_back(-sv, root);
     }
     std::sort(saving.begin(), saving.end());
     std::vector<std::vector<std::size_t>> out;
-    for (const auto& [s, root] : saving) out.push_back(std::move(members[root]));
+    for (const auto& [sv, root] : saving) out.push_back(std::move(members[root]));
     return out;
   }
 
-  // `events` with the robots of `groups` given the deliveries of `to`.
+  // `events` with the robots of `groups` given the deliveries of `chains`.
   std::vector<Event> rebuild(const std::vector<Event>& events,
                              const std::vector<std::vector<std::size_t>>& groups,
-                             const std::vector<std::size_t>& to) {
+                             const Chains& chains) {
     // Per robot of the problem: its group's index + 1, 0 when untouched.
     std::vector<std::size_t> groupOf(p_.robots.size(), 0);
     for (std::size_t g = 0; g < groups.size(); ++g)
@@ -223,48 +229,61 @@ class Exchange {
     std::vector<std::uint8_t> placed(groups.size(), 0);
     std::vector<Event> out;
     out.reserve(events.size());
+    // Per robot of the problem: the index of its last event, and its simple robot.
+    std::vector<std::size_t> last(p_.robots.size(), kNone), simpleOf(p_.robots.size(), kNone);
+    for (std::size_t i = 0; i < events.size(); ++i) last[events[i].robot.index()] = i;
+    for (std::size_t r = 0; r < simple_.size(); ++r) simpleOf[simple_[r].robot.index()] = r;
+    auto walkToEnd = [&](std::size_t r) {
+      if (!simple_[r].keepEnd) return;
+      appendWalk(p_.workspace, dist_, simple_[r].robot,
+                 chains[r].empty() ? simple_[r].start : deliveries_[chains[r].back()].to,
+                 simple_[r].end, out);
+    };
     std::vector<std::size_t> order;
     auto place = [&](std::size_t g) {
       placed[g] = 1;
-      // The deliveries in the order the plan made them, each robot's walk to its end after.
+      // Each robot's deliveries one after the other, the robots in the order the plan made
+      // their first deliveries.
       order.clear();
       for (std::size_t r : groups[g])
-        if (to[r] != kNone) order.push_back(r);
+        if (!chains[r].empty()) order.push_back(r);
       std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-        return deliveries_[to[a]].pickAt < deliveries_[to[b]].pickAt;
+        return deliveries_[chains[a].front()].pickAt < deliveries_[chains[b].front()].pickAt;
       });
       for (std::size_t r : order) {
-        const Delivery& d = deliveries_[to[r]];
         const RobotId id = simple_[r].robot;
-        appendWalk(p_.workspace, dist_, id, simple_[r].start, d.from, out);
-        for (Event e : d.carrying) {
-          e.robot = id;
-          out.push_back(e);
+        RegionId at = simple_[r].start;
+        for (std::size_t k : chains[r]) {
+          const Delivery& d = deliveries_[k];
+          appendWalk(p_.workspace, dist_, id, at, d.from, out);
+          for (Event e : d.carrying) {
+            e.robot = id;
+            out.push_back(e);
+          }
+          at = d.to;
         }
       }
+      // A robot without events in the plan walks to its end right after the deliveries.
       for (std::size_t r : groups[g])
-        if (simple_[r].keepEnd)
-          appendWalk(p_.workspace, dist_, simple_[r].robot,
-                     to[r] == kNone ? simple_[r].start : deliveries_[to[r]].to, simple_[r].end,
-                     out);
+        if (last[simple_[r].robot.index()] == kNone) walkToEnd(r);
     };
-    for (const Event& e : events) {
+    for (std::size_t i = 0; i < events.size(); ++i) {
+      const Event& e = events[i];
       const std::size_t g = groupOf[e.robot.index()];
       if (g == 0) {
         out.push_back(e);
         continue;
       }
       if (!placed[g - 1]) place(g - 1);
+      // Where the robot's plan ended, it walks to its end: every event that came before its
+      // end still does (a delivery its spec waits for, made by a robot left as it was).
+      if (i == last[e.robot.index()]) walkToEnd(simpleOf[e.robot.index()]);
     }
-    // Groups of robots that had no event (idle robots given a delivery by an idle owner do
-    // not exist: every delivery comes from some event) go where the run ends.
+    // Every group holds a robot that made a delivery in `events`, so all were placed above.
     for (std::size_t g = 0; g < groups.size(); ++g)
       if (!placed[g]) place(g);
     return out;
   }
-
-  [[nodiscard]] std::size_t robots() const { return simple_.size(); }
-  [[nodiscard]] std::size_t deliveries() const { return deliveries_.size(); }
 
  private:
   const Problem& p_;
@@ -277,23 +296,142 @@ class Exchange {
     const std::uint32_t d = dist_.distance(a, b);
     return d == Workspace::kUnreachable ? 1e12 : double(d);
   }
-  // What simple robot r's events cost with no delivery.
-  double idleCost(std::size_t r) {
+  // What simple robot r's events cost when it makes the deliveries of `chain` in turn (its
+  // plan's events when that is what it did).
+  double chainCost(std::size_t r, const std::vector<std::size_t>& chain) {
     const Simple& s = simple_[r];
-    if (s.delivery == kNone) return s.cost;
-    return s.keepEnd ? p_.robot(s.robot).costs.move * moves(s.start, s.end) : 0.0;
-  }
-  // What simple robot r's events cost with delivery k.
-  double deliveryCost(std::size_t r, std::size_t k) {
-    const Simple& s = simple_[r];
-    if (s.delivery == k) return s.cost;
-    const Delivery& d = deliveries_[k];
+    if (chain.empty() && s.delivery == kNone) return s.cost;
+    if (chain.size() == 1 && chain[0] == s.delivery) return s.cost;
     const Costs& c = p_.robot(s.robot).costs;
-    const double walks = moves(s.start, d.from) + (s.keepEnd ? moves(d.to, s.end) : 0.0);
-    return c.move * (walks + double(d.moves)) + c.pick + c.drop;
+    double walked = 0.0;
+    RegionId at = s.start;
+    for (std::size_t k : chain) {
+      walked += moves(at, deliveries_[k].from) + double(deliveries_[k].moves);
+      at = deliveries_[k].to;
+    }
+    if (s.keepEnd) walked += moves(at, s.end);
+    return c.move * walked + double(chain.size()) * (c.pick + c.drop);
   }
-  double newCost(std::size_t r, std::size_t k) {
-    return k == kNone ? idleCost(r) : deliveryCost(r, k);
+  double total(const Chains& chains) {
+    double t = 0.0;
+    for (std::size_t r = 0; r < simple_.size(); ++r) t += chainCost(r, chains[r]);
+    return t;
+  }
+
+  // The cheapest assignment of the deliveries to distinct robots, one each at most.
+  Chains oneEach() {
+    const std::size_t n = simple_.size();
+    const std::size_t m = deliveries_.size();
+    // Rows: deliveries; columns: robots; entry: what the robot's events cost with that
+    // delivery less what they cost with none (the rows' common shift changes nothing).
+    std::vector<double> cost(m * n);
+    for (std::size_t r = 0; r < n; ++r) {
+      const double idle = chainCost(r, {});
+      for (std::size_t k = 0; k < m; ++k) cost[k * n + r] = chainCost(r, {k}) - idle;
+    }
+    search::AssignmentScratch scratch;
+    const std::vector<std::size_t> column = search::cheapestColumns(cost, m, n, scratch);
+    Chains chains(n);
+    for (std::size_t k = 0; k < m; ++k) chains[column[k]].push_back(k);
+    return chains;
+  }
+
+  // Chains of deliveries: the cheapest assignment of each delivery to a predecessor, a
+  // robot's start or another delivery's drop (a path cover, priced with the cheapest weights
+  // where the robot is not known), then repaired: cycles are cut where their link is
+  // dearest, a robot that must end somewhere keeps only the first delivery of its chain, and
+  // the chains cut off go to the robots without deliveries that need not end anywhere (the
+  // nearest first), else after the chain of the one whose last drop is nearest. Empty when
+  // no robot may make more than one delivery.
+  Chains chained() {
+    const std::size_t n = simple_.size();
+    const std::size_t m = deliveries_.size();
+    std::vector<std::size_t> free;  // robots that need not end anywhere
+    for (std::size_t r = 0; r < n; ++r)
+      if (!simple_[r].keepEnd) free.push_back(r);
+    if (free.empty()) return {};
+    Costs cheap{1e18, 1e18, 1e18};
+    for (const Simple& s : simple_) {
+      const Costs& c = p_.robot(s.robot).costs;
+      cheap.move = std::min(cheap.move, c.move);
+      cheap.pick = std::min(cheap.pick, c.pick);
+      cheap.drop = std::min(cheap.drop, c.drop);
+    }
+    const std::size_t columns = n + m;
+    const double big = 1e13;
+    std::vector<double> cost(m * columns);
+    for (std::size_t r = 0; r < n; ++r) {
+      const double idle = chainCost(r, {});
+      for (std::size_t k = 0; k < m; ++k) cost[k * columns + r] = chainCost(r, {k}) - idle;
+    }
+    for (std::size_t k = 0; k < m; ++k) {
+      const Delivery& d = deliveries_[k];
+      const double carry = cheap.move * double(d.moves) + cheap.pick + cheap.drop;
+      for (std::size_t j = 0; j < m; ++j)
+        cost[k * columns + n + j] =
+            j == k ? big : cheap.move * moves(deliveries_[j].to, d.from) + carry;
+    }
+    search::AssignmentScratch scratch;
+    const std::vector<std::size_t> pred = search::cheapestColumns(cost, m, columns, scratch);
+    std::vector<std::size_t> next(m, kNone);
+    Chains chains(n);
+    std::vector<std::uint8_t> reached(m, 0);
+    for (std::size_t k = 0; k < m; ++k)
+      if (pred[k] >= n) next[pred[k] - n] = k;
+    std::vector<std::vector<std::size_t>> cut;  // chains cut off, to give to robots
+    auto follow = [&](std::size_t k, std::vector<std::size_t>& into) {
+      for (; k != kNone && !reached[k]; k = next[k]) {
+        reached[k] = 1;
+        into.push_back(k);
+      }
+    };
+    for (std::size_t k = 0; k < m; ++k) {
+      if (pred[k] >= n) continue;
+      const std::size_t r = pred[k];
+      std::vector<std::size_t> chain;
+      follow(k, chain);
+      if (simple_[r].keepEnd && chain.size() > 1) {
+        std::vector<std::size_t> rest(chain.size() - 1);
+        std::copy(chain.begin() + 1, chain.end(), rest.begin());
+        cut.push_back(std::move(rest));
+        chain.resize(1);
+      }
+      chains[r] = std::move(chain);
+    }
+    for (std::size_t k = 0; k < m; ++k) {
+      if (reached[k]) continue;
+      // A cycle: cut it before its dearest link.
+      std::size_t head = k;
+      double dearest = -1.0;
+      for (std::size_t j = next[k];; j = next[j]) {
+        const double c = cost[j * columns + pred[j]];
+        if (c > dearest) {
+          dearest = c;
+          head = j;
+        }
+        if (j == k) break;
+      }
+      std::vector<std::size_t> chain;
+      follow(head, chain);
+      cut.push_back(std::move(chain));
+    }
+    for (const auto& chain : cut) {
+      const RegionId from = deliveries_[chain.front()].from;
+      std::size_t best = kNone;
+      double bestCost = 0.0;
+      for (std::size_t r : free) {
+        const double c = chains[r].empty() ? moves(simple_[r].start, from)
+                                           : moves(deliveries_[chains[r].back()].to, from);
+        // Robots without deliveries first: a chain after another is the last resort.
+        const double key = c + (chains[r].empty() ? 0.0 : big);
+        if (best == kNone || key < bestCost) {
+          best = r;
+          bestCost = key;
+        }
+      }
+      chains[best].insert(chains[best].end(), chain.begin(), chain.end());
+    }
+    return chains;
   }
 };
 
@@ -318,29 +456,38 @@ ExchangeStats exchangeDeliveries(const Problem& p, PlanResult& plan, DistanceCac
   if (deliveries.empty() || deliveries.size() > opt.maxDeliveries || simple.size() < 2)
     return stats;
   Exchange x(p, dist, std::move(simple), std::move(deliveries));
-  const std::vector<std::size_t> to = x.assign();
-  if (to.empty()) return stats;
-  const auto groups = x.groupsOf(to);
-  stats.groups = groups.size();
-  if (groups.empty()) return stats;
   std::size_t budget = opt.replayedEvents;
-  auto tryRun = [&](std::vector<Event> events, std::size_t accepted) {
-    if (budget < events.size()) return false;
-    budget -= events.size();
-    ++stats.replays;
-    if (!cheaperRun(p, events, plan.cost)) return false;
-    const double before = plan.cost;
-    plan.events = std::move(events);
-    scoreRun(p, plan);
-    stats.saved += before - plan.cost;
-    stats.accepted += accepted;
-    return true;
-  };
-  if (tryRun(x.rebuild(plan.events, groups, to), groups.size())) return stats;
-  if (groups.size() == 1) return stats;
-  // One group at a time, on top of those kept. The events of a robot not yet exchanged are
-  // still those findSimple read, so the groups' deliveries are still theirs to give.
-  for (const auto& g : groups) tryRun(x.rebuild(plan.events, {g}, to), 1);
+  // Each distribution is carried out on a copy of the plan; the cheapest result is kept.
+  std::optional<PlanResult> best;
+  for (const Chains& to : x.candidates()) {
+    const auto groups = x.groupsOf(to);
+    if (groups.empty()) continue;
+    PlanResult trial = plan;
+    std::size_t accepted = 0;
+    auto tryRun = [&](std::vector<Event> events, std::size_t count) {
+      if (budget < events.size()) return false;
+      budget -= events.size();
+      ++stats.replays;
+      if (!cheaperRun(p, events, trial.cost)) return false;
+      trial.events = std::move(events);
+      scoreRun(p, trial);
+      accepted += count;
+      return true;
+    };
+    if (!tryRun(x.rebuild(trial.events, groups, to), groups.size()) && groups.size() > 1) {
+      // One group at a time, on top of those kept. The events of a robot not yet exchanged
+      // are still those findSimple read, so the groups' deliveries are still theirs to give.
+      for (const auto& g : groups) tryRun(x.rebuild(trial.events, {g}, to), 1);
+    }
+    if (accepted > 0 && (!best || trial.cost < best->cost - kEps)) {
+      best = std::move(trial);
+      stats.groups = groups.size();
+      stats.accepted = accepted;
+    }
+  }
+  if (!best) return stats;
+  stats.saved = plan.cost - best->cost;
+  plan = std::move(*best);
   return stats;
 }
 

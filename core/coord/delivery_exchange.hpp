@@ -36,7 +36,8 @@ struct ExchangeStats {
 /// mentions no `carry` atom, has the simple shape; the deliveries of those robots are assigned
 /// to them anew, by the cheapest assignment (Hungarian method) of the walks from a robot's
 /// start to the object, the same carrying moves (by its own move weight) and, when its spec
-/// mentions an `at` atom, the walk from the drop back to the region where its plan ended. A
+/// demands a visit of a region (search::demands of an `at` atom), the walk from the drop to
+/// the region where its plan ended. A
 /// robot that keeps its delivery keeps its events, so the assignment's total is exactly the
 /// candidate's cost. Each group of robots the assignment changes is one exchange: their
 /// events are taken out of the run and replaced, where the group first acted, by each one's

@@ -44,9 +44,8 @@ struct ImproveStats {
 
 /// Anytime improvement of a satisfied plan of a co-safe team without disturbances. First
 /// gives whole deliveries to the robots that reach them cheapest (exchangeDeliveries), then
-/// takes
-/// small groups of robots whose plans interact (they handle or need the same objects; the
-/// whole team when it is small), removes the group's events and re-solves the group exactly
+/// takes small groups of robots whose plans interact (they handle or need the same objects;
+/// the whole team when it is small), removes the group's events and re-solves the group exactly
 /// with the joint search (search::searchJoint, the other robots idle) at a few points of the
 /// others' events: before all of them, where the group started acting, after all of them. A
 /// candidate is kept only when the whole team run replays legally, every spec holds and the

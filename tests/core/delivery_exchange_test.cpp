@@ -87,21 +87,46 @@ TEST(DeliveryExchange, GivesEachDeliveryToTheRobotThatReachesItCheapest) {
   }
 }
 
-TEST(DeliveryExchange, ARobotThatMustVisitARegionStillEndsThereAfterTheExchange) {
-  const auto p = testing::scenarioFromText(corridor("F (in(o1, p5) & F at(p1))"));
+TEST(DeliveryExchange, ARobotThatMustVisitARegionStillGoesThereAfterTheExchange) {
+  const auto p = testing::scenarioFromText(corridor("F (in(o1, p5) & F at(p3))"));
   core::PlanResult plan = farPlan(p);
-  walk(p, 0, 5, 1, plan.events);  // r1's visit of p1 after o1 is in p5
+  walk(p, 0, 5, 3, plan.events);  // r1's visit of p3 after o1 is in p5, as its last events
   core::scoreRun(p, plan);
   ASSERT_TRUE(plan.satisfied);
-  ASSERT_DOUBLE_EQ(plan.cost, 32.0);
+  ASSERT_DOUBLE_EQ(plan.cost, 30.0);
   core::DistanceCache dist(p.workspace);
   const auto stats = core::coord::exchangeDeliveries(p, plan, dist);
   EXPECT_EQ(stats.accepted, 1u);
   testing::expectValidRun(p, plan);
-  // r1: p1 -> p2, o2 to p6, back to p1 (1 + 1 + 4 + 1 + 5); r2: p10 -> p9, o1 to p5 (7).
-  EXPECT_DOUBLE_EQ(plan.cost, 19.0);
+  // r1: p1 -> p2, o2 to p6, then to p3 (1 + 1 + 4 + 1 + 3); r2: p10 -> p9, o1 to p5 (7). r2
+  // making both deliveries (16) while r1 walks to p3 (2) would cost more.
+  EXPECT_DOUBLE_EQ(plan.cost, 17.0);
   EXPECT_EQ(plan.events.back().robot, RobotId::fromIndex(0));
-  EXPECT_EQ(plan.events.back().to, region(p, 1));
+  EXPECT_EQ(plan.events.back().to, region(p, 3));
+}
+
+TEST(DeliveryExchange, OneRobotMakesTwoDeliveriesWhenItsWayOnIsShorterThanTheOthersWalk) {
+  // o1 lies in p4 for p5, o2 in p6 for p7: r1 passes by o2 after its own delivery.
+  const auto p = testing::scenarioFromText(
+      "map: {grid: \"..........\"}\n"
+      "robots:\n"
+      "  - {name: r1, start: p1, spec: \"F in(o1, p5)\"}\n"
+      "  - {name: r2, start: p10, spec: \"F in(o2, p7)\"}\n"
+      "objects:\n"
+      "  - {name: o1, start: p4}\n"
+      "  - {name: o2, start: p6}\n");
+  core::PlanResult plan;
+  deliver(p, 0, 1, 0, 4, 5, plan.events);   // 3 + 1 + 1 + 1
+  deliver(p, 1, 10, 1, 6, 7, plan.events);  // 4 + 1 + 1 + 1
+  core::scoreRun(p, plan);
+  ASSERT_TRUE(plan.satisfied);
+  ASSERT_DOUBLE_EQ(plan.cost, 13.0);
+  core::DistanceCache dist(p.workspace);
+  const auto stats = core::coord::exchangeDeliveries(p, plan, dist);
+  EXPECT_EQ(stats.accepted, 1u);
+  testing::expectValidRun(p, plan);
+  EXPECT_DOUBLE_EQ(plan.cost, 10.0);  // r1: 6, then p5 -> p6 and o2 to p7 (4); r2 stays
+  EXPECT_DOUBLE_EQ(plan.robotCost[1], 0.0);
 }
 
 TEST(DeliveryExchange, KeepsThePlanWhenTheExchangeWouldBreakASpec) {
@@ -113,8 +138,7 @@ TEST(DeliveryExchange, KeepsThePlanWhenTheExchangeWouldBreakASpec) {
   const auto before = plan.events;
   core::DistanceCache dist(p.workspace);
   const auto stats = core::coord::exchangeDeliveries(p, plan, dist);
-  EXPECT_EQ(stats.groups, 1u);
-  EXPECT_EQ(stats.replays, 1u);
+  EXPECT_GE(stats.replays, 1u);  // each distribution that was cheaper, replayed and refused
   EXPECT_EQ(stats.accepted, 0u);
   EXPECT_EQ(plan.events, before);
   EXPECT_DOUBLE_EQ(plan.cost, 28.0);
