@@ -33,7 +33,9 @@ struct Simple {
   RegionId end;
   bool keepEnd = false;
   std::size_t delivery = kNone;
-  double cost = 0.0;  // of its events in the plan
+  double cost = 0.0;           // of its events in the plan
+  std::size_t actions = 0;     // its events in the plan
+  std::size_t firstEvent = 0;  // the index of its first event in the plan (their count if none)
 };
 
 bool mentions(const Problem& p, ltl::FormulaId f, ltl::AtomKind kind) {
@@ -70,6 +72,8 @@ void findSimple(const Problem& p, const std::vector<Event>& events, std::vector<
       if (p.formulas.atomInfo(a).kind == ltl::AtomKind::At)
         atRegions[r].push_back(p.formulas.atomInfo(a).region);
   std::vector<double> cost(nr, 0.0);
+  std::vector<std::size_t> count(nr, 0);
+  std::vector<std::size_t> firstOf(nr, events.size());
   std::vector<Delivery> of(nr);
   for (std::size_t r = 0; r < nr; ++r) {
     const RobotDef& def = p.robots[r];
@@ -83,6 +87,7 @@ void findSimple(const Problem& p, const std::vector<Event>& events, std::vector<
     std::uint8_t& ph = phase[r];
     if (ph == 3) continue;
     cost[r] += actionCost(p.robots[r].costs, e.kind);
+    if (count[r]++ == 0) firstOf[r] = i;
     switch (e.kind) {
       case ActionKind::Move:
         end[r] = e.to;
@@ -122,6 +127,8 @@ void findSimple(const Problem& p, const std::vector<Event>& events, std::vector<
     sr.end = lastVisit[r];
     sr.keepEnd = demandsAt(p, p.robots[r].spec);
     sr.cost = cost[r];
+    sr.actions = count[r];
+    sr.firstEvent = firstOf[r];
     if (phase[r] == 2) {
       sr.delivery = deliveries.size();
       of[r].owner = simple.size();
@@ -153,6 +160,27 @@ void appendWalk(const Workspace& ws, DistanceCache& dist, RobotId robot, RegionI
   }
 }
 
+// The rounds of a run: a round ends where a robot that already acted in it acts again (the
+// executor's turns, in which each robot acts once at most).
+struct Rounds {
+  std::vector<std::size_t> of;     // per event: its round
+  std::vector<std::size_t> start;  // per round: the index of its first event; then the count
+};
+
+Rounds roundsOf(const std::vector<Event>& events, std::size_t robots) {
+  Rounds r;
+  r.of.reserve(events.size());
+  std::vector<std::size_t> actedIn(robots, kNone);
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    std::size_t& a = actedIn[events[i].robot.index()];
+    if (r.start.empty() || a == r.start.size() - 1) r.start.push_back(i);
+    a = r.start.size() - 1;
+    r.of.push_back(r.start.size() - 1);
+  }
+  r.start.push_back(events.size());
+  return r;
+}
+
 // Disjoint sets of the simple robots.
 struct Groups {
   std::vector<std::size_t> parent;
@@ -173,9 +201,14 @@ using Chains = std::vector<std::vector<std::size_t>>;
 
 class Exchange {
  public:
+  /// `rounds`: the rounds of the plan's events (roundsOf).
   Exchange(const Problem& p, DistanceCache& dist, std::vector<Simple> simple,
-           std::vector<Delivery> deliveries)
-      : p_(p), dist_(dist), simple_(std::move(simple)), deliveries_(std::move(deliveries)) {}
+           std::vector<Delivery> deliveries, Rounds rounds)
+      : p_(p),
+        dist_(dist),
+        simple_(std::move(simple)),
+        deliveries_(std::move(deliveries)),
+        rounds_(std::move(rounds)) {}
 
   // New distributions of the deliveries that cost less than the plan, cheapest first: one
   // delivery per robot at most (the cheapest assignment), and chains of deliveries (the
@@ -218,70 +251,80 @@ class Exchange {
     return out;
   }
 
-  // `events` with the robots of `groups` given the deliveries of `chains`.
+  // `events` with the robots of `groups` given the deliveries of `chains`. The others'
+  // events keep their order; each robot of a group does its deliveries in turn from the
+  // round where its group first acted, one event per round of the run (roundsOf), and its
+  // walk to its end (keepEnd) from the round after its plan ended or its deliveries end,
+  // whichever is later: every event that came before its end still does
+  // (a delivery its spec waits for, made by a robot left as it was). Robots acting at the
+  // same point go in the order the plan made their first deliveries.
   std::vector<Event> rebuild(const std::vector<Event>& events,
                              const std::vector<std::vector<std::size_t>>& groups,
                              const Chains& chains) {
-    // Per robot of the problem: its group's index + 1, 0 when untouched.
-    std::vector<std::size_t> groupOf(p_.robots.size(), 0);
+    const std::size_t nr = p_.robots.size();
+    std::vector<std::size_t> groupOf(nr, 0);  // per robot: its group's index + 1, or 0
     for (std::size_t g = 0; g < groups.size(); ++g)
       for (std::size_t r : groups[g]) groupOf[simple_[r].robot.index()] = g + 1;
-    std::vector<std::uint8_t> placed(groups.size(), 0);
-    std::vector<Event> out;
-    out.reserve(events.size());
-    // Per robot of the problem: the index of its last event, and its simple robot.
-    std::vector<std::size_t> last(p_.robots.size(), kNone), simpleOf(p_.robots.size(), kNone);
-    for (std::size_t i = 0; i < events.size(); ++i) last[events[i].robot.index()] = i;
-    for (std::size_t r = 0; r < simple_.size(); ++r) simpleOf[simple_[r].robot.index()] = r;
-    auto walkToEnd = [&](std::size_t r) {
-      if (!simple_[r].keepEnd) return;
-      appendWalk(p_.workspace, dist_, simple_[r].robot,
-                 chains[r].empty() ? simple_[r].start : deliveries_[chains[r].back()].to,
-                 simple_[r].end, out);
+    std::vector<std::size_t> first(groups.size(), events.size());  // a group's first event
+    std::vector<std::size_t> last(nr, kNone);  // per robot: its last event in `events`
+    for (std::size_t i = 0; i < events.size(); ++i) {
+      const std::size_t r = events[i].robot.index();
+      last[r] = i;
+      if (groupOf[r] != 0) first[groupOf[r] - 1] = std::min(first[groupOf[r] - 1], i);
+    }
+    const Rounds rounds = roundsOf(events, nr);
+    const std::size_t count = rounds.start.size() - 1;
+    // Just before the end of round k (events after the run's end go one per place).
+    auto endOf = [&](std::size_t k) {
+      return k < count ? double(rounds.start[k + 1]) - 0.5 : double(events.size() + k - count);
     };
-    std::vector<std::size_t> order;
-    auto place = [&](std::size_t g) {
-      placed[g] = 1;
-      // Each robot's deliveries one after the other, the robots in the order the plan made
-      // their first deliveries.
-      order.clear();
-      for (std::size_t r : groups[g])
-        if (!chains[r].empty()) order.push_back(r);
-      std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-        return deliveries_[chains[a].front()].pickAt < deliveries_[chains[b].front()].pickAt;
+    struct Timed {
+      double time;
+      std::size_t rank;  // among events at the same time
+      Event event;
+    };
+    std::vector<Timed> timed;
+    timed.reserve(events.size() + events.size() / 4);
+    for (std::size_t i = 0; i < events.size(); ++i)
+      if (groupOf[events[i].robot.index()] == 0) timed.push_back({double(i), 0, events[i]});
+    std::vector<Event> own;
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      std::vector<std::size_t> order(groups[g]);
+      std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        const std::size_t pa = chains[a].empty() ? kNone : deliveries_[chains[a].front()].pickAt;
+        const std::size_t pb = chains[b].empty() ? kNone : deliveries_[chains[b].front()].pickAt;
+        return pa < pb;
       });
-      for (std::size_t r : order) {
+      for (std::size_t rank = 0; rank < order.size(); ++rank) {
+        const std::size_t r = order[rank];
         const RobotId id = simple_[r].robot;
+        own.clear();
         RegionId at = simple_[r].start;
         for (std::size_t k : chains[r]) {
           const Delivery& d = deliveries_[k];
-          appendWalk(p_.workspace, dist_, id, at, d.from, out);
+          appendWalk(p_.workspace, dist_, id, at, d.from, own);
           for (Event e : d.carrying) {
             e.robot = id;
-            out.push_back(e);
+            own.push_back(e);
           }
           at = d.to;
         }
+        std::size_t k = first[g] < events.size() ? rounds.of[first[g]] : count;
+        for (const Event& e : own) timed.push_back({endOf(k++), rank + 1, e});
+        if (!simple_[r].keepEnd) continue;
+        own.clear();
+        appendWalk(p_.workspace, dist_, id, at, simple_[r].end, own);
+        const std::size_t end = last[id.index()];
+        if (end != kNone) k = std::max(k, rounds.of[end] + 1);
+        for (const Event& e : own) timed.push_back({endOf(k++), rank + 1, e});
       }
-      // A robot without events in the plan walks to its end right after the deliveries.
-      for (std::size_t r : groups[g])
-        if (last[simple_[r].robot.index()] == kNone) walkToEnd(r);
-    };
-    for (std::size_t i = 0; i < events.size(); ++i) {
-      const Event& e = events[i];
-      const std::size_t g = groupOf[e.robot.index()];
-      if (g == 0) {
-        out.push_back(e);
-        continue;
-      }
-      if (!placed[g - 1]) place(g - 1);
-      // Where the robot's plan ended, it walks to its end: every event that came before its
-      // end still does (a delivery its spec waits for, made by a robot left as it was).
-      if (i == last[e.robot.index()]) walkToEnd(simpleOf[e.robot.index()]);
     }
-    // Every group holds a robot that made a delivery in `events`, so all were placed above.
-    for (std::size_t g = 0; g < groups.size(); ++g)
-      if (!placed[g]) place(g);
+    std::stable_sort(timed.begin(), timed.end(), [](const Timed& a, const Timed& b) {
+      return a.time < b.time || (a.time == b.time && a.rank < b.rank);
+    });
+    std::vector<Event> out;
+    out.reserve(timed.size());
+    for (const Timed& x : timed) out.push_back(x.event);
     return out;
   }
 
@@ -290,6 +333,7 @@ class Exchange {
   DistanceCache& dist_;
   std::vector<Simple> simple_;
   std::vector<Delivery> deliveries_;
+  Rounds rounds_;  // of the plan
 
   double moves(RegionId a, RegionId b) {
     if (a == b) return 0.0;
@@ -311,6 +355,31 @@ class Exchange {
     }
     if (s.keepEnd) walked += moves(at, s.end);
     return c.move * walked + double(chain.size()) * (c.pick + c.drop);
+  }
+  // How many actions simple robot r takes when it makes the deliveries of `chain` in turn.
+  std::size_t chainActions(std::size_t r, const std::vector<std::size_t>& chain) {
+    const Simple& s = simple_[r];
+    if ((chain.empty() && s.delivery == kNone) || (chain.size() == 1 && chain[0] == s.delivery))
+      return s.actions;
+    double walked = 0.0;
+    RegionId at = s.start;
+    for (std::size_t k : chain) {
+      walked += moves(at, deliveries_[k].from) + double(deliveries_[k].moves) + 2.0;
+      at = deliveries_[k].to;
+    }
+    if (s.keepEnd) walked += moves(at, s.end);
+    return static_cast<std::size_t>(walked);
+  }
+  // Whether robot r making the deliveries of `chain` would still act after the plan's last
+  // round: it starts in the round where the first of its group acted, at the latest where
+  // the first of it and the robots whose deliveries it takes did, and acts once per round.
+  bool tooLong(std::size_t r, const std::vector<std::size_t>& chain) {
+    if (chain.empty() || (chain.size() == 1 && chain[0] == simple_[r].delivery)) return false;
+    std::size_t start = simple_[r].firstEvent;
+    for (std::size_t k : chain) start = std::min(start, simple_[deliveries_[k].owner].firstEvent);
+    const std::size_t count = rounds_.start.size() - 1;
+    const std::size_t from = start < rounds_.of.size() ? rounds_.of[start] : count;
+    return from + chainActions(r, chain) > count;
   }
   double total(const Chains& chains) {
     double t = 0.0;
@@ -415,21 +484,30 @@ class Exchange {
       follow(head, chain);
       cut.push_back(std::move(chain));
     }
-    for (const auto& chain : cut) {
-      const RegionId from = deliveries_[chain.front()].from;
+    // What was cut off, and the ends of chains longer than the horizon, go delivery by
+    // delivery to the robot whose events they make dearer by the least within the horizon
+    // (beyond it only when no robot has room).
+    std::vector<std::size_t> loose;
+    for (const auto& chain : cut) loose.insert(loose.end(), chain.begin(), chain.end());
+    for (std::size_t r = 0; r < n; ++r)
+      while (chains[r].size() > 1 && tooLong(r, chains[r])) {
+        loose.push_back(chains[r].back());
+        chains[r].pop_back();
+      }
+    for (std::size_t k : loose) {
       std::size_t best = kNone;
-      double bestCost = 0.0;
-      for (std::size_t r : free) {
-        const double c = chains[r].empty() ? moves(simple_[r].start, from)
-                                           : moves(deliveries_[chains[r].back()].to, from);
-        // Robots without deliveries first: a chain after another is the last resort.
-        const double key = c + (chains[r].empty() ? 0.0 : big);
-        if (best == kNone || key < bestCost) {
+      double bestKey = 0.0;
+      for (std::size_t r = 0; r < n; ++r) {
+        const double was = chainCost(r, chains[r]);
+        chains[r].push_back(k);
+        const double key = chainCost(r, chains[r]) - was + (tooLong(r, chains[r]) ? big : 0.0);
+        chains[r].pop_back();
+        if (best == kNone || key < bestKey) {
           best = r;
-          bestCost = key;
+          bestKey = key;
         }
       }
-      chains[best].insert(chains[best].end(), chain.begin(), chain.end());
+      chains[best].push_back(k);
     }
     return chains;
   }
@@ -455,7 +533,10 @@ ExchangeStats exchangeDeliveries(const Problem& p, PlanResult& plan, DistanceCac
   stats.deliveries = deliveries.size();
   if (deliveries.empty() || deliveries.size() > opt.maxDeliveries || simple.size() < 2)
     return stats;
-  Exchange x(p, dist, std::move(simple), std::move(deliveries));
+  // The team's run takes about as many rounds as the plan (each robot acting once per
+  // round at most): no robot is given more to do than it can do in the plan's rounds.
+  Exchange x(p, dist, std::move(simple), std::move(deliveries),
+             roundsOf(plan.events, p.robots.size()));
   std::size_t budget = opt.replayedEvents;
   // Each distribution is carried out on a copy of the plan; the cheapest result is kept.
   std::optional<PlanResult> best;

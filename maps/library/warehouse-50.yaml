@@ -111,4 +111,4 @@ physics:
 expect:
   planner: decentralized
   satisfied: true
-  cost: 4636
+  cost: 4652

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -105,19 +106,25 @@ TEST(DeliveryExchange, ARobotThatMustVisitARegionStillGoesThereAfterTheExchange)
   EXPECT_EQ(plan.events.back().to, region(p, 3));
 }
 
+// r1 in p1 and o1 in p2 for p3, o2 in p4 for p5, r2 far off in p10.
+core::Problem shortHops(const char* r2Spec, const char* o2At) {
+  return testing::scenarioFromText(std::string("map: {grid: \"..........\"}\n"
+                                               "robots:\n"
+                                               "  - {name: r1, start: p1, spec: \"F in(o1, p3)\"}\n"
+                                               "  - {name: r2, start: p10, spec: \"") +
+                                   r2Spec +
+                                   "\"}\n"
+                                   "objects:\n"
+                                   "  - {name: o1, start: p2}\n"
+                                   "  - {name: o2, start: " +
+                                   o2At + "}\n");
+}
+
 TEST(DeliveryExchange, OneRobotMakesTwoDeliveriesWhenItsWayOnIsShorterThanTheOthersWalk) {
-  // o1 lies in p4 for p5, o2 in p6 for p7: r1 passes by o2 after its own delivery.
-  const auto p = testing::scenarioFromText(
-      "map: {grid: \"..........\"}\n"
-      "robots:\n"
-      "  - {name: r1, start: p1, spec: \"F in(o1, p5)\"}\n"
-      "  - {name: r2, start: p10, spec: \"F in(o2, p7)\"}\n"
-      "objects:\n"
-      "  - {name: o1, start: p4}\n"
-      "  - {name: o2, start: p6}\n");
+  const auto p = shortHops("F in(o2, p5)", "p4");
   core::PlanResult plan;
-  deliver(p, 0, 1, 0, 4, 5, plan.events);   // 3 + 1 + 1 + 1
-  deliver(p, 1, 10, 1, 6, 7, plan.events);  // 4 + 1 + 1 + 1
+  deliver(p, 0, 1, 0, 2, 3, plan.events);   // 1 + 1 + 1 + 1
+  deliver(p, 1, 10, 1, 4, 5, plan.events);  // 6 + 1 + 1 + 1
   core::scoreRun(p, plan);
   ASSERT_TRUE(plan.satisfied);
   ASSERT_DOUBLE_EQ(plan.cost, 13.0);
@@ -125,8 +132,39 @@ TEST(DeliveryExchange, OneRobotMakesTwoDeliveriesWhenItsWayOnIsShorterThanTheOth
   const auto stats = core::coord::exchangeDeliveries(p, plan, dist);
   EXPECT_EQ(stats.accepted, 1u);
   testing::expectValidRun(p, plan);
-  EXPECT_DOUBLE_EQ(plan.cost, 10.0);  // r1: 6, then p5 -> p6 and o2 to p7 (4); r2 stays
+  // r1: its own 4, then p3 -> p4 and o2 to p5 (4): 8 actions, within the plan's 10 rounds.
+  EXPECT_DOUBLE_EQ(plan.cost, 8.0);
   EXPECT_DOUBLE_EQ(plan.robotCost[1], 0.0);
+}
+
+// The events of two robots in turns, one of each per round while both act, as the agents'
+// executor orders them.
+std::vector<Event> inTurns(const std::vector<Event>& a, const std::vector<Event>& b) {
+  std::vector<Event> out;
+  for (std::size_t i = 0; i < std::max(a.size(), b.size()); ++i) {
+    if (i < a.size()) out.push_back(a[i]);
+    if (i < b.size()) out.push_back(b[i]);
+  }
+  return out;
+}
+
+TEST(DeliveryExchange, NoRobotIsGivenMoreActionsThanTheRoundsOfThePlan) {
+  // o2 in p6: r1 making both (4 + 3 + 1 + 1 + 1 = 10) would be cheaper than r2 walking to it
+  // (4 + 1 + 1 + 1 = 7, total 11), but it takes longer than the plan's 7 rounds.
+  const auto p = shortHops("F in(o2, p7)", "p6");
+  core::PlanResult plan;
+  std::vector<Event> r1, r2;
+  deliver(p, 0, 1, 0, 2, 3, r1);
+  deliver(p, 1, 10, 1, 6, 7, r2);
+  plan.events = inTurns(r1, r2);
+  core::scoreRun(p, plan);
+  ASSERT_TRUE(plan.satisfied);
+  ASSERT_DOUBLE_EQ(plan.cost, 11.0);
+  const auto before = plan.events;
+  core::DistanceCache dist(p.workspace);
+  const auto stats = core::coord::exchangeDeliveries(p, plan, dist);
+  EXPECT_EQ(stats.accepted, 0u);
+  EXPECT_EQ(plan.events, before);
 }
 
 TEST(DeliveryExchange, KeepsThePlanWhenTheExchangeWouldBreakASpec) {
