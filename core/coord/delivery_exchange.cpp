@@ -32,10 +32,10 @@ struct Simple {
   // still walks after an exchange when keepEnd (its spec demands a visit of a region).
   RegionId end;
   bool keepEnd = false;
-  std::size_t delivery = kNone;
-  double cost = 0.0;           // of its events in the plan
-  std::size_t actions = 0;     // its events in the plan
-  std::size_t firstEvent = 0;  // the index of its first event in the plan (their count if none)
+  std::vector<std::size_t> own;  // the deliveries its plan made, in order
+  double cost = 0.0;             // of its events in the plan
+  std::size_t actions = 0;       // its events in the plan
+  std::size_t firstEvent = 0;    // the index of its first event in the plan (their count if none)
 };
 
 bool mentions(const Problem& p, ltl::FormulaId f, ltl::AtomKind kind) {
@@ -53,8 +53,8 @@ bool demandsAt(const Problem& p, ltl::FormulaId f) {
 }
 
 // The robots of simple shape and their deliveries.
-void findSimple(const Problem& p, const std::vector<Event>& events, std::vector<Simple>& simple,
-                std::vector<Delivery>& deliveries) {
+void findSimple(const Problem& p, const std::vector<Event>& events, std::size_t maxOwn,
+                std::vector<Simple>& simple, std::vector<Delivery>& deliveries) {
   const TeamState s0 = TeamState::initial(p);
   const std::size_t nr = p.robots.size();
   std::vector<std::size_t> handled(p.objects.size(), 0);  // picks and drops per object
@@ -74,7 +74,7 @@ void findSimple(const Problem& p, const std::vector<Event>& events, std::vector<
   std::vector<double> cost(nr, 0.0);
   std::vector<std::size_t> count(nr, 0);
   std::vector<std::size_t> firstOf(nr, events.size());
-  std::vector<Delivery> of(nr);
+  std::vector<std::vector<Delivery>> of(nr);
   for (std::size_t r = 0; r < nr; ++r) {
     const RobotDef& def = p.robots[r];
     if (!def.initiallyPresent || s0.carrying[r].valid() ||
@@ -94,19 +94,21 @@ void findSimple(const Problem& p, const std::vector<Event>& events, std::vector<
         if (std::find(atRegions[r].begin(), atRegions[r].end(), e.to) != atRegions[r].end())
           lastVisit[r] = e.to;
         if (ph == 1) {
-          of[r].carrying.push_back(e);
-          ++of[r].moves;
+          of[r].back().carrying.push_back(e);
+          ++of[r].back().moves;
         }
         break;
       case ActionKind::Pick:
-        if (ph != 0 || handled[e.object.index()] != 2 || !s0.objectAt[e.object.index()].valid()) {
+        if (ph == 1 || of[r].size() == maxOwn || handled[e.object.index()] != 2 ||
+            !s0.objectAt[e.object.index()].valid()) {
           ph = 3;
           break;
         }
         ph = 1;
-        of[r].pickAt = i;
-        of[r].from = s0.objectAt[e.object.index()];
-        of[r].carrying.push_back(e);
+        of[r].emplace_back();
+        of[r].back().pickAt = i;
+        of[r].back().from = s0.objectAt[e.object.index()];
+        of[r].back().carrying.push_back(e);
         break;
       case ActionKind::Drop:
         if (ph != 1) {
@@ -114,8 +116,8 @@ void findSimple(const Problem& p, const std::vector<Event>& events, std::vector<
           break;
         }
         ph = 2;
-        of[r].to = end[r];
-        of[r].carrying.push_back(e);
+        of[r].back().to = end[r];
+        of[r].back().carrying.push_back(e);
         break;
     }
   }
@@ -129,10 +131,10 @@ void findSimple(const Problem& p, const std::vector<Event>& events, std::vector<
     sr.cost = cost[r];
     sr.actions = count[r];
     sr.firstEvent = firstOf[r];
-    if (phase[r] == 2) {
-      sr.delivery = deliveries.size();
-      of[r].owner = simple.size();
-      deliveries.push_back(std::move(of[r]));
+    for (Delivery& d : of[r]) {
+      sr.own.push_back(deliveries.size());
+      d.owner = simple.size();
+      deliveries.push_back(std::move(d));
     }
     simple.push_back(sr);
   }
@@ -344,8 +346,7 @@ class Exchange {
   // plan's events when that is what it did).
   double chainCost(std::size_t r, const std::vector<std::size_t>& chain) {
     const Simple& s = simple_[r];
-    if (chain.empty() && s.delivery == kNone) return s.cost;
-    if (chain.size() == 1 && chain[0] == s.delivery) return s.cost;
+    if (chain == s.own) return s.cost;
     const Costs& c = p_.robot(s.robot).costs;
     double walked = 0.0;
     RegionId at = s.start;
@@ -359,8 +360,7 @@ class Exchange {
   // How many actions simple robot r takes when it makes the deliveries of `chain` in turn.
   std::size_t chainActions(std::size_t r, const std::vector<std::size_t>& chain) {
     const Simple& s = simple_[r];
-    if ((chain.empty() && s.delivery == kNone) || (chain.size() == 1 && chain[0] == s.delivery))
-      return s.actions;
+    if (chain == s.own) return s.actions;
     double walked = 0.0;
     RegionId at = s.start;
     for (std::size_t k : chain) {
@@ -374,7 +374,7 @@ class Exchange {
   // round: it starts in the round where the first of its group acted, at the latest where
   // the first of it and the robots whose deliveries it takes did, and acts once per round.
   bool tooLong(std::size_t r, const std::vector<std::size_t>& chain) {
-    if (chain.empty() || (chain.size() == 1 && chain[0] == simple_[r].delivery)) return false;
+    if (chain.empty() || chain == simple_[r].own) return false;
     std::size_t start = simple_[r].firstEvent;
     for (std::size_t k : chain) start = std::min(start, simple_[deliveries_[k].owner].firstEvent);
     const std::size_t count = rounds_.start.size() - 1;
@@ -387,10 +387,12 @@ class Exchange {
     return t;
   }
 
-  // The cheapest assignment of the deliveries to distinct robots, one each at most.
+  // The cheapest assignment of the deliveries to distinct robots, one each at most; none
+  // when there are more deliveries than robots.
   Chains oneEach() {
     const std::size_t n = simple_.size();
     const std::size_t m = deliveries_.size();
+    if (m > n) return {};
     // Rows: deliveries; columns: robots; entry: what the robot's events cost with that
     // delivery less what they cost with none (the rows' common shift changes nothing).
     std::vector<double> cost(m * n);
@@ -520,26 +522,26 @@ bool cheaperRun(const Problem& p, const std::vector<Event>& events, double cost)
 
 }  // namespace
 
-ExchangeStats exchangeDeliveries(const Problem& p, PlanResult& plan, DistanceCache& dist,
-                                 const ExchangeOptions& opt) {
-  ExchangeStats stats;
-  if (!opt.enabled || !plan.satisfied || plan.lasso || !p.disturbances.empty() ||
-      !plan.noticed.empty())
-    return stats;
+namespace {
+
+// One pass of exchangeDeliveries over the robots whose plans make at most `maxOwn`
+// deliveries; `budget`: events its replays may still step through.
+void exchangeOnce(const Problem& p, PlanResult& plan, DistanceCache& dist,
+                  const ExchangeOptions& opt, std::size_t maxOwn, std::size_t& budget,
+                  ExchangeStats& stats) {
   std::vector<Simple> simple;
   std::vector<Delivery> deliveries;
-  findSimple(p, plan.events, simple, deliveries);
-  stats.robots = simple.size();
-  stats.deliveries = deliveries.size();
-  if (deliveries.empty() || deliveries.size() > opt.maxDeliveries || simple.size() < 2)
-    return stats;
+  findSimple(p, plan.events, maxOwn, simple, deliveries);
+  stats.robots = std::max(stats.robots, simple.size());
+  stats.deliveries = std::max(stats.deliveries, deliveries.size());
+  if (deliveries.empty() || deliveries.size() > opt.maxDeliveries || simple.size() < 2) return;
   // The team's run takes about as many rounds as the plan (each robot acting once per
   // round at most): no robot is given more to do than it can do in the plan's rounds.
   Exchange x(p, dist, std::move(simple), std::move(deliveries),
              roundsOf(plan.events, p.robots.size()));
-  std::size_t budget = opt.replayedEvents;
   // Each distribution is carried out on a copy of the plan; the cheapest result is kept.
   std::optional<PlanResult> best;
+  std::size_t bestGroups = 0, bestAccepted = 0;
   for (const Chains& to : x.candidates()) {
     const auto groups = x.groupsOf(to);
     if (groups.empty()) continue;
@@ -562,13 +564,30 @@ ExchangeStats exchangeDeliveries(const Problem& p, PlanResult& plan, DistanceCac
     }
     if (accepted > 0 && (!best || trial.cost < best->cost - kEps)) {
       best = std::move(trial);
-      stats.groups = groups.size();
-      stats.accepted = accepted;
+      bestGroups = groups.size();
+      bestAccepted = accepted;
     }
   }
-  if (!best) return stats;
-  stats.saved = plan.cost - best->cost;
+  if (!best) return;
+  stats.groups += bestGroups;
+  stats.accepted += bestAccepted;
+  stats.saved += plan.cost - best->cost;
   plan = std::move(*best);
+}
+
+}  // namespace
+
+ExchangeStats exchangeDeliveries(const Problem& p, PlanResult& plan, DistanceCache& dist,
+                                 const ExchangeOptions& opt) {
+  ExchangeStats stats;
+  if (!opt.enabled || !plan.satisfied || plan.lasso || !p.disturbances.empty() ||
+      !plan.noticed.empty())
+    return stats;
+  std::size_t budget = opt.replayedEvents;
+  // First the robots of one delivery (their exchanges seldom break a spec), then every robot
+  // whose deliveries nobody else handles, on the result.
+  exchangeOnce(p, plan, dist, opt, 1, budget, stats);
+  exchangeOnce(p, plan, dist, opt, kNone, budget, stats);
   return stats;
 }
 

@@ -22,29 +22,37 @@ struct ExchangeOptions {
 
 /// What exchangeDeliveries did.
 struct ExchangeStats {
-  std::size_t robots = 0;      ///< robots whose plans had the simple shape (see below)
-  std::size_t deliveries = 0;  ///< their deliveries, put up for exchange
-  std::size_t groups = 0;      ///< groups of robots the cheapest assignment changes
+  std::size_t robots = 0;      ///< robots whose plans had the simple shape (see below), at most
+  std::size_t deliveries = 0;  ///< their deliveries, put up for exchange, at most
+  std::size_t groups = 0;      ///< groups of robots the kept distributions change
   std::size_t accepted = 0;    ///< groups whose exchange was kept
   std::size_t replays = 0;     ///< candidate runs replayed
   double saved = 0.0;          ///< team cost saved
 };
 
 /// Gives the deliveries of a finished plan to the robots that reach them cheapest. A robot
-/// whose events are an empty-handed walk, at most one delivery (one pick of an object nobody
-/// else handles, the carrying moves, its drop) and an empty-handed walk again, and whose spec
-/// mentions no `carry` atom, has the simple shape; the deliveries of those robots are assigned
-/// to them anew, by the cheapest assignment (Hungarian method) of the walks from a robot's
-/// start to the object, the same carrying moves (by its own move weight) and, when its spec
-/// demands a visit of a region (search::demands of an `at` atom), the walk from the drop to
-/// the region where its plan ended. A
-/// robot that keeps its delivery keeps its events, so the assignment's total is exactly the
-/// candidate's cost. Each group of robots the assignment changes is one exchange: their
-/// events are taken out of the run and replaced, where the group first acted, by each one's
-/// delivery along shortest paths, then each one's walk to its end. A candidate (all exchanges
-/// at once, else each in turn, largest saving first) is kept only when the whole run replays
-/// legally, every spec holds and the team cost is lower; `plan` is then rescored. The plan
-/// must be satisfied, of a co-safe team without disturbances (improvePlan checks).
+/// has the simple shape when its spec mentions no `carry` atom and its events are deliveries
+/// (each an empty-handed walk, the pick of an object nobody else handles, the carrying moves,
+/// the drop) and an empty-handed walk after them. The deliveries of those robots are
+/// distributed anew: by the cheapest assignment (Hungarian method) of one delivery per robot
+/// at most, and by chains, the cheapest path cover of the deliveries from robots' starts and
+/// other deliveries' drops (cycles cut; a robot given more than its plan's rounds can hold,
+/// or one that must end somewhere, keeps the head of its chain, the rest going delivery by
+/// delivery to the robot it makes dearer by the least). A robot's cost there is its walks
+/// from its start, the same carrying moves (by its own move weight) and, when its spec
+/// demands a visit of a region (search::demands of an `at` atom), the walk from its last
+/// drop to the last such region its plan visited; a robot whose deliveries do not change
+/// keeps its events, so the distribution's total is the candidate's cost exactly. Each group
+/// of robots a distribution changes is one exchange: their events are replaced by each
+/// one's deliveries along shortest paths, one event per round of the plan (a robot that
+/// already acted in the round starts the next) from the round where the group first acted,
+/// and its walk to its end after the round where its plan ended. A candidate (all exchanges
+/// at once, else each in turn, largest saving first) is kept only when the whole run
+/// replays legally, every spec holds and the team cost is lower; the cheaper result of the
+/// two distributions is kept and `plan` rescored. Two passes: robots of one delivery first
+/// (their exchanges seldom break a spec), then robots of any number of deliveries, on the
+/// result. The plan must be satisfied, of a co-safe team without disturbances (improvePlan
+/// checks).
 ExchangeStats exchangeDeliveries(const Problem& problem, PlanResult& plan, DistanceCache& distances,
                                  const ExchangeOptions& options = {});
 

@@ -111,4 +111,4 @@ physics:
 expect:
   planner: decentralized
   satisfied: true
-  cost: 4652
+  cost: 4469

@@ -167,6 +167,32 @@ TEST(DeliveryExchange, NoRobotIsGivenMoreActionsThanTheRoundsOfThePlan) {
   EXPECT_EQ(plan.events, before);
 }
 
+TEST(DeliveryExchange, ARobotsBatchOfDeliveriesGoesToTheRobotNextToIt) {
+  // r1 in p10 must bring o1 (p2) to p3 and o2 (p4) to p5; r2 waits in p1, its spec holding.
+  const auto p = testing::scenarioFromText(
+      "map: {grid: \"..........\"}\n"
+      "robots:\n"
+      "  - {name: r1, start: p10, spec: \"F in(o1, p3) & F in(o2, p5)\"}\n"
+      "  - {name: r2, start: p1, spec: \"F at(p1)\"}\n"
+      "objects:\n"
+      "  - {name: o1, start: p2}\n"
+      "  - {name: o2, start: p4}\n");
+  core::PlanResult plan;
+  deliver(p, 0, 10, 0, 2, 3, plan.events);  // 8 + 1 + 1 + 1
+  deliver(p, 0, 3, 1, 4, 5, plan.events);   // 1 + 1 + 1 + 1
+  core::scoreRun(p, plan);
+  ASSERT_TRUE(plan.satisfied);
+  ASSERT_DOUBLE_EQ(plan.cost, 15.0);
+  core::DistanceCache dist(p.workspace);
+  const auto stats = core::coord::exchangeDeliveries(p, plan, dist);
+  EXPECT_EQ(stats.accepted, 1u);
+  testing::expectValidRun(p, plan);
+  // r2 makes both (1 + 3 + 1 + 3) and walks back to p1, the region its spec names (4).
+  EXPECT_DOUBLE_EQ(plan.cost, 12.0);
+  EXPECT_DOUBLE_EQ(plan.robotCost[0], 0.0);
+  EXPECT_EQ(plan.events.back().to, region(p, 1));
+}
+
 TEST(DeliveryExchange, KeepsThePlanWhenTheExchangeWouldBreakASpec) {
   // r2 may not enter p9 before o1 is in p5: fetching o1 from p9 breaks its spec.
   const auto p =
