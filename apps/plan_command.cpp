@@ -35,8 +35,9 @@ constexpr const char* kPlanOptions =
   --strict-thesis    decentralized: behave exactly as the thesis (a robot whose spec holds
                      stops, also helping; initial states are not locked)
   --no-help          decentralized: no cooperation (Alg. 5 off)
-  --no-improve       decentralized: skip the improvement pass that re-solves small groups of
-                     robots exactly once the plan is complete (kept only when cheaper)
+  --no-improve       decentralized: skip the improvement pass once the plan is complete
+                     (deliveries exchanged between robots, small groups of robots re-solved
+                     exactly; each change kept only when cheaper)
   --trace FILE       decentralized: write every message between agents to FILE (JSON lines)
   --threads N        decentralized: threads the agents' plan searches run on (default: one
                      per hardware thread; the plan is the same for any N)

@@ -1,6 +1,7 @@
 #include "core/search/pick_walks.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cstdint>
 #include <limits>
 
@@ -61,6 +62,7 @@ namespace {
 // 1-based, or 0) with a cheapest assignment of the n rows to distinct columns of the m.
 void hungarian(const std::vector<double>& cost, std::size_t n, std::size_t m,
                AssignmentScratch& scratch) {
+  assert(n <= m && "every row needs a column of its own");
   auto& u = scratch.u;
   auto& v = scratch.v;
   auto& minv = scratch.minv;
