@@ -226,15 +226,22 @@ ImproveStats improvePlan(const Problem& problem, PlanResult& plan, const Improve
     return stats;
   std::optional<DistanceCache> own;
   if (!distances) distances = &own.emplace(problem.workspace);
-  stats.exchange = exchangeDeliveries(problem, plan, *distances, options.exchange);
-  stats.saved += stats.exchange.saved;
   const std::vector<Group> groups = candidateGroups(problem, plan.events, options);
   const auto team =
       std::size_t(std::count_if(problem.robots.begin(), problem.robots.end(),
                                 [](const RobotDef& r) { return r.initiallyPresent; }));
+  bool optimal = false;
   for (const Group& g : groups) {
     if (stats.stored >= options.totalStates) break;
-    if (improveGroup(problem, plan, g, g.size() == team, options, *distances, stats)) break;
+    optimal = improveGroup(problem, plan, g, g.size() == team, options, *distances, stats);
+    if (optimal) break;
+  }
+  // The exchange comes last: the exact re-solves of a small team start from the agents' plan
+  // (from an exchanged one they settled one of the generated 4-robot teams at 27, not its
+  // optimum 26), and the re-solves seldom apply to a large team, where the exchange gains.
+  if (!optimal) {
+    stats.exchange = exchangeDeliveries(problem, plan, *distances, options.exchange);
+    stats.saved += stats.exchange.saved;
   }
   plan.statesExpanded += stats.expanded;
   plan.statesStored += stats.stored;

@@ -42,14 +42,15 @@ struct ImproveStats {
   ExchangeStats exchange;    ///< what the exchange of deliveries did
 };
 
-/// Anytime improvement of a satisfied plan of a co-safe team without disturbances. First
-/// gives whole deliveries to the robots that reach them cheapest (exchangeDeliveries), then
-/// takes small groups of robots whose plans interact (they handle or need the same objects;
-/// the whole team when it is small), removes the group's events and re-solves the group exactly
+/// Anytime improvement of a satisfied plan of a co-safe team without disturbances. Takes
+/// small groups of robots whose plans interact (they handle or need the same objects; the
+/// whole team when it is small), removes the group's events and re-solves the group exactly
 /// with the joint search (search::searchJoint, the other robots idle) at a few points of the
 /// others' events: before all of them, where the group started acting, after all of them. A
 /// candidate is kept only when the whole team run replays legally, every spec holds and the
-/// team cost is lower; `plan` is then rescored. Leaves `plan` alone otherwise (and when the
+/// team cost is lower; `plan` is then rescored. Unless the whole team's re-solve proved the
+/// plan optimal, then gives whole deliveries to the robots that reach them cheapest
+/// (exchangeDeliveries). Leaves `plan` alone otherwise (and when the
 /// pass is off, the plan is not satisfied, or the problem has disturbances). `distances` is
 /// shared with the searches when given (must outlive the call).
 ImproveStats improvePlan(const Problem& problem, PlanResult& plan, const ImproveOptions& options,
