@@ -56,6 +56,11 @@ void deliver(const core::Problem& p, int r, int from, int object, int at, int to
   out.push_back(Event{id, ActionKind::Drop, region(p, to), region(p, to), o});
 }
 
+core::coord::ExchangeStats exchange(const core::Problem& p, core::PlanResult& plan) {
+  core::DistanceCache dist(p.workspace);
+  return core::coord::exchangeDeliveries(p, plan, dist);
+}
+
 // Each robot delivers its own object: r1 from p1 via o1 (p9) to p5, r2 from p10 via o2 (p2)
 // to p6; 14 actions each.
 core::PlanResult farPlan(const core::Problem& p) {
@@ -71,8 +76,7 @@ TEST(DeliveryExchange, GivesEachDeliveryToTheRobotThatReachesItCheapest) {
   core::PlanResult plan = farPlan(p);
   ASSERT_TRUE(plan.satisfied);
   ASSERT_DOUBLE_EQ(plan.cost, 28.0);
-  core::DistanceCache dist(p.workspace);
-  const auto stats = core::coord::exchangeDeliveries(p, plan, dist);
+  const auto stats = exchange(p, plan);
   EXPECT_EQ(stats.robots, 2u);
   EXPECT_EQ(stats.deliveries, 2u);
   EXPECT_EQ(stats.accepted, 1u);
@@ -95,8 +99,7 @@ TEST(DeliveryExchange, ARobotThatMustVisitARegionStillGoesThereAfterTheExchange)
   core::scoreRun(p, plan);
   ASSERT_TRUE(plan.satisfied);
   ASSERT_DOUBLE_EQ(plan.cost, 30.0);
-  core::DistanceCache dist(p.workspace);
-  const auto stats = core::coord::exchangeDeliveries(p, plan, dist);
+  const auto stats = exchange(p, plan);
   EXPECT_EQ(stats.accepted, 1u);
   testing::expectValidRun(p, plan);
   // r1: p1 -> p2, o2 to p6, then to p3 (1 + 1 + 4 + 1 + 3); r2: p10 -> p9, o1 to p5 (7). r2
@@ -128,8 +131,7 @@ TEST(DeliveryExchange, OneRobotMakesTwoDeliveriesWhenItsWayOnIsShorterThanTheOth
   core::scoreRun(p, plan);
   ASSERT_TRUE(plan.satisfied);
   ASSERT_DOUBLE_EQ(plan.cost, 13.0);
-  core::DistanceCache dist(p.workspace);
-  const auto stats = core::coord::exchangeDeliveries(p, plan, dist);
+  const auto stats = exchange(p, plan);
   EXPECT_EQ(stats.accepted, 1u);
   testing::expectValidRun(p, plan);
   // r1: its own 4, then p3 -> p4 and o2 to p5 (4): 8 actions, within the plan's 10 rounds.
@@ -161,8 +163,7 @@ TEST(DeliveryExchange, NoRobotIsGivenMoreActionsThanTheRoundsOfThePlan) {
   ASSERT_TRUE(plan.satisfied);
   ASSERT_DOUBLE_EQ(plan.cost, 11.0);
   const auto before = plan.events;
-  core::DistanceCache dist(p.workspace);
-  const auto stats = core::coord::exchangeDeliveries(p, plan, dist);
+  const auto stats = exchange(p, plan);
   EXPECT_EQ(stats.accepted, 0u);
   EXPECT_EQ(plan.events, before);
 }
@@ -183,11 +184,10 @@ TEST(DeliveryExchange, ARobotsBatchOfDeliveriesGoesToTheRobotNextToIt) {
   core::scoreRun(p, plan);
   ASSERT_TRUE(plan.satisfied);
   ASSERT_DOUBLE_EQ(plan.cost, 15.0);
-  core::DistanceCache dist(p.workspace);
-  const auto stats = core::coord::exchangeDeliveries(p, plan, dist);
+  const auto stats = exchange(p, plan);
   EXPECT_EQ(stats.accepted, 1u);
   testing::expectValidRun(p, plan);
-  // r2 makes both (1 + 3 + 1 + 3) and walks back to p1, the region its spec names (4).
+  // r2 makes both (4 actions each) and walks back to p1, the region its spec names (4).
   EXPECT_DOUBLE_EQ(plan.cost, 12.0);
   EXPECT_DOUBLE_EQ(plan.robotCost[0], 0.0);
   EXPECT_EQ(plan.events.back().to, region(p, 1));
@@ -200,8 +200,7 @@ TEST(DeliveryExchange, KeepsThePlanWhenTheExchangeWouldBreakASpec) {
   core::PlanResult plan = farPlan(p);
   ASSERT_TRUE(plan.satisfied);
   const auto before = plan.events;
-  core::DistanceCache dist(p.workspace);
-  const auto stats = core::coord::exchangeDeliveries(p, plan, dist);
+  const auto stats = exchange(p, plan);
   EXPECT_GE(stats.replays, 1u);  // each distribution that was cheaper, replayed and refused
   EXPECT_EQ(stats.accepted, 0u);
   EXPECT_EQ(plan.events, before);
@@ -214,8 +213,7 @@ TEST(DeliveryExchange, TheExchangedDeliveriesKeepTheirOrderInThePlan) {
   const auto p = testing::scenarioFromText(corridor("!in(o2, p6) U in(o1, p5)"));
   core::PlanResult plan = farPlan(p);
   ASSERT_TRUE(plan.satisfied);
-  core::DistanceCache dist(p.workspace);
-  const auto stats = core::coord::exchangeDeliveries(p, plan, dist);
+  const auto stats = exchange(p, plan);
   EXPECT_EQ(stats.accepted, 1u);
   testing::expectValidRun(p, plan);
   EXPECT_DOUBLE_EQ(plan.cost, 14.0);
@@ -230,8 +228,7 @@ TEST(DeliveryExchange, LeavesAPlanWhoseDeliveriesAreAlreadyWithTheNearestRobots)
   core::scoreRun(p, plan);
   ASSERT_TRUE(plan.satisfied);
   const auto before = plan.events;
-  core::DistanceCache dist(p.workspace);
-  const auto stats = core::coord::exchangeDeliveries(p, plan, dist);
+  const auto stats = exchange(p, plan);
   EXPECT_EQ(stats.groups, 0u);
   EXPECT_EQ(stats.replays, 0u);
   EXPECT_EQ(plan.events, before);
@@ -242,8 +239,7 @@ TEST(DeliveryExchange, RobotsThatCarryTwiceOrMustCarryAreLeftAlone) {
   const auto p = testing::scenarioFromText(corridor("F (carry(o1) & F in(o1, p5))"));
   core::PlanResult plan = farPlan(p);
   ASSERT_TRUE(plan.satisfied);
-  core::DistanceCache dist(p.workspace);
-  const auto stats = core::coord::exchangeDeliveries(p, plan, dist);
+  const auto stats = exchange(p, plan);
   EXPECT_EQ(stats.robots, 1u);
   EXPECT_EQ(stats.accepted, 0u);
 }
