@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cstdint>
+#include <limits>
 #include <numeric>
 #include <optional>
 #include <vector>
@@ -14,6 +15,14 @@ namespace {
 
 constexpr double kEps = 1e-9;
 constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+constexpr double kFar = 1e15;  // moves to an unreachable region
+constexpr double kBig = 1e18;  // the assignments' price of what cannot be
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// An entry of an assignment's matrix: finite, so that the method's sums stay numbers.
+double entry(double c) {
+  return c < kBig ? c : kBig;  // NaN too
+}
 
 // One delivery of a simple robot's plan: its pick, carrying moves and drop.
 struct Delivery {
@@ -242,7 +251,10 @@ class Exchange {
     for (std::size_t r = 0; r < n; ++r) members[g.find(r)].push_back(r);
     std::vector<std::pair<double, std::size_t>> saving;
     for (std::size_t root = 0; root < n; ++root) {
-      if (members[root].size() < 2) continue;
+      // A robot alone in its group changes only when it makes its own deliveries in
+      // another order.
+      if (members[root].empty() || (members[root].size() == 1 && chains[root] == simple_[root].own))
+        continue;
       double sv = 0.0;
       for (std::size_t r : members[root]) sv += simple_[r].cost - chainCost(r, chains[r]);
       if (sv > kEps) saving.emplace_back(-sv, root);
@@ -340,7 +352,7 @@ class Exchange {
   double moves(RegionId a, RegionId b) {
     if (a == b) return 0.0;
     const std::uint32_t d = dist_.distance(a, b);
-    return d == Workspace::kUnreachable ? 1e12 : double(d);
+    return d == Workspace::kUnreachable ? kFar : double(d);
   }
   // What simple robot r's events cost when it makes the deliveries of `chain` in turn (its
   // plan's events when that is what it did).
@@ -355,6 +367,7 @@ class Exchange {
       at = deliveries_[k].to;
     }
     if (s.keepEnd) walked += moves(at, s.end);
+    if (walked >= kFar) return kInf;  // some walk has no way
     return c.move * walked + double(chain.size()) * (c.pick + c.drop);
   }
   // How many actions simple robot r takes when it makes the deliveries of `chain` in turn.
@@ -398,7 +411,7 @@ class Exchange {
     std::vector<double> cost(m * n);
     for (std::size_t r = 0; r < n; ++r) {
       const double idle = chainCost(r, {});
-      for (std::size_t k = 0; k < m; ++k) cost[k * n + r] = chainCost(r, {k}) - idle;
+      for (std::size_t k = 0; k < m; ++k) cost[k * n + r] = entry(chainCost(r, {k}) - idle);
     }
     search::AssignmentScratch scratch;
     const std::vector<std::size_t> column = search::cheapestColumns(cost, m, n, scratch);
@@ -410,10 +423,11 @@ class Exchange {
   // Chains of deliveries: the cheapest assignment of each delivery to a predecessor, a
   // robot's start or another delivery's drop (a path cover, priced with the cheapest weights
   // where the robot is not known), then repaired: cycles are cut where their link is
-  // dearest, a robot that must end somewhere keeps only the first delivery of its chain, and
-  // the chains cut off go to the robots without deliveries that need not end anywhere (the
-  // nearest first), else after the chain of the one whose last drop is nearest. Empty when
-  // no robot may make more than one delivery.
+  // dearest, a robot that must end somewhere keeps only the first delivery of its chain and
+  // one that would act for more rounds than the plan has only what fits, and what was cut
+  // off goes delivery by delivery to the end of the chain of the robot it makes dearer by
+  // the least (within the rounds when some robot has room). Empty when every robot must end
+  // somewhere.
   Chains chained() {
     const std::size_t n = simple_.size();
     const std::size_t m = deliveries_.size();
@@ -429,18 +443,18 @@ class Exchange {
       cheap.drop = std::min(cheap.drop, c.drop);
     }
     const std::size_t columns = n + m;
-    const double big = 1e13;
+    const double big = kBig;
     std::vector<double> cost(m * columns);
     for (std::size_t r = 0; r < n; ++r) {
       const double idle = chainCost(r, {});
-      for (std::size_t k = 0; k < m; ++k) cost[k * columns + r] = chainCost(r, {k}) - idle;
+      for (std::size_t k = 0; k < m; ++k) cost[k * columns + r] = entry(chainCost(r, {k}) - idle);
     }
     for (std::size_t k = 0; k < m; ++k) {
       const Delivery& d = deliveries_[k];
       const double carry = cheap.move * double(d.moves) + cheap.pick + cheap.drop;
       for (std::size_t j = 0; j < m; ++j)
         cost[k * columns + n + j] =
-            j == k ? big : cheap.move * moves(deliveries_[j].to, d.from) + carry;
+            j == k ? big : entry(cheap.move * moves(deliveries_[j].to, d.from) + carry);
     }
     search::AssignmentScratch scratch;
     const std::vector<std::size_t> pred = search::cheapestColumns(cost, m, columns, scratch);
@@ -548,7 +562,7 @@ void exchangeOnce(const Problem& p, PlanResult& plan, DistanceCache& dist,
     PlanResult trial = plan;
     std::size_t accepted = 0;
     auto tryRun = [&](std::vector<Event> events, std::size_t count) {
-      if (budget < events.size()) return false;
+      if (budget < events.size() || std::chrono::steady_clock::now() >= opt.deadline) return false;
       budget -= events.size();
       ++stats.replays;
       if (!cheaperRun(p, events, trial.cost)) return false;
@@ -583,11 +597,13 @@ ExchangeStats exchangeDeliveries(const Problem& p, PlanResult& plan, DistanceCac
   if (!opt.enabled || !plan.satisfied || plan.lasso || !p.disturbances.empty() ||
       !plan.noticed.empty())
     return stats;
+  if (std::chrono::steady_clock::now() >= opt.deadline) return stats;
   std::size_t budget = opt.replayedEvents;
   // First the robots of one delivery (their exchanges seldom break a spec), then every robot
   // whose deliveries nobody else handles, on the result.
   exchangeOnce(p, plan, dist, opt, 1, budget, stats);
-  exchangeOnce(p, plan, dist, opt, kNone, budget, stats);
+  if (std::chrono::steady_clock::now() < opt.deadline)
+    exchangeOnce(p, plan, dist, opt, kNone, budget, stats);
   return stats;
 }
 

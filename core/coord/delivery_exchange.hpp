@@ -1,5 +1,6 @@
 #pragma once
 
+#include <chrono>
 #include <cstddef>
 
 #include "core/model/plan_result.hpp"
@@ -8,8 +9,8 @@
 
 namespace lockstep::core::coord {
 
-/// Bounds of exchangeDeliveries. Every bound counts work, never time, so the pass is
-/// deterministic.
+/// Bounds of exchangeDeliveries. Every bound but the deadline counts work, never time, so the
+/// pass is deterministic unless a time limit is given.
 struct ExchangeOptions {
   bool enabled = true;  ///< run the pass (part of the improvement pass, `--no-improve`)
   /// Deliveries beyond this many are not exchanged (the assignment is cubic: about 0.2 s for
@@ -18,6 +19,9 @@ struct ExchangeOptions {
   /// Events all the pass' replays of the whole run may step through together (each candidate
   /// is checked by a replay of the whole run).
   std::size_t replayedEvents = 40'000'000;
+  /// No pass starts and no candidate is replayed from this time on (a plan's time limit; the
+  /// default never comes).
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
 };
 
 /// What exchangeDeliveries did.

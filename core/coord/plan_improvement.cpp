@@ -240,7 +240,9 @@ ImproveStats improvePlan(const Problem& problem, PlanResult& plan, const Improve
   // (from an exchanged one they settled one of the generated 4-robot teams at 27, not its
   // optimum 26), and the re-solves seldom apply to a large team, where the exchange gains.
   if (!optimal) {
-    stats.exchange = exchangeDeliveries(problem, plan, *distances, options.exchange);
+    ExchangeOptions exchange = options.exchange;
+    exchange.deadline = std::min(exchange.deadline, options.deadline);
+    stats.exchange = exchangeDeliveries(problem, plan, *distances, exchange);
     stats.saved += stats.exchange.saved;
   }
   plan.statesExpanded += stats.expanded;

@@ -26,7 +26,8 @@ struct ImproveOptions {
   std::size_t totalStates = 1'000'000;
   /// Bytes one exact re-solve may hold (state table, index, open list).
   std::size_t bytesPerSearch = std::size_t{256} << 20;
-  /// The exchange of whole deliveries between robots that comes first (exchangeDeliveries).
+  /// The exchange of whole deliveries between robots that comes last (exchangeDeliveries; its
+  /// deadline is this pass' deadline).
   ExchangeOptions exchange;
   /// The pass stops at this time (a plan's time limit; the default never comes).
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();

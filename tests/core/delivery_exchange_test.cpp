@@ -193,6 +193,29 @@ TEST(DeliveryExchange, ARobotsBatchOfDeliveriesGoesToTheRobotNextToIt) {
   EXPECT_EQ(plan.events.back().to, region(p, 1));
 }
 
+TEST(DeliveryExchange, ARobotAloneMakesItsOwnDeliveriesInACheaperOrder) {
+  // r1 in p5 fetches o1 (p9, for p10) first and o2 (p4, for p3) after: nearest first is cheaper.
+  const auto p = testing::scenarioFromText(
+      "map: {grid: \"..........\"}\n"
+      "robots:\n"
+      "  - {name: r1, start: p5, spec: \"F in(o1, p10) & F in(o2, p3)\"}\n"
+      "  - {name: r2, start: p1, spec: \"F at(p1)\"}\n"
+      "objects:\n"
+      "  - {name: o1, start: p9}\n"
+      "  - {name: o2, start: p4}\n");
+  core::PlanResult plan;
+  deliver(p, 0, 5, 0, 9, 10, plan.events);  // 4 + 1 + 1 + 1
+  deliver(p, 0, 10, 1, 4, 3, plan.events);  // 6 + 1 + 1 + 1
+  core::scoreRun(p, plan);
+  ASSERT_TRUE(plan.satisfied);
+  ASSERT_DOUBLE_EQ(plan.cost, 16.0);
+  const auto stats = exchange(p, plan);
+  EXPECT_EQ(stats.accepted, 1u);
+  testing::expectValidRun(p, plan);
+  EXPECT_DOUBLE_EQ(plan.cost, 13.0);  // o2 first (1 + 3), then p3 -> p9 and o1 (6 + 3)
+  EXPECT_DOUBLE_EQ(plan.robotCost[1], 0.0);
+}
+
 TEST(DeliveryExchange, KeepsThePlanWhenTheExchangeWouldBreakASpec) {
   // r2 may not enter p9 before o1 is in p5: fetching o1 from p9 breaks its spec.
   const auto p =
