@@ -18,20 +18,19 @@ using core::ObjectId;
 using core::RegionId;
 using core::RobotId;
 
-// A corridor p1 .. p10. Each robot fetches the object at the far end: r1 walks from p1 to o1
-// in p9, r2 from p10 to o2 in p2, though each starts next to the other's object.
-std::string corridor(const std::string& r1Spec, const std::string& r2Spec = "F in(o2, p6)") {
-  return "map: {grid: \"..........\"}\n"
-         "robots:\n"
-         "  - {name: r1, start: p1, spec: \"" +
-         r1Spec +
-         "\"}\n"
-         "  - {name: r2, start: p10, spec: \"" +
-         r2Spec +
-         "\"}\n"
-         "objects:\n"
-         "  - {name: o1, start: p9}\n"
-         "  - {name: o2, start: p2}\n";
+// Two robots (r1, r2: start and spec) and two objects (o1, o2: start) on a corridor p1 .. p10.
+core::Problem onCorridor(const std::string& r1, const std::string& r1Spec, const std::string& r2,
+                         const std::string& r2Spec, const std::string& o1, const std::string& o2) {
+  return testing::scenarioFromText(
+      "map: {grid: \"..........\"}\nrobots:\n  - {name: r1, start: " + r1 + ", spec: \"" + r1Spec +
+      "\"}\n  - {name: r2, start: " + r2 + ", spec: \"" + r2Spec +
+      "\"}\nobjects:\n  - {name: o1, start: " + o1 + "}\n  - {name: o2, start: " + o2 + "}\n");
+}
+
+// Each robot fetches the object at the far end: r1 walks from p1 to o1 in p9, r2 from p10 to
+// o2 in p2, though each starts next to the other's object.
+core::Problem corridor(const std::string& r1Spec, const std::string& r2Spec = "F in(o2, p6)") {
+  return onCorridor("p1", r1Spec, "p10", r2Spec, "p9", "p2");
 }
 
 RegionId region(const core::Problem& p, int k) {
@@ -61,6 +60,22 @@ core::coord::ExchangeStats exchange(const core::Problem& p, core::PlanResult& pl
   return core::coord::exchangeDeliveries(p, plan, dist);
 }
 
+// `events` as a plan, which must satisfy every spec at `cost`.
+core::PlanResult planOf(const core::Problem& p, std::vector<Event> events, double cost) {
+  core::PlanResult plan;
+  plan.events = std::move(events);
+  core::scoreRun(p, plan);
+  EXPECT_TRUE(plan.satisfied);
+  EXPECT_DOUBLE_EQ(plan.cost, cost);
+  return plan;
+}
+
+// Runs the exchange, which must make one that replays and satisfies every spec.
+void expectOneExchange(const core::Problem& p, core::PlanResult& plan) {
+  EXPECT_EQ(exchange(p, plan).accepted, 1u);
+  testing::expectValidRun(p, plan);
+}
+
 // Each robot delivers its own object: r1 from p1 via o1 (p9) to p5, r2 from p10 via o2 (p2)
 // to p6; 14 actions each.
 core::PlanResult farPlan(const core::Problem& p) {
@@ -72,7 +87,7 @@ core::PlanResult farPlan(const core::Problem& p) {
 }
 
 TEST(DeliveryExchange, GivesEachDeliveryToTheRobotThatReachesItCheapest) {
-  const auto p = testing::scenarioFromText(corridor("F in(o1, p5)"));
+  const auto p = corridor("F in(o1, p5)");
   core::PlanResult plan = farPlan(p);
   ASSERT_TRUE(plan.satisfied);
   ASSERT_DOUBLE_EQ(plan.cost, 28.0);
@@ -93,15 +108,13 @@ TEST(DeliveryExchange, GivesEachDeliveryToTheRobotThatReachesItCheapest) {
 }
 
 TEST(DeliveryExchange, ARobotThatMustVisitARegionStillGoesThereAfterTheExchange) {
-  const auto p = testing::scenarioFromText(corridor("F (in(o1, p5) & F at(p3))"));
+  const auto p = corridor("F (in(o1, p5) & F at(p3))");
   core::PlanResult plan = farPlan(p);
   walk(p, 0, 5, 3, plan.events);  // r1's visit of p3 after o1 is in p5, as its last events
   core::scoreRun(p, plan);
   ASSERT_TRUE(plan.satisfied);
   ASSERT_DOUBLE_EQ(plan.cost, 30.0);
-  const auto stats = exchange(p, plan);
-  EXPECT_EQ(stats.accepted, 1u);
-  testing::expectValidRun(p, plan);
+  expectOneExchange(p, plan);
   // r1: p1 -> p2, o2 to p6, then to p3 (1 + 1 + 4 + 1 + 3); r2: p10 -> p9, o1 to p5 (7). r2
   // making both deliveries (16) while r1 walks to p3 (2) would cost more.
   EXPECT_DOUBLE_EQ(plan.cost, 17.0);
@@ -109,31 +122,18 @@ TEST(DeliveryExchange, ARobotThatMustVisitARegionStillGoesThereAfterTheExchange)
   EXPECT_EQ(plan.events.back().to, region(p, 3));
 }
 
-// r1 in p1 and o1 in p2 for p3, o2 in p4 for p5, r2 far off in p10.
+// r1 in p1 and o1 in p2 for p3, o2 (in `o2At`) for r2 far off in p10.
 core::Problem shortHops(const char* r2Spec, const char* o2At) {
-  return testing::scenarioFromText(std::string("map: {grid: \"..........\"}\n"
-                                               "robots:\n"
-                                               "  - {name: r1, start: p1, spec: \"F in(o1, p3)\"}\n"
-                                               "  - {name: r2, start: p10, spec: \"") +
-                                   r2Spec +
-                                   "\"}\n"
-                                   "objects:\n"
-                                   "  - {name: o1, start: p2}\n"
-                                   "  - {name: o2, start: " +
-                                   o2At + "}\n");
+  return onCorridor("p1", "F in(o1, p3)", "p10", r2Spec, "p2", o2At);
 }
 
 TEST(DeliveryExchange, OneRobotMakesTwoDeliveriesWhenItsWayOnIsShorterThanTheOthersWalk) {
   const auto p = shortHops("F in(o2, p5)", "p4");
-  core::PlanResult plan;
-  deliver(p, 0, 1, 0, 2, 3, plan.events);   // 1 + 1 + 1 + 1
-  deliver(p, 1, 10, 1, 4, 5, plan.events);  // 6 + 1 + 1 + 1
-  core::scoreRun(p, plan);
-  ASSERT_TRUE(plan.satisfied);
-  ASSERT_DOUBLE_EQ(plan.cost, 13.0);
-  const auto stats = exchange(p, plan);
-  EXPECT_EQ(stats.accepted, 1u);
-  testing::expectValidRun(p, plan);
+  std::vector<Event> events;
+  deliver(p, 0, 1, 0, 2, 3, events);   // 1 + 1 + 1 + 1
+  deliver(p, 1, 10, 1, 4, 5, events);  // 6 + 1 + 1 + 1
+  core::PlanResult plan = planOf(p, std::move(events), 13.0);
+  expectOneExchange(p, plan);
   // r1: its own 4, then p3 -> p4 and o2 to p5 (4): 8 actions, within the plan's 10 rounds.
   EXPECT_DOUBLE_EQ(plan.cost, 8.0);
   EXPECT_DOUBLE_EQ(plan.robotCost[1], 0.0);
@@ -170,23 +170,12 @@ TEST(DeliveryExchange, NoRobotIsGivenMoreActionsThanTheRoundsOfThePlan) {
 
 TEST(DeliveryExchange, ARobotsBatchOfDeliveriesGoesToTheRobotNextToIt) {
   // r1 in p10 must bring o1 (p2) to p3 and o2 (p4) to p5; r2 waits in p1, its spec holding.
-  const auto p = testing::scenarioFromText(
-      "map: {grid: \"..........\"}\n"
-      "robots:\n"
-      "  - {name: r1, start: p10, spec: \"F in(o1, p3) & F in(o2, p5)\"}\n"
-      "  - {name: r2, start: p1, spec: \"F at(p1)\"}\n"
-      "objects:\n"
-      "  - {name: o1, start: p2}\n"
-      "  - {name: o2, start: p4}\n");
-  core::PlanResult plan;
-  deliver(p, 0, 10, 0, 2, 3, plan.events);  // 8 + 1 + 1 + 1
-  deliver(p, 0, 3, 1, 4, 5, plan.events);   // 1 + 1 + 1 + 1
-  core::scoreRun(p, plan);
-  ASSERT_TRUE(plan.satisfied);
-  ASSERT_DOUBLE_EQ(plan.cost, 15.0);
-  const auto stats = exchange(p, plan);
-  EXPECT_EQ(stats.accepted, 1u);
-  testing::expectValidRun(p, plan);
+  const auto p = onCorridor("p10", "F in(o1, p3) & F in(o2, p5)", "p1", "F at(p1)", "p2", "p4");
+  std::vector<Event> events;
+  deliver(p, 0, 10, 0, 2, 3, events);  // 8 + 1 + 1 + 1
+  deliver(p, 0, 3, 1, 4, 5, events);   // 1 + 1 + 1 + 1
+  core::PlanResult plan = planOf(p, std::move(events), 15.0);
+  expectOneExchange(p, plan);
   // r2 makes both (4 actions each) and walks back to p1, the region its spec names (4).
   EXPECT_DOUBLE_EQ(plan.cost, 12.0);
   EXPECT_DOUBLE_EQ(plan.robotCost[0], 0.0);
@@ -195,31 +184,19 @@ TEST(DeliveryExchange, ARobotsBatchOfDeliveriesGoesToTheRobotNextToIt) {
 
 TEST(DeliveryExchange, ARobotAloneMakesItsOwnDeliveriesInACheaperOrder) {
   // r1 in p5 fetches o1 (p9, for p10) first and o2 (p4, for p3) after: nearest first is cheaper.
-  const auto p = testing::scenarioFromText(
-      "map: {grid: \"..........\"}\n"
-      "robots:\n"
-      "  - {name: r1, start: p5, spec: \"F in(o1, p10) & F in(o2, p3)\"}\n"
-      "  - {name: r2, start: p1, spec: \"F at(p1)\"}\n"
-      "objects:\n"
-      "  - {name: o1, start: p9}\n"
-      "  - {name: o2, start: p4}\n");
-  core::PlanResult plan;
-  deliver(p, 0, 5, 0, 9, 10, plan.events);  // 4 + 1 + 1 + 1
-  deliver(p, 0, 10, 1, 4, 3, plan.events);  // 6 + 1 + 1 + 1
-  core::scoreRun(p, plan);
-  ASSERT_TRUE(plan.satisfied);
-  ASSERT_DOUBLE_EQ(plan.cost, 16.0);
-  const auto stats = exchange(p, plan);
-  EXPECT_EQ(stats.accepted, 1u);
-  testing::expectValidRun(p, plan);
+  const auto p = onCorridor("p5", "F in(o1, p10) & F in(o2, p3)", "p1", "F at(p1)", "p9", "p4");
+  std::vector<Event> events;
+  deliver(p, 0, 5, 0, 9, 10, events);  // 4 + 1 + 1 + 1
+  deliver(p, 0, 10, 1, 4, 3, events);  // 6 + 1 + 1 + 1
+  core::PlanResult plan = planOf(p, std::move(events), 16.0);
+  expectOneExchange(p, plan);
   EXPECT_DOUBLE_EQ(plan.cost, 13.0);  // o2 first (1 + 3), then p3 -> p9 and o1 (6 + 3)
   EXPECT_DOUBLE_EQ(plan.robotCost[1], 0.0);
 }
 
 TEST(DeliveryExchange, KeepsThePlanWhenTheExchangeWouldBreakASpec) {
   // r2 may not enter p9 before o1 is in p5: fetching o1 from p9 breaks its spec.
-  const auto p =
-      testing::scenarioFromText(corridor("F in(o1, p5)", "(!at(p9) U in(o1, p5)) & F in(o2, p6)"));
+  const auto p = corridor("F in(o1, p5)", "(!at(p9) U in(o1, p5)) & F in(o2, p6)");
   core::PlanResult plan = farPlan(p);
   ASSERT_TRUE(plan.satisfied);
   const auto before = plan.events;
@@ -233,18 +210,16 @@ TEST(DeliveryExchange, KeepsThePlanWhenTheExchangeWouldBreakASpec) {
 TEST(DeliveryExchange, TheExchangedDeliveriesKeepTheirOrderInThePlan) {
   // o2 may not be in p6 before o1 is in p5; the plan delivers o1 first and so does the
   // exchange, though r1, which now delivers o2, comes first among the robots.
-  const auto p = testing::scenarioFromText(corridor("!in(o2, p6) U in(o1, p5)"));
+  const auto p = corridor("!in(o2, p6) U in(o1, p5)");
   core::PlanResult plan = farPlan(p);
   ASSERT_TRUE(plan.satisfied);
-  const auto stats = exchange(p, plan);
-  EXPECT_EQ(stats.accepted, 1u);
-  testing::expectValidRun(p, plan);
+  expectOneExchange(p, plan);
   EXPECT_DOUBLE_EQ(plan.cost, 14.0);
   EXPECT_EQ(plan.events[0].robot, RobotId::fromIndex(1));
 }
 
 TEST(DeliveryExchange, LeavesAPlanWhoseDeliveriesAreAlreadyWithTheNearestRobots) {
-  const auto p = testing::scenarioFromText(corridor("F in(o1, p5)"));
+  const auto p = corridor("F in(o1, p5)");
   core::PlanResult plan;
   deliver(p, 0, 1, 1, 2, 6, plan.events);   // r1 takes o2, next to it
   deliver(p, 1, 10, 0, 9, 5, plan.events);  // r2 takes o1, next to it
@@ -259,7 +234,7 @@ TEST(DeliveryExchange, LeavesAPlanWhoseDeliveriesAreAlreadyWithTheNearestRobots)
 
 TEST(DeliveryExchange, RobotsThatCarryTwiceOrMustCarryAreLeftAlone) {
   // r1 must hold o1 at some point: its spec is about carrying, so its delivery is its own.
-  const auto p = testing::scenarioFromText(corridor("F (carry(o1) & F in(o1, p5))"));
+  const auto p = corridor("F (carry(o1) & F in(o1, p5))");
   core::PlanResult plan = farPlan(p);
   ASSERT_TRUE(plan.satisfied);
   const auto stats = exchange(p, plan);
