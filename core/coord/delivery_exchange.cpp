@@ -359,7 +359,20 @@ class Exchange {
   double chainCost(std::size_t r, const std::vector<std::size_t>& chain) {
     const Simple& s = simple_[r];
     if (chain == s.own) return s.cost;
+    const double walked = movesOf(r, chain);
+    if (walked >= kFar) return kInf;  // some walk has no way
     const Costs& c = p_.robot(s.robot).costs;
+    return c.move * walked + double(chain.size()) * (c.pick + c.drop);
+  }
+  // How many actions simple robot r takes when it makes the deliveries of `chain` in turn.
+  std::size_t chainActions(std::size_t r, const std::vector<std::size_t>& chain) {
+    if (chain == simple_[r].own) return simple_[r].actions;
+    return static_cast<std::size_t>(movesOf(r, chain)) + 2 * chain.size();
+  }
+  // The moves of simple robot r making the deliveries of `chain` in turn from its start, its
+  // walk to its end included (kFar or more when some walk has no way).
+  double movesOf(std::size_t r, const std::vector<std::size_t>& chain) {
+    const Simple& s = simple_[r];
     double walked = 0.0;
     RegionId at = s.start;
     for (std::size_t k : chain) {
@@ -367,21 +380,17 @@ class Exchange {
       at = deliveries_[k].to;
     }
     if (s.keepEnd) walked += moves(at, s.end);
-    if (walked >= kFar) return kInf;  // some walk has no way
-    return c.move * walked + double(chain.size()) * (c.pick + c.drop);
+    return walked;
   }
-  // How many actions simple robot r takes when it makes the deliveries of `chain` in turn.
-  std::size_t chainActions(std::size_t r, const std::vector<std::size_t>& chain) {
-    const Simple& s = simple_[r];
-    if (chain == s.own) return s.actions;
-    double walked = 0.0;
-    RegionId at = s.start;
-    for (std::size_t k : chain) {
-      walked += moves(at, deliveries_[k].from) + double(deliveries_[k].moves) + 2.0;
-      at = deliveries_[k].to;
+  // Fills the first robots' columns of an assignment's matrix (`columns` wide, a row per
+  // delivery): what robot r's events cost with delivery k alone, less what they cost with
+  // none (a shift common to the rows changes no assignment).
+  void startColumns(std::vector<double>& cost, std::size_t columns) {
+    for (std::size_t r = 0; r < simple_.size(); ++r) {
+      const double idle = chainCost(r, {});
+      for (std::size_t k = 0; k < deliveries_.size(); ++k)
+        cost[k * columns + r] = entry(chainCost(r, {k}) - idle);
     }
-    if (s.keepEnd) walked += moves(at, s.end);
-    return static_cast<std::size_t>(walked);
   }
   // Whether robot r making the deliveries of `chain` would still act after the plan's last
   // round: it starts in the round where the first of its group acted, at the latest where
@@ -406,13 +415,9 @@ class Exchange {
     const std::size_t n = simple_.size();
     const std::size_t m = deliveries_.size();
     if (m > n) return {};
-    // Rows: deliveries; columns: robots; entry: what the robot's events cost with that
-    // delivery less what they cost with none (the rows' common shift changes nothing).
+    // Rows: deliveries; columns: robots.
     std::vector<double> cost(m * n);
-    for (std::size_t r = 0; r < n; ++r) {
-      const double idle = chainCost(r, {});
-      for (std::size_t k = 0; k < m; ++k) cost[k * n + r] = entry(chainCost(r, {k}) - idle);
-    }
+    startColumns(cost, n);
     search::AssignmentScratch scratch;
     const std::vector<std::size_t> column = search::cheapestColumns(cost, m, n, scratch);
     Chains chains(n);
@@ -431,30 +436,21 @@ class Exchange {
   Chains chained() {
     const std::size_t n = simple_.size();
     const std::size_t m = deliveries_.size();
-    std::vector<std::size_t> free;  // robots that need not end anywhere
-    for (std::size_t r = 0; r < n; ++r)
-      if (!simple_[r].keepEnd) free.push_back(r);
-    if (free.empty()) return {};
-    Costs cheap{1e18, 1e18, 1e18};
-    for (const Simple& s : simple_) {
-      const Costs& c = p_.robot(s.robot).costs;
-      cheap.move = std::min(cheap.move, c.move);
-      cheap.pick = std::min(cheap.pick, c.pick);
-      cheap.drop = std::min(cheap.drop, c.drop);
-    }
+    if (std::all_of(simple_.begin(), simple_.end(), [](const Simple& s) { return s.keepEnd; }))
+      return {};
+    std::vector<RobotId> team;
+    for (const Simple& s : simple_) team.push_back(s.robot);
+    const Costs cheap = p_.cheapestCosts(team);
+    // Rows: deliveries; columns: robots, then the deliveries' drops.
     const std::size_t columns = n + m;
-    const double big = kBig;
     std::vector<double> cost(m * columns);
-    for (std::size_t r = 0; r < n; ++r) {
-      const double idle = chainCost(r, {});
-      for (std::size_t k = 0; k < m; ++k) cost[k * columns + r] = entry(chainCost(r, {k}) - idle);
-    }
+    startColumns(cost, columns);
     for (std::size_t k = 0; k < m; ++k) {
       const Delivery& d = deliveries_[k];
       const double carry = cheap.move * double(d.moves) + cheap.pick + cheap.drop;
       for (std::size_t j = 0; j < m; ++j)
         cost[k * columns + n + j] =
-            j == k ? big : entry(cheap.move * moves(deliveries_[j].to, d.from) + carry);
+            j == k ? kBig : entry(cheap.move * moves(deliveries_[j].to, d.from) + carry);
     }
     search::AssignmentScratch scratch;
     const std::vector<std::size_t> pred = search::cheapestColumns(cost, m, columns, scratch);
@@ -516,7 +512,7 @@ class Exchange {
       for (std::size_t r = 0; r < n; ++r) {
         const double was = chainCost(r, chains[r]);
         chains[r].push_back(k);
-        const double key = chainCost(r, chains[r]) - was + (tooLong(r, chains[r]) ? big : 0.0);
+        const double key = chainCost(r, chains[r]) - was + (tooLong(r, chains[r]) ? kBig : 0.0);
         chains[r].pop_back();
         if (best == kNone || key < bestKey) {
           best = r;
@@ -528,15 +524,6 @@ class Exchange {
     return chains;
   }
 };
-
-bool cheaperRun(const Problem& p, const std::vector<Event>& events, double cost) {
-  const RunReport rep = replay(p, events);
-  return rep.legal && rep.allSatisfied() && rep.cost < cost - kEps;
-}
-
-}  // namespace
-
-namespace {
 
 // One pass of exchangeDeliveries over the robots whose plans make at most `maxOwn`
 // deliveries; `budget`: events its replays may still step through.
@@ -565,7 +552,7 @@ void exchangeOnce(const Problem& p, PlanResult& plan, DistanceCache& dist,
       if (budget < events.size() || std::chrono::steady_clock::now() >= opt.deadline) return false;
       budget -= events.size();
       ++stats.replays;
-      if (!cheaperRun(p, events, trial.cost)) return false;
+      if (!replaysCheaper(p, events, trial.cost)) return false;
       trial.events = std::move(events);
       scoreRun(p, trial);
       accepted += count;

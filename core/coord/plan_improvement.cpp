@@ -159,12 +159,6 @@ class Attempt {
   bool settled_ = false;
 };
 
-// Whether `events` replays legally, satisfies every spec and costs less than `cost`.
-bool acceptable(const Problem& p, const std::vector<Event>& events, double cost) {
-  const RunReport rep = replay(p, events);
-  return rep.legal && rep.allSatisfied() && rep.cost < cost - kEps;
-}
-
 // Tries to make `plan` cheaper by re-solving group `g`. Returns true when the plan is known to
 // be optimal afterwards: `g` is the whole team and its exact search settled the optimum.
 bool improveGroup(const Problem& p, PlanResult& plan, const Group& g, bool wholeTeam,
@@ -205,7 +199,7 @@ bool improveGroup(const Problem& p, PlanResult& plan, const Group& g, bool whole
     std::vector<Event> events(others.begin(), others.begin() + std::ptrdiff_t(k));
     events.insert(events.end(), part->begin(), part->end());
     events.insert(events.end(), others.begin() + std::ptrdiff_t(k), others.end());
-    if (!acceptable(p, events, plan.cost)) continue;
+    if (!replaysCheaper(p, events, plan.cost)) continue;
     const double before = plan.cost;
     plan.events = std::move(events);
     scoreRun(p, plan);

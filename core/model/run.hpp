@@ -78,6 +78,10 @@ struct RunReport {
 /// it joins, and only robots still present at the end must hold.
 RunReport replay(const Problem& p, const std::vector<Event>& events);
 
+/// Whether `events` replay legally, satisfy every spec and cost less than `cost` (by more
+/// than rounding): what a pass that rewrites a finished plan may keep.
+bool replaysCheaper(const Problem& p, const std::vector<Event>& events, double cost);
+
 /// Short text of an event, e.g. "r1 move p5 -> p4".
 std::string describe(const Problem& p, const Event& e);
 

@@ -159,6 +159,11 @@ RunReport replay(const Problem& p, const std::vector<Event>& events) {
   return run.report();
 }
 
+bool replaysCheaper(const Problem& p, const std::vector<Event>& events, double cost) {
+  const RunReport rep = replay(p, events);
+  return rep.legal && rep.allSatisfied() && rep.cost < cost - 1e-9;
+}
+
 void scoreRun(const Problem& p, PlanResult& result) {
   const RunReport rep = result.noticed.empty()
                             ? replay(p, result.events)
